@@ -1,0 +1,4 @@
+# Thin mains: hsmc-cli (headless runs) and hsmc-lab (the GUI).
+qt_add_executable(hsmc-cli cli/main.cpp cli/CliCommands.h cli/CliCommands.cpp)
+target_link_libraries(hsmc-cli PRIVATE hsmc_core Qt6::Core)
+hsmc_warnings(hsmc-cli)

@@ -1,0 +1,22 @@
+# hsmc_core: the Qt-free numerics (plants, controllers, fuzzy gain, simulator, metrics, CSV).
+add_library(hsmc_core STATIC
+  model/Types.h
+  plants/Plant.h plants/Plant.cpp
+  plants/Pendubot.h plants/Pendubot.cpp
+  plants/CartDoublePendulum.h plants/CartDoublePendulum.cpp
+  control/ControllerParams.h control/ControllerParams.cpp
+  control/FuzzyGain.h control/FuzzyGain.cpp
+  control/HierarchicalSurfaces.h control/HierarchicalSurfaces.cpp
+  control/SlidingModeController.h control/SlidingModeController.cpp
+  sim/SimulationConfig.h sim/Disturbance.h sim/Sample.h
+  sim/Simulator.h sim/Simulator.cpp
+  sim/Scenario.h sim/Scenario.cpp
+  metrics/Metrics.h metrics/Metrics.cpp
+  io/Text.h io/Csv.h io/Csv.cpp
+  io/ParseList.h io/ParseList.cpp
+)
+add_library(hsmc::core ALIAS hsmc_core)
+target_include_directories(hsmc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hsmc_core PUBLIC Eigen3::Eigen Boost::headers)
+set_target_properties(hsmc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+hsmc_warnings(hsmc_core)

@@ -1,0 +1,60 @@
+#pragma once
+// Every tunable of HRSMC and HRFSMC (SPEC §2–3) in one copyable struct, plus the one place that
+// validates them and addresses them by name (for sliders, the command line and presets).
+#include "model/Types.h"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hsmc::core {
+
+/// How the lumped mismatch bound D enters the law (SPEC §3).
+enum class MismatchTerm {
+    Sgn,   ///< −D·sgn(S_n): Lyapunov-consistent (default)
+    Sat,   ///< −D·sat(S_n / S_scale): smoothed inside the boundary layer
+    None,  ///< dropped: what the paper's figures look like
+};
+[[nodiscard]] std::string_view toString(MismatchTerm m);
+[[nodiscard]] std::optional<MismatchTerm> mismatchFromString(std::string_view s);
+
+inline constexpr int kFuzzySets = 7;
+
+/// The one-input fuzzy system of SPEC §3 (Table 1): seven triangular sets A..G on z = S_n/S_scale.
+struct FuzzyParams {
+    /// Peaks p_j of the sets, strictly increasing; each triangle reaches its neighbours' peaks,
+    /// the first and last are shoulders.
+    std::array<double, kFuzzySets> peaks{-1.0, -0.667, -0.333, 0.0, 0.333, 0.667, 1.0};
+    /// Output centres y_j of the rules "if S_n is X then eta is X".
+    std::array<double, kFuzzySets> centres{1.0, 0.667, 0.333, 0.0, 0.333, 0.667, 1.0};
+    /// Post-processing gain k1 > 0: eta(S_n) = k1 · Σ β_j y_j / Σ β_j.
+    double k1 = 0.01;
+};
+
+struct ControllerParams {
+    int n = 2;                                        ///< subsystems
+    SubVec c{};                                       ///< slopes c_i > 0 of s_i = c_i x_{2i−1} + x_{2i}, 1/s
+    std::array<double, kMaxSubsystems - 1> lambda{};  ///< layer weights: S_i = lambda_{i−1} S_{i−1} + s_i
+    double k = 0.0;                                   ///< reaching gain k ≥ 0, 1/s
+    double eta = 0.0;                                 ///< switching gain eta ≥ 0 (HRSMC)
+    SubVec dbar{};                                    ///< assumed mismatch bounds dbar_i ≥ 0
+    MismatchTerm mismatch = MismatchTerm::Sgn;
+    double sScale = 1.0;                              ///< S_scale > 0: fuzzy input z = S_n / S_scale
+    FuzzyParams fuzzy{};                              ///< HRFSMC's switching gain
+    /// |Σ alpha_i b_i| below this is reported as a singular law instead of being divided by.
+    double singularThreshold = 1e-6;
+};
+
+/// The first thing wrong with p, in words a user can act on; nullopt when p is usable.
+[[nodiscard]] std::optional<std::string> validate(const ControllerParams& p);
+
+/// Names of every scalar parameter for n subsystems: c1.., lambda1.., k, eta, dbar1.., k1,
+/// s_scale, p1..p7 (fuzzy peaks), y1..y7 (fuzzy centres).
+[[nodiscard]] std::vector<std::string> parameterNames(int n);
+/// Value of the named parameter; nullopt for an unknown name.
+[[nodiscard]] std::optional<double> getParameter(const ControllerParams& p, std::string_view name);
+/// Sets the named parameter when the result is valid; otherwise returns why and leaves p as it was.
+[[nodiscard]] std::optional<std::string> setParameter(ControllerParams& p, std::string_view name, double value);
+
+}  // namespace hsmc::core

@@ -1,0 +1,80 @@
+#pragma once
+// The hierarchical robust sliding mode law shared by HRSMC and HRFSMC (SPEC §2):
+//
+//   u = [ −Σ alpha_i (c_i x_{2i} + f_i) − k S_n − eta·sgn(S_n) − D·m(S_n) ] / Σ alpha_i b_i
+//
+// with D = Σ |alpha_i| dbar_i and m = sgn, sat(·/S_scale) or 0 (the mismatch-term choice).
+// HRSMC uses a constant eta; HRFSMC replaces it with the fuzzy eta(S_n) (SPEC §3).
+// A controller holds parameters only; compute() is const and re-entrant.
+#include "control/ControllerParams.h"
+#include "control/HierarchicalSurfaces.h"
+
+#include <memory>
+#include <string_view>
+
+namespace hsmc::core {
+
+/// u and what it is made of, at one sample instant.
+struct ControlOutput {
+    double u = 0.0;            ///< control input, N·m or N (0 when singular)
+    double uEquivalent = 0.0;  ///< −Σ alpha_i (c_i x_{2i} + f_i) / Σ alpha_i b_i
+    double uReaching = 0.0;    ///< −k S_n / Σ alpha_i b_i
+    double uSwitching = 0.0;   ///< −eta sgn(S_n) / Σ alpha_i b_i
+    double uMismatch = 0.0;    ///< −D m(S_n) / Σ alpha_i b_i
+    SurfaceValues surfaces{};  ///< s_i, S_i, alpha_i, S_n
+    double eta = 0.0;          ///< switching gain applied (HRFSMC: eta(S_n))
+    double lumpedBound = 0.0;  ///< D = Σ |alpha_i| dbar_i
+    double denominator = 0.0;  ///< Σ alpha_i b_i
+    bool singular = false;     ///< |Σ alpha_i b_i| < singularThreshold: u was not computed
+};
+
+class SlidingModeController {
+public:
+    /// Throws std::invalid_argument with validate()'s message when p is not usable.
+    explicit SlidingModeController(const ControllerParams& p);
+    virtual ~SlidingModeController() = default;
+
+    [[nodiscard]] virtual std::string_view id() const = 0;           ///< "hrsmc" / "hrfsmc"
+    [[nodiscard]] virtual std::string_view displayName() const = 0;  ///< "HRSMC" / "HRFSMC"
+    /// The switching gain at S_n: eta (HRSMC) or eta(S_n) (HRFSMC).
+    [[nodiscard]] virtual double switchingGain(double Sn) const = 0;
+    [[nodiscard]] virtual std::unique_ptr<SlidingModeController> clone() const = 0;
+
+    /// The law at state x, given f(x), b(x) of the plant.
+    [[nodiscard]] ControlOutput compute(const State& x, const Dynamics& fb) const;
+
+    [[nodiscard]] const ControllerParams& params() const { return p_; }
+    /// Replaces the parameters; throws std::invalid_argument (leaving them unchanged) if invalid.
+    void setParams(const ControllerParams& p);
+
+protected:
+    ControllerParams p_;
+};
+
+class Hrsmc final : public SlidingModeController {
+public:
+    using SlidingModeController::SlidingModeController;
+    [[nodiscard]] std::string_view id() const override { return "hrsmc"; }
+    [[nodiscard]] std::string_view displayName() const override { return "HRSMC"; }
+    [[nodiscard]] double switchingGain(double) const override { return p_.eta; }
+    [[nodiscard]] std::unique_ptr<SlidingModeController> clone() const override { return std::make_unique<Hrsmc>(*this); }
+};
+
+class Hrfsmc final : public SlidingModeController {
+public:
+    using SlidingModeController::SlidingModeController;
+    [[nodiscard]] std::string_view id() const override { return "hrfsmc"; }
+    [[nodiscard]] std::string_view displayName() const override { return "HRFSMC"; }
+    [[nodiscard]] double switchingGain(double Sn) const override;
+    [[nodiscard]] std::unique_ptr<SlidingModeController> clone() const override { return std::make_unique<Hrfsmc>(*this); }
+};
+
+/// "hrsmc" or "hrfsmc"; throws std::invalid_argument for another id or invalid parameters.
+[[nodiscard]] std::unique_ptr<SlidingModeController> makeController(std::string_view id, const ControllerParams& p);
+
+/// sgn with sgn(0) = 0.
+[[nodiscard]] constexpr double sgn(double v) { return (v > 0.0) - (v < 0.0); }
+/// sat(v) = clamp(v, −1, 1).
+[[nodiscard]] constexpr double sat(double v) { return v > 1.0 ? 1.0 : (v < -1.0 ? -1.0 : v); }
+
+}  // namespace hsmc::core

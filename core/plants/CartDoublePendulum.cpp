@@ -1,0 +1,144 @@
+#include "plants/CartDoublePendulum.h"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hsmc::core {
+
+namespace {
+// The lumped constants of SPEC §5.2.
+struct Lumped {
+    double A, B, C, D2, E, F;
+};
+Lumped lumped(const CartDoublePendulum::Parameters& p)
+{
+    return {p.cartMass + p.m1 + p.m2,
+            p.m1 * p.l1 / 2.0 + p.m2 * p.l1,
+            p.m1 * p.l1 * p.l1 / 3.0 + p.m2 * p.l1 * p.l1,
+            p.m2 * p.l2 / 2.0,
+            p.m2 * p.l1 * p.l2 / 2.0,
+            p.m2 * p.l2 * p.l2 / 3.0};
+}
+}  // namespace
+
+CartDoublePendulum::CartDoublePendulum(const Parameters& p) : p_(p) {}
+
+CartDoublePendulum::Physical CartDoublePendulum::toPhysical(const State& x)
+{
+    return {x[2], x[0] + x[2], x[4], x[3], x[1] + x[3], x[5]};
+}
+
+State CartDoublePendulum::fromPhysical(const Physical& q)
+{
+    return {q.th2 - q.th1, q.dth2 - q.dth1, q.th1, q.dth1, q.xc, q.dxc};
+}
+
+Dynamics CartDoublePendulum::dynamics(const State& x) const
+{
+    const auto [A, B, C, D2, E, F] = lumped(p_);
+    const double g = p_.g;
+    const Physical q = toPhysical(x);
+    const double s1 = std::sin(q.th1), c1 = std::cos(q.th1);
+    const double s2 = std::sin(q.th2), c2 = std::cos(q.th2);
+    const double s12 = s1 * c2 - c1 * s2;  // sin(th1 − th2)
+    const double c12 = c1 * c2 + s1 * s2;  // cos(th1 − th2)
+
+    Eigen::Matrix3d mass;
+    mass << C, E * c12, B * c1,
+            E * c12, F, D2 * c2,
+            B * c1, D2 * c2, A;
+    // rhs = r0 + [0, 0, 1] u
+    const Eigen::Vector3d r0(-E * s12 * q.dth2 * q.dth2 + B * g * s1,
+                             E * s12 * q.dth1 * q.dth1 + D2 * g * s2,
+                             B * s1 * q.dth1 * q.dth1 + D2 * s2 * q.dth2 * q.dth2);
+    // Fixed-size 3×3 inverse is closed-form (cofactors) in Eigen; the mass matrix is SPD.
+    const Eigen::Matrix3d inv = mass.inverse();
+    const Eigen::Vector3d acc0 = inv * r0;   // [th1'', th2'', xc''] with u = 0
+    const Eigen::Vector3d accU = inv.col(2);  // their change per unit force
+
+    // Controller coordinates: x1'' = th2'' − th1'', x3'' = th1'', x5'' = xc''.
+    Dynamics d;
+    d.f = {acc0(1) - acc0(0), acc0(0), acc0(2)};
+    d.b = {accU(1) - accU(0), accU(0), accU(2)};
+    return d;
+}
+
+double CartDoublePendulum::energy(const State& x) const
+{
+    const auto [A, B, C, D2, E, F] = lumped(p_);
+    const Physical q = toPhysical(x);
+    return 0.5 * A * q.dxc * q.dxc + B * std::cos(q.th1) * q.dxc * q.dth1 +
+           D2 * std::cos(q.th2) * q.dxc * q.dth2 + 0.5 * C * q.dth1 * q.dth1 +
+           E * std::cos(q.th1 - q.th2) * q.dth1 * q.dth2 + 0.5 * F * q.dth2 * q.dth2 +
+           B * p_.g * std::cos(q.th1) + D2 * p_.g * std::cos(q.th2);
+}
+
+SubVec CartDoublePendulum::slopeBounds() const
+{
+    // SPEC §4, the paper's printed closed forms (its C uses m2·l2²).
+    const auto& [M, m1, m2, l1, l2, g] = p_;
+    const double A = M + m1 + m2;
+    const double B = m1 * l1 / 2.0 + m2 * l1;
+    const double C = m1 * l1 * l1 / 3.0 + m2 * l2 * l2;
+    const double den = (m2 / 4.0 - A / 3.0) * (B * B - A * C) - m2 * (B - A * l1) * (B - A * l1) / 4.0;
+    return {g * std::abs(A * A * (B / 3.0 - m2 * l2 / 4.0) / den),
+            g * std::abs(A * A * (C - B * l1) / (2.0 * l2 * den)),
+            g * std::abs((A * B * (B / 3.0 - m2 * l1 / 4.0) + A * (C * m2 - B * m2 * l1) / 2.0) / den)};
+}
+
+std::vector<PlantParameter> CartDoublePendulum::parameters() const
+{
+    return {
+        {"M", "M", "kg", "Mass of the cart", p_.cartMass},
+        {"m1", "m1", "kg", "Mass of the lower rod (uniform)", p_.m1},
+        {"m2", "m2", "kg", "Mass of the upper rod (uniform)", p_.m2},
+        {"l1", "l1", "m", "Length of the lower rod", p_.l1},
+        {"l2", "l2", "m", "Length of the upper rod", p_.l2},
+        {"g", "g", "m/s²", "Gravitational acceleration", p_.g},
+    };
+}
+
+PlantPose CartDoublePendulum::pose(const State& x) const
+{
+    const Physical q = toPhysical(x);
+    PlantPose pose;
+    pose.onCart = true;
+    pose.chainSize = 3;
+    pose.chain[0] = {q.xc, 0.0};
+    pose.chain[1] = {q.xc + p_.l1 * std::sin(q.th1), p_.l1 * std::cos(q.th1)};
+    pose.chain[2] = {pose.chain[1].x + p_.l2 * std::sin(q.th2), pose.chain[1].y + p_.l2 * std::cos(q.th2)};
+    return pose;
+}
+
+PaperCase CartDoublePendulum::paperCase() const
+{
+    PaperCase pc;
+    pc.c = {7.317, 3.876, 1.956};
+    pc.lambda = {0.819, 0.317};
+    pc.k = 3.502;
+    pc.eta = 8.691;
+    pc.dbar = {0.2, 0.2, 0.2};
+    pc.x0 = {-0.1, 0.0, 0.1, 0.0, 0.1, 0.0};
+    pc.duration = 6.0;
+    return pc;
+}
+
+std::string CartDoublePendulum::stateName(int j) const
+{
+    static const char* names[] = {"x1 = θ2 − θ1 (upper rod relative to lower)", "x2 = x1' (its rate)",
+                                  "x3 = θ1 (lower rod from upright)", "x4 = θ1' (its rate)",
+                                  "x5 = cart position", "x6 = cart velocity"};
+    if (j < 0 || j >= states()) throw std::out_of_range("the cart double pendulum has 6 states");
+    return names[j];
+}
+
+std::string CartDoublePendulum::stateUnit(int j) const
+{
+    static const char* units[] = {"rad", "rad/s", "rad", "rad/s", "m", "m/s"};
+    if (j < 0 || j >= states()) throw std::out_of_range("the cart double pendulum has 6 states");
+    return units[j];
+}
+
+}  // namespace hsmc::core

@@ -1,0 +1,53 @@
+#pragma once
+// The cart double inverted pendulum (SPEC §5.2): two uniform rods on a cart, force on the cart.
+// Physical coordinates: cart position xc, absolute rod angles th1 (lower), th2 (upper) from the
+// upward vertical, positive when the tips move towards +x.
+// Controller coordinates (SPEC §5.2 — the only ones under which the paper's gains stabilise):
+//   x1 = th2 − th1 (upper rod relative to the lower), x3 = th1 (lower, absolute), x5 = xc,
+// with x2, x4, x6 their rates.
+#include "plants/Plant.h"
+
+namespace hsmc::core {
+
+class CartDoublePendulum final : public Plant {
+public:
+    struct Parameters {
+        double cartMass = 1.0;  ///< M, kg
+        double m1 = 1.0;        ///< lower rod mass, kg
+        double m2 = 1.0;        ///< upper rod mass, kg
+        double l1 = 0.1;        ///< lower rod length, m
+        double l2 = 0.1;        ///< upper rod length, m
+        double g = 9.81;        ///< m/s²
+    };
+    /// Physical coordinates and rates.
+    struct Physical {
+        double th1 = 0, th2 = 0, xc = 0;
+        double dth1 = 0, dth2 = 0, dxc = 0;
+    };
+
+    CartDoublePendulum() = default;
+    explicit CartDoublePendulum(const Parameters& p);
+
+    [[nodiscard]] std::string_view id() const override { return "cart-double-pendulum"; }
+    [[nodiscard]] std::string_view displayName() const override { return "Cart double inverted pendulum"; }
+    [[nodiscard]] int subsystems() const override { return 3; }
+    [[nodiscard]] Dynamics dynamics(const State& x) const override;
+    [[nodiscard]] double energy(const State& x) const override;
+    [[nodiscard]] SubVec slopeBounds() const override;
+    [[nodiscard]] std::vector<PlantParameter> parameters() const override;
+    [[nodiscard]] PlantPose pose(const State& x) const override;
+    [[nodiscard]] double reach() const override { return p_.l1 + p_.l2; }
+    [[nodiscard]] PaperCase paperCase() const override;
+    [[nodiscard]] std::string stateName(int j) const override;
+    [[nodiscard]] std::string stateUnit(int j) const override;
+    [[nodiscard]] std::string_view inputUnit() const override { return "N"; }
+
+    [[nodiscard]] const Parameters& params() const { return p_; }
+    [[nodiscard]] static Physical toPhysical(const State& x);
+    [[nodiscard]] static State fromPhysical(const Physical& q);
+
+private:
+    Parameters p_{};
+};
+
+}  // namespace hsmc::core

@@ -1,0 +1,47 @@
+#pragma once
+// The Pendubot (SPEC §5.1): two links, torque on joint 1 only.
+// q1: link 1 from the horizontal; q2: link 2 relative to link 1.
+// Controller state x = [q1 − π/2, q1', q2, q2']; upright is x = 0.
+#include "plants/Plant.h"
+
+namespace hsmc::core {
+
+class Pendubot final : public Plant {
+public:
+    /// Lumped parameters θ1..θ5 (kg·m², θ4 and θ5 in kg·m) and gravity g (m/s²).
+    struct Parameters {
+        double theta1 = 0.0308;
+        double theta2 = 0.0106;
+        double theta3 = 0.0095;
+        double theta4 = 0.2086;
+        double theta5 = 0.0630;
+        double g = 9.81;
+    };
+
+    Pendubot() = default;
+    explicit Pendubot(const Parameters& p);
+
+    [[nodiscard]] std::string_view id() const override { return "pendubot"; }
+    [[nodiscard]] std::string_view displayName() const override { return "Pendubot"; }
+    [[nodiscard]] int subsystems() const override { return 2; }
+    [[nodiscard]] Dynamics dynamics(const State& x) const override;
+    [[nodiscard]] double energy(const State& x) const override;
+    [[nodiscard]] SubVec slopeBounds() const override;
+    [[nodiscard]] std::vector<PlantParameter> parameters() const override;
+    [[nodiscard]] PlantPose pose(const State& x) const override;
+    [[nodiscard]] double reach() const override { return link1() + link2(); }
+    [[nodiscard]] PaperCase paperCase() const override;
+    [[nodiscard]] std::string stateName(int j) const override;
+    [[nodiscard]] std::string stateUnit(int j) const override;
+    [[nodiscard]] std::string_view inputUnit() const override { return "N·m"; }
+
+    [[nodiscard]] const Parameters& params() const { return p_; }
+    /// Drawing lengths (m). θ3/θ5 = l1 exactly; l2 = 1.5 θ2/θ5 assumes a uniform link 2.
+    [[nodiscard]] double link1() const { return p_.theta3 / p_.theta5; }
+    [[nodiscard]] double link2() const { return 1.5 * p_.theta2 / p_.theta5; }
+
+private:
+    Parameters p_{};
+};
+
+}  // namespace hsmc::core

@@ -1,0 +1,101 @@
+#pragma once
+// The interface every benchmark plant offers to the controllers, the simulator and the UI.
+// A Plant is an immutable block of parameters: all that changes during a run lives in the
+// simulator's state, so one Plant can be shared by many simulations and threads.
+#include "model/Types.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hsmc::core {
+
+/// A named physical parameter of a plant.
+struct PlantParameter {
+    std::string name;         ///< key used in presets and on the command line, e.g. "theta1", "m1"
+    std::string symbol;       ///< the paper's symbol, e.g. "θ1"
+    std::string unit;         ///< SI unit, e.g. "kg·m²"
+    std::string description;  ///< one sentence for a tooltip
+    double value = 0.0;
+};
+
+/// What to draw: a chain of points from the pivot to the last tip, optionally on a cart.
+struct PlantPose {
+    bool onCart = false;     ///< the chain's first point is on a cart riding y = 0
+    std::array<Point2, 4> chain{};  ///< pivot, joints, tip (m)
+    int chainSize = 0;
+};
+
+/// The paper's case for a plant (SPEC §5): gains, initial state and duration.
+struct PaperCase {
+    SubVec c{};                          ///< subsystem slopes c_i, 1/s
+    std::array<double, kMaxSubsystems - 1> lambda{};  ///< layer weights lambda_i
+    double k = 0.0;                      ///< reaching gain k, 1/s
+    double eta = 0.0;                    ///< switching gain eta
+    SubVec dbar{};                       ///< assumed mismatch bounds dbar_i
+    State x0{};                          ///< initial state in controller coordinates
+    double duration = 0.0;               ///< s
+};
+
+class Plant {
+public:
+    virtual ~Plant() = default;
+
+    /// Stable identifier: "pendubot" or "cart-double-pendulum".
+    [[nodiscard]] virtual std::string_view id() const = 0;
+    /// Name for people: "Pendubot", "Cart double inverted pendulum".
+    [[nodiscard]] virtual std::string_view displayName() const = 0;
+    /// Number of subsystems n; the state has 2n entries.
+    [[nodiscard]] virtual int subsystems() const = 0;
+    [[nodiscard]] int states() const { return 2 * subsystems(); }
+
+    /// f(x) and b(x) of SPEC eq. 1 at state x (controller coordinates).
+    [[nodiscard]] virtual Dynamics dynamics(const State& x) const = 0;
+
+    /// Full derivative dx/dt for input u (N·m or N) and mismatch d (added to x'_{2i}).
+    void derivative(const State& x, double u, const SubVec& d, State& dxdt) const
+    {
+        const Dynamics fb = dynamics(x);
+        dxdt = State{};
+        for (int i = 0; i < subsystems(); ++i) {
+            dxdt[2 * i] = x[2 * i + 1];
+            dxdt[2 * i + 1] = fb.f[i] + fb.b[i] * u + d[i];
+        }
+    }
+
+    /// Total mechanical energy, J (conserved when u = 0 and d = 0).
+    [[nodiscard]] virtual double energy(const State& x) const = 0;
+
+    /// The upper bounds c_i0 of the slopes (SPEC §4, eq. 4): 0 < c_i < c_i0.
+    [[nodiscard]] virtual SubVec slopeBounds() const = 0;
+
+    /// Physical parameters, in a fixed order, with their current values.
+    [[nodiscard]] virtual std::vector<PlantParameter> parameters() const = 0;
+
+    /// The positions to draw for state x.
+    [[nodiscard]] virtual PlantPose pose(const State& x) const = 0;
+    /// Total length of the chain (m), so a view can scale the drawing.
+    [[nodiscard]] virtual double reach() const = 0;
+
+    /// The paper's gains, initial state and duration for this plant (SPEC §5).
+    [[nodiscard]] virtual PaperCase paperCase() const = 0;
+
+    /// Name and unit of state entry j (0-based), e.g. {"x1 = q1 − π/2", "rad"}.
+    [[nodiscard]] virtual std::string stateName(int j) const = 0;
+    [[nodiscard]] virtual std::string stateUnit(int j) const = 0;
+    /// Unit of the input u: "N·m" (a torque) or "N" (a force).
+    [[nodiscard]] virtual std::string_view inputUnit() const = 0;
+};
+
+/// The identifiers of the plants the lab knows, in menu order.
+[[nodiscard]] std::vector<std::string> plantIds();
+
+/// Makes a plant by id with its paper parameters, overridden by `overrides` (name -> value).
+/// Throws std::invalid_argument naming the plant or parameter when an id, a name or a value
+/// (non-finite, not positive) is wrong.
+[[nodiscard]] std::shared_ptr<const Plant> makePlant(std::string_view id,
+                                                     const std::map<std::string, double>& overrides = {});
+
+}  // namespace hsmc::core

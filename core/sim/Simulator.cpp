@@ -1,0 +1,150 @@
+#include "sim/Simulator.h"
+
+#include "io/Text.h"
+
+// GCC 12 warns of maybe-uninitialised members inside odeint's Cash–Karp stepper copy; they are
+// written before they are read (odeint's own resizer), so silence it for this header only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <boost/numeric/odeint.hpp>
+#pragma GCC diagnostic pop
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hsmc::core {
+
+namespace odeint = boost::numeric::odeint;
+
+std::optional<std::string> validate(const SimulationConfig& c)
+{
+    if (!std::isfinite(c.ts) || c.ts <= 0.0) return std::string("the sample period Ts must be a finite number > 0 s");
+    if (c.ts > 1.0) return std::string("the sample period Ts must be at most 1 s");
+    if (c.substeps < 1 || c.substeps > 10000) return std::string("substeps must be between 1 and 10000");
+    if (!std::isfinite(c.amplitude) || c.amplitude < 0.0) return std::string("the disturbance amplitude must be ≥ 0");
+    if (!(c.absTol > 0.0) || !(c.relTol > 0.0)) return std::string("integrator tolerances must be > 0");
+    if (!std::isfinite(c.divergenceLimit) || c.divergenceLimit <= 0.0)
+        return std::string("the divergence limit must be > 0");
+    return std::nullopt;
+}
+
+Simulator::Simulator(std::shared_ptr<const Plant> plant, std::vector<std::unique_ptr<SlidingModeController>> lanes,
+                     const SimulationConfig& config, const State& x0)
+    : plant_(std::move(plant)), controllers_(std::move(lanes)), config_(config), x0_(x0)
+{
+    if (!plant_) throw std::invalid_argument("no plant");
+    if (controllers_.empty()) throw std::invalid_argument("no controller");
+    for (const auto& c : controllers_)
+        if (!c || c->params().n != plant_->subsystems())
+            throw std::invalid_argument("a controller's subsystem count does not match the " +
+                                        std::string(plant_->displayName()));
+    if (auto why = validate(config_)) throw std::invalid_argument(*why);
+    setInitialState(x0);
+    scratch_.resize(controllers_.size());
+    reset();
+}
+
+void Simulator::reset()
+{
+    state_ = SimulatorState{};
+    state_.x.assign(controllers_.size(), x0_);
+    state_.disturbance.reseed(config_.seed);
+}
+
+void Simulator::setParams(std::size_t lane, const ControllerParams& p)
+{
+    if (lane >= controllers_.size()) throw std::invalid_argument("no such controller lane");
+    if (p.n != plant_->subsystems()) throw std::invalid_argument("the parameters are for another plant");
+    controllers_[lane]->setParams(p);
+}
+
+void Simulator::setConfig(const SimulationConfig& c)
+{
+    if (auto why = validate(c)) throw std::invalid_argument(*why);
+    // Keep t_k continuous across a change of Ts: restart the count at the current time.
+    state_.t0 = time();
+    state_.steps = 0;
+    config_ = c;
+}
+
+void Simulator::setInitialState(const State& x0)
+{
+    for (int j = 0; j < kMaxStates; ++j) {
+        if (!std::isfinite(x0[j])) throw std::invalid_argument("x0 must be finite");
+        if (j >= plant_->states() && x0[j] != 0.0) throw std::invalid_argument("x0 has entries past the plant's state");
+    }
+    x0_ = x0;
+}
+
+void Simulator::setPlant(std::shared_ptr<const Plant> plant)
+{
+    if (!plant || plant->subsystems() != plant_->subsystems())
+        throw std::invalid_argument("the new plant must have the same number of subsystems");
+    plant_ = std::move(plant);
+}
+
+void Simulator::integrate(State& x, double t, double u, const SubVec& d) const
+{
+    const Plant& plant = *plant_;
+    auto system = [&plant, u, &d](const State& s, State& dsdt, double) { plant.derivative(s, u, d, dsdt); };
+    const double h = config_.ts / config_.substeps;
+    if (config_.integrator == Integrator::Rk4) {
+        // do_step in a plain loop: no observer, no step-size logic, no allocation.
+        odeint::runge_kutta4<State> rk4;
+        for (int j = 0; j < config_.substeps; ++j) rk4.do_step(system, x, t + j * h, h);
+    } else {
+        // Cash–Karp has no first-same-as-last memory, so u jumping between samples is harmless.
+        auto stepper = odeint::make_controlled(config_.absTol, config_.relTol, odeint::runge_kutta_cash_karp54<State>());
+        odeint::integrate_adaptive(stepper, system, x, t, t + config_.ts, h);
+    }
+}
+
+bool Simulator::step(std::span<Sample> out)
+{
+    if (state_.status != RunStatus::Running) return false;
+    if (out.size() < controllers_.size()) throw std::invalid_argument("step() needs one sample slot per lane");
+    const double t = time();
+    const int n = plant_->subsystems();
+    const int ns = plant_->states();
+
+    for (std::size_t lane = 0; lane < controllers_.size(); ++lane) {
+        const State& x = state_.x[lane];
+        for (int j = 0; j < ns; ++j) {
+            if (!std::isfinite(x[j]) || std::abs(x[j]) > config_.divergenceLimit) {
+                state_.status = RunStatus::Diverged;
+                state_.message = std::string(controllers_[lane]->displayName()) + " diverged at t = " + num(t) +
+                                 " s: x" + num(j + 1) + " = " + num(x[j]) + " (limit ±" + num(config_.divergenceLimit) + ")";
+                return false;
+            }
+        }
+    }
+
+    const SubVec d = state_.disturbance.next(n, config_.amplitude, config_.disturbance);
+
+    for (std::size_t lane = 0; lane < controllers_.size(); ++lane) {
+        const State& x = state_.x[lane];
+        scratch_[lane] = controllers_[lane]->compute(x, plant_->dynamics(x));
+        const ControlOutput& c = scratch_[lane];
+        if (c.singular || !std::isfinite(c.u)) {
+            state_.status = c.singular ? RunStatus::Singular : RunStatus::Diverged;
+            state_.message = std::string(controllers_[lane]->displayName()) + (c.singular ?
+                             " law is singular at t = " + num(t) + " s: |Σ αᵢ bᵢ| = " + num(std::abs(c.denominator)) +
+                             " is below " + num(controllers_[lane]->params().singularThreshold) +
+                             " (change lambda or the plant)" :
+                             " produced a non-finite u at t = " + num(t) + " s");
+            return false;
+        }
+    }
+
+    for (std::size_t lane = 0; lane < controllers_.size(); ++lane) {
+        out[lane].t = t;
+        out[lane].x = state_.x[lane];
+        out[lane].control = scratch_[lane];
+        out[lane].d = d;
+        integrate(state_.x[lane], t, scratch_[lane].u, d);
+    }
+    ++state_.steps;
+    return true;
+}
+
+}  // namespace hsmc::core

@@ -1,0 +1,158 @@
+#!/usr/bin/env bash
+# HSMC Lab set-up: installs what is missing, builds, and runs the lab, its tests or benchmarks.
+#
+#   ./packaging/bootstrap.sh build     install missing packages, build Qwt once if needed, build
+#   ./packaging/bootstrap.sh run [..]  build, then start hsmc-lab (extra arguments go to it)
+#   ./packaging/bootstrap.sh test      build, then run the whole test suite with ctest
+#   ./packaging/bootstrap.sh bench     build (release), then run the benchmarks
+#
+# Idempotent: a second call with nothing changed only re-checks and takes seconds.
+# Environment: QWT_ROOT (a Qt 6 Qwt install to use), HSMC_BUILD_TYPE (default Release),
+# XDG_CACHE_HOME (where the Qwt build is cached, default ~/.cache).
+set -euo pipefail
+
+verb=${1:-build}
+[ $# -gt 0 ] && shift
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir="$root/build"
+cache="${XDG_CACHE_HOME:-$HOME/.cache}/hsmc-lab"
+qwt_version=6.3.0
+qwt_tarball="qwt_${qwt_version}.orig.tar.bz2"
+qwt_sha256=dcb085896c28aaec5518cbc08c0ee2b4e60ada7ac929d82639f6189851a6129a
+qwt_prefix="$cache/qwt-${qwt_version}-qt6"
+build_type=${HSMC_BUILD_TYPE:-Release}
+
+say() { printf '[bootstrap] %s\n' "$*"; }
+die() { printf '[bootstrap] error: %s\n' "$*" >&2; exit 1; }
+
+usage() {
+  sed -n '2,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+}
+
+as_root() {
+  if [ "$(id -u)" -eq 0 ]; then "$@"
+  elif command -v sudo >/dev/null 2>&1; then sudo "$@"
+  else die "need root (or sudo) to run: $*"; fi
+}
+
+# Every tool this script, the build and the tests call.
+packages=(
+  build-essential cmake ninja-build pkg-config git ca-certificates bzip2 xz-utils file
+  qt6-base-dev qt6-base-dev-tools qmake6 qt6-svg-dev libqt6opengl6-dev libqt6svg6 qt6-qpa-plugins
+  libgl-dev libeigen3-dev libboost-dev libbenchmark-dev
+  xvfb xauth fonts-dejavu-core
+)
+
+install_missing() {
+  local missing=() p
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  say "installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  as_root apt-get update -q || die "apt-get update failed; install by hand: ${missing[*]}"
+  as_root apt-get install -y -q --no-install-recommends "${missing[@]}" ||
+    die "apt-get install failed; install by hand: ${missing[*]}"
+}
+
+# A Qt 6 build of Qwt that CMake will find without our help (distribution packages).
+system_qwt() {
+  [ -n "${QWT_ROOT:-}" ] && [ -d "$QWT_ROOT" ] && return 0
+  compgen -G '/usr/lib/*/libqwt-qt6.so*' >/dev/null || compgen -G '/usr/lib/libqwt-qt6.so*' >/dev/null ||
+    compgen -G '/usr/local/lib/libqwt-qt6.so*' >/dev/null ||
+    [ -f /opt/homebrew/lib/qwt.framework/qwt ] || [ -f /usr/local/lib/qwt.framework/qwt ]
+}
+
+# The first archive URI in the machine's own apt sources (never a host written here).
+debian_uri() {
+  local f uri=""
+  for f in /etc/apt/sources.list.d/*.sources; do
+    [ -f "$f" ] || continue
+    uri=$(awk 'BEGIN{IGNORECASE=1} /^URIs:/{for(i=2;i<=NF;i++) if ($i !~ /security/) {print $i; exit}}' "$f")
+    [ -n "$uri" ] && break
+  done
+  if [ -z "$uri" ] && [ -f /etc/apt/sources.list ]; then
+    uri=$(awk '$1=="deb" { for(i=2;i<=NF;i++) if ($i ~ /^[a-z+]+:\/\//) { if ($i !~ /security/) {print $i; exit} } }' /etc/apt/sources.list)
+  fi
+  [ -n "$uri" ] || die "no Debian archive URI in /etc/apt/sources*; build Qwt $qwt_version for Qt 6 by hand and set QWT_ROOT"
+  printf '%s\n' "$uri"
+}
+
+fetch_qwt_tarball() {
+  local dest=$1 work uri
+  if [ -f "$cache/$qwt_tarball" ] && echo "$qwt_sha256  $cache/$qwt_tarball" | sha256sum -c --quiet - 2>/dev/null; then
+    cp "$cache/$qwt_tarball" "$dest/"; return 0
+  fi
+  uri=$(debian_uri)
+  work=$(mktemp -d)
+  mkdir -p "$work/lists/partial" "$work/dl"
+  printf 'deb-src %s sid main\n' "$uri" > "$work/sources.list"
+  local opts=(-o "Dir::Etc::SourceList=$work/sources.list" -o Dir::Etc::SourceParts=/dev/null
+              -o "Dir::State::Lists=$work/lists" -o Acquire::Check-Valid-Until=false -q)
+  say "fetching Debian's Qwt $qwt_version source package (sid)"
+  apt-get "${opts[@]}" update >"$work/update.log" 2>&1 || true
+  # apt may fail on the .dsc while the tarball arrives: judge by the tarball and its checksum.
+  (cd "$work/dl" && apt-get "${opts[@]}" source --download-only "qwt=$qwt_version-*" >"$work/source.log" 2>&1 ||
+    apt-get "${opts[@]}" source --download-only qwt >>"$work/source.log" 2>&1) || true
+  if [ ! -f "$work/dl/$qwt_tarball" ]; then
+    cat "$work/update.log" "$work/source.log" >&2 || true
+    rm -rf "$work"
+    die "could not download $qwt_tarball; install a Qt 6 build of Qwt $qwt_version by hand and set QWT_ROOT to its prefix"
+  fi
+  echo "$qwt_sha256  $work/dl/$qwt_tarball" | sha256sum -c --quiet - ||
+    { rm -rf "$work"; die "$qwt_tarball has the wrong sha256; not using it"; }
+  mkdir -p "$cache"
+  cp "$work/dl/$qwt_tarball" "$cache/" && cp "$work/dl/$qwt_tarball" "$dest/"
+  rm -rf "$work"
+}
+
+build_qwt() {
+  [ -f "$qwt_prefix/.complete" ] && return 0
+  say "building Qwt $qwt_version for Qt 6 into $qwt_prefix (once; about 3 minutes)"
+  local work; work=$(mktemp -d)
+  fetch_qwt_tarball "$work"
+  tar -xjf "$work/$qwt_tarball" -C "$work"
+  local src; src=$(find "$work" -maxdepth 1 -type d -name 'qwt*' | head -n1)
+  [ -n "$src" ] || die "unexpected layout in $qwt_tarball"
+  # qwtconfig.pri sets its own prefix (a command-line value is overridden): edit it.
+  sed -i -e "s|^\(\s*QWT_INSTALL_PREFIX\s*=\).*|\1 $qwt_prefix|" \
+         -e 's|^\(\s*QWT_CONFIG\s*+=\s*QwtDesigner\)|#\1|' \
+         -e 's|^\(\s*QWT_CONFIG\s*+=\s*QwtExamples\)|#\1|' \
+         -e 's|^\(\s*QWT_CONFIG\s*+=\s*QwtPlayground\)|#\1|' \
+         -e 's|^\(\s*QWT_CONFIG\s*+=\s*QwtTests\)|#\1|' "$src/qwtconfig.pri"
+  grep -q "QWT_INSTALL_PREFIX *= *$qwt_prefix" "$src/qwtconfig.pri" || die "could not set the Qwt install prefix"
+  rm -rf "$qwt_prefix"
+  (cd "$src" && qmake6 qwt.pro >/dev/null && make -j"$(nproc)" >"$work/make.log" 2>&1 && make install >>"$work/make.log" 2>&1) ||
+    { tail -n 40 "$work/make.log" >&2; die "Qwt build failed (log above)"; }
+  touch "$qwt_prefix/.complete"
+  rm -rf "$work"
+}
+
+configure_and_build() {
+  install_missing
+  local hint=()
+  if ! system_qwt; then build_qwt; hint=(-DQWT_ROOT="$qwt_prefix"); fi
+  local want="$build_type ${hint[*]:-} $*"
+  if [ ! -f "$build_dir/CMakeCache.txt" ] || [ "$(cat "$build_dir/.bootstrap-config" 2>/dev/null)" != "$want" ]; then
+    cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "${hint[@]}" "$@"
+    printf '%s' "$want" > "$build_dir/.bootstrap-config"
+  fi
+  cmake --build "$build_dir" -j"$(nproc)"
+}
+
+# A display for the GUI: the user's own, or a virtual one.
+with_display() {
+  if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then "$@"
+  else say "no display found: starting the lab under Xvfb"; xvfb-run -a -s '-screen 0 1600x1000x24' "$@"; fi
+}
+
+case "$verb" in
+  build) configure_and_build ;;
+  run)   configure_and_build; with_display "$build_dir/bin/hsmc-lab" "$@" ;;
+  test)  configure_and_build
+         QT_QPA_PLATFORM=offscreen ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" "$@" ;;
+  bench) configure_and_build; "$build_dir/bin/hsmc-bench" "$@" ;;
+  -h|--help|help) usage ;;
+  *) usage >&2; exit 2 ;;
+esac

@@ -1,0 +1,10 @@
+include(HsmcTesting)
+# Each area keeps its own list, so work on one area does not touch another's.
+add_subdirectory(core)
+add_subdirectory(cli)
+if(HSMC_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
+if(HSMC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
