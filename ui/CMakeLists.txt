@@ -1,4 +1,7 @@
-# The GUI layer (namespace hsmc::ui): widgets, plots, and the bridge to the simulation thread.
+# The Qt layer (namespace hsmc::ui / hsmc::io).
+add_subdirectory(io)          # hsmc_io: presets (JSON), CSV export; QtCore only, used by the CLI too
 if(NOT HSMC_BUILD_GUI)
   return()
 endif()
+add_subdirectory(widgets)     # hsmc_widgets: plant animation, fuzzy editor, help browser, resources
+add_subdirectory(lab)         # hsmc_ui: simulation bridge, plots, parameter panel, main window
