@@ -4,4 +4,5 @@ if(NOT HSMC_BUILD_GUI)
   return()
 endif()
 add_subdirectory(widgets)     # hsmc_widgets: plant animation, fuzzy editor, help browser, resources
-add_subdirectory(lab)         # hsmc_ui: simulation bridge, plots, parameter panel, main window
+add_subdirectory(bridge)      # hsmc_bridge: simulation thread, command queue, sample ring, pacer
+add_subdirectory(lab)         # hsmc_ui: plots, parameter panel, main window
