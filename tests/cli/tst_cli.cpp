@@ -1,0 +1,187 @@
+// hsmc-cli end to end: the real executable through QProcess.
+#include "io/Csv.h"
+
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+struct Result {
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+Result runCli(const QStringList& args)
+{
+    QProcess p;
+    p.start(QStringLiteral(HSMC_CLI_PATH), args);
+    Result r;
+    if (!p.waitForFinished(120'000)) return r;
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+hsmc::core::CsvTable readTable(const QString& path)
+{
+    std::ifstream in(path.toStdString());
+    std::string error;
+    auto t = hsmc::core::readCsv(in, error);
+    if (!t) qFatal("CSV did not parse: %s", error.c_str());
+    return *t;
+}
+
+}  // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+private slots:
+    void runWritesPaperCase_data();
+    void runWritesPaperCase();
+    void badInputWritesNothing_data();
+    void badInputWritesNothing();
+    void divergedRunKeepsTraceAndExits3();
+    void sameSeedSameCsv();
+    void csvToStdout();
+    void boundsReportsSpecValues();
+};
+
+void TestCli::runWritesPaperCase_data()
+{
+    QTest::addColumn<QString>("plant");
+    QTest::addColumn<QString>("controller");
+    QTest::addColumn<int>("states");
+    QTest::addColumn<double>("duration");  // SPEC §5: 5 s and 6 s
+    QTest::newRow("pendubot hrsmc") << "pendubot" << "hrsmc" << 4 << 5.0;
+    QTest::newRow("pendubot hrfsmc") << "pendubot" << "hrfsmc" << 4 << 5.0;
+    QTest::newRow("cart hrsmc") << "cart-double-pendulum" << "hrsmc" << 6 << 6.0;
+    QTest::newRow("cart hrfsmc") << "cart-double-pendulum" << "hrfsmc" << 6 << 6.0;
+}
+
+void TestCli::runWritesPaperCase()
+{
+    QFETCH(QString, plant);
+    QFETCH(QString, controller);
+    QFETCH(int, states);
+    QFETCH(double, duration);
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("trace.csv");
+    const Result r = runCli({"run", "--plant", plant, "--controller", controller, "--csv", csv});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("settling"), r.out.constData());
+    const auto table = readTable(csv);
+    const int n = states / 2;
+    // The header begins t, x1..x2n, u, s1..sn, Sn (the foundation issue's order).
+    QStringList expected{"t"};
+    for (int j = 1; j <= states; ++j) expected << QString("x%1").arg(j);
+    expected << "u";
+    for (int i = 1; i <= n; ++i) expected << QString("s%1").arg(i);
+    expected << "Sn";
+    for (int c = 0; c < expected.size(); ++c) QCOMPARE(QString::fromStdString(table.header[c]), expected[c]);
+    // One row per 1 ms sample from 0 to the paper's duration inclusive.
+    QCOMPARE(static_cast<double>(table.rows.size()), std::round(duration / 1e-3) + 1);
+    QCOMPARE(table.rows.front()[0], 0.0);
+    QVERIFY(std::abs(table.rows.back()[0] - duration) < 1e-9);
+    // The plant is balanced at the end: every position within 0.02 of upright/home.
+    for (int j = 1; j <= states; j += 2) QVERIFY2(std::abs(table.rows.back()[j]) < 0.02, qPrintable(QString("x%1").arg(j)));
+}
+
+void TestCli::badInputWritesNothing_data()
+{
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("message");
+    const QStringList base{"run", "--controller", "hrsmc"};
+    QTest::newRow("unknown plant") << QStringList{"run", "--plant", "segway", "--controller", "hrsmc"} << "unknown plant";
+    QTest::newRow("wrong x0 length") << base + QStringList{"--x0", "0.1,0.2"} << "4 states";
+    QTest::newRow("x0 not a number") << base + QStringList{"--x0", "0.1,abc,0,0"} << "not a finite number";
+    QTest::newRow("ts zero") << base + QStringList{"--ts", "0"} << "Ts";
+    QTest::newRow("ts negative") << base + QStringList{"--ts", "-0.001"} << "Ts";
+    QTest::newRow("ts nan") << base + QStringList{"--ts", "nan"} << "not a finite number";
+    QTest::newRow("k1 inf") << base + QStringList{"--k1", "inf"} << "not a finite number";
+    QTest::newRow("unknown flag") << base + QStringList{"--fast"} << "Unknown option";
+    QTest::newRow("unknown gain") << base + QStringList{"--gains", "c9=1"} << "unknown controller parameter";
+    QTest::newRow("negative c") << base + QStringList{"--gains", "c1=-1"} << "c1 must be";
+    QTest::newRow("bad mismatch") << base + QStringList{"--mismatch", "tanh"} << "sgn, sat or none";
+    QTest::newRow("no controller") << QStringList{"run"} << "--controller is required";
+    QTest::newRow("unknown command") << QStringList{"simulate"} << "unknown command";
+}
+
+void TestCli::badInputWritesNothing()
+{
+    QFETCH(QStringList, args);
+    QFETCH(QString, message);
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("never.csv");
+    const Result r = runCli(args + QStringList{"--csv", csv});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData());
+    QCOMPARE(r.err.count('\n') <= 2, true);  // one clear line (plus the --help hint)
+    QVERIFY(!QFile::exists(csv));
+    QVERIFY(r.out.isEmpty());
+}
+
+void TestCli::divergedRunKeepsTraceAndExits3()
+{
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("diverged.csv");
+    // Link 1 hanging far from upright with a large rate: the law saturates nothing and
+    // the state leaves the ±1000 box within a few samples.
+    const Result r = runCli({"run", "--controller", "hrsmc", "--x0", "100,0,0,0", "--csv", csv});
+    QCOMPARE(r.exitCode, 3);
+    QVERIFY2(QString::fromUtf8(r.err).contains("diverged"), r.err.constData());
+    const auto table = readTable(csv);
+    QVERIFY(!table.rows.empty());
+    for (const auto& row : table.rows)
+        for (double v : row) QVERIFY(std::isfinite(v));
+}
+
+void TestCli::sameSeedSameCsv()
+{
+    QTemporaryDir dir;
+    const QStringList base{"run", "--controller", "hrfsmc", "--duration", "1"};
+    QCOMPARE(runCli(base + QStringList{"--seed", "7", "--csv", dir.filePath("a.csv")}).exitCode, 0);
+    QCOMPARE(runCli(base + QStringList{"--seed", "7", "--csv", dir.filePath("b.csv")}).exitCode, 0);
+    QCOMPARE(runCli(base + QStringList{"--seed", "8", "--csv", dir.filePath("c.csv")}).exitCode, 0);
+    auto bytes = [&](const char* name) {
+        QFile f(dir.filePath(name));
+        return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    };
+    QVERIFY(!bytes("a.csv").isEmpty());
+    QCOMPARE(bytes("a.csv"), bytes("b.csv"));
+    QVERIFY(bytes("a.csv") != bytes("c.csv"));
+}
+
+void TestCli::csvToStdout()
+{
+    const Result r = runCli({"run", "--controller", "hrsmc", "--duration", "0.01", "--csv", "-"});
+    QCOMPARE(r.exitCode, 0);
+    std::istringstream in(r.out.toStdString());
+    std::string error;
+    const auto table = hsmc::core::readCsv(in, error);
+    QVERIFY2(table.has_value(), error.c_str());
+    QCOMPARE(table->rows.size(), std::size_t{11});
+    QVERIFY(r.err.contains("settling"));  // the metrics move to stderr
+}
+
+void TestCli::boundsReportsSpecValues()
+{
+    // SPEC §4: Pendubot 66.97 and 68.68; cart double pendulum 294.30, 98.10, 11.445.
+    Result r = runCli({"bounds", "--plant", "pendubot"});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("66.969") && r.out.contains("68.685"), r.out.constData());
+    QVERIFY(r.out.contains("all slopes are within"));
+    r = runCli({"bounds", "--plant", "cart-double-pendulum"});
+    QVERIFY2(r.out.contains("294.300") && r.out.contains("98.100") && r.out.contains("11.445"), r.out.constData());
+    r = runCli({"bounds", "--plant", "pendubot", "--gains", "c1=70"});
+    QVERIFY2(r.out.contains("OUTSIDE"), r.out.constData());
+}
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "tst_cli.moc"
