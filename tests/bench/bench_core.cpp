@@ -1,0 +1,81 @@
+// Core benchmarks: one control-law evaluation, one plant derivative, a 10 s side-by-side run,
+// and a 1000-run Monte-Carlo study on every core. Names are fixed so results compare over time.
+#include "BenchCommon.h"
+
+#include "MonteCarlo.h"
+#include "sim/Scenario.h"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace hsmc;
+
+// A state near the paper's initial state, where every term of the law is active.
+core::State probeState(const core::Plant& plant)
+{
+    core::State x = plant.paperCase().x0;
+    for (int j = 0; j < plant.states(); ++j) x[j] *= 0.7;
+    return x;
+}
+
+void BM_ControlLaw(benchmark::State& st, const char* plantId, const char* controllerId)
+{
+    const auto plant = core::makePlant(plantId);
+    const auto controller = core::makeController(controllerId, core::paperParams(*plant, 0.01));
+    core::State x = probeState(*plant);
+    const core::Dynamics fb = plant->dynamics(x);
+    for (auto _ : st) {
+        benchmark::DoNotOptimize(x);
+        auto out = controller->compute(x, fb);
+        benchmark::DoNotOptimize(out);
+    }
+}
+
+void BM_Derivative(benchmark::State& st, const char* plantId)
+{
+    const auto plant = core::makePlant(plantId);
+    core::State x = probeState(*plant);
+    core::State dx{};
+    const core::SubVec d{0.01, -0.02, 0.03};
+    for (auto _ : st) {
+        benchmark::DoNotOptimize(x);
+        plant->derivative(x, 0.3, d, dx);
+        benchmark::DoNotOptimize(dx);
+    }
+}
+
+void BM_SideBySide(benchmark::State& st, const char* plantId)
+{
+    core::Scenario s = core::Scenario::paper(plantId, 0.01);
+    s.duration = 10.0;
+    for (auto _ : st) {
+        core::Simulator sim = core::makeSideBySide(s);
+        double sink = 0.0;
+        sim.run(s.duration, [&](std::uint64_t, std::span<const core::Sample> rows) { sink += rows[1].control.u; });
+        benchmark::DoNotOptimize(sink);
+    }
+    st.counters["sim_s"] = s.duration;
+}
+
+void BM_MonteCarlo(benchmark::State& st)
+{
+    const core::Scenario s = core::Scenario::paper("pendubot", 0.01);
+    for (auto _ : st) {
+        auto summary = io::runMonteCarlo(s, 1000, 1);
+        benchmark::DoNotOptimize(summary);
+    }
+    st.counters["sim_s"] = 1000 * s.duration;
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_ControlLaw, pendubot/hrsmc, "pendubot", "hrsmc");
+BENCHMARK_CAPTURE(BM_ControlLaw, pendubot/hrfsmc, "pendubot", "hrfsmc");
+BENCHMARK_CAPTURE(BM_ControlLaw, cart-double-pendulum/hrsmc, "cart-double-pendulum", "hrsmc");
+BENCHMARK_CAPTURE(BM_ControlLaw, cart-double-pendulum/hrfsmc, "cart-double-pendulum", "hrfsmc");
+BENCHMARK_CAPTURE(BM_Derivative, pendubot, "pendubot");
+BENCHMARK_CAPTURE(BM_Derivative, cart-double-pendulum, "cart-double-pendulum");
+BENCHMARK_CAPTURE(BM_SideBySide, pendubot, "pendubot")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SideBySide, cart-double-pendulum, "cart-double-pendulum")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MonteCarlo)->Name("BM_MonteCarlo/pendubot/1000")->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
