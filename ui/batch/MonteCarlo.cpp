@@ -28,8 +28,7 @@ MonteCarloSummary runMonteCarlo(const core::Scenario& s, int runs, std::uint64_t
         return r;
     };
     MonteCarloSummary summary;
-    const QList<MonteCarloRun> results = QtConcurrent::blockingMapped(seeds, one);
-    summary.runs.assign(results.begin(), results.end());
+    summary.runs = QtConcurrent::blockingMapped<std::vector<MonteCarloRun>>(seeds, one);
     for (const auto& r : summary.runs) summary.stoppedRuns += r.stopped ? 1 : 0;
     return summary;
 }
