@@ -1,1 +1,23 @@
-# tests/core
+# tests/core: the Qt-free core's QtTest suite, one executable per class under test.
+# Every assertion is checked against SPEC.md (closed forms, reference numbers), physics
+# (energy conservation, equilibria), control theory (the Lyapunov inequality, the chattering
+# amplitude) or values worked by hand in the test's comments — never against pasted output.
+set(hsmc_core_tests
+  plant                  # plants/Plant: makePlant, plantIds
+  pendubot               # plants/Pendubot
+  cartdoublependulum     # plants/CartDoublePendulum
+  fuzzygain              # control/FuzzyGain
+  hierarchicalsurfaces   # control/HierarchicalSurfaces
+  controllerparams       # control/ControllerParams (validation, names)
+  slidingmodecontroller  # control/SlidingModeController (Hrsmc, Hrfsmc)
+  simulator              # sim/Simulator, sim/Disturbance
+  metrics                # metrics/Metrics
+  csv                    # io/Csv
+  parselist              # io/ParseList
+)
+foreach(name IN LISTS hsmc_core_tests)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tst_${name}.cpp)
+    continue()
+  endif()
+  hsmc_add_test(${name} SOURCES tst_${name}.cpp LIBS hsmc_core LABELS core TIMEOUT 120)
+endforeach()
