@@ -25,7 +25,10 @@ public:
     {
         for (const auto& r : runs) {
             if (r.run_type != Run::RT_Iteration) continue;
-            auto& c = cases_[r.benchmark_name()];
+            // The family name and arguments only: "/iterations:1/real_time" suffixes are noise here.
+            std::string name = r.run_name.function_name;
+            if (!r.run_name.args.empty()) name += "/" + r.run_name.args;
+            auto& c = cases_[name];
             if (c.order < 0) c.order = static_cast<int>(cases_.size());
             if (r.error_occurred) {
                 c.error = r.error_message;
