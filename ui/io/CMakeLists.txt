@@ -1,1 +1,28 @@
-# ui/io
+# hsmc_io: presets (JSON) and trace export (CSV). QtCore only: the headless CLI links it.
+add_library(hsmc_io STATIC
+  Preset.h Preset.cpp
+  JsonWriter.h JsonWriter.cpp
+  TraceExport.h TraceExport.cpp
+)
+add_library(hsmc::io ALIAS hsmc_io)
+# Both spellings work: #include "io/Preset.h" (from ui/) and #include "Preset.h".
+target_include_directories(hsmc_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/ui)
+target_link_libraries(hsmc_io PUBLIC hsmc_core Qt6::Core)
+hsmc_warnings(hsmc_io)
+
+# The built-in presets, compiled in so ":/presets/<name>.json" works in the CLI and the GUI.
+# A static library's resources need their initialiser linked in: qt_add_resources on a target
+# makes an object library that CMake propagates to whoever links hsmc_io.
+qt_add_resources(hsmc_io "presets"
+  PREFIX "/presets"
+  BASE ${CMAKE_SOURCE_DIR}/resources/presets
+  FILES
+    ${CMAKE_SOURCE_DIR}/resources/presets/pendubot-paper-k1-0.01.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/pendubot-paper-k1-5.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/pendubot-paper-like-k1-0.01.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/pendubot-paper-like-k1-5.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-paper-k1-0.01.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-paper-k1-5.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-paper-like-k1-0.01.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-paper-like-k1-5.json
+)

@@ -8,6 +8,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <cstdint>
 #include <optional>
 
 namespace hsmc::io {
@@ -32,5 +33,30 @@ bool savePreset(const QString& path, const core::Scenario& s, QString* error = n
 [[nodiscard]] QStringList builtInPresets();
 /// The default preset's resource path (the paper's Pendubot, k1 = 0.01).
 [[nodiscard]] QString defaultPresetPath();
+
+// ---- additions beyond the interface above ------------------------------------------------
+
+/// The optional words for people a preset carries ("name", "description"); not part of the run.
+struct PresetInfo {
+    QString name;
+    QString description;
+};
+/// presetToJson with a name and a description (empty strings are left out of the file).
+[[nodiscard]] QByteArray presetToJson(const core::Scenario& s, const PresetInfo& info);
+/// savePreset with a name and a description.
+bool savePreset(const QString& path, const core::Scenario& s, const PresetInfo& info, QString* error = nullptr);
+/// The name and description of preset JSON; empty strings when absent or unreadable (a menu
+/// can always show something: fall back to the file name).
+[[nodiscard]] PresetInfo presetInfo(const QByteArray& json);
+[[nodiscard]] PresetInfo presetInfoFromFile(const QString& path);
+
+/// Writes bytes to path through QSaveFile: either the whole new content is there afterwards or
+/// the old file is untouched. On failure returns false and sets *error to a sentence naming
+/// the path and the reason.
+bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* error = nullptr);
+
+/// Seeds are 64-bit but JSON numbers are doubles: integers above 2^53 are not exact in them.
+/// A preset stores a seed ≤ 2^53 as a number and a larger one as a decimal string.
+inline constexpr std::uint64_t kLargestJsonExactInteger = std::uint64_t{1} << 53;
 
 }  // namespace hsmc::io

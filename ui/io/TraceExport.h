@@ -1,0 +1,81 @@
+#pragma once
+// A side-by-side run as one CSV file (format in resources/presets/README.md, "Trace CSV"):
+//
+//   # comment lines: what the file is, then the preset that produced the run, one JSON line
+//   # per comment line between "# --- preset ---" and "# --- end preset ---"
+//   controller,t,x1,…,x2n,u,s1,…,sn,Sn,S1,…,S(n−1),eta,u_eq,u_reach,u_switch,u_mismatch,d1,…,dn
+//   HRSMC,0,…
+//   HRFSMC,0,…
+//
+// The columns after `controller` are core::CsvWriter's, numbers in shortest round-trip form, so
+// core::readCsv(…, {"controller"}) reads back the exact doubles; pandas.read_csv(path,
+// comment="#") and MATLAB readtable(path, "CommentStyle", "#") read it as a table. Rows
+// alternate HRSMC, HRFSMC per control sample (the order a live run produces them).
+// Files are written through QSaveFile: an export that fails leaves any old file untouched.
+//
+// Threads: a TraceCsvWriter is used from one thread at a time (it is not synchronised).
+#include "Preset.h"
+#include "io/Csv.h"
+#include "sim/Sample.h"
+
+#include <QByteArray>
+#include <QString>
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <sstream>
+
+class QSaveFile;
+
+namespace hsmc::io {
+
+/// Which controller a row belongs to; its text in the `controller` column.
+enum class Lane { Hrsmc, Hrfsmc };
+[[nodiscard]] const char* laneName(Lane lane);  ///< "HRSMC" / "HRFSMC"
+
+/// Writes a whole run: row k of hrsmc, then row k of hrfsmc, for every k (a lane that stopped
+/// early, e.g. on divergence, just has fewer rows). Refuses an invalid scenario (the comments
+/// must replay). On failure returns false, sets *error and leaves an old file at path.
+bool exportTraceCsv(const QString& path, const core::Scenario& s, std::span<const core::Sample> hrsmc,
+                    std::span<const core::Sample> hrfsmc, QString* error = nullptr, const PresetInfo& info = {});
+
+/// The same CSV as text (for a clipboard, or a caller that stores it elsewhere); empty with
+/// *error set when s is invalid.
+[[nodiscard]] QByteArray traceCsv(const core::Scenario& s, std::span<const core::Sample> hrsmc,
+                                  std::span<const core::Sample> hrfsmc, QString* error = nullptr,
+                                  const PresetInfo& info = {});
+
+/// Streams rows to a file as a run produces them; nothing appears at path until commit().
+class TraceCsvWriter {
+public:
+    TraceCsvWriter();
+    ~TraceCsvWriter();  ///< an uncommitted file is discarded
+    TraceCsvWriter(const TraceCsvWriter&) = delete;
+    TraceCsvWriter& operator=(const TraceCsvWriter&) = delete;
+
+    /// Starts a file for a run of s: writes the comments and the header.
+    bool open(const QString& path, const core::Scenario& s, QString* error = nullptr, const PresetInfo& info = {});
+    [[nodiscard]] bool isOpen() const;
+    /// One row. Cheap: rows are buffered and written in large blocks.
+    void append(Lane lane, const core::Sample& sample);
+    /// Finishes the file (renames it over path). False, with *error, if any write failed.
+    bool commit(QString* error = nullptr);
+    /// Drops the file; an old file at path stays as it was.
+    void cancel();
+
+private:
+    void flush(bool force);
+    std::unique_ptr<QSaveFile> file_;
+    std::ostringstream buffer_;
+    std::optional<core::CsvWriter> csv_;  // writes into buffer_
+    QString path_;
+    bool failed_ = false;
+};
+
+/// The preset written into the comments of a trace CSV, validated like any preset.
+[[nodiscard]] PresetResult presetFromCsvComments(const QString& path);
+/// The same, from the CSV text.
+[[nodiscard]] PresetResult presetFromCsvText(const QByteArray& csv);
+
+}  // namespace hsmc::io
