@@ -5,6 +5,9 @@
 #   ./packaging/bootstrap.sh run [..]  build, then start hsmc-lab (extra arguments go to it)
 #   ./packaging/bootstrap.sh test      build, then run the whole test suite with ctest
 #   ./packaging/bootstrap.sh bench     build (release), then run the benchmarks
+#   ./packaging/bootstrap.sh test --sanitize address|thread
+#                                      the tests built with ASan+UBSan (all) or TSan (threaded ones)
+#   ./packaging/bootstrap.sh fuzz [S]  build the libFuzzer targets with clang, S seconds each (60)
 #
 # Idempotent: a second call with nothing changed only re-checks and takes seconds.
 # Environment: QWT_ROOT (a Qt 6 Qwt install to use), HSMC_BUILD_TYPE (default Release),
@@ -147,11 +150,55 @@ with_display() {
   else say "no display found: starting the lab under Xvfb"; xvfb-run -a -s '-screen 0 1600x1000x24' "$@"; fi
 }
 
+run_tests() {
+  local sanitize="" extra=()
+  while [ $# -gt 0 ]; do
+    case "$1" in
+      --sanitize) [ $# -ge 2 ] || die "--sanitize needs address or thread"; sanitize=$2; shift 2 ;;
+      --sanitize=*) sanitize=${1#--sanitize=}; shift ;;
+      *) extra+=("$1"); shift ;;
+    esac
+  done
+  case "$sanitize" in
+    "") configure_and_build ;;
+    address|thread)
+      build_dir="$root/build-$sanitize"; build_type=RelWithDebInfo
+      configure_and_build -DHSMC_SANITIZE="$sanitize" -DHSMC_BUILD_BENCH=OFF
+      export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+      export LSAN_OPTIONS="suppressions=$root/packaging/sanitizers/lsan.supp:print_suppressions=0"
+      export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+      export TSAN_OPTIONS="suppressions=$root/packaging/sanitizers/tsan.supp:halt_on_error=1:second_deadlock_stack=1"
+      # TSan checks the code that has threads: the bridge and the Monte-Carlo runner.
+      [ "$sanitize" = thread ] && extra=(-L threads "${extra[@]}") ;;
+    *) die "--sanitize takes address or thread, not '$sanitize'" ;;
+  esac
+  QT_QPA_PLATFORM=offscreen ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" "${extra[@]}"
+}
+
+run_fuzz() {
+  local seconds=${1:-60}
+  packages+=(clang libclang-rt-14-dev)
+  install_missing
+  build_dir="$root/build-fuzz"
+  CC=clang CXX=clang++ build_type=RelWithDebInfo configure_and_build -DHSMC_SANITIZE=address -DHSMC_BUILD_FUZZ=ON \
+    -DHSMC_BUILD_GUI=OFF -DHSMC_BUILD_BENCH=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
+  local t status=0 findings="$build_dir/fuzz-findings"
+  for t in parselist csv preset; do
+    mkdir -p "$findings/$t" "$build_dir/fuzz-corpus/$t"
+    say "fuzzing $t for ${seconds}s (new crashes go to $findings/$t; copy them into tests/fuzz/regressions/$t)"
+    ASAN_OPTIONS=detect_leaks=0 "$build_dir/fuzz/fuzz_$t" -max_total_time="$seconds" -print_final_stats=1 \
+      -artifact_prefix="$findings/$t/" "$build_dir/fuzz-corpus/$t" "$root/tests/fuzz/corpus/$t" 2>&1 |
+      grep -E '^(#[0-9]+.*DONE|stat::number_of_executed_units|stat::peak_rss|==[0-9]+==ERROR|SUMMARY)' || true
+    if compgen -G "$findings/$t/crash-*" >/dev/null || compgen -G "$findings/$t/leak-*" >/dev/null; then status=1; fi
+  done
+  return $status
+}
+
 case "$verb" in
   build) configure_and_build ;;
   run)   configure_and_build; with_display "$build_dir/bin/hsmc-lab" "$@" ;;
-  test)  configure_and_build
-         QT_QPA_PLATFORM=offscreen ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" "$@" ;;
+  test)  run_tests "$@" ;;
+  fuzz)  run_fuzz "$@" ;;
   bench) configure_and_build; "$build_dir/bin/hsmc-bench" "$@" ;;
   -h|--help|help) usage ;;
   *) usage >&2; exit 2 ;;

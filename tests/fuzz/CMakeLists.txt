@@ -1,0 +1,24 @@
+# Fuzz targets. In an ordinary build each is linked with replay_main.cpp and run by ctest over
+# its seed corpus and regressions (corpus/<target>/, regressions/<target>/). With
+# HSMC_BUILD_FUZZ=ON and clang, each is also built as a libFuzzer binary (bootstrap.sh fuzz).
+set(fuzz_targets parselist csv preset)
+set(fuzz_libs_parselist hsmc_core)
+set(fuzz_libs_csv hsmc_core)
+set(fuzz_libs_preset hsmc_io)
+foreach(t IN LISTS fuzz_targets)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
+  add_executable(replay_${t} fuzz_${t}.cpp replay_main.cpp)
+  set_target_properties(replay_${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
+  target_link_libraries(replay_${t} PRIVATE ${fuzz_libs_${t}} Qt6::Core)
+  hsmc_warnings(replay_${t})
+  add_test(NAME fuzz_corpus_${t}
+           COMMAND replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
+  set_tests_properties(fuzz_corpus_${t} PROPERTIES LABELS "fuzz" TIMEOUT 120)
+  if(HSMC_BUILD_FUZZ)
+    add_executable(fuzz_${t} fuzz_${t}.cpp)
+    set_target_properties(fuzz_${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/fuzz")
+    target_compile_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(fuzz_${t} PRIVATE ${fuzz_libs_${t}} Qt6::Core)
+  endif()
+endforeach()

@@ -1,0 +1,21 @@
+// Fuzz target: the preset loader. Invariant: never crash; a preset it accepts is a valid
+// scenario, and writing it back and reading it again gives the same JSON text.
+#include "Preset.h"
+
+#include <cstdint>
+#include <cstdlib>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+    const QByteArray json(reinterpret_cast<const char*>(data), static_cast<qsizetype>(size));
+    const auto result = hsmc::io::presetFromJson(json);
+    if (result.ok()) {
+        if (hsmc::core::validate(*result.scenario)) std::abort();
+        const QByteArray again = hsmc::io::presetToJson(*result.scenario);
+        const auto reread = hsmc::io::presetFromJson(again);
+        if (!reread.ok() || hsmc::io::presetToJson(*reread.scenario) != again) std::abort();
+    } else if (result.error.isEmpty()) {
+        std::abort();
+    }
+    return 0;
+}
