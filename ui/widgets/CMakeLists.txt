@@ -1,1 +1,30 @@
-# ui/widgets
+# ui/widgets — hsmc_widgets: the plant animation, the fuzzy editor, the help browser and the
+# resources they show (help pages, icons). Contract: WidgetsApi.md.
+add_library(hsmc_widgets STATIC
+  Palette.h
+  PlantView.h PlantView.cpp
+  FuzzyEditor.h FuzzyEditor.cpp
+  HelpBrowser.h HelpBrowser.cpp
+)
+# Both spellings work for users: #include "PlantView.h" and #include "widgets/PlantView.h".
+target_include_directories(hsmc_widgets PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(hsmc_widgets PUBLIC hsmc_core Qt6::Widgets Qwt::Qwt)
+set_target_properties(hsmc_widgets PROPERTIES AUTOMOC ON)
+hsmc_warnings(hsmc_widgets)
+
+# Resources are attached to the target: Qt 6 turns them into object files that travel with the
+# static library to whatever links it, so no Q_INIT_RESOURCE is needed in the executables.
+set(_res "${PROJECT_SOURCE_DIR}/resources")
+set(HSMC_HELP_PAGES index method parameters plants class-demo figures)
+set(_help_files "")
+foreach(page IN LISTS HSMC_HELP_PAGES)
+  list(APPEND _help_files "${_res}/help/${page}.md")
+endforeach()
+qt_add_resources(hsmc_widgets "help" PREFIX "/help" BASE "${_res}/help" FILES ${_help_files})
+qt_add_resources(hsmc_widgets "icons" PREFIX "/icons" BASE "${_res}/icons" FILES
+  "${_res}/icons/hsmc-lab.svg"
+  "${_res}/icons/run.svg"
+  "${_res}/icons/pause.svg"
+  "${_res}/icons/step.svg"
+  "${_res}/icons/reset.svg"
+)

@@ -1,0 +1,87 @@
+#pragma once
+// PlantView: the live drawing of one plant — links, joints, the cart on its track, the control
+// effort (a force arrow on the cart, a torque arc at the Pendubot's driven joint) with its value,
+// the controller's name in its accent colour and the simulation time.
+//
+// The scale is fixed per plant (set in setPlant from Plant::reach() and the widget size), so a
+// swing looks as large as it is and two views side by side are comparable. The cart view
+// follows the cart with a dead zone: the track scrolls under it only when it nears an edge.
+// setState() stores the values and schedules one repaint; painting is a handful of primitives.
+#include "model/Types.h"
+#include "plants/Plant.h"
+
+#include <QColor>
+#include <QFont>
+#include <QPointF>
+#include <QString>
+#include <QWidget>
+
+#include <memory>
+
+namespace hsmc::ui {
+
+class PlantView : public QWidget {
+    Q_OBJECT
+public:
+    explicit PlantView(QWidget* parent = nullptr);
+
+    /// Geometry and scale; resets the view (camera back to the origin, effort scale to the
+    /// plant's default). nullptr shows a placeholder.
+    void setPlant(std::shared_ptr<const core::Plant> plant);
+    /// The controller's name, drawn top-left in the accent colour, e.g. "HRSMC".
+    void setTitle(const QString& title);
+    /// The controller's colour in the plots; the links and title use it.
+    void setAccent(const QColor& colour);
+    /// State x (controller coordinates), effort u (N·m or N) and sim time t (s); schedules a
+    /// repaint. Call at most once per frame.
+    void setState(const core::State& x, double u, double t);
+
+    /// |u| that draws at tanh(1) ≈ 76 % of the longest arrow / arc (N or N·m). Defaults: 2 N·m
+    /// for the Pendubot, 20 N for the cart. Use the same value in views you compare.
+    void setEffortScale(double uReference);
+    [[nodiscard]] double effortScale() const { return uRef_; }
+
+    /// Where world point p (m) is drawn, in widget pixels (for tests and overlays).
+    [[nodiscard]] QPointF toWidget(const core::Point2& p) const;
+    /// The fixed drawing scale, px per metre.
+    [[nodiscard]] double pixelsPerMetre() const { return ppm_; }
+    /// Drawn radius of the tip marker, px.
+    [[nodiscard]] double tipRadius() const;
+
+    [[nodiscard]] QSize sizeHint() const override { return {420, 340}; }
+    [[nodiscard]] QSize minimumSizeHint() const override { return {160, 120}; }
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+
+private:
+    void updateLayout();   // scale, origin and fonts from the widget size
+    void followCart();     // moves the camera so the cart stays in view
+    void drawTrack(QPainter& p) const;
+    void drawCart(QPainter& p, const core::PlantPose& pose) const;
+    void drawBase(QPainter& p) const;
+    void drawLinks(QPainter& p, const core::PlantPose& pose) const;
+    void drawForceArrow(QPainter& p, const core::PlantPose& pose) const;
+    void drawTorqueArc(QPainter& p) const;
+    void drawLabels(QPainter& p, const core::PlantPose& pose) const;
+
+    std::shared_ptr<const core::Plant> plant_;
+    QString title_;
+    QColor accent_;
+    core::State x_{};
+    double u_ = 0.0;
+    double t_ = 0.0;
+    double uRef_ = 1.0;
+
+    // World window (m) the layout fits into the widget, and the resulting mapping.
+    double reach_ = 1.0;
+    bool onCart_ = false;
+    double ppm_ = 100.0;      // px per metre
+    QPointF originPx_;        // where world (camX_, 0) is drawn
+    double camX_ = 0.0;       // world x at the horizontal centre (cart view only)
+    double linkWidth_ = 8.0;  // px
+    QFont titleFont_, valueFont_, tickFont_;
+};
+
+}  // namespace hsmc::ui
