@@ -7,6 +7,8 @@
 #include "metrics/Metrics.h"
 #include "sim/Scenario.h"
 
+#include "Preset.h"
+
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QFile>
@@ -41,13 +43,16 @@ const char* kOverview =
     "HRFSMC exactly as the lab does, writes the trace as CSV and prints the metrics.\n\n"
     "Commands:\n"
     "  run      simulate one controller on one plant (defaults: the paper's case)\n"
-    "  bounds   print each slope bound c_i0 (SPEC §4) and whether the gains respect it\n\n"
+    "  bounds   print each slope bound c_i0 (SPEC §4) and whether the gains respect it\n"
+    "  presets  list the built-in presets (use them with --preset :/presets/NAME.json)\n\n"
     "Run 'hsmc-cli <command> --help' for a command's options.\n"
     "Exit codes: 0 success, 1 a file could not be written, 2 bad input (nothing written),\n"
     "3 the run diverged or its control law became singular (the trace up to then is written).";
 
 // Options shared by every command that builds a scenario.
 struct ScenarioOptions {
+    QCommandLineOption preset{"preset", "Start from a preset file (or a built-in :/presets/NAME.json); other options override it.",
+                              "FILE"};
     QCommandLineOption plant{"plant", "pendubot (default) or cart-double-pendulum.", "P", "pendubot"};
     QCommandLineOption gains{"gains", "Gains, e.g. c1=5.8,lambda1=1.8,k=3.7,eta=1.4,dbar1=0.2 (also k1, s_scale, p1..p7, y1..y7).",
                              "LIST"};
@@ -82,10 +87,20 @@ bool applyGains(core::Scenario& s, const QString& text, QString& error)
     return true;
 }
 
-std::optional<core::Scenario> paperScenario(const QString& plant, QString& error)
+// The scenario options start from: a preset when given, else the paper's case for --plant.
+std::optional<core::Scenario> baseScenario(const QCommandLineParser& p, const ScenarioOptions& so, QString& error)
 {
+    if (p.isSet(so.preset)) {
+        if (p.isSet(so.plant)) {
+            error = "--plant and --preset together: the preset names its plant";
+            return std::nullopt;
+        }
+        auto loaded = io::loadPreset(p.value(so.preset));
+        if (!loaded.ok()) error = "--preset " + p.value(so.preset) + ": " + loaded.error;
+        return loaded.scenario;
+    }
     try {
-        return core::Scenario::paper(plant.toStdString());
+        return core::Scenario::paper(p.value(so.plant).toStdString());
     } catch (const std::invalid_argument& e) {
         error = "--plant: " + QString::fromUtf8(e.what());
         return std::nullopt;
@@ -139,7 +154,7 @@ int cmdRun(const QStringList& args)
     QCommandLineOption noDisturbance{"no-disturbance", "Run without the mismatched disturbance."};
     QCommandLineOption x0{"x0", "Initial state, 2n comma-separated values in controller coordinates.", "a,b,…"};
     QCommandLineOption csv{"csv", "Where to write the trace: a file, or - for standard output (required).", "FILE"};
-    p.addOptions({so.plant, controller, so.gains, k1, sScale, mismatch, ts, substeps, integrator, duration, seed,
+    p.addOptions({so.preset, so.plant, controller, so.gains, k1, sScale, mismatch, ts, substeps, integrator, duration, seed,
                   amplitude, noDisturbance, x0, csv});
     if (!p.parse(QStringList{"hsmc-cli run"} + args)) return usageError(p.errorText());
     if (p.isSet("help")) {
@@ -153,7 +168,7 @@ int cmdRun(const QStringList& args)
     if (!p.isSet(csv)) return usageError("--csv is required (a file name, or - for standard output)");
 
     QString error;
-    auto scenario = paperScenario(p.value(so.plant), error);
+    auto scenario = baseScenario(p, so, error);
     if (!scenario) return usageError(error);
     core::Scenario& s = *scenario;
     if (p.isSet(so.gains) && !applyGains(s, p.value(so.gains), error)) return usageError(error);
@@ -279,7 +294,7 @@ int cmdBounds(const QStringList& args)
         "Print each slope bound c_i0 of SPEC §4 (eq. 4: 0 < c_i < c_i0) and whether the gains respect it.");
     p.addHelpOption();
     ScenarioOptions so;
-    p.addOptions({so.plant, so.gains});
+    p.addOptions({so.preset, so.plant, so.gains});
     if (!p.parse(QStringList{"hsmc-cli bounds"} + args)) return usageError(p.errorText());
     if (p.isSet("help")) {
         QTextStream(stdout) << p.helpText();
@@ -287,7 +302,7 @@ int cmdBounds(const QStringList& args)
     }
     if (!p.positionalArguments().isEmpty()) return usageError("unexpected argument '" + p.positionalArguments().first() + "'");
     QString error;
-    auto s = paperScenario(p.value(so.plant), error);
+    auto s = baseScenario(p, so, error);
     if (!s) return usageError(error);
     if (p.isSet(so.gains) && !applyGains(*s, p.value(so.gains), error)) return usageError(error);
     const auto plant = core::makePlant(s->plant, s->plantParams);
@@ -327,7 +342,17 @@ int runCli(const QStringList& args)
     const QStringList rest = args.mid(1);
     if (command == "run") return cmdRun(rest);
     if (command == "bounds") return cmdBounds(rest);
-    return usageError("unknown command '" + command + "' (known: run, bounds)");
+    if (command == "presets") {
+        if (!rest.isEmpty()) return usageError("presets takes no arguments");
+        QTextStream out(stdout);
+        for (const QString& path : io::builtInPresets()) {
+            const auto loaded = io::loadPreset(path);
+            out << path << (path == io::defaultPresetPath() ? "  (default)" : "") << '\n';
+            if (!loaded.ok()) out << "    cannot be read: " << loaded.error << '\n';
+        }
+        return kExitOk;
+    }
+    return usageError("unknown command '" + command + "' (known: run, bounds, presets)");
 }
 
 }  // namespace hsmc::app
