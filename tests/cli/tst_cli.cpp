@@ -51,6 +51,8 @@ private slots:
     void sameSeedSameCsv();
     void csvToStdout();
     void boundsReportsSpecValues();
+    void presetStartsTheRun();
+    void badPresetWritesNothing();
 };
 
 void TestCli::runWritesPaperCase_data()
@@ -181,6 +183,43 @@ void TestCli::boundsReportsSpecValues()
     QVERIFY2(r.out.contains("294.300") && r.out.contains("98.100") && r.out.contains("11.445"), r.out.constData());
     r = runCli({"bounds", "--plant", "pendubot", "--gains", "c1=70"});
     QVERIFY2(r.out.contains("OUTSIDE"), r.out.constData());
+}
+
+void TestCli::presetStartsTheRun()
+{
+    // The built-in k1 = 5 preset (SPEC §3: the paper compares k1 = 0.01 and k1 = 5).
+    QTemporaryDir dir;
+    const Result r = runCli({"run", "--preset", ":/presets/pendubot-paper-k1-5.json", "--controller", "hrfsmc",
+                             "--duration", "0.5", "--csv", dir.filePath("p.csv")});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("k1 = 5,"), r.out.constData());
+    // The eta column is k1·|sat(S_n / S_scale)| with the default fuzzy set (SPEC §3).
+    const auto table = readTable(dir.filePath("p.csv"));
+    int eta = -1, sn = -1;
+    for (int c = 0; c < static_cast<int>(table.header.size()); ++c) {
+        if (table.header[c] == "eta") eta = c;
+        if (table.header[c] == "Sn") sn = c;
+    }
+    QVERIFY(eta >= 0 && sn >= 0);
+    for (const auto& row : table.rows) QVERIFY(std::abs(row[eta] - 5.0 * std::min(1.0, std::abs(row[sn]))) < 1e-9);
+}
+
+void TestCli::badPresetWritesNothing()
+{
+    QTemporaryDir dir;
+    QFile bad(dir.filePath("bad.json"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write(R"({"schema_version": 1, "plant": "pendubot", "x0": [0.1,)");
+    bad.close();
+    const QString csv = dir.filePath("never.csv");
+    Result r = runCli({"run", "--preset", bad.fileName(), "--controller", "hrsmc", "--csv", csv});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("--preset"), r.err.constData());
+    QVERIFY(!QFile::exists(csv));
+    r = runCli({"run", "--preset", ":/presets/pendubot-paper-k1-5.json", "--plant", "pendubot", "--controller", "hrsmc",
+                "--csv", csv});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(!QFile::exists(csv));
 }
 
 QTEST_GUILESS_MAIN(TestCli)
