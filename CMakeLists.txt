@@ -40,3 +40,5 @@ if(HSMC_BUILD_TESTS)
   find_package(Qt6 REQUIRED COMPONENTS Test)
   add_subdirectory(tests)
 endif()
+
+include(HsmcInstall)

@@ -7,6 +7,7 @@
 #   ./packaging/bootstrap.sh bench     build (release), then run the benchmarks
 #   ./packaging/bootstrap.sh test --sanitize address|thread
 #                                      the tests built with ASan+UBSan (all) or TSan (threaded ones)
+#   ./packaging/bootstrap.sh package   build, then make the .deb and .tar.gz (build/packages/)
 #   ./packaging/bootstrap.sh fuzz [S]  build the libFuzzer targets with clang, S seconds each (60)
 #
 # Idempotent: a second call with nothing changed only re-checks and takes seconds.
@@ -43,7 +44,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git ca-certificates bzip2 xz-utils file
   qt6-base-dev qt6-base-dev-tools qmake6 qt6-svg-dev libqt6opengl6-dev libqt6svg6 qt6-qpa-plugins
   libgl-dev libeigen3-dev libboost-dev libbenchmark-dev
-  xvfb xauth fonts-dejavu-core
+  xvfb xauth fonts-dejavu-core dpkg-dev desktop-file-utils appstream
 )
 
 install_missing() {
@@ -169,7 +170,7 @@ run_tests() {
       export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
       export TSAN_OPTIONS="suppressions=$root/packaging/sanitizers/tsan.supp:halt_on_error=1:second_deadlock_stack=1"
       # TSan checks the code that has threads: the bridge and the Monte-Carlo runner.
-      [ "$sanitize" = thread ] && extra=(-L threads "${extra[@]}") ;;
+      if [ "$sanitize" = thread ]; then extra=(-L threads "${extra[@]}"); else extra=(-LE package "${extra[@]}"); fi ;;
     *) die "--sanitize takes address or thread, not '$sanitize'" ;;
   esac
   QT_QPA_PLATFORM=offscreen ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" "${extra[@]}"
@@ -199,6 +200,8 @@ case "$verb" in
   run)   configure_and_build; with_display "$build_dir/bin/hsmc-lab" "$@" ;;
   test)  run_tests "$@" ;;
   fuzz)  run_fuzz "$@" ;;
+  package) configure_and_build
+         (cd "$build_dir" && cpack -B "$build_dir/packages" "$@") && ls -l "$build_dir/packages"/*.deb "$build_dir/packages"/*.tar.gz ;;
   bench) configure_and_build; "$build_dir/bin/hsmc-bench" "$@" ;;
   -h|--help|help) usage ;;
   *) usage >&2; exit 2 ;;
