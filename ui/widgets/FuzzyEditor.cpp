@@ -14,6 +14,7 @@
 #include <qwt_symbol.h>
 #include <qwt_text.h>
 
+#include <QApplication>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -61,8 +62,9 @@ QwtText axisTitle(const QString& text)
 QwtText plotTitle(const QString& text)
 {
     QwtText t(text);
-    QFont f = t.font();
+    QFont f = QApplication::font();
     f.setBold(true);
+    f.setPointSizeF(f.pointSizeF() * 1.1);
     t.setFont(f);
     return t;
 }
@@ -125,7 +127,7 @@ FuzzyEditor::FuzzyEditor(QWidget* parent) : QWidget(parent)
 void FuzzyEditor::buildMembershipPlot()
 {
     stylePlot(memberPlot_);
-    memberPlot_->setTitle(plotTitle(tr("Input memberships μ(z)")));
+    memberPlot_->setTitle(plotTitle(tr("Input memberships A…G")));
     memberPlot_->setAxisTitle(QwtPlot::xBottom, axisTitle(tr("z = Sₙ / S_scale")));
     memberPlot_->setAxisTitle(QwtPlot::yLeft, axisTitle(tr("membership μ")));
     memberPlot_->setAxisScale(QwtPlot::yLeft, 0.0, 1.28, 0.25);
@@ -169,7 +171,7 @@ void FuzzyEditor::buildMembershipPlot()
 void FuzzyEditor::buildSwitchingPlot()
 {
     stylePlot(switchPlot_);
-    switchPlot_->setTitle(plotTitle(tr("Switching term applied by HRFSMC")));
+    switchPlot_->setTitle(plotTitle(tr("Switching term")));
     switchPlot_->setAxisTitle(QwtPlot::xBottom, axisTitle(tr("sliding surface Sₙ")));
     switchPlot_->setAxisTitle(QwtPlot::yLeft, axisTitle(tr("η(Sₙ)·sgn(Sₙ)")));
 
@@ -182,12 +184,13 @@ void FuzzyEditor::buildSwitchingPlot()
     satCurve_ = new QwtPlotCurve(tr("k₁·sat(Sₙ/S_scale) (default sets)"));
     satCurve_->setPen(palette::reference(), 2.0, Qt::DashLine);
     satCurve_->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+    satCurve_->setZ(25);  // above the grid, under the live curve
     satCurve_->attach(switchPlot_);
 
     switchCurve_ = new QwtPlotCurve(tr("η(Sₙ)·sgn(Sₙ) (these sets)"));
     switchCurve_->setPen(palette::hrfsmc(), 3.0);
     switchCurve_->setRenderHint(QwtPlotItem::RenderAntialiased, true);
-    switchCurve_->setZ(10);
+    switchCurve_->setZ(30);
     switchCurve_->attach(switchPlot_);
 
     liveLine_ = new QwtPlotMarker;
@@ -213,6 +216,8 @@ void FuzzyEditor::setParams(const core::FuzzyParams& fuzzy, double sScale)
 {
     f_ = fuzzy;
     if (std::isfinite(sScale) && sScale > 0.0) sScale_ = sScale;
+    zLo_ = std::min(-kAxisZ, f_.peaks.front() - 0.1);
+    zHi_ = std::max(kAxisZ, f_.peaks.back() + 0.1);
     dragIndex_ = -1;
     setBlocked(false, -1);
     syncCentreBoxes();
@@ -232,8 +237,6 @@ void FuzzyEditor::setLiveSurface(double Sn)
     switchPlot_->replot();
 }
 
-double FuzzyEditor::zMin() const { return std::min(-kAxisZ, f_.peaks.front() - 0.1); }
-double FuzzyEditor::zMax() const { return std::max(kAxisZ, f_.peaks.back() + 0.1); }
 
 void FuzzyEditor::syncCentreBoxes()
 {
@@ -252,8 +255,6 @@ void FuzzyEditor::refreshMemberships()
         QPolygonF pts;
         pts << QPointF(j == 0 ? zMin() : p[j - 1], j == 0 ? 1.0 : 0.0) << QPointF(p[j], 1.0)
             << QPointF(j == last ? zMax() : p[j + 1], j == last ? 1.0 : 0.0);
-        if (j == 0) pts.prepend(QPointF(zMin(), 0.0));
-        if (j == last) pts.append(QPointF(zMax(), 0.0));
         setCurves_[j]->setSamples(pts);
     }
     refreshHandles();
@@ -273,7 +274,7 @@ void FuzzyEditor::refreshHandles()
 
 void FuzzyEditor::refreshSwitching()
 {
-    const double lo = -kAxisZ * sScale_, hi = kAxisZ * sScale_;
+    const double lo = zLo_ * sScale_, hi = zHi_ * sScale_;  // the same z range as the memberships
     // A uniform grid plus the breakpoints themselves (the curve is piecewise linear between
     // them, so the kinks land exactly) and both sides of S = 0, where sgn jumps.
     std::vector<double> s;
@@ -302,13 +303,13 @@ void FuzzyEditor::refreshSwitching()
     yMax = std::max({yMax, f_.k1, 1e-12}) * 1.15;
     switchPlot_->setAxisScale(QwtPlot::xBottom, lo, hi);
     switchPlot_->setAxisScale(QwtPlot::yLeft, -yMax, yMax);
-    switchPlot_->setTitle(plotTitle(tr("Switching term applied by HRFSMC (k₁ = %1)").arg(f_.k1, 0, 'g', 4)));
+    switchPlot_->setTitle(plotTitle(tr("Switching term, k₁ = %1").arg(f_.k1, 0, 'g', 4)));
     refreshLiveMarker();
 }
 
 void FuzzyEditor::refreshLiveMarker()
 {
-    const double lo = -kAxisZ * sScale_, hi = kAxisZ * sScale_;
+    const double lo = zLo_ * sScale_, hi = zHi_ * sScale_;  // the same z range as the memberships
     const double shown = std::clamp(liveSn_, lo, hi);
     liveLine_->setXValue(shown);
     QwtText label(QStringLiteral(" Sₙ = %1 ").arg(liveSn_, 0, 'g', 3));

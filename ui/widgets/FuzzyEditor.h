@@ -70,12 +70,15 @@ private:
     [[nodiscard]] int handleAt(QPointF canvasPos) const;
     void dragTo(double canvasX);
     void setBlocked(bool blocked, int neighbour);
-    [[nodiscard]] double zMin() const;
-    [[nodiscard]] double zMax() const;
+    [[nodiscard]] double zMin() const { return zLo_; }
+    [[nodiscard]] double zMax() const { return zHi_; }
 
     core::FuzzyParams f_{};
     double sScale_ = 1.0;
     double liveSn_ = 0.0;
+    // The z range shown (and the limit of a drag): ±1.3, widened by setParams for peaks
+    // beyond it. Fixed during a drag, so pushing a shoulder outwards cannot grow it forever.
+    double zLo_ = -1.3, zHi_ = 1.3;
     bool updating_ = false;  // true while setParams writes the spin boxes: no signal
     int dragIndex_ = -1;
     bool blocked_ = false;

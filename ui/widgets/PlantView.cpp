@@ -118,7 +118,8 @@ void PlantView::updateLayout()
     // Centre the world window vertically; x = camX_ sits at the horizontal centre.
     originPx_ = QPointF(w / 2.0, h / 2.0 + 0.5 * (yMin + yMax) * R * ppm_);
     // Thick enough to read from the back of a lecture hall, thin enough for a small dock.
-    linkWidth_ = std::clamp(0.055 * R * ppm_, 3.0, 28.0);
+    // (The Pendubot's links are short against its swing room, so they get a larger share.)
+    linkWidth_ = std::clamp((onCart_ ? 0.055 : 0.07) * R * ppm_, 3.0, 28.0);
 
     const double base = std::min(w, h);
     titleFont_ = font();
@@ -176,11 +177,11 @@ void PlantView::paintEvent(QPaintEvent*)
         p.drawLine(toWidget(pivot), toWidget({pivot.x, pivot.y + 1.15 * reach_}));
 
         if (onCart_) drawCart(p, pose);
+        // The torque arc lies under the links (it is about joint 1, which they hide anyway);
+        // the force arrow beside the cart never meets them.
+        if (!onCart_) drawTorqueArc(p);
         drawLinks(p, pose);
-        if (onCart_)
-            drawForceArrow(p, pose);
-        else
-            drawTorqueArc(p);
+        if (onCart_) drawForceArrow(p, pose);
     }
     drawLabels(p, pose);
     if (!ok) {
@@ -244,6 +245,7 @@ void PlantView::drawTrack(QPainter& p) const
         label.replace(QLatin1Char('-'), QChar(0x2212));  // a real minus sign reads better
         p.setPen(zero ? palette::ink() : palette::mutedInk());
         const double tw = fm.horizontalAdvance(label);
+        if (px - tw / 2 < 1.0 || px + tw / 2 > w - 1.0) continue;  // a clipped label misleads
         p.drawText(QPointF(px - tw / 2, trackY + majorLen + fm.ascent() + 2), label);
     }
 }
@@ -329,6 +331,22 @@ void PlantView::drawTorqueArc(QPainter& p) const
     arrowHead(p, tip, tangent, head, head * 0.55);
 }
 
+namespace {
+// Text over a translucent patch of the ground colour, so a link or the reference line passing
+// behind a label does not make it unreadable.
+void haloText(QPainter& p, QPointF baseline, const QString& text, const QColor& colour)
+{
+    const QFontMetricsF fm(p.font());
+    const QRectF box(baseline.x() - 3, baseline.y() - fm.ascent() - 1, fm.horizontalAdvance(text) + 6,
+                     fm.ascent() + fm.descent() + 2);
+    QColor g = palette::ground();
+    g.setAlpha(215);
+    p.fillRect(box, g);
+    p.setPen(colour);
+    p.drawText(baseline, text);
+}
+}  // namespace
+
 void PlantView::drawLabels(QPainter& p, const core::PlantPose& pose) const
 {
     const QFontMetricsF tfm(titleFont_), vfm(valueFont_);
@@ -336,8 +354,7 @@ void PlantView::drawLabels(QPainter& p, const core::PlantPose& pose) const
     double y = m + tfm.ascent();
     if (!title_.isEmpty()) {
         p.setFont(titleFont_);
-        p.setPen(accent_);
-        p.drawText(QPointF(m, y), title_);
+        haloText(p, QPointF(m, y), title_, accent_);
         y += tfm.descent();
     }
     p.setFont(valueFont_);
@@ -346,17 +363,15 @@ void PlantView::drawLabels(QPainter& p, const core::PlantPose& pose) const
     const QString sym = onCart_ ? QStringLiteral("F") : QStringLiteral("τ");
     QString effort = QStringLiteral("%1 = %2 %3").arg(sym, QString::asprintf("%+.2f", u_), unit);
     effort.replace(QLatin1Char('-'), QChar(0x2212));
-    p.setPen(palette::effort());
-    p.drawText(QPointF(m, y + vfm.ascent() + 2), effort);
+    haloText(p, QPointF(m, y + vfm.ascent() + 2), effort, palette::effort());
 
-    p.setPen(palette::ink());
     const QString time = QStringLiteral("t = %1 s").arg(QString::asprintf("%.2f", t_));
-    p.drawText(QPointF(width() - m - vfm.horizontalAdvance(time), m + tfm.ascent()), time);
+    haloText(p, QPointF(width() - m - vfm.horizontalAdvance(time), m + tfm.ascent()), time, palette::ink());
     if (onCart_ && pose.chainSize > 0) {
         QString pos = QStringLiteral("x = %1 m").arg(QString::asprintf("%+.3f", pose.chain[0].x));
         pos.replace(QLatin1Char('-'), QChar(0x2212));
-        p.setPen(palette::mutedInk());
-        p.drawText(QPointF(width() - m - vfm.horizontalAdvance(pos), y + vfm.ascent() + 2), pos);
+        haloText(p, QPointF(width() - m - vfm.horizontalAdvance(pos), y + vfm.ascent() + 2), pos,
+                 palette::mutedInk());
     }
 }
 
