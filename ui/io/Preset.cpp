@@ -111,7 +111,7 @@ const Rule kNonZero = [](double v) { return v != 0.0; };
 double number(const QJsonValue& v, const QString& where, const char* rule, const Rule& ok)
 {
     if (!v.isDouble() || !std::isfinite(v.toDouble()) || !ok(v.toDouble()))
-        refuse(QStringLiteral("%1: must be %2, got %3").arg(where, QLatin1String(rule), describe(v)));
+        refuse(QStringLiteral("%1: must be %2, got %3").arg(where, QString::fromUtf8(rule), describe(v)));
     return v.toDouble();
 }
 
