@@ -1,1 +1,5 @@
-# tests/ui/bridge
+# tests/ui/bridge — headless (QTEST_GUILESS_MAIN). Label "bridge" runs them alone:
+#   ctest -L bridge      (the TSan build runs the same tests: -DHSMC_SANITIZE=thread)
+include(HsmcTesting)
+hsmc_add_test(realtimepacer SOURCES tst_realtimepacer.cpp LIBS hsmc_bridge LABELS bridge)
+hsmc_add_test(simulationbridge SOURCES tst_simulationbridge.cpp LIBS hsmc_bridge LABELS bridge threads TIMEOUT 120)
