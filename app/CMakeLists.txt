@@ -3,3 +3,11 @@ qt_add_executable(hsmc-cli cli/main.cpp cli/CliCommands.h cli/CliCommands.cpp cl
 target_link_libraries(hsmc-cli PRIVATE hsmc_core hsmc_io Qt6::Core)
 target_compile_definitions(hsmc-cli PRIVATE HSMC_VERSION="${PROJECT_VERSION}")
 hsmc_warnings(hsmc-cli)
+
+if(HSMC_BUILD_GUI)
+  qt_add_executable(hsmc-lab lab/main.cpp)
+  target_link_libraries(hsmc-lab PRIVATE hsmc_ui)
+  target_compile_definitions(hsmc-lab PRIVATE HSMC_LAB_VERSION="${PROJECT_VERSION}")
+  set_target_properties(hsmc-lab PROPERTIES WIN32_EXECUTABLE ON MACOSX_BUNDLE ON)
+  hsmc_warnings(hsmc-lab)
+endif()

@@ -1,0 +1,245 @@
+// LabWindow end to end on the offscreen platform: the real window, the real simulation thread,
+// driven through its real controls (keys, sliders, spin boxes, the fuzzy editor's signal).
+#include "LabWindow.h"
+#include "MetricsTable.h"
+#include "ParameterPanel.h"
+#include "ParameterSlider.h"
+#include "PlotPanel.h"
+
+#include "widgets/FuzzyEditor.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPointer>
+#include <QSlider>
+#include <QtTest>
+
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+
+using namespace hsmc;
+using hsmc::ui::LabWindow;
+
+class TestLabWindow : public QObject {
+    Q_OBJECT
+
+    static void waitForSamples(LabWindow& w, std::size_t n)
+    {
+        QTRY_VERIFY_WITH_TIMEOUT(w.plots()->curvePoints(0, 0) >= n && w.plots()->curvePoints(0, 1) >= n, 15000);
+    }
+    static void show(LabWindow& w)
+    {
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+    }
+
+private slots:
+    void opensWithThePendubotRows()
+    {
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        QCOMPARE(w.plots()->positionRows(), 2);            // x1, x3
+        QCOMPARE(w.plots()->rowCount(), 4);                // + u + surfaces
+        QVERIFY(w.plots()->plot(0, 0)->isVisible());
+        QVERIFY(w.plots()->plot(0, 1)->isVisible());
+        QCOMPARE(w.plots()->curvePoints(0, 0), std::size_t{0});
+        QVERIFY(w.parameters()->control(QStringLiteral("c1")));
+        QVERIFY(!w.parameters()->control(QStringLiteral("c3")));  // n = 2
+        // Every action that does something has a shortcut, shown in its menu.
+        for (const char* name : {"actionRun", "actionStep", "actionReset", "actionOverlay", "actionResetZoom",
+                                 "actionPresentation", "actionDuration", "actionFaster", "actionSlower"}) {
+            QAction* a = w.action(QString::fromLatin1(name));
+            QVERIFY2(a, name);
+            QVERIFY2(!a->shortcut().isEmpty(), name);
+        }
+        QCOMPARE(w.action(QStringLiteral("actionRun"))->shortcut(), QKeySequence(Qt::Key_Space));
+    }
+
+    void spaceRunsAndPausesAndCurvesFill()
+    {
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        QTest::keyClick(&w, Qt::Key_Space);
+        QVERIFY(w.action(QStringLiteral("actionRun"))->isChecked());
+        waitForSamples(w, 200);
+        // Every row of both columns is fed, the surfaces row with s1, s2 and S_n.
+        for (int r = 0; r < w.plots()->rowCount(); ++r) {
+            QVERIFY(w.plots()->curvePoints(r, 0) > 0);
+            QVERIFY(w.plots()->curvePoints(r, 1) > 0);
+        }
+        QCOMPARE(w.plots()->plot(3, 0)->itemList(QwtPlotItem::Rtti_PlotCurve).size(), 3);
+        // The metrics table is fed from the same samples.
+        QTRY_VERIFY(w.metrics()->count(0) > 100 && w.metrics()->count(1) > 100);
+        QVERIFY(w.metrics()->metrics(0).peakAbsU > 0.0);
+        QTest::keyClick(&w, Qt::Key_Space);
+        QVERIFY(!w.action(QStringLiteral("actionRun"))->isChecked());
+        QTRY_VERIFY(!w.bridge()->status().running);
+    }
+
+    void sliderAndSpinBoxReachTheSimulation()
+    {
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        w.run();
+        waitForSamples(w, 10);
+        ui::ParameterSlider* k = w.parameters()->control(QStringLiteral("k"));
+        QVERIFY(k);
+        const double before = w.bridge()->appliedParams(0).k;
+
+        // The slider: keyboard page-up on the real QSlider.
+        QSignalSpy applied(w.bridge(), &ui::SimulationBridge::paramsApplied);
+        k->slider()->setFocus();
+        QTest::keyClick(k->slider(), Qt::Key_PageUp);
+        const double fromSlider = k->spinBox()->value();
+        QVERIFY(fromSlider > before);
+        QTRY_COMPARE_WITH_TIMEOUT(w.bridge()->appliedParams(0).k, fromSlider, 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(w.bridge()->appliedParams(1).k, fromSlider, 5000);  // Both by default
+        QVERIFY(applied.count() > 0);
+        QTRY_VERIFY(w.plots()->markCount() > 0);  // a mark on the time axis
+
+        // The spin box: type a value and press Enter.
+        QDoubleSpinBox* spin = k->spinBox();
+        spin->setFocus();
+        spin->selectAll();
+        QTest::keyClicks(spin, QStringLiteral("4.25"));
+        QTest::keyClick(spin, Qt::Key_Enter);
+        QCOMPARE(spin->value(), 4.25);
+        QTRY_COMPARE_WITH_TIMEOUT(w.bridge()->appliedParams(0).k, 4.25, 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(w.bridge()->appliedParams(1).k, 4.25, 5000);
+        QCOMPARE(k->slider()->value(), static_cast<int>(std::lround(4.25 / 20.0 * 1000)));
+
+        // Only HRFSMC: choose the target, then edit k1.
+        auto* target = w.findChild<QComboBox*>(QStringLiteral("targetBox"));
+        QVERIFY(target);
+        target->setCurrentIndex(2);
+        ui::ParameterSlider* k1 = w.parameters()->control(QStringLiteral("k1"));
+        k1->spinBox()->setFocus();
+        k1->spinBox()->selectAll();
+        QTest::keyClicks(k1->spinBox(), QStringLiteral("2.5"));
+        QTest::keyClick(k1->spinBox(), Qt::Key_Enter);
+        QTRY_COMPARE_WITH_TIMEOUT(w.bridge()->appliedParams(1).fuzzy.k1, 2.5, 5000);
+        QVERIFY(w.bridge()->appliedParams(0).fuzzy.k1 != 2.5);
+        QCOMPARE(w.fuzzyEditor()->params().k1, 2.5);  // the editor's curve follows
+    }
+
+    void cBadgeFollowsTheBound()
+    {
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        auto* badge = w.findChild<QLabel*>(QStringLiteral("badge_c1"));
+        QVERIFY(badge);
+        QCOMPARE(badge->property("within").toBool(), true);  // 5.807 < 66.97
+        ui::ParameterSlider* c1 = w.parameters()->control(QStringLiteral("c1"));
+        c1->spinBox()->setFocus();
+        c1->spinBox()->selectAll();
+        QTest::keyClicks(c1->spinBox(), QStringLiteral("80"));
+        QTest::keyClick(c1->spinBox(), Qt::Key_Enter);
+        QCOMPARE(badge->property("within").toBool(), false);  // 80 > c10 = 66.97
+    }
+
+    void refusedEditIsShown()
+    {
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        auto* error = w.findChild<QLabel*>(QStringLiteral("parameterError"));
+        QVERIFY(error);
+        QVERIFY(!error->isVisible());
+        // lambda1 = 0 is refused by core::validate (the slider cannot reach it; the signal path can).
+        emit w.parameters()->parameterEdited(ui::Target::Both, QStringLiteral("lambda1"), 0.0);
+        QVERIFY(error->isVisible());
+        QVERIFY(error->text().contains(QStringLiteral("lambda1")));
+        QCOMPARE(w.bridge()->scenario().hrsmc.lambda[0], core::Scenario::paper("pendubot").hrsmc.lambda[0]);
+    }
+
+    void fuzzyEditReachesHrfsmc()
+    {
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        w.run();
+        waitForSamples(w, 10);
+        core::FuzzyParams f = w.fuzzyEditor()->params();
+        f.peaks[2] = -0.45;
+        f.centres[0] = 0.8;
+        emit w.fuzzyEditor()->paramsEdited(f);
+        QTRY_COMPARE_WITH_TIMEOUT(w.bridge()->appliedParams(1).fuzzy.peaks[2], -0.45, 5000);
+        QCOMPARE(w.bridge()->appliedParams(1).fuzzy.centres[0], 0.8);
+        // The live S_n marker follows the running HRFSMC.
+        QTRY_VERIFY(w.fuzzyEditor()->liveSurface() != 0.0);
+    }
+
+    void resetClearsThePlots()
+    {
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        w.run();
+        waitForSamples(w, 100);
+        QTest::keyClick(&w, Qt::Key_Space);  // pause
+        QTRY_VERIFY(!w.bridge()->status().running);
+        QTest::keyClick(&w, Qt::Key_R);
+        QTRY_COMPARE(w.plots()->curvePoints(0, 0), std::size_t{0});
+        QCOMPARE(w.plots()->curvePoints(0, 1), std::size_t{0});
+        QCOMPARE(w.plots()->markCount(), 0);
+        // Step: exactly one sample more.
+        QTest::keyClick(&w, Qt::Key_S);
+        QTRY_COMPARE(w.plots()->curvePoints(0, 0), std::size_t{1});
+    }
+
+    void switchingPlantReconfiguresTheRows()
+    {
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        auto* box = w.findChild<QComboBox*>(QStringLiteral("plantBox"));
+        QVERIFY(box);
+        const int cart = box->findData(QStringLiteral("cart-double-pendulum"));
+        QVERIFY(cart >= 0);
+        box->setCurrentIndex(cart);
+        emit box->activated(cart);
+        QCOMPARE(w.plots()->positionRows(), 3);  // x1, x3 and the cart position x5
+        QCOMPARE(w.plots()->rowCount(), 5);
+        QCOMPARE(w.bridge()->scenario().plant, std::string("cart-double-pendulum"));
+        QVERIFY(w.parameters()->control(QStringLiteral("c3")));
+        QVERIFY(w.plots()->plot(2, 0)->axisTitle(QwtAxis::YLeft).text().contains(QStringLiteral("(m)")));
+        w.run();
+        QTRY_VERIFY_WITH_TIMEOUT(w.plots()->curvePoints(2, 0) > 50 && w.plots()->curvePoints(2, 1) > 50, 15000);
+        // And back, with a shortcut.
+        QTest::keyClick(&w, Qt::Key_1, Qt::ControlModifier);
+        QCOMPARE(w.plots()->rowCount(), 4);
+    }
+
+    void overlayAndWholeRun()
+    {
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        w.run();
+        waitForSamples(w, 100);
+        QTest::keyClick(&w, Qt::Key_O);
+        QVERIFY(w.plots()->overlay());
+        QVERIFY(!w.plots()->plot(0, 1)->isVisible());
+        QCOMPARE(w.plots()->plot(0, 0)->itemList(QwtPlotItem::Rtti_PlotCurve).size(), 2);
+        auto* win = w.findChild<QComboBox*>(QStringLiteral("windowBox"));
+        win->setCurrentIndex(win->count() - 1);  // whole run
+        QCOMPARE(w.plots()->window(), 0.0);
+        QTRY_VERIFY(w.plots()->curvePoints(0, 0) > 0);
+        QCOMPARE(w.plots()->curvePoints(0, 0), w.plots()->buffer(0).wholeSize());
+        QTest::keyClick(&w, Qt::Key_O);
+        QVERIFY(w.plots()->plot(0, 1)->isVisible());
+    }
+
+    void closingDuringARunStopsTheThread()
+    {
+        auto* w = new LabWindow(core::Scenario::paper("pendubot"));
+        show(*w);
+        w->setRate(0.0);  // as fast as possible: the worker is busy when we close
+        w->run();
+        waitForSamples(*w, 100);
+        QPointer<ui::SimulationBridge> bridge = w->bridge();
+        QVERIFY(w->close());
+        delete w;  // joins the simulation thread
+        QVERIFY(bridge.isNull());
+    }
+};
+
+QTEST_MAIN(TestLabWindow)
+#include "tst_labwindow.moc"

@@ -1,0 +1,105 @@
+// TraceBuffer: the recent window keeps exactly the last N seconds, the whole-run view stays
+// bounded however long the run, and its min/max buckets keep the envelope of a square wave.
+#include "TraceBuffer.h"
+
+#include <QtTest>
+
+#include <cmath>
+
+using hsmc::core::Sample;
+using hsmc::ui::Channel;
+using hsmc::ui::TraceBuffer;
+
+namespace {
+Sample sampleAt(double t, double u)
+{
+    Sample s;
+    s.t = t;
+    s.x[0] = std::sin(t);
+    s.control.u = u;
+    return s;
+}
+}  // namespace
+
+class TestTraceBuffer : public QObject {
+    Q_OBJECT
+private slots:
+    void recentWindowKeepsTheLastSeconds_data()
+    {
+        QTest::addColumn<double>("window");
+        QTest::addColumn<double>("ts");
+        QTest::addColumn<double>("runSeconds");
+        QTest::newRow("10 s at 1 kHz, run 25 s") << 10.0 << 1e-3 << 25.0;
+        QTest::newRow("2 s at 10 ms, run 3 s") << 2.0 << 1e-2 << 3.0;
+        QTest::newRow("shorter run than window") << 10.0 << 1e-3 << 4.0;
+    }
+    void recentWindowKeepsTheLastSeconds()
+    {
+        QFETCH(double, window);
+        QFETCH(double, ts);
+        QFETCH(double, runSeconds);
+        TraceBuffer b(window, ts);
+        const auto n = static_cast<int>(std::lround(runSeconds / ts));
+        for (int k = 0; k <= n; ++k) b.add(sampleAt(k * ts, 0.0));
+        QVERIFY(b.recentSize() > 0);
+        // Oldest first, newest last, time increasing.
+        const QPointF last = b.recentPoint(Channel::X1, b.recentSize() - 1);
+        QCOMPARE(last.x(), n * ts);
+        QCOMPARE(last.y(), static_cast<double>(static_cast<float>(std::sin(n * ts))));
+        const QPointF first = b.recentPoint(Channel::X1, 0);
+        if (runSeconds > window) QVERIFY(first.x() <= runSeconds - window + 1e-9);
+        else QCOMPARE(first.x(), 0.0);
+        QVERIFY(first.x() >= runSeconds - window - 10 * ts);  // at most a few samples of slack
+        for (std::size_t i = 1; i < b.recentSize(); ++i)
+            QVERIFY(b.recentPoint(Channel::X1, i).x() > b.recentPoint(Channel::X1, i - 1).x());
+    }
+
+    void wholeRunIsBoundedAndKeepsTheEnvelope()
+    {
+        // One hour at 1 kHz of a ±1 square wave switching every sample (chattering).
+        const std::size_t maxBuckets = 1024;
+        TraceBuffer b(10.0, 1e-3, maxBuckets);
+        const int n = 3600 * 1000;
+        for (int k = 0; k < n; ++k) b.add(sampleAt(k * 1e-3, (k % 2) ? 1.0 : -1.0));
+        QVERIFY(b.wholeSize() <= 2 * maxBuckets);
+        QVERIFY(b.wholeSize() >= maxBuckets / 2);  // merging halves at most
+        double lo = 0.0, hi = 0.0;
+        QVERIFY(b.range(Channel::U, 0.0, 3600.0, true, lo, hi));
+        QCOMPARE(lo, -1.0);
+        QCOMPARE(hi, 1.0);
+        // Every bucket spans the square wave: min -1 and max +1.
+        for (std::size_t i = 0; i < b.wholeSize(); ++i)
+            QCOMPARE(std::abs(b.wholePoint(Channel::U, i).y()), 1.0);
+        // Times increase and cover the run.
+        QVERIFY(b.wholePoint(Channel::U, b.wholeSize() - 1).x() > 3590.0);
+        for (std::size_t i = 2; i < b.wholeSize(); i += 2)
+            QVERIFY(b.wholePoint(Channel::U, i).x() > b.wholePoint(Channel::U, i - 2).x());
+    }
+
+    void rangeOfTheRecentWindow()
+    {
+        TraceBuffer b(10.0, 1e-3);
+        for (int k = 0; k <= 1000; ++k) b.add(sampleAt(k * 1e-3, k * 1e-3));  // u = t
+        double lo = 0.0, hi = 0.0;
+        QVERIFY(b.range(Channel::U, 0.25, 0.5, false, lo, hi));
+        QCOMPARE(lo, static_cast<double>(0.25f));
+        QCOMPARE(hi, static_cast<double>(0.5f));
+        QVERIFY(!b.range(Channel::U, 2.0, 3.0, false, lo, hi));
+    }
+
+    void clearAndResize()
+    {
+        TraceBuffer b(10.0, 1e-3);
+        for (int k = 0; k < 5000; ++k) b.add(sampleAt(k * 1e-3, 0.0));
+        b.configure(2.0, 1e-3);  // keeps the newest 2 s
+        QVERIFY(b.recentSize() <= 2008);
+        QCOMPARE(b.recentPoint(Channel::U, b.recentSize() - 1).x(), 4999e-3);
+        b.clear();
+        QVERIFY(b.empty());
+        QCOMPARE(b.recentSize(), std::size_t{0});
+        QCOMPARE(b.wholeSize(), std::size_t{0});
+    }
+};
+
+QTEST_APPLESS_MAIN(TestTraceBuffer)
+#include "tst_tracebuffer.moc"

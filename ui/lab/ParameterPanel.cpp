@@ -1,0 +1,301 @@
+#include "ParameterPanel.h"
+
+#include "ParameterSlider.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hsmc::ui {
+
+namespace {
+QString sub(int i)
+{
+    static const QString digits = QStringLiteral("₀₁₂₃₄₅₆₇₈₉");
+    return QString(digits[i % 10]);
+}
+QGroupBox* group(const QString& title, QWidget* parent)
+{
+    auto* box = new QGroupBox(title, parent);
+    auto* grid = new QGridLayout(box);
+    grid->setContentsMargins(6, 4, 6, 4);
+    grid->setHorizontalSpacing(6);
+    grid->setVerticalSpacing(3);
+    grid->setColumnStretch(1, 1);
+    return box;
+}
+}  // namespace
+
+ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
+{
+    setObjectName(QStringLiteral("parameterPanel"));
+    layout_ = new QVBoxLayout(this);
+    layout_->setContentsMargins(4, 4, 4, 4);
+
+    auto* top = new QFormLayout;
+    targetBox_ = new QComboBox(this);
+    targetBox_->setObjectName(QStringLiteral("targetBox"));
+    targetBox_->addItem(tr("Both controllers"));
+    targetBox_->addItem(tr("HRSMC only"));
+    targetBox_->addItem(tr("HRFSMC only"));
+    targetBox_->setToolTip(tr("Which controller an edit applies to. Both (default) keeps the comparison fair: "
+                              "the two controllers differ only in their switching gain."));
+    top->addRow(tr("Apply to"), targetBox_);
+    layout_->addLayout(top);
+    connect(targetBox_, &QComboBox::currentIndexChanged, this, [this] { showScenario(scenario_); });
+
+    error_ = new QLabel(this);
+    error_->setObjectName(QStringLiteral("parameterError"));
+    error_->setWordWrap(true);
+    error_->setStyleSheet(QStringLiteral("QLabel { color: #b00020; background: #fde7ea; border: 1px solid #f3b5be;"
+                                         " border-radius: 3px; padding: 3px; }"));
+    error_->hide();
+    layout_->addWidget(error_);
+}
+
+Target ParameterPanel::target() const
+{
+    switch (targetBox_->currentIndex()) {
+        case 1: return Target::Hrsmc;
+        case 2: return Target::Hrfsmc;
+        default: return Target::Both;
+    }
+}
+
+const core::ControllerParams& ParameterPanel::shown() const
+{
+    return target() == Target::Hrfsmc ? scenario_.hrfsmc : scenario_.hrsmc;
+}
+
+ParameterSlider* ParameterPanel::addSlider(QWidget* box, const QString& name, const QString& label,
+                                           const QString& unit, double min, double max, int decimals, bool log,
+                                           const QString& tooltip)
+{
+    auto* grid = static_cast<QGridLayout*>(box->layout());
+    const int row = grid->rowCount();
+    auto* l = new QLabel(label, box);
+    l->setToolTip(tooltip);
+    auto* s = new ParameterSlider(name, {min, max, decimals, log}, unit, tooltip, box);
+    grid->addWidget(l, row, 0);
+    grid->addWidget(s, row, 1);
+    controls_.insert(name, s);
+    connect(s, &ParameterSlider::edited, this, [this](const QString& key, double v) {
+        if (key == QStringLiteral("amplitude") || key == QStringLiteral("ts")) {
+            core::SimulationConfig c = scenario_.sim;
+            if (key == QStringLiteral("amplitude")) c.amplitude = v;
+            else c.ts = v * 1e-3;  // the control shows ms
+            emit simulationEdited(c);
+            return;
+        }
+        emit parameterEdited(target(), key, v);
+    });
+    return s;
+}
+
+void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const core::Plant> plant)
+{
+    plant_ = std::move(plant);
+    scenario_ = s;
+    controls_.clear();
+    badges_.clear();
+    delete body_;
+    body_ = new QWidget(this);
+    auto* v = new QVBoxLayout(body_);
+    v->setContentsMargins(0, 0, 0, 0);
+    v->setSpacing(4);
+    layout_->insertWidget(2, body_);  // below the target selector and the error line
+
+    const int n = s.hrsmc.n;
+    const core::SubVec bounds = plant_ ? plant_->slopeBounds() : core::SubVec{};
+    const core::PaperCase paper = plant_ ? plant_->paperCase() : core::PaperCase{};
+
+    auto* surfaces = group(tr("Sliding surfaces"), body_);
+    for (int i = 0; i < n; ++i) {
+        const QString key = QStringLiteral("c%1").arg(i + 1);
+        const double hi = std::max({1.5 * bounds[i], 3.0 * paper.c[i], 10.0});
+        auto* c = addSlider(surfaces, key, QStringLiteral("c") + sub(i + 1), tr("1/s"), 0.1, hi, 3, true,
+                            tr("Slope of the subsystem surface s%1 = c%1·x%2 + x%3. On the surface x%2 decays "
+                               "like exp(−c%1·t): a larger c%1 is faster but asks for more control. The stability "
+                               "condition of SPEC §4 needs 0 < c%1 < c%10 = %4.")
+                                .arg(i + 1)
+                                .arg(2 * i + 1)
+                                .arg(2 * i + 2)
+                                .arg(bounds[i], 0, 'f', 2));
+        auto* badge = new QLabel(surfaces);
+        badge->setObjectName(QStringLiteral("badge_") + key);
+        badge->setMinimumWidth(64);
+        badge->setAlignment(Qt::AlignCenter);
+        static_cast<QGridLayout*>(surfaces->layout())->addWidget(badge, static_cast<QGridLayout*>(surfaces->layout())->rowCount() - 1, 2);
+        badges_.insert(key, badge);
+        Q_UNUSED(c);
+    }
+    for (int i = 0; i + 1 < n; ++i) {
+        const QString key = QStringLiteral("lambda%1").arg(i + 1);
+        addSlider(surfaces, key, QStringLiteral("λ") + sub(i + 1), QString(), 0.01, 10.0, 3, true,
+                  tr("Layer weight of the hierarchy: S%1 = λ%2·S%2 + s%1. It sets how much the lower layer's "
+                     "surface counts in the top surface Sₙ that the law drives to zero (non-zero).")
+                      .arg(i + 2)
+                      .arg(i + 1));
+    }
+    v->addWidget(surfaces);
+
+    auto* law = group(tr("Reaching law"), body_);
+    addSlider(law, QStringLiteral("k"), QStringLiteral("k"), tr("1/s"), 0.0, 20.0, 3, false,
+              tr("Reaching gain: the −k·Sₙ term pulls Sₙ to zero exponentially at rate k. Larger k reaches the "
+                 "surface sooner, with a larger control effort."));
+    addSlider(law, QStringLiteral("eta"), QStringLiteral("η"), QString(), 0.0, 30.0, 3, false,
+              tr("HRSMC switching gain: −η·sgn(Sₙ) gives finite-time reaching and robustness. Larger η: more "
+                 "robust, more chattering. HRFSMC replaces it with the fuzzy η(Sₙ)."));
+    for (int i = 0; i < n; ++i) {
+        addSlider(law, QStringLiteral("dbar%1").arg(i + 1), QStringLiteral("d̄") + sub(i + 1), QString(), 0.0, 1.0, 3,
+                  false,
+                  tr("Assumed bound of the mismatch d%1 on subsystem %1. The law adds −D·m(Sₙ) with "
+                     "D = Σ|αᵢ|·d̄ᵢ (the true disturbance amplitude is set below).")
+                      .arg(i + 1));
+    }
+    {
+        auto* grid = static_cast<QGridLayout*>(law->layout());
+        const int row = grid->rowCount();
+        auto* l = new QLabel(tr("Mismatch term"), law);
+        mismatchBox_ = new QComboBox(law);
+        mismatchBox_->setObjectName(QStringLiteral("mismatchBox"));
+        mismatchBox_->addItem(tr("sgn — Lyapunov-consistent (default)"));
+        mismatchBox_->addItem(tr("sat — smoothed in |Sₙ| < S_scale"));
+        mismatchBox_->addItem(tr("none — as in the paper's figures"));
+        const QString tip = tr("How the lumped bound D enters the law (SPEC §3). With sgn both controllers keep a "
+                               "residual square wave in u of about D/|Σαᵢbᵢ|; sat or none remove it, which is what "
+                               "the paper's HRFSMC figures show.");
+        l->setToolTip(tip);
+        mismatchBox_->setToolTip(tip);
+        grid->addWidget(l, row, 0);
+        grid->addWidget(mismatchBox_, row, 1, 1, 2);
+        connect(mismatchBox_, &QComboBox::activated, this, [this](int i) {
+            const core::MismatchTerm m =
+                i == 1 ? core::MismatchTerm::Sat : (i == 2 ? core::MismatchTerm::None : core::MismatchTerm::Sgn);
+            emit mismatchEdited(target(), m);
+        });
+    }
+    v->addWidget(law);
+
+    auto* fuzzy = group(tr("Fuzzy switching gain (HRFSMC)"), body_);
+    addSlider(fuzzy, QStringLiteral("k1"), QStringLiteral("k₁"), QString(), 0.001, 20.0, 3, true,
+              tr("Post-processing gain of the fuzzy block: η(Sₙ) = k₁·Σβⱼyⱼ/Σβⱼ. The paper compares k₁ = 0.01 "
+                 "(little chattering, slower) with k₁ = 5 (faster, more chattering)."));
+    addSlider(fuzzy, QStringLiteral("s_scale"), QStringLiteral("S_scale"), QString(), 1e-4, 10.0, 4, true,
+              tr("Input scaling of the fuzzy block: z = Sₙ / S_scale. A small S_scale saturates the fuzzy input "
+                 "early (k₁ = 5 chatters more only around S_scale = 0.001); it is also the boundary layer of the "
+                 "sat mismatch term."));
+    v->addWidget(fuzzy);
+
+    auto* run = group(tr("Disturbance and sampling"), body_);
+    {
+        auto* grid = static_cast<QGridLayout*>(run->layout());
+        disturbanceBox_ = new QCheckBox(tr("Random mismatch dᵢ = A·(2r − 1), new every sample"), run);
+        disturbanceBox_->setObjectName(QStringLiteral("disturbanceBox"));
+        disturbanceBox_->setToolTip(tr("Both controllers see the same sequence (same seed): the comparison is fair."));
+        grid->addWidget(disturbanceBox_, 0, 0, 1, 3);
+        connect(disturbanceBox_, &QCheckBox::toggled, this, [this](bool on) {
+            core::SimulationConfig c = scenario_.sim;
+            c.disturbance = on;
+            emit simulationEdited(c);
+        });
+    }
+    addSlider(run, QStringLiteral("amplitude"), QStringLiteral("A"), QString(), 0.0, 1.0, 3, false,
+              tr("Amplitude of the mismatch dᵢ (rad/s² or m/s²). The controllers assume d̄ᵢ; try A above d̄ᵢ."));
+    {
+        auto* grid = static_cast<QGridLayout*>(run->layout());
+        const int row = grid->rowCount();
+        auto* l = new QLabel(tr("Seed"), run);
+        seedBox_ = new QSpinBox(run);
+        seedBox_->setObjectName(QStringLiteral("seedBox"));
+        seedBox_->setRange(0, 999999999);
+        seedBox_->setKeyboardTracking(false);
+        seedBox_->setToolTip(tr("Seed of the disturbance generator: the same seed gives the same run."));
+        l->setToolTip(seedBox_->toolTip());
+        grid->addWidget(l, row, 0);
+        grid->addWidget(seedBox_, row, 1, 1, 2);
+        connect(seedBox_, &QSpinBox::valueChanged, this, [this](int seed) {
+            core::SimulationConfig c = scenario_.sim;
+            c.seed = static_cast<std::uint64_t>(seed);
+            emit simulationEdited(c);
+        });
+    }
+    addSlider(run, QStringLiteral("ts"), QStringLiteral("Ts"), tr("ms"), 0.1, 10.0, 2, true,
+              tr("Control sample period: u is computed every Ts and held (zero-order hold). A longer Ts "
+                 "widens the chattering band."));
+    v->addWidget(run);
+    v->addStretch(1);
+    showScenario(s);
+}
+
+void ParameterPanel::showScenario(const core::Scenario& s)
+{
+    scenario_ = s;
+    const core::ControllerParams& p = shown();
+    for (auto it = controls_.begin(); it != controls_.end(); ++it) {
+        const QString& key = it.key();
+        if (key == QStringLiteral("amplitude")) it.value()->setValue(s.sim.amplitude);
+        else if (key == QStringLiteral("ts")) it.value()->setValue(s.sim.ts * 1e3);
+        else {
+            // Both: HRFSMC's own gains come from HRFSMC, the rest from HRSMC.
+            const bool fuzzyKey = key == QStringLiteral("k1") || key == QStringLiteral("s_scale");
+            const core::ControllerParams& from = (fuzzyKey && target() == Target::Both) ? s.hrfsmc : p;
+            if (auto v = core::getParameter(from, key.toStdString())) it.value()->setValue(*v);
+        }
+    }
+    if (mismatchBox_) {
+        const QSignalBlocker b(mismatchBox_);
+        mismatchBox_->setCurrentIndex(p.mismatch == core::MismatchTerm::Sat ? 1
+                                      : p.mismatch == core::MismatchTerm::None ? 2 : 0);
+    }
+    if (disturbanceBox_) {
+        const QSignalBlocker b(disturbanceBox_);
+        disturbanceBox_->setChecked(s.sim.disturbance);
+    }
+    if (seedBox_) {
+        const QSignalBlocker b(seedBox_);
+        seedBox_->setValue(static_cast<int>(std::min<std::uint64_t>(s.sim.seed, 999999999)));
+    }
+    updateBadges();
+}
+
+void ParameterPanel::updateBadges()
+{
+    if (!plant_) return;
+    const core::SubVec bounds = plant_->slopeBounds();
+    const core::ControllerParams& p = shown();
+    for (auto it = badges_.begin(); it != badges_.end(); ++it) {
+        const int i = it.key().mid(1).toInt() - 1;
+        const bool ok = p.c[i] > 0.0 && p.c[i] < bounds[i];
+        QLabel* b = it.value();
+        b->setText(ok ? QStringLiteral("< c%10 ✓").arg(i + 1) : QStringLiteral("≥ c%10 ✗").arg(i + 1));
+        b->setToolTip(tr("c%1 = %2, bound c%10 = %3 (SPEC §4, eq. 4): %4")
+                          .arg(i + 1)
+                          .arg(p.c[i], 0, 'g', 4)
+                          .arg(bounds[i], 0, 'f', 2)
+                          .arg(ok ? tr("within the bound") : tr("outside the bound — stability is not guaranteed")));
+        b->setProperty("within", ok);
+        b->setStyleSheet(ok ? QStringLiteral("QLabel { color: #1b5e20; background: #e3f2e5; border-radius: 3px;"
+                                             " padding: 1px 4px; }")
+                            : QStringLiteral("QLabel { color: #b00020; background: #fde7ea; border-radius: 3px;"
+                                             " padding: 1px 4px; font-weight: bold; }"));
+    }
+}
+
+void ParameterPanel::showError(const QString& message)
+{
+    error_->setText(message);
+    error_->setVisible(!message.isEmpty());
+}
+
+}  // namespace hsmc::ui
