@@ -399,6 +399,9 @@ void TestPreset::handWrittenSeeds()
         QCOMPARE(quint64(r.scenario->sim.seed), expected);
     else
         QVERIFY2(r.error.startsWith("simulation.disturbance.seed: "), qPrintable(r.error));
+    // A number too large to be exact says how to write it instead.
+    if (QByteArray(QTest::currentDataTag()).contains("as a number"))
+        QVERIFY2(r.error.contains("decimal string"), qPrintable(r.error));
 }
 
 // ---- refusals ---------------------------------------------------------------------------

@@ -182,10 +182,12 @@ std::uint64_t seedField(const QJsonObject& o, const QString& path)
         if (asInt >= 0 && static_cast<std::uint64_t>(asInt) <= kLargestJsonExactInteger &&
             static_cast<double>(asInt) == d)
             return static_cast<std::uint64_t>(asInt);
-        if (d > static_cast<double>(kLargestJsonExactInteger) && d == std::floor(d))
+        const bool tooBig = asInt > static_cast<qint64>(kLargestJsonExactInteger) ||
+                            (d > static_cast<double>(kLargestJsonExactInteger) && d == std::floor(d));
+        if (tooBig)
             refuse(where + QStringLiteral(": numbers above 2^53 are not exact in JSON; write the seed as a "
                                           "decimal string, e.g. \"%1\"")
-                               .arg(qnum(d)));
+                               .arg(asInt > 0 ? QString::number(asInt) : qnum(d)));
         refuse(rule.arg(where, describe(v)));
     }
     if (v.isString()) {
