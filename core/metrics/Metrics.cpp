@@ -36,7 +36,7 @@ void MetricsAccumulator::add(const Sample& s)
     } else {
         // Rectangle rule on the ZOH grid: the sample's values hold until the next one.
         const double dt = s.t - tLast_;
-        for (int j = 0; j < states_; ++j) iae_[j] += std::abs(s.x[j]) * dt;
+        for (int j = 0; j < states_; ++j) iae_[j] += std::abs(lastX_[j]) * dt;
         integralU2_ += lastU_ * lastU_ * dt;
         variation_ += std::abs(u - lastU_);
     }
@@ -54,6 +54,7 @@ void MetricsAccumulator::add(const Sample& s)
     head_ = (head_ + 1) % window_.size();
     filled_ = std::min(filled_ + 1, window_.size());
     lastU_ = u;
+    lastX_ = s.x;
     tLast_ = s.t;
     ++count_;
 }

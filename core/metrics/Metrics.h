@@ -46,6 +46,7 @@ private:
     State lastOutside_{};
     State overshoot_{};
     State iae_{};
+    State lastX_{};  // the previous row's x: it holds over [t_last, t) like u
     double peakU_ = 0.0, integralU2_ = 0.0, variation_ = 0.0, lastU_ = 0.0;
     std::vector<double> window_;  // ring of the last second of u
     std::size_t head_ = 0, filled_ = 0;
