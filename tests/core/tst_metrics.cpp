@@ -1,0 +1,206 @@
+// MetricsAccumulator on hand-made traces whose measures are known by construction.
+// The trace is a ZOH record (SPEC §6): the values of row k hold over [t_k, t_{k+1}), so the
+// integrals are rectangle sums of the row values times Ts (the last row starts a new interval
+// that is not yet over, so it adds nothing).
+#include "CoreTestTypes.h"
+#include "metrics/Metrics.h"
+
+#include <QtTest>
+
+#include <cmath>
+#include <functional>
+
+using namespace hsmc::core;
+
+namespace {
+constexpr double kTs = 0.01;  // last-second window: 100 samples
+
+// rows k = 0..N−1 at t = t0 + k·Ts with x_j = fx(k, j) and u = fu(k).
+Metrics measure(int states, int N, const std::function<double(int, int)>& fx, const std::function<double(int)>& fu,
+                double t0 = 0.0)
+{
+    MetricsAccumulator acc(states, kTs);
+    for (int k = 0; k < N; ++k) {
+        Sample s;
+        s.t = t0 + k * kTs;
+        for (int j = 0; j < states; ++j) s.x[j] = fx(k, j);
+        s.control.u = fu(k);
+        acc.add(s);
+    }
+    return acc.result();
+}
+double zero(int) { return 0.0; }
+bool near(double a, double b) { return std::abs(a - b) < 1e-9; }
+}  // namespace
+
+class TestMetrics : public QObject {
+    Q_OBJECT
+private slots:
+    void settlingTime();
+    void settlingWithGrowingPeak();
+    void overshoot_data();
+    void overshoot();
+    void integralOfAbsoluteError();
+    void integralOfUSquared();
+    void squareWaves_data();
+    void squareWaves();
+    void shortTrace();
+    void resetAndErrors();
+};
+
+void TestMetrics::settlingTime()
+{
+    // x1 = 1 until t = 0.5, 0.5 until t = 1.2, then 0.01 (inside 2 % of the peak 1):
+    // the last row outside the band is t = 1.19. x2 (a rate) settles at 1.9, but
+    // settlingTimeAll looks at positions only. x3 is identically 0: no settling time.
+    const Metrics m = measure(4, 201,
+                              [](int k, int j) {
+                                  if (j == 0) return k < 50 ? 1.0 : k < 120 ? 0.5 : 0.01;
+                                  if (j == 1) return k < 191 ? 1.0 : 0.0;
+                                  if (j == 3) return k < 30 ? -2.0 : 0.0;
+                                  return 0.0;
+                              },
+                              zero, 3.0);
+    QVERIFY2(near(m.settlingTime[0], 1.19), qPrintable(QString::number(m.settlingTime[0], 'g', 17)));
+    QVERIFY(near(m.settlingTime[1], 1.90));
+    QVERIFY(std::isnan(m.settlingTime[2]));
+    QVERIFY(near(m.settlingTime[3], 0.29));
+    QVERIFY(near(m.settlingTimeAll(), 1.19));
+    QVERIFY(near(m.duration, 2.0));  // measured from the first row (t = 3), not from 0
+}
+
+void TestMetrics::settlingWithGrowingPeak()
+{
+    // 0.1 at first, a peak of 1 at t = 0.3, then 0.015 (inside 2 % of 1, outside 2 % of 0.1
+    // only before the peak): settles at t = 0.3.
+    const Metrics m = measure(2, 100, [](int k, int j) { return j ? 0.0 : k < 30 ? 0.1 : k == 30 ? 1.0 : 0.015; }, zero);
+    QVERIFY2(near(m.settlingTime[0], 0.30), qPrintable(QString::number(m.settlingTime[0], 'g', 17)));
+}
+
+void TestMetrics::overshoot_data()
+{
+    QTest::addColumn<double>("start");
+    QTest::addColumn<double>("opposite");
+    QTest::addColumn<double>("expected");
+    // The largest excursion on the side opposite to x(0).
+    QTest::newRow("from +1 through -0.3") << 1.0 << -0.3 << 0.3;
+    QTest::newRow("from -0.5 through +0.2") << -0.5 << 0.2 << 0.2;
+    QTest::newRow("no crossing") << 1.0 << 0.4 << 0.0;
+    QTest::newRow("from 0: no side") << 0.0 << 0.7 << 0.0;
+}
+
+void TestMetrics::overshoot()
+{
+    QFETCH(double, start);
+    QFETCH(double, opposite);
+    QFETCH(double, expected);
+    // start, halfway, the opposite value at k = 40, a smaller swing after, then rest.
+    const Metrics m = measure(2, 100,
+                              [&](int k, int j) {
+                                  if (j) return 0.0;
+                                  if (k == 0) return start;
+                                  if (k < 40) return start / 2;
+                                  if (k == 40) return opposite;
+                                  return k < 60 ? opposite / 3 : 0.0;
+                              },
+                              zero);
+    QVERIFY2(near(m.overshoot[0], expected), qPrintable(QString::number(m.overshoot[0], 'g', 17)));
+}
+
+void TestMetrics::integralOfAbsoluteError()
+{
+    // |x1| = 1 on rows 0..49 (held over [0, 0.5)), then 0: ∫|x1| dt = 0.5.
+    // x2 = −2 on rows 0..24 → ∫ = 2 · 0.25 = 0.5; x3 = 0.3 throughout 101 rows → 0.3 · 1.0.
+    const Metrics m = measure(4, 101,
+                              [](int k, int j) {
+                                  if (j == 0) return k < 50 ? 1.0 : 0.0;
+                                  if (j == 1) return k < 25 ? -2.0 : 0.0;
+                                  if (j == 2) return 0.3;
+                                  return 0.0;
+                              },
+                              zero);
+    QVERIFY2(near(m.iae[0], 0.5), qPrintable(QString("IAE x1 = %1").arg(m.iae[0], 0, 'g', 17)));
+    QVERIFY2(near(m.iae[1], 0.5), qPrintable(QString("IAE x2 = %1").arg(m.iae[1], 0, 'g', 17)));
+    QVERIFY2(near(m.iae[2], 0.3), qPrintable(QString("IAE x3 = %1").arg(m.iae[2], 0, 'g', 17)));
+    QCOMPARE(m.iae[3], 0.0);
+}
+
+void TestMetrics::integralOfUSquared()
+{
+    // u = 2 on rows 0..49, then 0, a single spike −7 at row 80: ∫u² = 4 · 0.5 + 49 · 0.01 = 2.49.
+    const Metrics m = measure(2, 101, [](int, int) { return 0.0; },
+                              [](int k) { return k < 50 ? 2.0 : k == 80 ? -7.0 : 0.0; });
+    QVERIFY2(near(m.integralU2, 2.49), qPrintable(QString::number(m.integralU2, 'g', 17)));
+    QCOMPARE(m.peakAbsU, 7.0);
+}
+
+void TestMetrics::squareWaves_data()
+{
+    QTest::addColumn<int>("halfPeriod");  // samples per half period; 0 = +A, 0, −A, 0, …
+    QTest::addColumn<double>("rms");
+    QTest::addColumn<int>("signChanges");
+    QTest::addColumn<double>("variationPerSecond");
+    const double A = 0.5;
+    // 201 rows (2 s); the last second is rows 101..200.
+    // ±A every sample: 99 sign changes in 100 samples; variation 200 · 2A over 2 s = 2A/Ts = 100.
+    QTest::newRow("±A every sample") << 1 << A << 99 << 2 * A / kTs;
+    // ±A every 5 samples: changes at rows 105, 110, …, 200 → 20; variation 40 jumps · 2A / 2 s = 20.
+    QTest::newRow("±A every 5 samples") << 5 << A << 20 << 40 * 2 * A / 2.0;
+    // +A, 0, −A, 0: zeros do not count as a sign; 50 non-zero samples alternate → 49 changes;
+    // RMS = A/√2; every step is a jump of A: 200 · A / 2 s = 50.
+    QTest::newRow("+A, 0, -A, 0") << 0 << A / std::sqrt(2.0) << 49 << 200 * A / 2.0;
+}
+
+void TestMetrics::squareWaves()
+{
+    QFETCH(int, halfPeriod);
+    QFETCH(double, rms);
+    QFETCH(int, signChanges);
+    QFETCH(double, variationPerSecond);
+    const double A = 0.5;
+    auto u = [&](int k) {
+        if (halfPeriod == 0) return k % 2 ? 0.0 : (k % 4 == 0 ? A : -A);
+        return (k / halfPeriod) % 2 == 0 ? A : -A;
+    };
+    const Metrics m = measure(2, 201, [](int, int) { return 0.0; }, u);
+    QVERIFY2(near(m.rmsULastSecond, rms), qPrintable(QString::number(m.rmsULastSecond, 'g', 17)));
+    QCOMPARE(m.signChangesLastSecond, signChanges);
+    QVERIFY2(near(m.chatteringIndex, variationPerSecond), qPrintable(QString::number(m.chatteringIndex, 'g', 17)));
+}
+
+void TestMetrics::shortTrace()
+{
+    // 31 rows (0.3 s) of u = ±3 with large values earlier than the window would start:
+    // the "last second" is all there is.
+    const Metrics m = measure(2, 31, [](int, int) { return 0.0; }, [](int k) { return k % 2 ? -3.0 : 3.0; });
+    QVERIFY(near(m.rmsULastSecond, 3.0));
+    QCOMPARE(m.signChangesLastSecond, 30);
+    // The window keeps only the last second: 150 rows of 10 then 100 rows of 1 → RMS 1.
+    const Metrics w = measure(2, 250, [](int, int) { return 0.0; }, [](int k) { return k < 150 ? 10.0 : 1.0; });
+    QVERIFY(near(w.rmsULastSecond, 1.0));
+    QCOMPARE(w.signChangesLastSecond, 0);
+}
+
+void TestMetrics::resetAndErrors()
+{
+    MetricsAccumulator acc(4, 1e-3);
+    Sample s;
+    s.x[0] = 1;
+    s.control.u = 2;
+    acc.add(s);
+    s.t = 1e-3;
+    acc.add(s);
+    QCOMPARE(acc.count(), std::uint64_t(2));
+    acc.reset();
+    QCOMPARE(acc.count(), std::uint64_t(0));
+    const Metrics m = acc.result();
+    QCOMPARE(m.peakAbsU, 0.0);
+    QCOMPARE(m.integralU2, 0.0);
+    QCOMPARE(m.rmsULastSecond, 0.0);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, MetricsAccumulator(0, 1e-3));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, MetricsAccumulator(7, 1e-3));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, MetricsAccumulator(4, 0.0));
+}
+
+QTEST_APPLESS_MAIN(TestMetrics)
+#include "tst_metrics.moc"
