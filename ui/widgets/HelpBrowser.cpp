@@ -5,7 +5,11 @@
 #include <QListWidget>
 #include <QSplitter>
 #include <QStyle>
+#include <QTextBlock>
 #include <QTextBrowser>
+#include <QTextCursor>
+#include <QTextFrame>
+#include <QTextTable>
 #include <QTextStream>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -31,6 +35,36 @@ QString pageOf(const QUrl& url)
     QString name = url.fileName();
     if (name.endsWith(QLatin1String(".md"))) name.chop(3);
     return name;
+}
+
+// The Markdown importer leaves code blocks (our equations) and tables unstyled; a tinted
+// background sets the equations apart, and collapsed thin borders make the tables readable.
+void polish(QTextDocument* doc)
+{
+    doc->setUndoRedoEnabled(false);
+    QTextCursor cursor(doc);
+    cursor.beginEditBlock();
+    for (QTextBlock b = doc->begin(); b.isValid(); b = b.next()) {
+        QTextBlockFormat f = b.blockFormat();
+        if (!f.hasProperty(QTextFormat::BlockCodeFence) && !f.hasProperty(QTextFormat::BlockCodeLanguage)) continue;
+        f.setBackground(QColor(0xf1, 0xf3, 0xf5));
+        f.setLeftMargin(8);
+        QTextCursor c(b);
+        c.setBlockFormat(f);
+    }
+    for (QTextFrame* frame : doc->rootFrame()->childFrames()) {
+        auto* table = qobject_cast<QTextTable*>(frame);
+        if (!table) continue;
+        QTextTableFormat tf = table->format();
+        tf.setBorderCollapse(false);
+        tf.setBorderStyle(QTextFrameFormat::BorderStyle_Solid);
+        tf.setBorder(0.6);
+        tf.setBorderBrush(QColor(0xce, 0xd4, 0xda));
+        tf.setCellPadding(5);
+        tf.setCellSpacing(0);
+        table->setFormat(tf);
+    }
+    cursor.endEditBlock();
 }
 
 QToolButton* toolButton(QWidget* parent, QStyle::StandardPixmap icon, const QString& text, const QString& tip)
@@ -72,6 +106,7 @@ HelpBrowser::HelpBrowser(QWidget* parent) : QWidget(parent)
         auto* item = new QListWidgetItem(titleOf(page), contents_);
         item->setData(Qt::UserRole, page);
     }
+    contents_->setStyleSheet(QStringLiteral("QListWidget::item { padding: 5px 4px; }"));
     contents_->setMinimumWidth(150);
     contents_->setMaximumWidth(260);
 
@@ -142,6 +177,7 @@ void HelpBrowser::onSourceChanged(const QUrl& url)
 {
     const QString page = pageOf(url);
     title_ = titleOf(page);
+    polish(browser_->document());
     // Keep the contents list in step with link clicks and back/forward, without re-navigating.
     const QSignalBlocker block(contents_);
     for (int i = 0; i < contents_->count(); ++i)
