@@ -102,7 +102,7 @@ public:
     [[nodiscard]] const BridgeStatus& status() const { return status_; }
 
 signals:
-    /// The worker applied edits; params are what the simulator now holds (queued, per drain).
+    /// The worker applied edits; params are what the simulator now holds (one per lane per report batch).
     void paramsApplied(int lane, const hsmc::core::ControllerParams& params);
     /// An edit took effect at simulated time t (for a mark on the time axis).
     void editApplied(double t, const QString& what);
@@ -133,7 +133,7 @@ template <typename Sink>
 std::size_t SimulationBridge::drain(Sink&& sink)
 {
     return drainInto([](void* ctx, const SamplePair& p) { (*static_cast<std::remove_reference_t<Sink>*>(ctx))(p); },
-                     &sink);
+                     const_cast<void*>(static_cast<const void*>(&sink)));
 }
 
 }  // namespace hsmc::ui

@@ -3,3 +3,9 @@
 include(HsmcTesting)
 hsmc_add_test(realtimepacer SOURCES tst_realtimepacer.cpp LIBS hsmc_bridge LABELS bridge)
 hsmc_add_test(simulationbridge SOURCES tst_simulationbridge.cpp LIBS hsmc_bridge LABELS bridge threads TIMEOUT 120)
+if(HSMC_SANITIZE STREQUAL "thread")
+  foreach(t realtimepacer simulationbridge)
+    set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT
+                 "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1 suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
+  endforeach()
+endif()
