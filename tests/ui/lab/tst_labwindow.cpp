@@ -18,6 +18,7 @@
 
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
+#include <qwt_text.h>
 
 using namespace hsmc;
 using hsmc::ui::LabWindow;
