@@ -185,12 +185,16 @@ void FuzzyEditor::buildSwitchingPlot()
     satCurve_->setPen(palette::reference(), 2.0, Qt::DashLine);
     satCurve_->setRenderHint(QwtPlotItem::RenderAntialiased, true);
     satCurve_->setZ(25);  // above the grid, under the live curve
+    satCurve_->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
     satCurve_->attach(switchPlot_);
 
     switchCurve_ = new QwtPlotCurve(tr("η(Sₙ)·sgn(Sₙ) (these sets)"));
-    switchCurve_->setPen(palette::hrfsmc(), 3.0);
+    // Round joins: the curve is a polyline of many short segments, and miter joins on a thick
+    // antialiased pen leave a beaded edge.
+    switchCurve_->setPen(QPen(palette::hrfsmc(), 3.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     switchCurve_->setRenderHint(QwtPlotItem::RenderAntialiased, true);
     switchCurve_->setZ(30);
+    switchCurve_->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
     switchCurve_->attach(switchPlot_);
 
     liveLine_ = new QwtPlotMarker;
