@@ -17,7 +17,10 @@ template <typename Params>
 void applyOverrides(Params& p, std::string_view plant, const std::map<std::string, double>& overrides,
                     const std::vector<std::pair<std::string, double Params::*>>& fields)
 {
-    for (const auto& [name, value] : overrides) {
+    for (const auto& entry : overrides) {
+        // Not a structured binding: clang 14 cannot capture one in a lambda.
+        const std::string& name = entry.first;
+        const double value = entry.second;
         auto it = std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return f.first == name; });
         if (it == fields.end())
             throw std::invalid_argument("unknown parameter '" + name + "' for plant " + std::string(plant));
