@@ -14,11 +14,12 @@ namespace hsmc::ui {
 
 namespace {
 // World windows, in units of the plant's reach R, that the layout fits into the widget.
-// Pendubot: room for a full swing in every direction plus a band at the top for the title.
-constexpr double kPendubotXSpan = 2.4, kPendubotYMin = -1.12, kPendubotYMax = 1.38;
+// Pendubot: room for a full swing in every direction. (The labels get their own band above
+// the world window, so they never hide a link.)
+constexpr double kPendubotXSpan = 2.4, kPendubotYMin = -1.12, kPendubotYMax = 1.12;
 // Cart: rods above the cart, the track, its ticks and labels below; the width is whatever the
 // widget's aspect gives (at least kCartMinXSpan), since the camera follows the cart anyway.
-constexpr double kCartYMin = -0.66, kCartYMax = 1.34, kCartMinXSpan = 2.6;
+constexpr double kCartYMin = -0.66, kCartYMax = 1.12, kCartMinXSpan = 2.6;
 // Cart body and wheels (R units): sized to look like a cart, not to any physical parameter.
 constexpr double kCartW = 0.6, kCartH = 0.2, kWheelR = 0.065;
 
@@ -106,21 +107,6 @@ void PlantView::resizeEvent(QResizeEvent* event)
 void PlantView::updateLayout()
 {
     const double w = std::max(1, width()), h = std::max(1, height());
-    const double R = reach_;
-    double yMin = kPendubotYMin, yMax = kPendubotYMax;
-    if (onCart_) {
-        yMin = kCartYMin;
-        yMax = kCartYMax;
-        ppm_ = std::min(h / ((yMax - yMin) * R), w / (kCartMinXSpan * R));
-    } else {
-        ppm_ = std::min(h / ((yMax - yMin) * R), w / (kPendubotXSpan * R));
-    }
-    // Centre the world window vertically; x = camX_ sits at the horizontal centre.
-    originPx_ = QPointF(w / 2.0, h / 2.0 + 0.5 * (yMin + yMax) * R * ppm_);
-    // Thick enough to read from the back of a lecture hall, thin enough for a small dock.
-    // (The Pendubot's links are short against its swing room, so they get a larger share.)
-    linkWidth_ = std::clamp((onCart_ ? 0.055 : 0.07) * R * ppm_, 3.0, 28.0);
-
     const double base = std::min(w, h);
     titleFont_ = font();
     titleFont_.setPixelSize(int(std::clamp(base * 0.085, 11.0, 40.0)));
@@ -129,7 +115,28 @@ void PlantView::updateLayout()
     valueFont_.setPixelSize(int(std::clamp(base * 0.058, 9.0, 28.0)));
     tickFont_ = font();
     tickFont_.setPixelSize(int(std::clamp(base * 0.042, 8.0, 20.0)));
+
+    // The label band (title, effort, time) sits above the world window, so a link never hides
+    // behind a label; the world window gets the rest of the height.
+    const double band = labelBandHeight();
+    const double R = reach_;
+    const double yMin = onCart_ ? kCartYMin : kPendubotYMin, yMax = onCart_ ? kCartYMax : kPendubotYMax;
+    const double xSpan = onCart_ ? kCartMinXSpan : kPendubotXSpan;
+    const double hWorld = std::max(1.0, h - band);
+    ppm_ = std::min(hWorld / ((yMax - yMin) * R), w / (xSpan * R));
+    // Centre the world window in the space below the band; x = camX_ sits at the horizontal centre.
+    originPx_ = QPointF(w / 2.0, band + hWorld / 2.0 + 0.5 * (yMin + yMax) * R * ppm_);
+    // Thick enough to read from the back of a lecture hall, thin enough for a small dock.
+    // (The Pendubot's links are short against its swing room, so they get a larger share.)
+    linkWidth_ = std::clamp((onCart_ ? 0.055 : 0.07) * R * ppm_, 3.0, 28.0);
     followCart();
+}
+
+double PlantView::labelBandHeight() const
+{
+    const QFontMetricsF tfm(titleFont_), vfm(valueFont_);
+    const double m = std::max(4.0, valueFont_.pixelSize() * 0.5);
+    return m + tfm.ascent() + tfm.descent() + vfm.ascent() + vfm.descent() + 4.0;
 }
 
 void PlantView::followCart()

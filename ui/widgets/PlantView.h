@@ -57,6 +57,7 @@ protected:
 
 private:
     void updateLayout();   // scale, origin and fonts from the widget size
+    [[nodiscard]] double labelBandHeight() const;  // px above the drawing for the labels
     void followCart();     // moves the camera so the cart stays in view
     void drawTrack(QPainter& p) const;
     void drawCart(QPainter& p, const core::PlantPose& pose) const;
