@@ -131,6 +131,9 @@ void TestTraceExport::readsBackBitForBit_data()
 
     QTest::newRow("pendubot, random doubles") << pendubot << randomSamples(200, 2, 7) << randomSamples(200, 2, 8);
     QTest::newRow("cart, random doubles") << cart << randomSamples(200, 3, 9) << randomSamples(200, 3, 10);
+    // About 3 MB of text: the writer hands it to the file in several blocks.
+    QTest::newRow("cart, random doubles, several write blocks")
+        << cart << randomSamples(4000, 3, 11) << randomSamples(4000, 3, 12);
     QTest::newRow("no samples") << pendubot << std::vector<Sample>{} << std::vector<Sample>{};
 }
 
