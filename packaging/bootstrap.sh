@@ -25,6 +25,7 @@ qwt_tarball="qwt_${qwt_version}.orig.tar.bz2"
 qwt_sha256=dcb085896c28aaec5518cbc08c0ee2b4e60ada7ac929d82639f6189851a6129a
 qwt_prefix="$cache/qwt-${qwt_version}-qt6"
 build_type=${HSMC_BUILD_TYPE:-Release}
+build_targets=()   # empty: everything
 
 say() { printf '[bootstrap] %s\n' "$*"; }
 die() { printf '[bootstrap] error: %s\n' "$*" >&2; exit 1; }
@@ -142,7 +143,7 @@ configure_and_build() {
     cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "${hint[@]}" "$@"
     printf '%s' "$want" > "$build_dir/.bootstrap-config"
   fi
-  cmake --build "$build_dir" -j"$(nproc)"
+  cmake --build "$build_dir" -j"$(nproc)" ${build_targets[@]:+--target "${build_targets[@]}"}
 }
 
 # A display for the GUI: the user's own, or a virtual one.
@@ -181,6 +182,7 @@ run_fuzz() {
   packages+=(clang libclang-rt-14-dev)
   install_missing
   build_dir="$root/build-fuzz"
+  build_targets=(fuzz_parselist fuzz_csv fuzz_preset)
   CC=clang CXX=clang++ build_type=RelWithDebInfo configure_and_build -DHSMC_SANITIZE=address -DHSMC_BUILD_FUZZ=ON \
     -DHSMC_BUILD_GUI=OFF -DHSMC_BUILD_BENCH=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
   local t status=0 findings="$build_dir/fuzz-findings"

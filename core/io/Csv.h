@@ -15,7 +15,7 @@ namespace hsmc::core {
 
 class CsvWriter {
 public:
-    /// n = subsystems; extraColumns are names appended after the standard ones (values per row).
+    /// n = subsystems; leadingColumns are text columns written before the standard ones (e.g. "controller").
     explicit CsvWriter(std::ostream& out, int n, std::vector<std::string> leadingColumns = {});
     void writeHeader();
     /// One row; leading holds one text per leading column (e.g. the controller's name).

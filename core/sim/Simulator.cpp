@@ -4,10 +4,14 @@
 
 // GCC 12 warns of maybe-uninitialised members inside odeint's Cash–Karp stepper copy; they are
 // written before they are read (odeint's own resizer), so silence it for this header only.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <boost/numeric/odeint.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 #include <cmath>
 #include <stdexcept>
@@ -22,7 +26,8 @@ std::optional<std::string> validate(const SimulationConfig& c)
     if (c.ts > 1.0) return std::string("the sample period Ts must be at most 1 s");
     if (c.substeps < 1 || c.substeps > 10000) return std::string("substeps must be between 1 and 10000");
     if (!std::isfinite(c.amplitude) || c.amplitude < 0.0) return std::string("the disturbance amplitude must be ≥ 0");
-    if (!(c.absTol > 0.0) || !(c.relTol > 0.0)) return std::string("integrator tolerances must be > 0");
+    if (!std::isfinite(c.absTol) || !std::isfinite(c.relTol) || !(c.absTol > 0.0) || !(c.relTol > 0.0))
+        return std::string("integrator tolerances must be finite numbers > 0");
     if (!std::isfinite(c.divergenceLimit) || c.divergenceLimit <= 0.0)
         return std::string("the divergence limit must be > 0");
     return std::nullopt;
