@@ -324,7 +324,6 @@ void LabWindow::buildDocks()
     scroll->setWidget(params_);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     auto* paramDock = new QDockWidget(tr("Parameters"), this);
     paramDock->setObjectName(QStringLiteral("parametersDock"));
     paramDock->setWidget(scroll);
@@ -342,7 +341,13 @@ void LabWindow::buildDocks()
     fuzzy_->setObjectName(QStringLiteral("fuzzyEditor"));
     auto* fuzzyDock = new QDockWidget(tr("Fuzzy gain η(Sₙ)"), this);
     fuzzyDock->setObjectName(QStringLiteral("fuzzyDock"));
-    fuzzyDock->setWidget(fuzzy_);
+    // In a scroll area: the editor's own minimum width must not widen the whole left dock area.
+    auto* fuzzyScroll = new QScrollArea;
+    fuzzyScroll->setWidget(fuzzy_);
+    fuzzyScroll->setWidgetResizable(true);
+    fuzzyScroll->setFrameShape(QFrame::NoFrame);
+    fuzzyScroll->setMinimumWidth(260);
+    fuzzyDock->setWidget(fuzzyScroll);
     addDockWidget(Qt::LeftDockWidgetArea, fuzzyDock);
     tabifyDockWidget(paramDock, fuzzyDock);
     paramDock->raise();
@@ -371,9 +376,13 @@ void LabWindow::buildDocks()
     metricsDock->setObjectName(QStringLiteral("metricsDock"));
     metricsDock->setWidget(metrics_);
     addDockWidget(Qt::RightDockWidgetArea, metricsDock);
-    resizeDocks({paramDock}, {330}, Qt::Horizontal);
-    resizeDocks({animDock}, {400}, Qt::Horizontal);
-    resizeDocks({animDock, metricsDock}, {260, 240}, Qt::Vertical);
+    scroll->setMinimumWidth(260);
+    // Dock sizes only stick once the window has its geometry: apply them after the first show.
+    QTimer::singleShot(0, this, [this, paramDock, animDock, metricsDock] {
+        const int w = width();
+        resizeDocks({paramDock, animDock}, {std::clamp(w * 2 / 9, 300, 400), std::clamp(w / 4, 300, 520)}, Qt::Horizontal);
+        resizeDocks({animDock, metricsDock}, {height() * 50 / 100, height() * 35 / 100}, Qt::Vertical);
+    });
 }
 
 void LabWindow::buildStatusBar()

@@ -169,12 +169,14 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
         auto* l = new QLabel(tr("Mismatch term"), law);
         mismatchBox_ = new QComboBox(law);
         mismatchBox_->setObjectName(QStringLiteral("mismatchBox"));
-        mismatchBox_->addItem(tr("sgn — Lyapunov-consistent (default)"));
-        mismatchBox_->addItem(tr("sat — smoothed in |Sₙ| < S_scale"));
-        mismatchBox_->addItem(tr("none — as in the paper's figures"));
+        mismatchBox_->addItem(tr("sgn (default)"));
+        mismatchBox_->addItem(tr("sat (smoothed)"));
+        mismatchBox_->addItem(tr("none (paper's figures)"));
         const QString tip = tr("How the lumped bound D enters the law (SPEC §3). With sgn both controllers keep a "
                                "residual square wave in u of about D/|Σαᵢbᵢ|; sat or none remove it, which is what "
-                               "the paper's HRFSMC figures show.");
+                               "the paper's HRFSMC figures show.\n"
+                               "sgn: −D·sgn(Sₙ), Lyapunov-consistent (default). sat: −D·sat(Sₙ/S_scale). "
+                               "none: dropped, as in the paper's figures.");
         l->setToolTip(tip);
         mismatchBox_->setToolTip(tip);
         grid->addWidget(l, row, 0);
@@ -200,9 +202,10 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
     auto* run = group(tr("Disturbance and sampling"), body_);
     {
         auto* grid = static_cast<QGridLayout*>(run->layout());
-        disturbanceBox_ = new QCheckBox(tr("Random mismatch dᵢ = A·(2r − 1), new every sample"), run);
+        disturbanceBox_ = new QCheckBox(tr("Disturbance dᵢ = A·(2r − 1)"), run);
         disturbanceBox_->setObjectName(QStringLiteral("disturbanceBox"));
-        disturbanceBox_->setToolTip(tr("Both controllers see the same sequence (same seed): the comparison is fair."));
+        disturbanceBox_->setToolTip(tr("A random mismatch dᵢ = A·(2r − 1), r uniform in [0, 1), drawn anew every sample. Both controllers "
+                                        "see the same sequence (same seed): the comparison is fair."));
         grid->addWidget(disturbanceBox_, 0, 0, 1, 3);
         connect(disturbanceBox_, &QCheckBox::toggled, this, [this](bool on) {
             core::SimulationConfig c = scenario_.sim;

@@ -26,7 +26,7 @@ ParameterSlider::ParameterSlider(const QString& name, const Range& range, const 
     slider_->setObjectName(objectName() + QStringLiteral("_slider"));
     slider_->setRange(0, kSteps);
     slider_->setPageStep(kSteps / 20);
-    slider_->setMinimumWidth(80);
+    slider_->setMinimumWidth(60);
     spin_ = new QDoubleSpinBox(this);
     spin_->setObjectName(objectName() + QStringLiteral("_spin"));
     spin_->setDecimals(range.decimals);
@@ -37,7 +37,7 @@ ParameterSlider::ParameterSlider(const QString& name, const Range& range, const 
     spin_->setKeyboardTracking(false);  // apply on Enter / focus out, not on every typed digit
     spin_->setAccelerated(true);
     if (!unit.isEmpty()) spin_->setSuffix(QStringLiteral(" ") + unit);
-    spin_->setMinimumWidth(96);
+    spin_->setMinimumWidth(88);
     lay->addWidget(slider_, 1);
     lay->addWidget(spin_);
     setToolTip(tooltip);

@@ -93,10 +93,12 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent)
     grid_ = new QGridLayout(this);
     grid_->setContentsMargins(4, 2, 4, 2);
     grid_->setHorizontalSpacing(6);
-    grid_->setVerticalSpacing(0);
+    grid_->setVerticalSpacing(3);
     for (int c = 0; c < 2; ++c) {
         header_[c] = new QLabel(this);
         header_[c]->setAlignment(Qt::AlignCenter);
+        header_[c]->setMinimumWidth(60);
+        header_[c]->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
         grid_->addWidget(header_[c], 0, c);
     }
     updateHeaders();
@@ -119,8 +121,10 @@ void PlotPanel::updateHeaders()
         header_[0]->setStyleSheet(css(palette().windowText().color()));
         header_[1]->hide();
     } else {
-        header_[0]->setText(QStringLiteral("HRSMC — constant switching gain η"));
-        header_[1]->setText(QStringLiteral("HRFSMC — fuzzy switching gain η(Sₙ)"));
+        header_[0]->setText(QStringLiteral("HRSMC · constant η"));
+        header_[0]->setToolTip(tr("Hierarchical robust sliding mode control: constant switching gain η"));
+        header_[1]->setText(QStringLiteral("HRFSMC · fuzzy η(Sₙ)"));
+        header_[1]->setToolTip(tr("Hierarchical robust fuzzy sliding mode control: switching gain η(Sₙ) from the fuzzy block"));
         header_[0]->setStyleSheet(css(kHrsmcColour));
         header_[1]->setStyleSheet(css(kHrfsmcColour));
         header_[1]->show();
@@ -134,7 +138,9 @@ QwtPlot* PlotPanel::makePlot(int row, int column, const QString& yTitle, const Q
     plot->setAutoReplot(false);
     plot->setCanvasBackground(Qt::white);
     plot->plotLayout()->setAlignCanvasToScales(true);
-    plot->setMinimumHeight(90);
+    // An explicit minimum overrides Qwt's (which wants ~470 px for the tick labels): the grid must
+    // fit a 1366-px laptop beside the docks.
+    plot->setMinimumSize(150, 90);
     auto* canvas = qobject_cast<QwtPlotCanvas*>(plot->canvas());
     if (canvas) {
         canvas->setFrameStyle(QFrame::Box | QFrame::Plain);
@@ -249,7 +255,7 @@ void PlotPanel::setPlant(std::shared_ptr<const core::Plant> plant, double ts)
     for (int i = 1; i < n; ++i)
         if (QString::fromStdString(plant_->stateUnit(2 * i + 1)) != rateUnit) rateUnit = QStringLiteral("SI");
     surf.yTitle = QStringLiteral("s, Sₙ (%1)").arg(rateUnit);
-    surf.caption = tr("sliding surfaces sᵢ = cᵢx₂ᵢ₋₁ + x₂ᵢ and Sₙ");
+    surf.caption = tr("sliding surfaces");
     specs.push_back(surf);
 
     rows_.resize(specs.size());
