@@ -1,15 +1,18 @@
 // hsmc-lab: the interactive laboratory. A thin main: parse the command line, build the window.
-//   hsmc-lab [--preset FILE] [--run] [--rate R]
+//   hsmc-lab [--preset FILE | --plant ID] [--run] [--rate R] [--presentation]
 #include "LabWindow.h"
 
 #ifdef HSMC_HAVE_PRESETS
 #include "io/Preset.h"
 #endif
 
+#include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QIcon>
 #include <QTextStream>
+
+#include <exception>
 
 int main(int argc, char** argv)
 {
@@ -32,6 +35,13 @@ int main(int argc, char** argv)
     const QCommandLineOption rateOpt(QStringLiteral("rate"),
                                      QStringLiteral("Simulation rate: 0.1 … 10 × real time, 0 = as fast as possible."),
                                      QStringLiteral("R"), QStringLiteral("1"));
+    const QCommandLineOption plantOpt(QStringLiteral("plant"),
+                                      QStringLiteral("Start on the paper case of a plant: pendubot or cart-double-pendulum."),
+                                      QStringLiteral("ID"));
+    const QCommandLineOption presentationOpt(QStringLiteral("presentation"),
+                                             QStringLiteral("Start in presentation mode (large fonts, thick lines)."));
+    cli.addOption(plantOpt);
+    cli.addOption(presentationOpt);
     cli.addOption(presetOpt);
     cli.addOption(runOpt);
     cli.addOption(rateOpt);
@@ -60,8 +70,18 @@ int main(int argc, char** argv)
         return 2;
     }
 
+    if (cli.isSet(plantOpt)) {
+        try {
+            scenario = hsmc::core::Scenario::paper(cli.value(plantOpt).toStdString());
+        } catch (const std::exception& e) {
+            QTextStream(stderr) << "hsmc-lab: --plant: " << e.what() << "\n";
+            return 2;
+        }
+    }
+
     hsmc::ui::LabWindow window(scenario);
     window.setRate(rate);
+    if (cli.isSet(presentationOpt)) window.action(QStringLiteral("actionPresentation"))->setChecked(true);
     window.show();
     if (cli.isSet(runOpt)) window.run();
     return QApplication::exec();
