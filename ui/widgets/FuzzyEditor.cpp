@@ -20,6 +20,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMouseEvent>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -29,7 +30,7 @@ namespace hsmc::ui {
 
 namespace {
 constexpr double kAxisZ = 1.3;       // the membership plot spans ±1.3 in z (a margin past ±1)
-constexpr int kCurveSamples = 520;   // switching-curve resolution over the S_n range
+constexpr int kCurveSamples = 208;   // switching-curve resolution (the kinks are added exactly)
 constexpr double kGrabPx = 14.0;     // how close (px) a press must be to a handle to grab it
 QString defaultHint() { return QObject::tr("Drag a ◆ sideways to move that set's peak; the curve on the right follows."); }
 
@@ -236,9 +237,43 @@ void FuzzyEditor::setLiveSurface(double Sn)
 {
     if (!std::isfinite(Sn)) return;
     liveSn_ = Sn;
+    // Called every frame while a run is on: when hidden (a tab behind the parameters) only
+    // remember the value; when shown, one deferred replot per event-loop pass at most.
+    if (!isVisible()) {
+        liveDirty_ = true;
+        return;
+    }
+    // In steady state S_n chatters within a pixel: skip the replot when nothing would move.
+    const double lo = zLo_ * sScale_, hi = zHi_ * sScale_;
+    const double shown = std::clamp(Sn, lo, hi);
+    const QPoint px(qRound(switchPlot_->canvasMap(QwtPlot::xBottom).transform(shown)),
+                    qRound(switchPlot_->canvasMap(QwtPlot::yLeft)
+                               .transform(core::FuzzyGain::eta(f_, sScale_, Sn) * core::sgn(Sn))));
+    if (px == lastLivePx_) return;
+    lastLivePx_ = px;
     refreshLiveMarker();
-    memberPlot_->replot();
-    switchPlot_->replot();
+    scheduleLiveReplot();
+}
+
+void FuzzyEditor::scheduleLiveReplot()
+{
+    if (replotPending_) return;
+    replotPending_ = true;
+    QTimer::singleShot(0, this, [this] {
+        replotPending_ = false;
+        memberPlot_->replot();
+        switchPlot_->replot();
+    });
+}
+
+void FuzzyEditor::showEvent(QShowEvent* event)
+{
+    QWidget::showEvent(event);
+    if (liveDirty_) {
+        liveDirty_ = false;
+        refreshLiveMarker();
+        scheduleLiveReplot();
+    }
 }
 
 
@@ -308,6 +343,7 @@ void FuzzyEditor::refreshSwitching()
     switchPlot_->setAxisScale(QwtPlot::xBottom, lo, hi);
     switchPlot_->setAxisScale(QwtPlot::yLeft, -yMax, yMax);
     switchPlot_->setTitle(plotTitle(tr("Switching term, k₁ = %1").arg(f_.k1, 0, 'g', 4)));
+    lastLivePx_ = QPoint(-1, -1);  // the axes may have moved: the next live update must draw
     refreshLiveMarker();
 }
 

@@ -11,6 +11,7 @@
 // Every change redraws the curve at once; paramsEdited is emitted for user edits only.
 #include "control/ControllerParams.h"
 
+#include <QPoint>
 #include <QPointF>
 #include <QPolygonF>
 #include <QWidget>
@@ -58,6 +59,7 @@ signals:
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
+    void showEvent(QShowEvent* event) override;
 
 private:
     void buildMembershipPlot();
@@ -65,6 +67,7 @@ private:
     void refreshMemberships();
     void refreshSwitching();
     void refreshLiveMarker();
+    void scheduleLiveReplot();
     void refreshHandles();
     void syncCentreBoxes();
     [[nodiscard]] int handleAt(QPointF canvasPos) const;
@@ -82,6 +85,9 @@ private:
     bool updating_ = false;  // true while setParams writes the spin boxes: no signal
     int dragIndex_ = -1;
     bool blocked_ = false;
+    bool replotPending_ = false;  // a deferred live-marker replot is queued
+    bool liveDirty_ = false;      // S_n changed while hidden
+    QPoint lastLivePx_{-1, -1};   // where the live marker was last drawn (canvas px)
 
     QwtPlot* memberPlot_ = nullptr;
     QwtPlot* switchPlot_ = nullptr;
