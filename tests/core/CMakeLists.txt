@@ -16,8 +16,5 @@ set(hsmc_core_tests
   parselist              # io/ParseList
 )
 foreach(name IN LISTS hsmc_core_tests)
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tst_${name}.cpp)
-    continue()
-  endif()
-  hsmc_add_test(${name} SOURCES tst_${name}.cpp LIBS hsmc_core LABELS core TIMEOUT 120)
+  hsmc_add_test(${name} SOURCES tst_${name}.cpp CoreTestTypes.h LIBS hsmc_core LABELS core TIMEOUT 120)
 endforeach()
