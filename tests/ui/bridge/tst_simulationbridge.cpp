@@ -304,6 +304,26 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(b.status().dropped, std::uint64_t{0}, kLongWaitMs);
     }
 
+    void reportsRateAndRealTimeFactor()
+    {
+        SimulationBridge b;
+        QVERIFY(b.load(Scenario::paper("pendubot")));
+        QSignalSpy status(&b, &SimulationBridge::statusChanged);
+        b.setRate(50.0);  // clamped to 10x
+        QTRY_COMPARE_WITH_TIMEOUT(b.status().rate, 10.0, kLongWaitMs);
+        b.setRate(3.0);
+        b.run();
+        // The meter needs one full ~0.5 s window of wall time; only its sign is asserted here
+        // (its accuracy is RealtimePacer's test, with a fake clock).
+        QTRY_VERIFY_WITH_TIMEOUT((b.drain([](const SamplePair&) {}), b.status().realTimeFactor > 0.0), kLongWaitMs);
+        QCOMPARE(b.status().rate, 3.0);
+        QVERIFY(b.status().running);
+        QVERIFY(status.count() >= 2);  // run, then the periodic reports
+        b.pause();
+        QTRY_VERIFY_WITH_TIMEOUT(!b.status().running, kLongWaitMs);
+        QCOMPARE(b.status().realTimeFactor, 0.0);  // paused: nothing is being simulated
+    }
+
     void matchesDirectSimulator_data()
     {
         QTest::addColumn<QString>("plant");
