@@ -8,3 +8,9 @@ elseif(HSMC_SANITIZE STREQUAL "thread")
 elseif(NOT HSMC_SANITIZE STREQUAL "")
   message(FATAL_ERROR "HSMC_SANITIZE must be empty, 'address' or 'thread' (got '${HSMC_SANITIZE}')")
 endif()
+
+# Fuzz builds: coverage instrumentation on all of our code, so libFuzzer sees inside the core and
+# the preset loader, not only the fuzz entry points (which add -fsanitize=fuzzer to link).
+if(HSMC_BUILD_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
