@@ -153,8 +153,7 @@ void LabWindow::buildActions()
     auto step = [this](int dir) {
         int i = rateBox_->currentIndex();
         const int last = static_cast<int>(std::size(kRates)) - 2;  // the last real-time rate
-        if (i > last) i = dir < 0 ? last : last;
-        else i = std::clamp(i + dir, 0, last);
+        i = i > last ? last : std::clamp(i + dir, 0, last);  // from "as fast as possible": 10×
         rateBox_->setCurrentIndex(i);
     };
     connect(fasterAct_, &QAction::triggered, this, [step] { step(+1); });
@@ -312,6 +311,7 @@ void LabWindow::buildToolBar()
     bar->addWidget(windowBox_);
     bar->addSeparator();
     bar->addAction(overlayAct_);
+    bar->addAction(action(QStringLiteral("actionFuzzyEditor")));
     bar->addAction(resetZoomAct_);
     bar->addAction(presentationAct_);
 }
@@ -337,20 +337,26 @@ void LabWindow::buildDocks()
     });
     connect(params_, &ParameterPanel::simulationEdited, this, &LabWindow::onSimulationEdited);
 
+    // The fuzzy editor wants the full width (memberships beside the switching curve): a bottom
+    // dock, shown with F (View menu, toolbar); in a scroll area so it never forces the window wider.
     fuzzy_ = new FuzzyEditor;
     fuzzy_->setObjectName(QStringLiteral("fuzzyEditor"));
-    auto* fuzzyDock = new QDockWidget(tr("Fuzzy gain η(Sₙ)"), this);
-    fuzzyDock->setObjectName(QStringLiteral("fuzzyDock"));
-    // In a scroll area: the editor's own minimum width must not widen the whole left dock area.
     auto* fuzzyScroll = new QScrollArea;
     fuzzyScroll->setWidget(fuzzy_);
     fuzzyScroll->setWidgetResizable(true);
     fuzzyScroll->setFrameShape(QFrame::NoFrame);
-    fuzzyScroll->setMinimumWidth(260);
+    fuzzyScroll->setMinimumSize(260, 220);
+    auto* fuzzyDock = new QDockWidget(tr("Fuzzy gain η(Sₙ) of HRFSMC — drag a ◆ to move a set"), this);
+    fuzzyDock->setObjectName(QStringLiteral("fuzzyDock"));
     fuzzyDock->setWidget(fuzzyScroll);
-    addDockWidget(Qt::LeftDockWidgetArea, fuzzyDock);
-    tabifyDockWidget(paramDock, fuzzyDock);
-    paramDock->raise();
+    addDockWidget(Qt::BottomDockWidgetArea, fuzzyDock);
+    fuzzyDock->hide();
+    QAction* fuzzyAct = fuzzyDock->toggleViewAction();
+    fuzzyAct->setObjectName(QStringLiteral("actionFuzzyEditor"));
+    fuzzyAct->setText(tr("&Fuzzy editor"));
+    fuzzyAct->setShortcut(QKeySequence(Qt::Key_F));
+    fuzzyAct->setToolTip(tr("Show the fuzzy block: memberships, output centres and the switching curve (F)"));
+    addAction(fuzzyAct);
     connect(fuzzy_, &FuzzyEditor::paramsEdited, this, &LabWindow::onFuzzyEdited);
 
     // Right: the two animations side by side, the metrics below.
@@ -382,6 +388,7 @@ void LabWindow::buildDocks()
         const int w = width();
         resizeDocks({paramDock, animDock}, {std::clamp(w * 2 / 9, 300, 400), std::clamp(w / 4, 300, 520)}, Qt::Horizontal);
         resizeDocks({animDock, metricsDock}, {height() * 50 / 100, height() * 35 / 100}, Qt::Vertical);
+        resizeDocks({findChild<QDockWidget*>(QStringLiteral("fuzzyDock"))}, {height() * 36 / 100}, Qt::Vertical);
     });
 }
 

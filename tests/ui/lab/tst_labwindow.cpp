@@ -10,6 +10,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QPointer>
@@ -50,7 +51,8 @@ private slots:
         QVERIFY(!w.parameters()->control(QStringLiteral("c3")));  // n = 2
         // Every action that does something has a shortcut, shown in its menu.
         for (const char* name : {"actionRun", "actionStep", "actionReset", "actionOverlay", "actionResetZoom",
-                                 "actionPresentation", "actionDuration", "actionFaster", "actionSlower"}) {
+                                 "actionPresentation", "actionDuration", "actionFaster", "actionSlower",
+                                 "actionFuzzyEditor"}) {
             QAction* a = w.action(QString::fromLatin1(name));
             QVERIFY2(a, name);
             QVERIFY2(!a->shortcut().isEmpty(), name);
@@ -160,6 +162,11 @@ private slots:
         show(w);
         w.run();
         waitForSamples(w, 10);
+        auto* dock = w.findChild<QDockWidget*>(QStringLiteral("fuzzyDock"));
+        QVERIFY(dock && !dock->isVisible());  // hidden until asked for
+        QTest::keyClick(&w, Qt::Key_F);
+        QVERIFY(dock->isVisible());
+        QVERIFY(w.fuzzyEditor()->isVisible());
         core::FuzzyParams f = w.fuzzyEditor()->params();
         f.peaks[2] = -0.45;
         f.centres[0] = 0.8;
@@ -168,6 +175,10 @@ private slots:
         QCOMPARE(w.bridge()->appliedParams(1).fuzzy.centres[0], 0.8);
         // The live S_n marker follows the running HRFSMC.
         QTRY_VERIFY(w.fuzzyEditor()->liveSurface() != 0.0);
+        // HSMC_LAB_GRAB=DIR saves what this looks like (for eyeballing the layout; not an assertion).
+        if (qEnvironmentVariableIsSet("HSMC_LAB_GRAB")) {
+            w.grab().save(qEnvironmentVariable("HSMC_LAB_GRAB") + QStringLiteral("/lab-fuzzy.png"));
+        }
     }
 
     void resetClearsThePlots()
