@@ -29,12 +29,18 @@
 namespace hsmc::ui {
 
 namespace {
-constexpr double kAxisZ = 1.3;       // the membership plot spans ±1.3 in z (a margin past ±1)
-constexpr int kCurveSamples = 208;   // switching-curve resolution (the kinks are added exactly)
-constexpr double kGrabPx = 14.0;     // how close (px) a press must be to a handle to grab it
-QString defaultHint() { return QObject::tr("Drag a ◆ sideways to move that set's peak; the curve on the right follows."); }
+constexpr double kAxisZ = 1.3;      // the membership plot spans ±1.3 in z (a margin past ±1)
+constexpr int kCurveSamples = 208;  // switching-curve resolution (the kinks are added exactly)
+constexpr double kGrabPx = 14.0;    // how close (px) a press must be to a handle to grab it
+QString defaultHint()
+{
+    return QObject::tr("Drag a ◆ sideways to move that set's peak; the curve on the right follows.");
+}
 
-QString setName(int j) { return QString(QChar('A' + j)); }
+QString setName(int j)
+{
+    return QString(QChar('A' + j));
+}
 
 void stylePlot(QwtPlot* plot)
 {
@@ -207,8 +213,8 @@ void FuzzyEditor::buildSwitchingPlot()
     liveLine_->attach(switchPlot_);
 
     livePoint_ = new QwtPlotMarker;
-    livePoint_->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(palette::hrfsmc()), QPen(palette::ink(), 1.5),
-                                        QSize(13, 13)));
+    livePoint_->setSymbol(
+        new QwtSymbol(QwtSymbol::Ellipse, QBrush(palette::hrfsmc()), QPen(palette::ink(), 1.5), QSize(13, 13)));
     livePoint_->setRenderHint(QwtPlotItem::RenderAntialiased, true);
     livePoint_->setZ(16);
     livePoint_->attach(switchPlot_);
@@ -246,9 +252,10 @@ void FuzzyEditor::setLiveSurface(double Sn)
     // In steady state S_n chatters within a pixel: skip the replot when nothing would move.
     const double lo = zLo_ * sScale_, hi = zHi_ * sScale_;
     const double shown = std::clamp(Sn, lo, hi);
-    const QPoint px(qRound(switchPlot_->canvasMap(QwtPlot::xBottom).transform(shown)),
-                    qRound(switchPlot_->canvasMap(QwtPlot::yLeft)
-                               .transform(core::FuzzyGain::eta(f_, sScale_, Sn) * core::sgn(Sn))));
+    const QPoint px(
+        qRound(switchPlot_->canvasMap(QwtPlot::xBottom).transform(shown)),
+        qRound(
+            switchPlot_->canvasMap(QwtPlot::yLeft).transform(core::FuzzyGain::eta(f_, sScale_, Sn) * core::sgn(Sn))));
     if (px == lastLivePx_) return;
     lastLivePx_ = px;
     refreshLiveMarker();
@@ -275,7 +282,6 @@ void FuzzyEditor::showEvent(QShowEvent* event)
         scheduleLiveReplot();
     }
 }
-
 
 void FuzzyEditor::syncCentreBoxes()
 {
@@ -376,7 +382,10 @@ QPointF FuzzyEditor::peakHandlePosition(int j) const
     return {xm.transform(f_.peaks.at(j)), ym.transform(1.0)};
 }
 
-QString FuzzyEditor::hintText() const { return hint_->text(); }
+QString FuzzyEditor::hintText() const
+{
+    return hint_->text();
+}
 
 int FuzzyEditor::handleAt(QPointF pos) const
 {
@@ -398,7 +407,8 @@ void FuzzyEditor::setBlocked(bool blocked, int neighbour)
 {
     blocked_ = blocked;
     if (blocked && dragIndex_ >= 0) {
-        const QString who = neighbour >= 0 ? tr("its neighbour %1").arg(setName(neighbour)) : tr("the edge of the plot");
+        const QString who =
+            neighbour >= 0 ? tr("its neighbour %1").arg(setName(neighbour)) : tr("the edge of the plot");
         hint_->setText(tr("<span style='color:%1'><b>%2 stops at %3</b> — the sets must stay in order A…G.</span>")
                            .arg(palette::warning().name(), setName(dragIndex_), who));
     } else if (dragIndex_ >= 0) {
@@ -419,7 +429,7 @@ void FuzzyEditor::dragTo(double canvasX)
     const double hi = j < last ? f_.peaks[j + 1] - kMinPeakGap : zMax();
     double v = std::round(wanted * 1000.0) / 1000.0;  // tidy numbers in presets and tooltips
     v = std::clamp(v, lo, hi);
-    const bool hitLow = wanted < lo, hitHigh = wanted > hi;
+    const bool hitLow = wanted<lo, hitHigh = wanted> hi;
     const int neighbour = hitLow ? (j > 0 ? j - 1 : -1) : (hitHigh ? (j < last ? j + 1 : -1) : -1);
     const bool changed = v != f_.peaks[j];
     f_.peaks[j] = v;
@@ -438,39 +448,39 @@ bool FuzzyEditor::eventFilter(QObject* watched, QEvent* event)
     if (watched != memberPlot_->canvas()) return QWidget::eventFilter(watched, event);
     auto* canvas = memberPlot_->canvas();
     switch (event->type()) {
-    case QEvent::MouseButtonPress: {
-        auto* me = static_cast<QMouseEvent*>(event);
-        if (me->button() != Qt::LeftButton) break;
-        dragIndex_ = handleAt(me->position());
-        if (dragIndex_ < 0) break;
-        canvas->setCursor(Qt::SizeHorCursor);
-        setBlocked(false, -1);
-        refreshHandles();
-        memberPlot_->replot();
-        return true;
-    }
-    case QEvent::MouseMove: {
-        auto* me = static_cast<QMouseEvent*>(event);
-        // The drag state is ours, not the event's buttons(): it survives synthetic events and
-        // a release delivered elsewhere ends it in the release case below.
-        if (dragIndex_ >= 0) {
-            dragTo(me->position().x());
-            return true;
-        }
-        canvas->setCursor(handleAt(me->position()) >= 0 ? Qt::SizeHorCursor : Qt::ArrowCursor);
-        break;
-    }
-    case QEvent::MouseButtonRelease:
-        if (dragIndex_ >= 0) {
-            dragIndex_ = -1;
+        case QEvent::MouseButtonPress: {
+            auto* me = static_cast<QMouseEvent*>(event);
+            if (me->button() != Qt::LeftButton) break;
+            dragIndex_ = handleAt(me->position());
+            if (dragIndex_ < 0) break;
+            canvas->setCursor(Qt::SizeHorCursor);
             setBlocked(false, -1);
             refreshHandles();
             memberPlot_->replot();
             return true;
         }
-        break;
-    default:
-        break;
+        case QEvent::MouseMove: {
+            auto* me = static_cast<QMouseEvent*>(event);
+            // The drag state is ours, not the event's buttons(): it survives synthetic events and
+            // a release delivered elsewhere ends it in the release case below.
+            if (dragIndex_ >= 0) {
+                dragTo(me->position().x());
+                return true;
+            }
+            canvas->setCursor(handleAt(me->position()) >= 0 ? Qt::SizeHorCursor : Qt::ArrowCursor);
+            break;
+        }
+        case QEvent::MouseButtonRelease:
+            if (dragIndex_ >= 0) {
+                dragIndex_ = -1;
+                setBlocked(false, -1);
+                refreshHandles();
+                memberPlot_->replot();
+                return true;
+            }
+            break;
+        default:
+            break;
     }
     return QWidget::eventFilter(watched, event);
 }

@@ -9,8 +9,8 @@
 #include <QTextBrowser>
 #include <QTextCursor>
 #include <QTextFrame>
-#include <QTextTable>
 #include <QTextStream>
+#include <QTextTable>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -81,11 +81,14 @@ QToolButton* toolButton(QWidget* parent, QStyle::StandardPixmap icon, const QStr
 
 QStringList HelpBrowser::pages()
 {
-    return {QStringLiteral("index"),      QStringLiteral("method"),     QStringLiteral("parameters"),
-            QStringLiteral("plants"),     QStringLiteral("class-demo"), QStringLiteral("figures")};
+    return {QStringLiteral("index"),  QStringLiteral("method"),     QStringLiteral("parameters"),
+            QStringLiteral("plants"), QStringLiteral("class-demo"), QStringLiteral("figures")};
 }
 
-QUrl HelpBrowser::pageUrl(const QString& page) { return QUrl(QStringLiteral("qrc:/help/%1.md").arg(page)); }
+QUrl HelpBrowser::pageUrl(const QString& page)
+{
+    return QUrl(QStringLiteral("qrc:/help/%1.md").arg(page));
+}
 
 HelpBrowser::HelpBrowser(QWidget* parent) : QWidget(parent)
 {
@@ -169,9 +172,15 @@ void HelpBrowser::showPage(const QString& page)
     browser_->setSource(pageUrl(name), QTextDocument::MarkdownResource);
 }
 
-QString HelpBrowser::currentPage() const { return pageOf(browser_->source()); }
+QString HelpBrowser::currentPage() const
+{
+    return pageOf(browser_->source());
+}
 
-QString HelpBrowser::currentTitle() const { return title_; }
+QString HelpBrowser::currentTitle() const
+{
+    return title_;
+}
 
 void HelpBrowser::onSourceChanged(const QUrl& url)
 {

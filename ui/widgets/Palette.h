@@ -6,16 +6,46 @@
 
 namespace hsmc::ui::palette {
 
-inline QColor hrsmc() { return QColor(0x1f, 0x77, 0xb4); }   ///< HRSMC blue
-inline QColor hrfsmc() { return QColor(0xff, 0x7f, 0x0e); }  ///< HRFSMC orange
-inline QColor effort() { return QColor(0xd6, 0x27, 0x28); }  ///< control effort arrow/arc (red)
-inline QColor ink() { return QColor(0x21, 0x25, 0x29); }     ///< text, outlines
-inline QColor mutedInk() { return QColor(0x6c, 0x75, 0x7d); }
-inline QColor ground() { return QColor(0xfb, 0xfb, 0xfa); }  ///< widget background
-inline QColor track() { return QColor(0x49, 0x50, 0x57); }
-inline QColor reference() { return QColor(0x9a, 0xa0, 0xa6); }  ///< dashed upright line
-inline QColor grid() { return QColor(0xdd, 0xdf, 0xe2); }
-inline QColor warning() { return QColor(0xc6, 0x28, 0x28); }
+inline QColor hrsmc()
+{
+    return QColor(0x1f, 0x77, 0xb4);
+}  ///< HRSMC blue
+inline QColor hrfsmc()
+{
+    return QColor(0xff, 0x7f, 0x0e);
+}  ///< HRFSMC orange
+inline QColor effort()
+{
+    return QColor(0xd6, 0x27, 0x28);
+}  ///< control effort arrow/arc (red)
+inline QColor ink()
+{
+    return QColor(0x21, 0x25, 0x29);
+}  ///< text, outlines
+inline QColor mutedInk()
+{
+    return QColor(0x6c, 0x75, 0x7d);
+}
+inline QColor ground()
+{
+    return QColor(0xfb, 0xfb, 0xfa);
+}  ///< widget background
+inline QColor track()
+{
+    return QColor(0x49, 0x50, 0x57);
+}
+inline QColor reference()
+{
+    return QColor(0x9a, 0xa0, 0xa6);
+}  ///< dashed upright line
+inline QColor grid()
+{
+    return QColor(0xdd, 0xdf, 0xe2);
+}
+inline QColor warning()
+{
+    return QColor(0xc6, 0x28, 0x28);
+}
 
 /// Seven distinguishable colours for the fuzzy sets A..G (a colour-blind-safe sequence that
 /// runs cool → neutral → warm, mirroring the symmetric rule table around D).

@@ -96,7 +96,10 @@ QPointF PlantView::toWidget(const core::Point2& p) const
     return {originPx_.x() + (p.x - camX_) * ppm_, originPx_.y() - p.y * ppm_};
 }
 
-double PlantView::tipRadius() const { return linkWidth_ * 0.95; }
+double PlantView::tipRadius() const
+{
+    return linkWidth_ * 0.95;
+}
 
 void PlantView::resizeEvent(QResizeEvent* event)
 {
@@ -365,8 +368,8 @@ void PlantView::drawLabels(QPainter& p, const core::PlantPose& pose) const
         y += tfm.descent();
     }
     p.setFont(valueFont_);
-    const QString unit = plant_ ? QString::fromUtf8(plant_->inputUnit().data(), qsizetype(plant_->inputUnit().size()))
-                                : QString();
+    const QString unit =
+        plant_ ? QString::fromUtf8(plant_->inputUnit().data(), qsizetype(plant_->inputUnit().size())) : QString();
     const QString sym = onCart_ ? QStringLiteral("F") : QStringLiteral("τ");
     QString effort = QStringLiteral("%1 = %2 %3").arg(sym, QString::asprintf("%+.2f", u_), unit);
     effort.replace(QLatin1Char('-'), QChar(0x2212));
@@ -377,8 +380,7 @@ void PlantView::drawLabels(QPainter& p, const core::PlantPose& pose) const
     if (onCart_ && pose.chainSize > 0) {
         QString pos = QStringLiteral("x = %1 m").arg(QString::asprintf("%+.3f", pose.chain[0].x));
         pos.replace(QLatin1Char('-'), QChar(0x2212));
-        haloText(p, QPointF(width() - m - vfm.horizontalAdvance(pos), y + vfm.ascent() + 2), pos,
-                 palette::mutedInk());
+        haloText(p, QPointF(width() - m - vfm.horizontalAdvance(pos), y + vfm.ascent() + 2), pos, palette::mutedInk());
     }
 }
 

@@ -56,9 +56,9 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
 
 private:
-    void updateLayout();   // scale, origin and fonts from the widget size
+    void updateLayout();                           // scale, origin and fonts from the widget size
     [[nodiscard]] double labelBandHeight() const;  // px above the drawing for the labels
-    void followCart();     // moves the camera so the cart stays in view
+    void followCart();                             // moves the camera so the cart stays in view
     void drawTrack(QPainter& p) const;
     void drawCart(QPainter& p, const core::PlantPose& pose) const;
     void drawBase(QPainter& p) const;

@@ -249,13 +249,15 @@ void TestFuzzyEditor::liveSurfaceMarker()
     // The marker is drawn on the curve at (S_n, eta(S_n)·sgn(S_n)), in HRFSMC orange. The
     // pixels probed are 3 px right and down of its centre: inside the disc, off the 45° curve.
     QwtPlot* plot = editor->switchingPlot();
-    const QPoint at = QPoint(qRound(plot->canvasMap(QwtPlot::xBottom).transform(0.42)),
-                    qRound(plot->canvasMap(QwtPlot::yLeft).transform(FuzzyGain::eta(FuzzyParams{}, 1.0, 0.42)))) +
-                   QPoint(3, 3);
+    const QPoint at =
+        QPoint(qRound(plot->canvasMap(QwtPlot::xBottom).transform(0.42)),
+               qRound(plot->canvasMap(QwtPlot::yLeft).transform(FuzzyGain::eta(FuzzyParams{}, 1.0, 0.42)))) +
+        QPoint(3, 3);
     QTRY_VERIFY(plot->canvas()->grab().toImage().pixelColor(at) == QColor(0xff, 0x7f, 0x0e));
-    const QPoint moved = QPoint(qRound(plot->canvasMap(QwtPlot::xBottom).transform(-0.9)),
-                       qRound(plot->canvasMap(QwtPlot::yLeft).transform(-FuzzyGain::eta(FuzzyParams{}, 1.0, -0.9)))) +
-                      QPoint(3, 3);
+    const QPoint moved =
+        QPoint(qRound(plot->canvasMap(QwtPlot::xBottom).transform(-0.9)),
+               qRound(plot->canvasMap(QwtPlot::yLeft).transform(-FuzzyGain::eta(FuzzyParams{}, 1.0, -0.9)))) +
+        QPoint(3, 3);
     QVERIFY(plot->canvas()->grab().toImage().pixelColor(moved) != QColor(0xff, 0x7f, 0x0e));  // not yet
     editor->setLiveSurface(-0.9);
     QTRY_VERIFY(plot->canvas()->grab().toImage().pixelColor(moved) == QColor(0xff, 0x7f, 0x0e));

@@ -19,7 +19,10 @@ bool near(QColor a, QColor b, int tol = 40)
     return std::abs(a.red() - b.red()) <= tol && std::abs(a.green() - b.green()) <= tol &&
            std::abs(a.blue() - b.blue()) <= tol;
 }
-QColor pixel(const QImage& img, QPointF p) { return img.pixelColor(qRound(p.x()), qRound(p.y())); }
+QColor pixel(const QImage& img, QPointF p)
+{
+    return img.pixelColor(qRound(p.x()), qRound(p.y()));
+}
 }  // namespace
 
 class TestPlantView : public QObject {
