@@ -171,8 +171,9 @@ private slots:
             QVERIFY(b.setParameter(Target::Both, "k", last));
             if (i % 100 == 0) b.drain([](const SamplePair&) {});  // keep the worker busy meanwhile
         }
-        QTRY_VERIFY_WITH_TIMEOUT(b.appliedParams(0).k == last && b.appliedParams(1).k == last,
-                                 (b.drain([](const SamplePair&) {}), kLongWaitMs));
+        QTRY_VERIFY_WITH_TIMEOUT(
+            (b.drain([](const SamplePair&) {}), b.appliedParams(0).k == last && b.appliedParams(1).k == last),
+            kLongWaitMs);
         b.pause();
         QTRY_VERIFY_WITH_TIMEOUT(!b.status().running, kLongWaitMs);
         b.drain([](const SamplePair&) {});
