@@ -239,6 +239,29 @@ private slots:
         QVERIFY(w.plots()->plot(0, 1)->isVisible());
     }
 
+    void zoomInOnePlotMovesEveryTimeAxis()
+    {
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        w.run();
+        waitForSamples(w, 300);
+        QVERIFY(w.plots()->followingRun());
+        // What the zoomer, panner and magnifier do to a plot: set its scales and replot.
+        QwtPlot* p = w.plots()->plot(0, 0);
+        p->setAxisScale(QwtAxis::XBottom, 0.1, 0.3);
+        p->setAxisScale(QwtAxis::YLeft, -0.01, 0.2);
+        p->replot();
+        QTRY_VERIFY(!w.plots()->followingRun());
+        // The time axis of every plot follows, and the row partner takes the same y-range.
+        QTRY_COMPARE(w.plots()->plot(2, 1)->axisInterval(QwtAxis::XBottom).minValue(), 0.1);
+        QCOMPARE(w.plots()->plot(2, 1)->axisInterval(QwtAxis::XBottom).maxValue(), 0.3);
+        QCOMPARE(w.plots()->plot(0, 1)->axisInterval(QwtAxis::YLeft).maxValue(), 0.2);
+        // Reset zoom (Z): back to the scrolling window.
+        QTest::keyClick(&w, Qt::Key_Z);
+        QVERIFY(w.plots()->followingRun());
+        QTRY_VERIFY(w.plots()->plot(2, 1)->axisInterval(QwtAxis::XBottom).maxValue() >= 10.0);
+    }
+
     void closingDuringARunStopsTheThread()
     {
         auto* w = new LabWindow(core::Scenario::paper("pendubot"));
