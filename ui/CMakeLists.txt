@@ -7,3 +7,4 @@ endif()
 add_subdirectory(widgets)     # hsmc_widgets: plant animation, fuzzy editor, help browser, resources
 add_subdirectory(bridge)      # hsmc_bridge: simulation thread, command queue, sample ring, pacer
 add_subdirectory(lab)         # hsmc_ui: plots, parameter panel, main window
+add_subdirectory(report)      # hsmc_report: reproduce the paper (figures, traces, report with verdicts)

@@ -1,6 +1,7 @@
 #include "CliCommands.h"
 
 #include "DeviceStreamBuf.h"
+#include "Reproduce.h"
 
 #include "io/Csv.h"
 #include "io/ParseList.h"
@@ -44,7 +45,9 @@ const char* kOverview =
     "Commands:\n"
     "  run      simulate one controller on one plant (defaults: the paper's case)\n"
     "  bounds   print each slope bound c_i0 (SPEC §4) and whether the gains respect it\n"
-    "  presets  list the built-in presets (use them with --preset :/presets/NAME.json)\n\n"
+    "  presets  list the built-in presets (use them with --preset :/presets/NAME.json)\n"
+    "  reproduce  run the paper's cases; write its figures (PNG, SVG), the traces and a report\n"
+    "           judging each claim of the paper (--out DIR [--short | --duration-scale X])\n\n"
     "Run 'hsmc-cli <command> --help' for a command's options.\n"
     "Exit codes: 0 success, 1 a file could not be written, 2 bad input (nothing written),\n"
     "3 the run diverged or its control law became singular (the trace up to then is written).";
@@ -342,6 +345,7 @@ int runCli(const QStringList& args)
     const QStringList rest = args.mid(1);
     if (command == "run") return cmdRun(rest);
     if (command == "bounds") return cmdBounds(rest);
+    if (command == "reproduce") return cmdReproduce(rest);
     if (command == "presets") {
         if (!rest.isEmpty()) return usageError("presets takes no arguments");
         QTextStream out(stdout);
@@ -352,7 +356,7 @@ int runCli(const QStringList& args)
         }
         return kExitOk;
     }
-    return usageError("unknown command '" + command + "' (known: run, bounds, presets)");
+    return usageError("unknown command '" + command + "' (known: run, bounds, presets, reproduce)");
 }
 
 }  // namespace hsmc::app

@@ -1,0 +1,104 @@
+#include "Reproduce.h"
+
+#include "CliCommands.h"
+
+#include <QCommandLineParser>
+#include <QTextStream>
+
+#ifdef HSMC_CLI_HAVE_REPORT
+#include "report/Reproduce.h"
+#endif
+
+#include <cmath>
+
+namespace hsmc::app {
+
+bool wantsReproduce(const QStringList& args)
+{
+    return !args.isEmpty() && args.first() == QLatin1String("reproduce");
+}
+
+int cmdReproduce(const QStringList& args)
+{
+    QTextStream err(stderr);
+    QCommandLineParser p;
+    p.setApplicationDescription(
+        "Reproduce the paper: run its cases (the eight built-in presets: Pendubot and cart double pendulum,\n"
+        "k1 = 0.01 and k1 = 5, default settings and paper-like settings), and write into DIR the figures\n"
+        "equivalent to the paper's Figures 7–13 and 15–23 (PNG and SVG), the CSV trace of every run and\n"
+        "report.md / report.html: metrics per case and, for every claim of SPEC §7, whether this run\n"
+        "reproduces it by a stated numeric criterion.");
+    p.addHelpOption();
+    QCommandLineOption outOpt{"out", "Output directory (required; created if missing).", "DIR"};
+    QCommandLineOption scaleOpt{"duration-scale", "Run each case for its paper duration × X (0 < X ≤ 100, default 1).", "X"};
+    QCommandLineOption shortOpt{"short", "Quick look: the same as --duration-scale 0.2 (verdicts then do not judge the paper)."};
+    QCommandLineOption widthOpt{"width", "Figure width in pixels (default 1800).", "PX"};
+    QCommandLineOption heightOpt{"height", "Figure height in pixels (default 700).", "PX"};
+    QCommandLineOption noSvgOpt{"no-svg", "Write PNG figures only."};
+    QCommandLineOption quietOpt{"quiet", "No progress on standard error."};
+    p.addOptions({outOpt, scaleOpt, shortOpt, widthOpt, heightOpt, noSvgOpt, quietOpt});
+    auto usage = [&](const QString& m) {
+        err << "hsmc-cli: " << m << '\n' << "Try 'hsmc-cli reproduce --help'.\n";
+        return kExitUsage;
+    };
+    if (!p.parse(QStringList{"hsmc-cli reproduce"} + args)) return usage(p.errorText());
+    if (p.isSet("help")) {
+        QTextStream(stdout) << p.helpText();
+        return kExitOk;
+    }
+    if (!p.positionalArguments().isEmpty()) return usage("unexpected argument '" + p.positionalArguments().first() + "'");
+    if (!p.isSet(outOpt) || p.value(outOpt).isEmpty()) return usage("--out DIR is required");
+    if (p.isSet(scaleOpt) && p.isSet(shortOpt)) return usage("--short and --duration-scale together: give one");
+
+#ifndef HSMC_CLI_HAVE_REPORT
+    err << "hsmc-cli: reproduce needs the GUI build (configure with -DHSMC_BUILD_GUI=ON): its figures are Qwt plots\n";
+    return kExitUsage;
+#else
+    report::ReproduceOptions o;
+    o.outDir = p.value(outOpt);
+    if (p.isSet(shortOpt)) o.durationScale = report::kShortDurationScale;
+    if (p.isSet(scaleOpt)) {
+        bool ok = false;
+        o.durationScale = p.value(scaleOpt).toDouble(&ok);
+        if (!ok || !std::isfinite(o.durationScale) || o.durationScale <= 0.0 || o.durationScale > 100.0)
+            return usage("--duration-scale: '" + p.value(scaleOpt) + "' is not a number > 0 and at most 100");
+    }
+    auto pixels = [&](const QCommandLineOption& opt, int& into) {
+        if (!p.isSet(opt)) return true;
+        bool ok = false;
+        const int v = p.value(opt).toInt(&ok);
+        if (!ok || v < 200 || v > 10000) return false;
+        into = v;
+        return true;
+    };
+    if (!pixels(widthOpt, o.figureSize.widthPx)) return usage("--width: '" + p.value(widthOpt) + "' is not 200…10000 pixels");
+    if (!pixels(heightOpt, o.figureSize.heightPx)) return usage("--height: '" + p.value(heightOpt) + "' is not 200…10000 pixels");
+    o.svg = !p.isSet(noSvgOpt);
+    QStringList cmd{"hsmc-cli", "reproduce"};
+    cmd += args;
+    for (auto& a : cmd)
+        if (a.contains(' ')) a = '"' + a + '"';
+    o.command = cmd.join(' ');
+
+    const bool quiet = p.isSet(quietOpt);
+    const auto result = report::reproduce(o, [&](int done, int total, const QString& what) {
+        if (quiet) return;
+        err << QString("[%1/%2] %3\n").arg(done, 3).arg(total).arg(what);
+        err.flush();
+    });
+    if (!result.ok()) {
+        err << "hsmc-cli: " << result.message << '\n';
+        return result.error == report::ReproduceResult::Error::BadOptions ? kExitUsage : kExitIo;
+    }
+    QTextStream out(stdout);
+    out << "wrote " << result.files.size() << " files to " << o.outDir << " (report: " << o.outDir << "/report.md)\n";
+    for (const auto& s : result.settings) {
+        out << s.id << ":\n";
+        for (const auto& v : s.verdicts) out << "  " << v.id << " " << report::outcomeText(v.outcome) << " — " << v.claim << '\n';
+    }
+    for (const auto& w : result.warnings) err << "hsmc-cli: warning: " << w << '\n';
+    return kExitOk;
+#endif
+}
+
+}  // namespace hsmc::app
