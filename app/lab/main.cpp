@@ -35,9 +35,9 @@ int main(int argc, char** argv)
     const QCommandLineOption rateOpt(QStringLiteral("rate"),
                                      QStringLiteral("Simulation rate: 0.1 … 10 × real time, 0 = as fast as possible."),
                                      QStringLiteral("R"), QStringLiteral("1"));
-    const QCommandLineOption plantOpt(QStringLiteral("plant"),
-                                      QStringLiteral("Start on the paper case of a plant: pendubot or cart-double-pendulum."),
-                                      QStringLiteral("ID"));
+    const QCommandLineOption plantOpt(
+        QStringLiteral("plant"),
+        QStringLiteral("Start on the paper case of a plant: pendubot or cart-double-pendulum."), QStringLiteral("ID"));
     const QCommandLineOption presentationOpt(QStringLiteral("presentation"),
                                              QStringLiteral("Start in presentation mode (large fonts, thick lines)."));
     cli.addOption(plantOpt);

@@ -90,8 +90,8 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
 
     QString error;
     if (!loadScenario(initial, &error)) {
-        statusBar()->showMessage(tr("Could not load the scenario: %1 — the paper's Pendubot is shown instead.").arg(error),
-                                 15000);
+        statusBar()->showMessage(
+            tr("Could not load the scenario: %1 — the paper's Pendubot is shown instead.").arg(error), 15000);
         loadScenario(core::Scenario::paper("pendubot"));
     }
 
@@ -106,7 +106,10 @@ LabWindow::~LabWindow()
     frame_->stop();
 }
 
-QAction* LabWindow::action(const QString& name) const { return findChild<QAction*>(name); }
+QAction* LabWindow::action(const QString& name) const
+{
+    return findChild<QAction*>(name);
+}
 
 void LabWindow::buildActions()
 {
@@ -120,8 +123,8 @@ void LabWindow::buildActions()
         addAction(a);
         return a;
     };
-    runAct_ = make(QStringLiteral("actionRun"), tr("&Run"), QKeySequence(Qt::Key_Space),
-                   tr("Run or pause both controllers"));
+    runAct_ =
+        make(QStringLiteral("actionRun"), tr("&Run"), QKeySequence(Qt::Key_Space), tr("Run or pause both controllers"));
     runAct_->setCheckable(true);
     runAct_->setIcon(QIcon(QStringLiteral(":/icons/run.svg")));
     connect(runAct_, &QAction::triggered, this, [this](bool on) { on ? run() : pause(); });
@@ -153,7 +156,7 @@ void LabWindow::buildActions()
     auto step = [this](int dir) {
         int i = rateBox_->currentIndex();
         const int last = static_cast<int>(std::size(kRates)) - 2;  // the last real-time rate
-        i = i > last ? last : std::clamp(i + dir, 0, last);  // from "as fast as possible": 10×
+        i = i > last ? last : std::clamp(i + dir, 0, last);        // from "as fast as possible": 10×
         rateBox_->setCurrentIndex(i);
     };
     connect(fasterAct_, &QAction::triggered, this, [step] { step(+1); });
@@ -180,9 +183,10 @@ void LabWindow::buildActions()
     for (const std::string& id : core::plantIds()) {
         const auto plant = core::makePlant(id);
         const QString qid = QString::fromStdString(id);
-        auto* a = make(QStringLiteral("actionPlant_") + qid,
-                       QString::fromUtf8(plant->displayName().data(), static_cast<qsizetype>(plant->displayName().size())),
-                       QKeySequence(QStringLiteral("Ctrl+%1").arg(++i)), tr("Load this plant's paper case"));
+        auto* a =
+            make(QStringLiteral("actionPlant_") + qid,
+                 QString::fromUtf8(plant->displayName().data(), static_cast<qsizetype>(plant->displayName().size())),
+                 QKeySequence(QStringLiteral("Ctrl+%1").arg(++i)), tr("Load this plant's paper case"));
         a->setCheckable(true);
         a->setData(qid);
         plantGroup_->addAction(a);
@@ -227,11 +231,12 @@ void LabWindow::buildMenus()
         QString page, text;
         QKeySequence key;
     };
-    const Page pages[] = {{QStringLiteral("method"), tr("The &method (HRSMC and HRFSMC)"), QKeySequence::HelpContents},
-                          {QStringLiteral("parameters"), tr("The &parameters"), QKeySequence(tr("Shift+F1"))},
-                          {QStringLiteral("class-demo"), tr("A &class demo, step by step"), QKeySequence(tr("Ctrl+F1"))},
-                          {QStringLiteral("figures"), tr("Reproducing the paper's &figures"), QKeySequence(tr("Alt+F1"))},
-                          {QStringLiteral("plants"), tr("The p&lants"), QKeySequence()}};
+    const Page pages[] = {
+        {QStringLiteral("method"), tr("The &method (HRSMC and HRFSMC)"), QKeySequence::HelpContents},
+        {QStringLiteral("parameters"), tr("The &parameters"), QKeySequence(tr("Shift+F1"))},
+        {QStringLiteral("class-demo"), tr("A &class demo, step by step"), QKeySequence(tr("Ctrl+F1"))},
+        {QStringLiteral("figures"), tr("Reproducing the paper's &figures"), QKeySequence(tr("Alt+F1"))},
+        {QStringLiteral("plants"), tr("The p&lants"), QKeySequence()}};
     for (const Page& p : pages) {
         QAction* a = help->addAction(p.text, this, [this, page = p.page] { showHelp(page); });
         a->setObjectName(QStringLiteral("actionHelp_") + p.page);
@@ -263,8 +268,7 @@ void LabWindow::buildToolBar()
     plantBox_->setFocusPolicy(Qt::ClickFocus);
     for (QAction* a : plantGroup_->actions()) plantBox_->addItem(a->text(), a->data());
     plantBox_->setToolTip(tr("Switch the plant (loads its paper case) — Ctrl+1 / Ctrl+2"));
-    connect(plantBox_, &QComboBox::activated, this,
-            [this](int i) { switchPlant(plantBox_->itemData(i).toString()); });
+    connect(plantBox_, &QComboBox::activated, this, [this](int i) { switchPlant(plantBox_->itemData(i).toString()); });
     bar->addWidget(plantBox_);
     bar->addSeparator();
 
@@ -274,7 +278,8 @@ void LabWindow::buildToolBar()
     rateBox_->setFocusPolicy(Qt::ClickFocus);
     for (double r : kRates) rateBox_->addItem(rateText(r), r);
     rateBox_->setCurrentIndex(3);
-    rateBox_->setToolTip(tr("Simulated seconds per wall-clock second ([ slower, ] faster, Ctrl+F as fast as possible)"));
+    rateBox_->setToolTip(
+        tr("Simulated seconds per wall-clock second ([ slower, ] faster, Ctrl+F as fast as possible)"));
     connect(rateBox_, &QComboBox::currentIndexChanged, this,
             [this](int i) { bridge_->setRate(rateBox_->itemData(i).toDouble()); });
     bar->addWidget(rateBox_);
@@ -386,7 +391,8 @@ void LabWindow::buildDocks()
     // Dock sizes only stick once the window has its geometry: apply them after the first show.
     QTimer::singleShot(0, this, [this, paramDock, animDock, metricsDock] {
         const int w = width();
-        resizeDocks({paramDock, animDock}, {std::clamp(w * 2 / 9, 300, 400), std::clamp(w / 4, 300, 520)}, Qt::Horizontal);
+        resizeDocks({paramDock, animDock}, {std::clamp(w * 2 / 9, 300, 400), std::clamp(w / 4, 300, 520)},
+                    Qt::Horizontal);
         resizeDocks({animDock, metricsDock}, {height() * 50 / 100, height() * 35 / 100}, Qt::Vertical);
         resizeDocks({findChild<QDockWidget*>(QStringLiteral("fuzzyDock"))}, {height() * 36 / 100}, Qt::Vertical);
     });
@@ -404,7 +410,8 @@ void LabWindow::buildStatusBar()
         return l;
     };
     timeLabel_ = mk(QStringLiteral("simTimeLabel"), tr("Simulated time"));
-    rtfLabel_ = mk(QStringLiteral("rtfLabel"), tr("Measured real-time factor (simulated s per wall s) / requested rate"));
+    rtfLabel_ =
+        mk(QStringLiteral("rtfLabel"), tr("Measured real-time factor (simulated s per wall s) / requested rate"));
     droppedLabel_ = mk(QStringLiteral("droppedLabel"), tr("Samples dropped because the GUI fell behind"));
     frameLabel_ = mk(QStringLiteral("frameLabel"), tr("Mean time to drain and replot one frame"));
 }
@@ -448,9 +455,10 @@ bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
     applyDuration();
     bridge_->setRate(rateBox_->currentData().toDouble());
     syncRunAction(false);
-    statusBar()->showMessage(tr("Loaded: %1").arg(QString::fromUtf8(plant_->displayName().data(),
-                                                                     static_cast<qsizetype>(plant_->displayName().size()))),
-                             4000);
+    statusBar()->showMessage(
+        tr("Loaded: %1")
+            .arg(QString::fromUtf8(plant_->displayName().data(), static_cast<qsizetype>(plant_->displayName().size()))),
+        4000);
     return true;
 }
 
@@ -510,8 +518,10 @@ void LabWindow::syncRunAction(bool running)
 
 void LabWindow::applyDuration()
 {
-    if (durationAct_->isChecked()) bridge_->setDuration(durationBox_->value());
-    else bridge_->setDuration(std::nullopt);
+    if (durationAct_->isChecked())
+        bridge_->setDuration(durationBox_->value());
+    else
+        bridge_->setDuration(std::nullopt);
 }
 
 void LabWindow::onParameterEdited(Target target, const QString& name, double value)

@@ -32,7 +32,9 @@ void MetricsTable::setPlant(std::shared_ptr<const core::Plant> plant, double ts)
     for (auto& a : acc_) a.emplace(2 * n, ts);
     setRowCount(FirstIae + n);
     QStringList labels{tr("Settling time (2 %)"), tr("Peak |u|"), tr("Chattering index"), tr("RMS u, last 1 s")};
-    const QString unit = plant_ ? QString::fromUtf8(plant_->inputUnit().data(), static_cast<qsizetype>(plant_->inputUnit().size())) : QString();
+    const QString unit =
+        plant_ ? QString::fromUtf8(plant_->inputUnit().data(), static_cast<qsizetype>(plant_->inputUnit().size()))
+               : QString();
     for (int i = 0; i < n; ++i)
         labels << tr("IAE x%1 (%2·s)").arg(2 * i + 1).arg(QString::fromStdString(plant_->stateUnit(2 * i)));
     setVerticalHeaderLabels(labels);
@@ -46,8 +48,10 @@ void MetricsTable::setPlant(std::shared_ptr<const core::Plant> plant, double ts)
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
             setItem(r, c, item);
         }
-        if (r < tips.size()) verticalHeaderItem(r)->setToolTip(tips[r]);
-        else verticalHeaderItem(r)->setToolTip(tr("Integral of the absolute error ∫|x| dt"));
+        if (r < tips.size())
+            verticalHeaderItem(r)->setToolTip(tips[r]);
+        else
+            verticalHeaderItem(r)->setToolTip(tr("Integral of the absolute error ∫|x| dt"));
     }
     dirty_ = true;
     refresh();
@@ -68,8 +72,14 @@ void MetricsTable::add(int lane, const core::Sample& s)
     dirty_ = true;
 }
 
-core::Metrics MetricsTable::metrics(int lane) const { return acc_[lane] ? acc_[lane]->result() : core::Metrics{}; }
-std::uint64_t MetricsTable::count(int lane) const { return acc_[lane] ? acc_[lane]->count() : 0; }
+core::Metrics MetricsTable::metrics(int lane) const
+{
+    return acc_[lane] ? acc_[lane]->result() : core::Metrics{};
+}
+std::uint64_t MetricsTable::count(int lane) const
+{
+    return acc_[lane] ? acc_[lane]->count() : 0;
+}
 
 void MetricsTable::refresh()
 {

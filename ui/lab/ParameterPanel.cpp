@@ -48,8 +48,9 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     targetBox_->addItem(tr("Both controllers"));
     targetBox_->addItem(tr("HRSMC only"));
     targetBox_->addItem(tr("HRFSMC only"));
-    targetBox_->setToolTip(tr("Which controller an edit applies to. Both (default) keeps the comparison fair: "
-                              "the two controllers differ only in their switching gain."));
+    targetBox_->setToolTip(
+        tr("Which controller an edit applies to. Both (default) keeps the comparison fair: "
+           "the two controllers differ only in their switching gain."));
     top->addRow(tr("Apply to"), targetBox_);
     layout_->addLayout(top);
     connect(targetBox_, &QComboBox::currentIndexChanged, this, [this] { showScenario(scenario_); });
@@ -57,8 +58,9 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     error_ = new QLabel(this);
     error_->setObjectName(QStringLiteral("parameterError"));
     error_->setWordWrap(true);
-    error_->setStyleSheet(QStringLiteral("QLabel { color: #b00020; background: #fde7ea; border: 1px solid #f3b5be;"
-                                         " border-radius: 3px; padding: 3px; }"));
+    error_->setStyleSheet(
+        QStringLiteral("QLabel { color: #b00020; background: #fde7ea; border: 1px solid #f3b5be;"
+                       " border-radius: 3px; padding: 3px; }"));
     error_->hide();
     layout_->addWidget(error_);
 }
@@ -66,9 +68,12 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
 Target ParameterPanel::target() const
 {
     switch (targetBox_->currentIndex()) {
-        case 1: return Target::Hrsmc;
-        case 2: return Target::Hrfsmc;
-        default: return Target::Both;
+        case 1:
+            return Target::Hrsmc;
+        case 2:
+            return Target::Hrfsmc;
+        default:
+            return Target::Both;
     }
 }
 
@@ -77,9 +82,8 @@ const core::ControllerParams& ParameterPanel::shown() const
     return target() == Target::Hrfsmc ? scenario_.hrfsmc : scenario_.hrsmc;
 }
 
-ParameterSlider* ParameterPanel::addSlider(QWidget* box, const QString& name, const QString& label,
-                                           const QString& unit, double min, double max, int decimals, bool log,
-                                           const QString& tooltip)
+ParameterSlider* ParameterPanel::addSlider(QWidget* box, const QString& name, const QString& label, const QString& unit,
+                                           double min, double max, int decimals, bool log, const QString& tooltip)
 {
     auto* grid = static_cast<QGridLayout*>(box->layout());
     const int row = grid->rowCount();
@@ -92,8 +96,10 @@ ParameterSlider* ParameterPanel::addSlider(QWidget* box, const QString& name, co
     connect(s, &ParameterSlider::edited, this, [this](const QString& key, double v) {
         if (key == QStringLiteral("amplitude") || key == QStringLiteral("ts")) {
             core::SimulationConfig c = scenario_.sim;
-            if (key == QStringLiteral("amplitude")) c.amplitude = v;
-            else c.ts = v * 1e-3;  // the control shows ms
+            if (key == QStringLiteral("amplitude"))
+                c.amplitude = v;
+            else
+                c.ts = v * 1e-3;  // the control shows ms
             emit simulationEdited(c);
             return;
         }
@@ -135,7 +141,8 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
         badge->setObjectName(QStringLiteral("badge_") + key);
         badge->setMinimumWidth(64);
         badge->setAlignment(Qt::AlignCenter);
-        static_cast<QGridLayout*>(surfaces->layout())->addWidget(badge, static_cast<QGridLayout*>(surfaces->layout())->rowCount() - 1, 2);
+        static_cast<QGridLayout*>(surfaces->layout())
+            ->addWidget(badge, static_cast<QGridLayout*>(surfaces->layout())->rowCount() - 1, 2);
         badges_.insert(key, badge);
         Q_UNUSED(c);
     }
@@ -172,11 +179,12 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
         mismatchBox_->addItem(tr("sgn (default)"));
         mismatchBox_->addItem(tr("sat (smoothed)"));
         mismatchBox_->addItem(tr("none (paper's figures)"));
-        const QString tip = tr("How the lumped bound D enters the law (SPEC §3). With sgn both controllers keep a "
-                               "residual square wave in u of about D/|Σαᵢbᵢ|; sat or none remove it, which is what "
-                               "the paper's HRFSMC figures show.\n"
-                               "sgn: −D·sgn(Sₙ), Lyapunov-consistent (default). sat: −D·sat(Sₙ/S_scale). "
-                               "none: dropped, as in the paper's figures.");
+        const QString tip =
+            tr("How the lumped bound D enters the law (SPEC §3). With sgn both controllers keep a "
+               "residual square wave in u of about D/|Σαᵢbᵢ|; sat or none remove it, which is what "
+               "the paper's HRFSMC figures show.\n"
+               "sgn: −D·sgn(Sₙ), Lyapunov-consistent (default). sat: −D·sat(Sₙ/S_scale). "
+               "none: dropped, as in the paper's figures.");
         l->setToolTip(tip);
         mismatchBox_->setToolTip(tip);
         grid->addWidget(l, row, 0);
@@ -204,8 +212,9 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
         auto* grid = static_cast<QGridLayout*>(run->layout());
         disturbanceBox_ = new QCheckBox(tr("Disturbance dᵢ = A·(2r − 1)"), run);
         disturbanceBox_->setObjectName(QStringLiteral("disturbanceBox"));
-        disturbanceBox_->setToolTip(tr("A random mismatch dᵢ = A·(2r − 1), r uniform in [0, 1), drawn anew every sample. Both controllers "
-                                        "see the same sequence (same seed): the comparison is fair."));
+        disturbanceBox_->setToolTip(
+            tr("A random mismatch dᵢ = A·(2r − 1), r uniform in [0, 1), drawn anew every sample. Both controllers "
+               "see the same sequence (same seed): the comparison is fair."));
         grid->addWidget(disturbanceBox_, 0, 0, 1, 3);
         connect(disturbanceBox_, &QCheckBox::toggled, this, [this](bool on) {
             core::SimulationConfig c = scenario_.sim;
@@ -247,8 +256,10 @@ void ParameterPanel::showScenario(const core::Scenario& s)
     const core::ControllerParams& p = shown();
     for (auto it = controls_.begin(); it != controls_.end(); ++it) {
         const QString& key = it.key();
-        if (key == QStringLiteral("amplitude")) it.value()->setValue(s.sim.amplitude);
-        else if (key == QStringLiteral("ts")) it.value()->setValue(s.sim.ts * 1e3);
+        if (key == QStringLiteral("amplitude"))
+            it.value()->setValue(s.sim.amplitude);
+        else if (key == QStringLiteral("ts"))
+            it.value()->setValue(s.sim.ts * 1e3);
         else {
             // Both: HRFSMC's own gains come from HRFSMC, the rest from HRSMC.
             const bool fuzzyKey = key == QStringLiteral("k1") || key == QStringLiteral("s_scale");
@@ -258,8 +269,9 @@ void ParameterPanel::showScenario(const core::Scenario& s)
     }
     if (mismatchBox_) {
         const QSignalBlocker b(mismatchBox_);
-        mismatchBox_->setCurrentIndex(p.mismatch == core::MismatchTerm::Sat ? 1
-                                      : p.mismatch == core::MismatchTerm::None ? 2 : 0);
+        mismatchBox_->setCurrentIndex(p.mismatch == core::MismatchTerm::Sat    ? 1
+                                      : p.mismatch == core::MismatchTerm::None ? 2
+                                                                               : 0);
     }
     if (disturbanceBox_) {
         const QSignalBlocker b(disturbanceBox_);

@@ -49,8 +49,8 @@ signals:
     void simulationEdited(const hsmc::core::SimulationConfig& config);
 
 private:
-    ParameterSlider* addSlider(QWidget* box, const QString& name, const QString& label, const QString& unit,
-                               double min, double max, int decimals, bool log, const QString& tooltip);
+    ParameterSlider* addSlider(QWidget* box, const QString& name, const QString& label, const QString& unit, double min,
+                               double max, int decimals, bool log, const QString& tooltip);
     void updateBadges();
     [[nodiscard]] const core::ControllerParams& shown() const;
 

@@ -94,6 +94,9 @@ void ParameterSlider::setValue(double v)
     slider_->setValue(toSlider(v));
 }
 
-double ParameterSlider::value() const { return spin_->value(); }
+double ParameterSlider::value() const
+{
+    return spin_->value();
+}
 
 }  // namespace hsmc::ui

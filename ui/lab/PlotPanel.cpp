@@ -62,26 +62,44 @@ QString subscript(int i)
     return QString(digits[i % 10]);
 }
 
-QString shortStateName(int j) { return QStringLiteral("x") + subscript(j + 1); }
+QString shortStateName(int j)
+{
+    return QStringLiteral("x") + subscript(j + 1);
+}
 
 QString channelTitle(Channel c)
 {
     switch (c) {
-        case Channel::X1: return shortStateName(0);
-        case Channel::X3: return shortStateName(2);
-        case Channel::X5: return shortStateName(4);
-        case Channel::U: return QStringLiteral("u");
-        case Channel::S1: return QStringLiteral("s") + subscript(1);
-        case Channel::S2: return QStringLiteral("s") + subscript(2);
-        case Channel::S3: return QStringLiteral("s") + subscript(3);
-        case Channel::Sn: return QStringLiteral("Sₙ");
-        case Channel::Count: break;
+        case Channel::X1:
+            return shortStateName(0);
+        case Channel::X3:
+            return shortStateName(2);
+        case Channel::X5:
+            return shortStateName(4);
+        case Channel::U:
+            return QStringLiteral("u");
+        case Channel::S1:
+            return QStringLiteral("s") + subscript(1);
+        case Channel::S2:
+            return QStringLiteral("s") + subscript(2);
+        case Channel::S3:
+            return QStringLiteral("s") + subscript(3);
+        case Channel::Sn:
+            return QStringLiteral("Sₙ");
+        case Channel::Count:
+            break;
     }
     return {};
 }
 
-const QColor& laneColour(int lane) { return lane == 0 ? kHrsmcColour : kHrfsmcColour; }
-QString laneName(int lane) { return lane == 0 ? QStringLiteral("HRSMC") : QStringLiteral("HRFSMC"); }
+const QColor& laneColour(int lane)
+{
+    return lane == 0 ? kHrsmcColour : kHrfsmcColour;
+}
+QString laneName(int lane)
+{
+    return lane == 0 ? QStringLiteral("HRSMC") : QStringLiteral("HRFSMC");
+}
 
 constexpr int kMaxMarks = 200;
 constexpr double kMarkMergeSeconds = 0.3;
@@ -124,7 +142,8 @@ void PlotPanel::updateHeaders()
         header_[0]->setText(QStringLiteral("HRSMC · constant η"));
         header_[0]->setToolTip(tr("Hierarchical robust sliding mode control: constant switching gain η"));
         header_[1]->setText(QStringLiteral("HRFSMC · fuzzy η(Sₙ)"));
-        header_[1]->setToolTip(tr("Hierarchical robust fuzzy sliding mode control: switching gain η(Sₙ) from the fuzzy block"));
+        header_[1]->setToolTip(
+            tr("Hierarchical robust fuzzy sliding mode control: switching gain η(Sₙ) from the fuzzy block"));
         header_[0]->setStyleSheet(css(kHrsmcColour));
         header_[1]->setStyleSheet(css(kHrfsmcColour));
         header_[1]->show();
@@ -244,7 +263,8 @@ void PlotPanel::setPlant(std::shared_ptr<const core::Plant> plant, double ts)
                          QStringLiteral("%1 (%2)").arg(shortStateName(j), QString::fromStdString(plant_->stateUnit(j))),
                          QString::fromStdString(plant_->stateName(j))});
     }
-    const QString uUnit = QString::fromUtf8(plant_->inputUnit().data(), static_cast<qsizetype>(plant_->inputUnit().size()));
+    const QString uUnit =
+        QString::fromUtf8(plant_->inputUnit().data(), static_cast<qsizetype>(plant_->inputUnit().size()));
     specs.push_back({{Channel::U},
                      QStringLiteral("u (%1)").arg(uUnit),
                      uUnit == QStringLiteral("N") ? tr("u: force on the cart") : tr("u: torque on joint 1")});

@@ -82,8 +82,8 @@ private:
         QwtPlot* plot[2] = {nullptr, nullptr};
         QwtPlotZoomer* zoomer[2] = {nullptr, nullptr};
         std::vector<QwtPlotCurve*> curves[2];  // per lane
-        double lastY0 = 0.0, lastY1 = 1.0;      // the y-range the panel set last
-        bool userY = false;                     // zoomed or panned by the user
+        double lastY0 = 0.0, lastY1 = 1.0;     // the y-range the panel set last
+        bool userY = false;                    // zoomed or panned by the user
         double userY0 = 0.0, userY1 = 1.0;
     };
     struct Mark {

@@ -47,15 +47,24 @@ void TraceBuffer::clear()
 double TraceBuffer::value(const core::Sample& s, Channel c)
 {
     switch (c) {
-        case Channel::X1: return s.x[0];
-        case Channel::X3: return s.x[2];
-        case Channel::X5: return s.x[4];
-        case Channel::U: return s.control.u;
-        case Channel::S1: return s.control.surfaces.s[0];
-        case Channel::S2: return s.control.surfaces.s[1];
-        case Channel::S3: return s.control.surfaces.s[2];
-        case Channel::Sn: return s.control.surfaces.Sn;
-        case Channel::Count: break;
+        case Channel::X1:
+            return s.x[0];
+        case Channel::X3:
+            return s.x[2];
+        case Channel::X5:
+            return s.x[4];
+        case Channel::U:
+            return s.control.u;
+        case Channel::S1:
+            return s.control.surfaces.s[0];
+        case Channel::S2:
+            return s.control.surfaces.s[1];
+        case Channel::S3:
+            return s.control.surfaces.s[2];
+        case Channel::Sn:
+            return s.control.surfaces.Sn;
+        case Channel::Count:
+            break;
     }
     return 0.0;
 }
@@ -151,8 +160,10 @@ bool TraceBuffer::range(Channel c, double t0, double t1, bool whole, double& lo,
         std::size_t a = 0, z = count_;
         while (a < z) {
             const std::size_t m = (a + z) / 2;
-            if (rowAt(m).t < t0) a = m + 1;
-            else z = m;
+            if (rowAt(m).t < t0)
+                a = m + 1;
+            else
+                z = m;
         }
         for (std::size_t i = a; i < count_; ++i) {
             const Row& r = rowAt(i);

@@ -42,17 +42,17 @@ private slots:
     {
         LabWindow w(core::Scenario::paper("pendubot"));
         show(w);
-        QCOMPARE(w.plots()->positionRows(), 2);            // x1, x3
-        QCOMPARE(w.plots()->rowCount(), 4);                // + u + surfaces
+        QCOMPARE(w.plots()->positionRows(), 2);  // x1, x3
+        QCOMPARE(w.plots()->rowCount(), 4);      // + u + surfaces
         QVERIFY(w.plots()->plot(0, 0)->isVisible());
         QVERIFY(w.plots()->plot(0, 1)->isVisible());
         QCOMPARE(w.plots()->curvePoints(0, 0), std::size_t{0});
         QVERIFY(w.parameters()->control(QStringLiteral("c1")));
         QVERIFY(!w.parameters()->control(QStringLiteral("c3")));  // n = 2
         // Every action that does something has a shortcut, shown in its menu.
-        for (const char* name : {"actionRun", "actionStep", "actionReset", "actionOverlay", "actionResetZoom",
-                                 "actionPresentation", "actionDuration", "actionFaster", "actionSlower",
-                                 "actionFuzzyEditor"}) {
+        for (const char* name :
+             {"actionRun", "actionStep", "actionReset", "actionOverlay", "actionResetZoom", "actionPresentation",
+              "actionDuration", "actionFaster", "actionSlower", "actionFuzzyEditor"}) {
             QAction* a = w.action(QString::fromLatin1(name));
             QVERIFY2(a, name);
             QVERIFY2(!a->shortcut().isEmpty(), name);

@@ -47,8 +47,10 @@ private slots:
         QCOMPARE(last.x(), n * ts);
         QCOMPARE(last.y(), static_cast<double>(static_cast<float>(std::sin(n * ts))));
         const QPointF first = b.recentPoint(Channel::X1, 0);
-        if (runSeconds > window) QVERIFY(first.x() <= runSeconds - window + 1e-9);
-        else QCOMPARE(first.x(), 0.0);
+        if (runSeconds > window)
+            QVERIFY(first.x() <= runSeconds - window + 1e-9);
+        else
+            QCOMPARE(first.x(), 0.0);
         QVERIFY(first.x() >= runSeconds - window - 10 * ts);  // at most a few samples of slack
         for (std::size_t i = 1; i < b.recentSize(); ++i)
             QVERIFY(b.recentPoint(Channel::X1, i).x() > b.recentPoint(Channel::X1, i - 1).x());
@@ -68,8 +70,7 @@ private slots:
         QCOMPARE(lo, -1.0);
         QCOMPARE(hi, 1.0);
         // Every bucket spans the square wave: min -1 and max +1.
-        for (std::size_t i = 0; i < b.wholeSize(); ++i)
-            QCOMPARE(std::abs(b.wholePoint(Channel::U, i).y()), 1.0);
+        for (std::size_t i = 0; i < b.wholeSize(); ++i) QCOMPARE(std::abs(b.wholePoint(Channel::U, i).y()), 1.0);
         // Times increase and cover the run.
         QVERIFY(b.wholePoint(Channel::U, b.wholeSize() - 1).x() > 3590.0);
         for (std::size_t i = 2; i < b.wholeSize(); i += 2)
