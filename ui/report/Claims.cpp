@@ -94,16 +94,32 @@ std::vector<Verdict> judgeClaims(const SettingMetrics& m)
         Verdict v;
         v.id = "C3";
         v.claim = "With k1 = 0.01 the HRFSMC chattering \"completely disappears\" (both plants).";
-        v.criterion = QString("RMS of u over the last second of HRFSMC k1 = 0.01 < %1 % of HRSMC's, on each plant; "
-                              "PARTLY when it holds on one plant only.")
-                          .arg(kChatteringGoneRatio * 100.0, 0, 'f', 0);
-        const double rp = ratio(pb.hrfsmcK1Small.rmsULastSecond, pb.hrsmc.rmsULastSecond);
-        const double rd = ratio(dp.hrfsmcK1Small.rmsULastSecond, dp.hrsmc.rmsULastSecond);
-        v.evidence = QString("Pendubot %1 vs %2 N·m (%3 %); cart double pendulum %4 vs %5 N (%6 %)")
+        v.criterion = QString("RMS of u over the last second of HRFSMC k1 = 0.01 < %1 % of HRSMC's and its sign "
+                              "changes of u over the last second < %2 % of HRSMC's (u no longer switches), on each "
+                              "plant; PARTLY when it holds on one plant only.")
+                          .arg(kChatteringGoneRatio * 100.0, 0, 'f', 0)
+                          .arg(kSwitchingGoneRatio * 100.0, 0, 'f', 0);
+        auto gone = [](const core::Metrics& fuzzy, const core::Metrics& plain, double& rms, double& switches) {
+            rms = ratio(fuzzy.rmsULastSecond, plain.rmsULastSecond);
+            switches = ratio(fuzzy.signChangesLastSecond, plain.signChangesLastSecond);
+            return rms < kChatteringGoneRatio && switches < kSwitchingGoneRatio;
+        };
+        double rp = 0, sp = 0, rd = 0, sd = 0;
+        const bool p = gone(pb.hrfsmcK1Small, pb.hrsmc, rp, sp);
+        const bool d = gone(dp.hrfsmcK1Small, dp.hrsmc, rd, sd);
+        v.evidence = QString("Pendubot RMS %1 vs %2 N·m (%3 %), sign changes %4 vs %5 (%6 %); cart double pendulum "
+                             "RMS %7 vs %8 N (%9 %), sign changes %10 vs %11 (%12 %)")
                          .arg(num(pb.hrfsmcK1Small.rmsULastSecond), num(pb.hrsmc.rmsULastSecond),
-                              QString::number(rp * 100.0, 'f', 1), num(dp.hrfsmcK1Small.rmsULastSecond),
-                              num(dp.hrsmc.rmsULastSecond), QString::number(rd * 100.0, 'f', 1));
-        v.outcome = fromCount(int(rp < kChatteringGoneRatio) + int(rd < kChatteringGoneRatio), 2);
+                              QString::number(rp * 100.0, 'f', 1))
+                         .arg(pb.hrfsmcK1Small.signChangesLastSecond)
+                         .arg(pb.hrsmc.signChangesLastSecond)
+                         .arg(sp * 100.0, 0, 'f', 1)
+                         .arg(num(dp.hrfsmcK1Small.rmsULastSecond), num(dp.hrsmc.rmsULastSecond),
+                              QString::number(rd * 100.0, 'f', 1))
+                         .arg(dp.hrfsmcK1Small.signChangesLastSecond)
+                         .arg(dp.hrsmc.signChangesLastSecond)
+                         .arg(sd * 100.0, 0, 'f', 1);
+        v.outcome = fromCount(int(p) + int(d), 2);
         out.push_back(v);
     }
     {  // C4

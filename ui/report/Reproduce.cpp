@@ -225,9 +225,10 @@ QString commandFor(const ReproduceOptions& o)
 QStringList expectedFiles(const ReproduceOptions& options)
 {
     QStringList files;
-    for (const auto& s : kSettings) {
+    for (const auto& s : kSettings)
         for (const auto& p : kPlants)
             for (double k1 : kK1) files << QString("%1/%2.csv").arg(s.id, presetName(s, p, k1));
+    for (const auto& s : kSettings) {
         for (const auto& f : kFigures) {
             files << QString("%1/%2.png").arg(s.id, figureBase(f));
             if (options.svg) files << QString("%1/%2.svg").arg(s.id, figureBase(f));
