@@ -93,6 +93,10 @@ std::unique_ptr<QwtPlot> makePlot(const FigureSpec& spec, const QString& title, 
         curve->attach(plot.get());
     }
 
+    if (zoom) {  // the legend of panel (a) serves both; here it would hide the detail zoomed into
+        plot->replot();
+        return plot;
+    }
     auto* legend = new QwtPlotLegendItem;
     legend->setAlignmentInCanvas(Qt::AlignTop | Qt::AlignRight);
     legend->setMaxColumns(1);
@@ -132,7 +136,7 @@ void paint(QPainter& painter, const QRectF& rect, const FigureSpec& spec, double
     const auto full = makePlot(spec, QStringLiteral("(a) time series"), 0.0, tEnd > 0 ? tEnd : 1.0, false, penWidth);
     const auto zoom = makePlot(spec,
                                QString("(b) zoom, %1–%2 s").arg(spec.zoomFrom, 0, 'g', 3).arg(spec.zoomTo, 0, 'g', 3),
-                               spec.zoomFrom, spec.zoomTo, true, penWidth);
+                               spec.zoomFrom, spec.zoomTo, true, std::max(1.0, 0.7 * penWidth));
     QwtPlotRenderer renderer;
     renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, true);
     renderer.setDiscardFlag(QwtPlotRenderer::DiscardLegend, true);  // the legend is drawn inside the canvas
