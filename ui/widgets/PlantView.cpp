@@ -14,12 +14,14 @@ namespace hsmc::ui {
 
 namespace {
 // World windows, in units of the plant's reach R, that the layout fits into the widget.
-// Pendubot: room for a full swing in every direction. (The labels get their own band above
-// the world window, so they never hide a link.)
-constexpr double kPendubotXSpan = 2.4, kPendubotYMin = -1.12, kPendubotYMax = 1.12;
+// Pendubot: room for a full swing up and down. (The labels get their own band above the world
+// window, so they never hide a link.) Sideways the window may be narrower than a full swing
+// (1.8 R rather than 2.2 R): the lab's animation dock is tall and narrow, and near the upright
+// — where the interesting motion is — a larger drawing matters more than a link laid flat.
+constexpr double kPendubotXSpan = 1.8, kPendubotYMin = -1.12, kPendubotYMax = 1.12;
 // Cart: rods above the cart, the track, its ticks and labels below; the width is whatever the
 // widget's aspect gives (at least kCartMinXSpan), since the camera follows the cart anyway.
-constexpr double kCartYMin = -0.66, kCartYMax = 1.12, kCartMinXSpan = 2.6;
+constexpr double kCartYMin = -0.66, kCartYMax = 1.12, kCartMinXSpan = 1.9;
 // Cart body and wheels (R units): sized to look like a cart, not to any physical parameter.
 constexpr double kCartW = 0.6, kCartH = 0.2, kWheelR = 0.065;
 
@@ -371,14 +373,16 @@ void PlantView::drawLabels(QPainter& p, const core::PlantPose& pose) const
     const QString unit =
         plant_ ? QString::fromUtf8(plant_->inputUnit().data(), qsizetype(plant_->inputUnit().size())) : QString();
     const QString sym = onCart_ ? QStringLiteral("F") : QStringLiteral("τ");
-    QString effort = QStringLiteral("%1 = %2 %3").arg(sym, QString::asprintf("%+.2f", u_), unit);
+    QString effort =
+        QStringLiteral("%1 = %2 %3").arg(sym, QString::asprintf("%+.2f", std::abs(u_) < 0.005 ? 0.0 : u_), unit);
     effort.replace(QLatin1Char('-'), QChar(0x2212));
     haloText(p, QPointF(m, y + vfm.ascent() + 2), effort, palette::effort());
 
     const QString time = QStringLiteral("t = %1 s").arg(QString::asprintf("%.2f", t_));
     haloText(p, QPointF(width() - m - vfm.horizontalAdvance(time), m + tfm.ascent()), time, palette::ink());
     if (onCart_ && pose.chainSize > 0) {
-        QString pos = QStringLiteral("x = %1 m").arg(QString::asprintf("%+.3f", pose.chain[0].x));
+        QString pos = QStringLiteral("x = %1 m")
+                          .arg(QString::asprintf("%+.3f", std::abs(pose.chain[0].x) < 0.0005 ? 0.0 : pose.chain[0].x));
         pos.replace(QLatin1Char('-'), QChar(0x2212));
         haloText(p, QPointF(width() - m - vfm.horizontalAdvance(pos), y + vfm.ascent() + 2), pos, palette::mutedInk());
     }
