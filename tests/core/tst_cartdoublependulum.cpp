@@ -222,8 +222,10 @@ void TestCartDoublePendulum::energyConserved_data()
 void TestCartDoublePendulum::energyConserved()
 {
     // u = 0, d = 0: E_tot (SPEC §5.2, evaluated by the test) is constant along the plant's f.
-    // RK4 with h = 1e-4 s over 5 s. E_tot's zero is arbitrary (the cart's height), so the drift
-    // is measured against (B + D2) g, the potential energy of the upright rods at rest.
+    // RK4 over 5 s with h = 5e-5 s: the 0.1 m rods swing at tens of rad/s, and with h = 1e-4 s
+    // RK4's own error (≈ 8e-10 here) would sit just under the bound. E_tot's zero is arbitrary
+    // (the cart's height), so the drift is measured against (B + D2) g, the potential energy of
+    // the upright rods at rest.
     QFETCH(Params, p);
     QFETCH(State, x0);
     const CartDoublePendulum plant(p);
@@ -234,11 +236,11 @@ void TestCartDoublePendulum::energyConserved()
     boost::numeric::odeint::runge_kutta4<State> rk4;
     State x = x0;
     const double e0 = referenceEnergy(p, x0);
-    const double h = 1e-4;
+    const double h = 5e-5;
     double worst = 0.0;
-    for (int k = 0; k < 50000; ++k) {
+    for (int k = 0; k < 100000; ++k) {
         rk4.do_step(rhs, x, k * h, h);
-        if (k % 100 == 99) worst = std::max(worst, std::abs(referenceEnergy(p, x) - e0) / scale);
+        if (k % 200 == 199) worst = std::max(worst, std::abs(referenceEnergy(p, x) - e0) / scale);
     }
     QVERIFY2(worst < 1e-9, qPrintable(QString("relative energy drift %1").arg(worst)));
     QVERIFY(std::abs(x[2] - x0[2]) > 0.1);
