@@ -26,22 +26,24 @@ struct Lumped {
 Lumped lumped(const Params& p)
 {
     return {p.cartMass + p.m1 + p.m2, p.m1 * p.l1 / 2 + p.m2 * p.l1, p.m1 * p.l1 * p.l1 / 3 + p.m2 * p.l1 * p.l1,
-            p.m2 * p.l2 / 2, p.m2 * p.l1 * p.l2 / 2, p.m2 * p.l2 * p.l2 / 3};
+            p.m2 * p.l2 / 2,          p.m2 * p.l1 * p.l2 / 2,        p.m2 * p.l2 * p.l2 / 3};
 }
 
 struct Phys {
     double th1, th2, xc, dth1, dth2, dxc;
 };
 // Controller coordinates → physical, written from SPEC §5.2 (not from the plant's helper).
-Phys physical(const State& x) { return {x[2], x[0] + x[2], x[4], x[3], x[1] + x[3], x[5]}; }
+Phys physical(const State& x)
+{
+    return {x[2], x[0] + x[2], x[4], x[3], x[1] + x[3], x[5]};
+}
 
 Dynamics referenceDynamics(const Params& p, const State& x)
 {
     const auto [A, B, C, D2, E, F] = lumped(p);
     const Phys q = physical(x);
     Eigen::Matrix3d mass;
-    mass << C, E * std::cos(q.th1 - q.th2), B * std::cos(q.th1),
-        E * std::cos(q.th1 - q.th2), F, D2 * std::cos(q.th2),
+    mass << C, E * std::cos(q.th1 - q.th2), B * std::cos(q.th1), E * std::cos(q.th1 - q.th2), F, D2 * std::cos(q.th2),
         B * std::cos(q.th1), D2 * std::cos(q.th2), A;
     const Eigen::Vector3d rhs0(-E * std::sin(q.th1 - q.th2) * q.dth2 * q.dth2 + B * p.g * std::sin(q.th1),
                                E * std::sin(q.th1 - q.th2) * q.dth1 * q.dth1 + D2 * p.g * std::sin(q.th2),
@@ -114,7 +116,8 @@ void TestCartDoublePendulum::referenceNumbers()
     const Dynamics fb = plant.dynamics(State{});
     const double expected[] = {13.333, -10.000, 0.778};
     for (int i = 0; i < 3; ++i)
-        QVERIFY2(std::abs(fb.b[i] - expected[i]) < 5e-4, qPrintable(QString("b%1 = %2").arg(i + 1).arg(fb.b[i], 0, 'g', 10)));
+        QVERIFY2(std::abs(fb.b[i] - expected[i]) < 5e-4,
+                 qPrintable(QString("b%1 = %2").arg(i + 1).arg(fb.b[i], 0, 'g', 10)));
     // SPEC §4: c_i0 = (294.30, 98.10, 11.445).
     const SubVec c0 = plant.slopeBounds();
     QVERIFY2(std::abs(c0[0] - 294.30) < 5e-3, qPrintable(QString::number(c0[0], 'g', 10)));
@@ -176,9 +179,11 @@ void TestCartDoublePendulum::dynamicsMatchesSpec()
     const Dynamics ref = referenceDynamics(p, x);
     for (int i = 0; i < 3; ++i) {
         QVERIFY2(std::abs(fb.f[i] - ref.f[i]) <= 1e-10 * (1 + std::abs(ref.f[i])),
-                 qPrintable(QString("f%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.f[i], 0, 'g', 17).arg(ref.f[i], 0, 'g', 17)));
+                 qPrintable(
+                     QString("f%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.f[i], 0, 'g', 17).arg(ref.f[i], 0, 'g', 17)));
         QVERIFY2(std::abs(fb.b[i] - ref.b[i]) <= 1e-10 * (1 + std::abs(ref.b[i])),
-                 qPrintable(QString("b%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.b[i], 0, 'g', 17).arg(ref.b[i], 0, 'g', 17)));
+                 qPrintable(
+                     QString("b%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.b[i], 0, 'g', 17).arg(ref.b[i], 0, 'g', 17)));
     }
 }
 

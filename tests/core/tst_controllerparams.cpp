@@ -60,9 +60,9 @@ void TestControllerParams::paperParamsAreValid()
 
 void TestControllerParams::names()
 {
-    const std::vector<std::string> n2{"c1", "c2", "lambda1", "k", "eta", "dbar1", "dbar2", "k1", "s_scale",
-                                      "p1", "p2", "p3", "p4", "p5", "p6", "p7",
-                                      "y1", "y2", "y3", "y4", "y5", "y6", "y7"};
+    const std::vector<std::string> n2{"c1",      "c2", "lambda1", "k",  "eta", "dbar1", "dbar2", "k1",
+                                      "s_scale", "p1", "p2",      "p3", "p4",  "p5",    "p6",    "p7",
+                                      "y1",      "y2", "y3",      "y4", "y5",  "y6",    "y7"};
     QCOMPARE(parameterNames(2), n2);
     const auto n3 = parameterNames(3);
     QCOMPARE(n3.size(), n2.size() + 3);

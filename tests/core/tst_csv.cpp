@@ -71,7 +71,10 @@ Sample awkward()
     return s;
 }
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(double a, double b)
+{
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
 }  // namespace
 
 class TestCsv : public QObject {
@@ -148,9 +151,11 @@ void TestCsv::roundTripBitForBit()
         const auto expected = documentedValues(samples[r], n);
         QCOMPARE(table->rows[r].size(), expected.size());
         for (std::size_t c = 0; c < expected.size(); ++c)
-            QVERIFY2(sameBits(table->rows[r][c], expected[c]),
-                     qPrintable(QString("row %1 column %2: read %3, wrote %4").arg(r).arg(table->header[c + 1].c_str())
-                                    .arg(table->rows[r][c], 0, 'g', 17).arg(expected[c], 0, 'g', 17)));
+            QVERIFY2(sameBits(table->rows[r][c], expected[c]), qPrintable(QString("row %1 column %2: read %3, wrote %4")
+                                                                              .arg(r)
+                                                                              .arg(table->header[c + 1].c_str())
+                                                                              .arg(table->rows[r][c], 0, 'g', 17)
+                                                                              .arg(expected[c], 0, 'g', 17)));
     }
 }
 

@@ -130,8 +130,9 @@ void TestFuzzyGain::defaultsAreScaledSaturation()
         const double S = sScale * k / 1000.0;  // z from −3 to 3: inside and beyond the universe
         const double lhs = FuzzyGain::eta(f, sScale, S) * sgn(S);
         const double rhs = k1 * sat(S / sScale);
-        QVERIFY2(std::abs(lhs - rhs) <= 1e-12 * k1,
-                 qPrintable(QString("S = %1: eta·sgn = %2, k1·sat = %3").arg(S).arg(lhs, 0, 'g', 17).arg(rhs, 0, 'g', 17)));
+        QVERIFY2(
+            std::abs(lhs - rhs) <= 1e-12 * k1,
+            qPrintable(QString("S = %1: eta·sgn = %2, k1·sat = %3").arg(S).arg(lhs, 0, 'g', 17).arg(rhs, 0, 'g', 17)));
     }
 }
 

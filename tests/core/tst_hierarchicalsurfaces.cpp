@@ -50,7 +50,8 @@ void TestHierarchicalSurfaces::alphaProducts()
     QFETCH(SubVec, alpha);
     const SubVec a = HierarchicalSurfaces::alpha(params(n, {1, 1, 1}, {lambda[0], lambda[1]}));
     for (int i = 0; i < kMaxSubsystems; ++i)
-        QVERIFY2(std::abs(a[i] - alpha[i]) < 1e-15, qPrintable(QString("alpha%1 = %2").arg(i + 1).arg(a[i], 0, 'g', 17)));
+        QVERIFY2(std::abs(a[i] - alpha[i]) < 1e-15,
+                 qPrintable(QString("alpha%1 = %2").arg(i + 1).arg(a[i], 0, 'g', 17)));
 }
 
 void TestHierarchicalSurfaces::surfaces_data()
@@ -59,12 +60,12 @@ void TestHierarchicalSurfaces::surfaces_data()
     QTest::addColumn<SubVec>("c");
     QTest::addColumn<SubVec>("lambda");
     QTest::addColumn<State>("x");
-    QTest::newRow("n = 2, paper gains, paper x0") << 2 << SubVec{5.807, 7.346, 0} << SubVec{1.826, 0, 0}
-                                                  << State{0.1, 0.1, -0.1, -0.2, 0, 0};
-    QTest::newRow("n = 3, paper gains, paper x0") << 3 << SubVec{7.317, 3.876, 1.956} << SubVec{0.819, 0.317, 0}
-                                                  << State{-0.1, 0, 0.1, 0, 0.1, 0};
-    QTest::newRow("n = 3, negative lambda, large x") << 3 << SubVec{2, 0.5, 9} << SubVec{-1.5, 4.0, 0}
-                                                     << State{1.2, -3.0, 0.7, 2.5, -4.0, 0.3};
+    QTest::newRow("n = 2, paper gains, paper x0")
+        << 2 << SubVec{5.807, 7.346, 0} << SubVec{1.826, 0, 0} << State{0.1, 0.1, -0.1, -0.2, 0, 0};
+    QTest::newRow("n = 3, paper gains, paper x0")
+        << 3 << SubVec{7.317, 3.876, 1.956} << SubVec{0.819, 0.317, 0} << State{-0.1, 0, 0.1, 0, 0.1, 0};
+    QTest::newRow("n = 3, negative lambda, large x")
+        << 3 << SubVec{2, 0.5, 9} << SubVec{-1.5, 4.0, 0} << State{1.2, -3.0, 0.7, 2.5, -4.0, 0.3};
     QTest::newRow("n = 1") << 1 << SubVec{3, 0, 0} << SubVec{} << State{0.5, -0.25, 0, 0, 0, 0};
     QTest::newRow("x = 0") << 3 << SubVec{7.317, 3.876, 1.956} << SubVec{0.819, 0.317, 0} << State{};
 }

@@ -29,8 +29,14 @@ Metrics measure(int states, int N, const std::function<double(int, int)>& fx, co
     }
     return acc.result();
 }
-double zero(int) { return 0.0; }
-bool near(double a, double b) { return std::abs(a - b) < 1e-9; }
+double zero(int)
+{
+    return 0.0;
+}
+bool near(double a, double b)
+{
+    return std::abs(a - b) < 1e-9;
+}
 }  // namespace
 
 class TestMetrics : public QObject {
@@ -53,14 +59,15 @@ void TestMetrics::settlingTime()
     // x1 = 1 until t = 0.5, 0.5 until t = 1.2, then 0.01 (inside 2 % of the peak 1):
     // the last row outside the band is t = 1.19. x2 (a rate) settles at 1.9, but
     // settlingTimeAll looks at positions only. x3 is identically 0: no settling time.
-    const Metrics m = measure(4, 201,
-                              [](int k, int j) {
-                                  if (j == 0) return k < 50 ? 1.0 : k < 120 ? 0.5 : 0.01;
-                                  if (j == 1) return k < 191 ? 1.0 : 0.0;
-                                  if (j == 3) return k < 30 ? -2.0 : 0.0;
-                                  return 0.0;
-                              },
-                              zero, 3.0);
+    const Metrics m = measure(
+        4, 201,
+        [](int k, int j) {
+            if (j == 0) return k < 50 ? 1.0 : k < 120 ? 0.5 : 0.01;
+            if (j == 1) return k < 191 ? 1.0 : 0.0;
+            if (j == 3) return k < 30 ? -2.0 : 0.0;
+            return 0.0;
+        },
+        zero, 3.0);
     QVERIFY2(near(m.settlingTime[0], 1.19), qPrintable(QString::number(m.settlingTime[0], 'g', 17)));
     QVERIFY(near(m.settlingTime[1], 1.90));
     QVERIFY(std::isnan(m.settlingTime[2]));
@@ -73,7 +80,11 @@ void TestMetrics::settlingWithGrowingPeak()
 {
     // 0.1 at first, a peak of 1 at t = 0.3, then 0.015 (inside 2 % of 1, outside 2 % of 0.1
     // only before the peak): settles at t = 0.3.
-    const Metrics m = measure(2, 100, [](int k, int j) { return j ? 0.0 : k < 30 ? 0.1 : k == 30 ? 1.0 : 0.015; }, zero);
+    const Metrics m = measure(
+        2, 100, [](int k, int j) { return j         ? 0.0
+                                          : k < 30  ? 0.1
+                                          : k == 30 ? 1.0
+                                                    : 0.015; }, zero);
     QVERIFY2(near(m.settlingTime[0], 0.30), qPrintable(QString::number(m.settlingTime[0], 'g', 17)));
 }
 
@@ -95,15 +106,16 @@ void TestMetrics::overshoot()
     QFETCH(double, opposite);
     QFETCH(double, expected);
     // start, halfway, the opposite value at k = 40, a smaller swing after, then rest.
-    const Metrics m = measure(2, 100,
-                              [&](int k, int j) {
-                                  if (j) return 0.0;
-                                  if (k == 0) return start;
-                                  if (k < 40) return start / 2;
-                                  if (k == 40) return opposite;
-                                  return k < 60 ? opposite / 3 : 0.0;
-                              },
-                              zero);
+    const Metrics m = measure(
+        2, 100,
+        [&](int k, int j) {
+            if (j) return 0.0;
+            if (k == 0) return start;
+            if (k < 40) return start / 2;
+            if (k == 40) return opposite;
+            return k < 60 ? opposite / 3 : 0.0;
+        },
+        zero);
     QVERIFY2(near(m.overshoot[0], expected), qPrintable(QString::number(m.overshoot[0], 'g', 17)));
 }
 
@@ -111,14 +123,15 @@ void TestMetrics::integralOfAbsoluteError()
 {
     // |x1| = 1 on rows 0..49 (held over [0, 0.5)), then 0: ∫|x1| dt = 0.5.
     // x2 = −2 on rows 0..24 → ∫ = 2 · 0.25 = 0.5; x3 = 0.3 throughout 101 rows → 0.3 · 1.0.
-    const Metrics m = measure(4, 101,
-                              [](int k, int j) {
-                                  if (j == 0) return k < 50 ? 1.0 : 0.0;
-                                  if (j == 1) return k < 25 ? -2.0 : 0.0;
-                                  if (j == 2) return 0.3;
-                                  return 0.0;
-                              },
-                              zero);
+    const Metrics m = measure(
+        4, 101,
+        [](int k, int j) {
+            if (j == 0) return k < 50 ? 1.0 : 0.0;
+            if (j == 1) return k < 25 ? -2.0 : 0.0;
+            if (j == 2) return 0.3;
+            return 0.0;
+        },
+        zero);
     QVERIFY2(near(m.iae[0], 0.5), qPrintable(QString("IAE x1 = %1").arg(m.iae[0], 0, 'g', 17)));
     QVERIFY2(near(m.iae[1], 0.5), qPrintable(QString("IAE x2 = %1").arg(m.iae[1], 0, 'g', 17)));
     QVERIFY2(near(m.iae[2], 0.3), qPrintable(QString("IAE x3 = %1").arg(m.iae[2], 0, 'g', 17)));
@@ -128,8 +141,10 @@ void TestMetrics::integralOfAbsoluteError()
 void TestMetrics::integralOfUSquared()
 {
     // u = 2 on rows 0..49, then 0, a single spike −7 at row 80: ∫u² = 4 · 0.5 + 49 · 0.01 = 2.49.
-    const Metrics m = measure(2, 101, [](int, int) { return 0.0; },
-                              [](int k) { return k < 50 ? 2.0 : k == 80 ? -7.0 : 0.0; });
+    const Metrics m = measure(
+        2, 101, [](int, int) { return 0.0; }, [](int k) { return k < 50    ? 2.0
+                                                                 : k == 80 ? -7.0
+                                                                           : 0.0; });
     QVERIFY2(near(m.integralU2, 2.49), qPrintable(QString::number(m.integralU2, 'g', 17)));
     QCOMPARE(m.peakAbsU, 7.0);
 }
@@ -162,7 +177,8 @@ void TestMetrics::squareWaves()
         if (halfPeriod == 0) return k % 2 ? 0.0 : (k % 4 == 0 ? A : -A);
         return (k / halfPeriod) % 2 == 0 ? A : -A;
     };
-    const Metrics m = measure(2, 201, [](int, int) { return 0.0; }, u);
+    const Metrics m = measure(
+        2, 201, [](int, int) { return 0.0; }, u);
     QVERIFY2(near(m.rmsULastSecond, rms), qPrintable(QString::number(m.rmsULastSecond, 'g', 17)));
     QCOMPARE(m.signChangesLastSecond, signChanges);
     QVERIFY2(near(m.chatteringIndex, variationPerSecond), qPrintable(QString::number(m.chatteringIndex, 'g', 17)));
@@ -172,11 +188,13 @@ void TestMetrics::shortTrace()
 {
     // 31 rows (0.3 s) of u = ±3 with large values earlier than the window would start:
     // the "last second" is all there is.
-    const Metrics m = measure(2, 31, [](int, int) { return 0.0; }, [](int k) { return k % 2 ? -3.0 : 3.0; });
+    const Metrics m = measure(
+        2, 31, [](int, int) { return 0.0; }, [](int k) { return k % 2 ? -3.0 : 3.0; });
     QVERIFY(near(m.rmsULastSecond, 3.0));
     QCOMPARE(m.signChangesLastSecond, 30);
     // The window keeps only the last second: 150 rows of 10 then 100 rows of 1 → RMS 1.
-    const Metrics w = measure(2, 250, [](int, int) { return 0.0; }, [](int k) { return k < 150 ? 10.0 : 1.0; });
+    const Metrics w = measure(
+        2, 250, [](int, int) { return 0.0; }, [](int k) { return k < 150 ? 10.0 : 1.0; });
     QVERIFY(near(w.rmsULastSecond, 1.0));
     QCOMPARE(w.signChangesLastSecond, 0);
 }

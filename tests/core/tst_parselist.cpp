@@ -102,13 +102,20 @@ void TestParseList::listErrors_data()
 {
     QTest::addColumn<QString>("text");
     QTest::addColumn<QString>("mentions");
-    QTest::newRow("empty string") << "" << "item 1";
-    QTest::newRow("empty item") << "1,,2" << "item 2";
-    QTest::newRow("trailing comma") << "1,2," << "item 3";
-    QTest::newRow("nan item") << "0.1,nan" << "item 2 'nan'";
-    QTest::newRow("inf item") << "inf,1" << "item 1 'inf'";
-    QTest::newRow("space after comma") << "1, 2" << "item 2";
-    QTest::newRow("garbage") << "0.1,0.2,1.0x" << "item 3 '1.0x'";
+    QTest::newRow("empty string") << ""
+                                  << "item 1";
+    QTest::newRow("empty item") << "1,,2"
+                                << "item 2";
+    QTest::newRow("trailing comma") << "1,2,"
+                                    << "item 3";
+    QTest::newRow("nan item") << "0.1,nan"
+                              << "item 2 'nan'";
+    QTest::newRow("inf item") << "inf,1"
+                              << "item 1 'inf'";
+    QTest::newRow("space after comma") << "1, 2"
+                                       << "item 2";
+    QTest::newRow("garbage") << "0.1,0.2,1.0x"
+                             << "item 3 '1.0x'";
 }
 
 void TestParseList::listErrors()
@@ -145,18 +152,30 @@ void TestParseList::assignmentErrors_data()
 {
     QTest::addColumn<QString>("text");
     QTest::addColumn<QString>("mentions");
-    QTest::newRow("no name") << "=3" << "item 1 '=3' is not name=value";
-    QTest::newRow("no value") << "c1=" << "item 1: the value of c1";
-    QTest::newRow("no equals") << "c1" << "item 1 'c1' is not name=value";
-    QTest::newRow("empty") << "" << "item 1";
-    QTest::newRow("empty second item") << "k=1," << "item 2";
-    QTest::newRow("name starts with digit") << "1c=2" << "item 1: '1c' is not a parameter name";
-    QTest::newRow("dash in name") << "c-1=2" << "'c-1' is not a parameter name";
-    QTest::newRow("space in name") << "k =2" << "'k ' is not a parameter name";
-    QTest::newRow("two equals") << "c1=2=3" << "the value of c1 '2=3'";
-    QTest::newRow("nan value") << "k=1,eta=nan" << "item 2: the value of eta 'nan'";
-    QTest::newRow("inf value") << "eta=inf" << "the value of eta 'inf'";
-    QTest::newRow("garbage value") << "k=1.0x" << "'1.0x' is not a finite number";
+    QTest::newRow("no name") << "=3"
+                             << "item 1 '=3' is not name=value";
+    QTest::newRow("no value") << "c1="
+                              << "item 1: the value of c1";
+    QTest::newRow("no equals") << "c1"
+                               << "item 1 'c1' is not name=value";
+    QTest::newRow("empty") << ""
+                           << "item 1";
+    QTest::newRow("empty second item") << "k=1,"
+                                       << "item 2";
+    QTest::newRow("name starts with digit") << "1c=2"
+                                            << "item 1: '1c' is not a parameter name";
+    QTest::newRow("dash in name") << "c-1=2"
+                                  << "'c-1' is not a parameter name";
+    QTest::newRow("space in name") << "k =2"
+                                   << "'k ' is not a parameter name";
+    QTest::newRow("two equals") << "c1=2=3"
+                                << "the value of c1 '2=3'";
+    QTest::newRow("nan value") << "k=1,eta=nan"
+                               << "item 2: the value of eta 'nan'";
+    QTest::newRow("inf value") << "eta=inf"
+                               << "the value of eta 'inf'";
+    QTest::newRow("garbage value") << "k=1.0x"
+                                   << "'1.0x' is not a finite number";
 }
 
 void TestParseList::assignmentErrors()

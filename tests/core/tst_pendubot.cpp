@@ -48,7 +48,10 @@ double referenceEnergy(const Pendubot::Parameters& p, const State& x)
     return 0.5 * dq.dot(M * dq) + p.theta4 * p.g * std::sin(q1) + p.theta5 * p.g * std::sin(q1 + q2);
 }
 
-State state4(double a, double b, double c, double d) { return State{a, b, c, d, 0.0, 0.0}; }
+State state4(double a, double b, double c, double d)
+{
+    return State{a, b, c, d, 0.0, 0.0};
+}
 }  // namespace
 
 class TestPendubot : public QObject {
@@ -126,9 +129,11 @@ void TestPendubot::dynamicsMatchesSpec()
     const Reference ref = referenceDynamics(p, x);
     for (int i = 0; i < 2; ++i) {
         QVERIFY2(std::abs(fb.f[i] - ref.f(i)) <= 1e-10 * (1.0 + std::abs(ref.f(i))),
-                 qPrintable(QString("f%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.f[i], 0, 'g', 17).arg(ref.f(i), 0, 'g', 17)));
+                 qPrintable(
+                     QString("f%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.f[i], 0, 'g', 17).arg(ref.f(i), 0, 'g', 17)));
         QVERIFY2(std::abs(fb.b[i] - ref.b(i)) <= 1e-10 * (1.0 + std::abs(ref.b(i))),
-                 qPrintable(QString("b%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.b[i], 0, 'g', 17).arg(ref.b(i), 0, 'g', 17)));
+                 qPrintable(
+                     QString("b%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.b[i], 0, 'g', 17).arg(ref.b(i), 0, 'g', 17)));
     }
     QCOMPARE(fb.f[2], 0.0);
 }

@@ -39,7 +39,8 @@ bool sameBits(const Sample& a, const Sample& b)
               eq(a.control.uMismatch, b.control.uMismatch) && eq(a.control.uReaching, b.control.uReaching) &&
               eq(a.control.surfaces.Sn, b.control.surfaces.Sn);
     for (int j = 0; j < kMaxStates; ++j) ok = ok && eq(a.x[j], b.x[j]);
-    for (int i = 0; i < kMaxSubsystems; ++i) ok = ok && eq(a.d[i], b.d[i]) && eq(a.control.surfaces.s[i], b.control.surfaces.s[i]);
+    for (int i = 0; i < kMaxSubsystems; ++i)
+        ok = ok && eq(a.d[i], b.d[i]) && eq(a.control.surfaces.s[i], b.control.surfaces.s[i]);
     return ok;
 }
 
@@ -143,8 +144,11 @@ void TestSimulator::settlesFromPaperX0()
             // Positions (angles, cart) converge by the paper's time and stay in a small band at the end.
             const double after = maxAbs(trace[lane], 2 * i, convergedBy);
             const double end = maxAbs(trace[lane], 2 * i, s.duration - 1.0);
-            QVERIFY2(after < 0.01, qPrintable(QString("%1 x%2 reaches %3 after %4 s").arg(who).arg(2 * i + 1).arg(after).arg(convergedBy)));
-            QVERIFY2(end < 5e-3, qPrintable(QString("%1 x%2 reaches %3 in the last second").arg(who).arg(2 * i + 1).arg(end)));
+            QVERIFY2(after < 0.01,
+                     qPrintable(
+                         QString("%1 x%2 reaches %3 after %4 s").arg(who).arg(2 * i + 1).arg(after).arg(convergedBy)));
+            QVERIFY2(end < 5e-3,
+                     qPrintable(QString("%1 x%2 reaches %3 in the last second").arg(who).arg(2 * i + 1).arg(end)));
         }
     }
 }
@@ -206,15 +210,19 @@ void TestSimulator::chatteringAmplitude()
     const double fuzzyPrediction = pr.D / std::abs(pr.den0);
     if (mismatch == MismatchTerm::Sgn) {
         const double expected = (s.hrsmc.eta + pr.D) / std::abs(pr.den0);
-        QVERIFY2(std::abs(hrsmcRms / expected - 1) < 0.1, qPrintable(QString("HRSMC RMS %1, predicted %2").arg(hrsmcRms).arg(expected)));
+        QVERIFY2(std::abs(hrsmcRms / expected - 1) < 0.1,
+                 qPrintable(QString("HRSMC RMS %1, predicted %2").arg(hrsmcRms).arg(expected)));
         QVERIFY2(std::abs(hrfsmcRms / fuzzyPrediction - 1) < 0.1,
                  qPrintable(QString("HRFSMC RMS %1, predicted %2").arg(hrfsmcRms).arg(fuzzyPrediction)));
     } else {
         const double expected = s.hrsmc.eta / std::abs(pr.den0);
-        QVERIFY2(std::abs(hrsmcRms / expected - 1) < 0.1, qPrintable(QString("HRSMC RMS %1, predicted %2").arg(hrsmcRms).arg(expected)));
+        QVERIFY2(std::abs(hrsmcRms / expected - 1) < 0.1,
+                 qPrintable(QString("HRSMC RMS %1, predicted %2").arg(hrsmcRms).arg(expected)));
         // What remains is the smooth response to the disturbance: far below the square wave.
         QVERIFY2(hrfsmcRms < 0.25 * fuzzyPrediction,
-                 qPrintable(QString("HRFSMC RMS %1 with no mismatch term, square wave would be %2").arg(hrfsmcRms).arg(fuzzyPrediction)));
+                 qPrintable(QString("HRFSMC RMS %1 with no mismatch term, square wave would be %2")
+                                .arg(hrfsmcRms)
+                                .arg(fuzzyPrediction)));
     }
 }
 
@@ -285,7 +293,12 @@ void TestSimulator::zeroOrderHold()
             const State& next = trace[l][k + 1].x;
             for (int j = 0; j < pl.states(); ++j)
                 QVERIFY2(std::abs(x[j] - next[j]) <= 1e-12 * (1 + std::abs(next[j])),
-                         qPrintable(QString("lane %1 row %2 x%3: %4 vs %5").arg(l).arg(k + 1).arg(j + 1).arg(x[j], 0, 'g', 17).arg(next[j], 0, 'g', 17)));
+                         qPrintable(QString("lane %1 row %2 x%3: %4 vs %5")
+                                        .arg(l)
+                                        .arg(k + 1)
+                                        .arg(j + 1)
+                                        .arg(x[j], 0, 'g', 17)
+                                        .arg(next[j], 0, 'g', 17)));
         }
     }
 }
@@ -437,8 +450,12 @@ void TestSimulator::controlledStepperAgrees()
         std::size_t k = 0;
         for (; k < a[l].size() && std::abs(a[l][k].control.surfaces.Sn) > 1e-3; ++k)
             for (int j = 0; j < 4; ++j)
-                QVERIFY2(std::abs(a[l][k].x[j] - b[l][k].x[j]) < 1e-7,
-                         qPrintable(QString("lane %1 t = %2 x%3 differs by %4").arg(l).arg(a[l][k].t).arg(j + 1).arg(a[l][k].x[j] - b[l][k].x[j])));
+                QVERIFY2(std::abs(a[l][k].x[j] - b[l][k].x[j]) < 1e-9,
+                         qPrintable(QString("lane %1 t = %2 x%3 differs by %4")
+                                        .arg(l)
+                                        .arg(a[l][k].t)
+                                        .arg(j + 1)
+                                        .arg(a[l][k].x[j] - b[l][k].x[j])));
         QVERIFY2(k > 50, qPrintable(QString("transient of only %1 samples").arg(k)));
         for (int j = 0; j < 4; j += 2) QVERIFY(maxAbs(b[l], j, s.duration - 1) < 5e-3);
         QVERIFY(std::abs(rmsLastSecond(a[l], s.sim.ts) / rmsLastSecond(b[l], s.sim.ts) - 1) < 0.1);
@@ -472,7 +489,8 @@ void TestSimulator::changingTsKeepsTimeContinuous()
     // 0 … 0.249 every 1 ms, 0.25 … 0.448 every 2 ms, 0.45 … 0.4995 every 0.5 ms.
     for (int k = 0; k < static_cast<int>(t.size()); ++k) {
         const double expected = k < 250 ? k * 1e-3 : k < 350 ? 0.25 + (k - 250) * 2e-3 : 0.45 + (k - 350) * 5e-4;
-        QVERIFY2(std::abs(t[k] - expected) < 1e-12, qPrintable(QString("row %1: t = %2, expected %3").arg(k).arg(t[k], 0, 'g', 17).arg(expected)));
+        QVERIFY2(std::abs(t[k] - expected) < 1e-12,
+                 qPrintable(QString("row %1: t = %2, expected %3").arg(k).arg(t[k], 0, 'g', 17).arg(expected)));
     }
 }
 

@@ -34,9 +34,9 @@ Expected expectedLaw(const ControllerParams& p, bool fuzzy, const State& x, cons
         e.D += std::abs(alpha[i]) * p.dbar[i];
     }
     e.eta = fuzzy ? FuzzyGain::eta(p.fuzzy, p.sScale, e.Sn) : p.eta;
-    const double m = p.mismatch == MismatchTerm::Sgn ? sgn(e.Sn)
+    const double m = p.mismatch == MismatchTerm::Sgn   ? sgn(e.Sn)
                      : p.mismatch == MismatchTerm::Sat ? sat(e.Sn / p.sScale)
-                                                         : 0.0;
+                                                       : 0.0;
     e.ueq = num / e.den;
     e.ureach = -p.k * e.Sn / e.den;
     e.uswitch = -e.eta * sgn(e.Sn) / e.den;
@@ -45,7 +45,10 @@ Expected expectedLaw(const ControllerParams& p, bool fuzzy, const State& x, cons
     return e;
 }
 
-bool close(double a, double b, double scale) { return std::abs(a - b) <= 1e-12 * (1.0 + scale); }
+bool close(double a, double b, double scale)
+{
+    return std::abs(a - b) <= 1e-12 * (1.0 + scale);
+}
 }  // namespace
 
 class TestSlidingModeController : public QObject {
@@ -103,7 +106,8 @@ void TestSlidingModeController::lawMatchesSpec()
     const ControlOutput out = ctl->compute(x, fb);
     const Expected e = expectedLaw(p, controller == "hrfsmc", x, fb);
     QVERIFY(!out.singular);
-    QVERIFY2(close(out.u, e.u, std::abs(e.ueq)), qPrintable(QString("u = %1, SPEC gives %2").arg(out.u, 0, 'g', 17).arg(e.u, 0, 'g', 17)));
+    QVERIFY2(close(out.u, e.u, std::abs(e.ueq)),
+             qPrintable(QString("u = %1, SPEC gives %2").arg(out.u, 0, 'g', 17).arg(e.u, 0, 'g', 17)));
     QVERIFY(close(out.uEquivalent, e.ueq, std::abs(e.ueq)));
     QVERIFY(close(out.uReaching, e.ureach, std::abs(e.ureach)));
     QVERIFY(close(out.uSwitching, e.uswitch, std::abs(e.uswitch)));
@@ -150,10 +154,14 @@ void TestSlidingModeController::reachingIdentity_data()
     QTest::addColumn<QString>("controller");
     QTest::addColumn<State>("x");
     QTest::addColumn<SubVec>("d");
-    QTest::newRow("pendubot hrsmc") << "pendubot" << "hrsmc" << State{0.3, -0.5, -0.2, 1.0, 0, 0} << SubVec{0.1, -0.07, 0};
-    QTest::newRow("pendubot hrfsmc") << "pendubot" << "hrfsmc" << State{-0.2, 0.4, 0.5, -1.5, 0, 0} << SubVec{-0.1, 0.1, 0};
-    QTest::newRow("cart hrsmc") << "cart-double-pendulum" << "hrsmc" << State{-0.1, 0.2, 0.1, 0.3, 0.1, -0.2} << SubVec{0.05, -0.1, 0.08};
-    QTest::newRow("cart hrfsmc") << "cart-double-pendulum" << "hrfsmc" << State{0.2, -1, -0.3, 0.5, -0.4, 1} << SubVec{-0.1, 0.02, 0.1};
+    QTest::newRow("pendubot hrsmc") << "pendubot"
+                                    << "hrsmc" << State{0.3, -0.5, -0.2, 1.0, 0, 0} << SubVec{0.1, -0.07, 0};
+    QTest::newRow("pendubot hrfsmc") << "pendubot"
+                                     << "hrfsmc" << State{-0.2, 0.4, 0.5, -1.5, 0, 0} << SubVec{-0.1, 0.1, 0};
+    QTest::newRow("cart hrsmc") << "cart-double-pendulum"
+                                << "hrsmc" << State{-0.1, 0.2, 0.1, 0.3, 0.1, -0.2} << SubVec{0.05, -0.1, 0.08};
+    QTest::newRow("cart hrfsmc") << "cart-double-pendulum"
+                                 << "hrfsmc" << State{0.2, -1, -0.3, 0.5, -0.4, 1} << SubVec{-0.1, 0.02, 0.1};
 }
 
 void TestSlidingModeController::reachingIdentity()
