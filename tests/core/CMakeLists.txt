@@ -18,3 +18,4 @@ set(hsmc_core_tests
 foreach(name IN LISTS hsmc_core_tests)
   hsmc_add_test(${name} SOURCES tst_${name}.cpp CoreTestTypes.h LIBS hsmc_core LABELS core TIMEOUT 120)
 endforeach()
+hsmc_add_test(properties SOURCES tst_properties.cpp CoreTestTypes.h LIBS hsmc_core LABELS core TIMEOUT 120)
