@@ -84,8 +84,24 @@ std::unique_ptr<QwtPlot> makePlot(const FigureSpec& spec, const QString& title, 
     grid->setMinorPen(QColor(0, 0, 0, 22), 0.0, Qt::DotLine);
     grid->attach(plot.get());
 
+    // Overlaid chattering traces hide each other: stack them by amplitude over the shown span,
+    // the widest at the back, so a small residual drawn after a large one stays visible.
+    auto spread = [from, to](const FigureSeries& s) {
+        double low = 0.0, high = 0.0;
+        bool any = false;
+        for (int i = 0; i < s.t.size() && i < s.y.size(); ++i) {
+            if (s.t[i] < from || s.t[i] > to) continue;
+            low = any ? std::min(low, s.y[i]) : s.y[i];
+            high = any ? std::max(high, s.y[i]) : s.y[i];
+            any = true;
+        }
+        return high - low;
+    };
+    double widest = 0.0;
+    for (const auto& s : spec.series) widest = std::max(widest, spread(s));
     for (const auto& s : spec.series) {
         auto* curve = new QwtPlotCurve(s.label);
+        curve->setZ(20.0 /* Qwt's default curve z */ + (widest > 0.0 ? 1.0 - spread(s) / widest : 0.0));
         curve->setPen(s.color, penWidth);
         curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
         curve->setSamples(s.t, s.y);
