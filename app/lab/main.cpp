@@ -1,5 +1,7 @@
 // hsmc-lab: the interactive laboratory. A thin main: parse the command line, build the window.
-//   hsmc-lab [--preset FILE | --plant ID] [--run] [--rate R] [--presentation]
+//   hsmc-lab [--preset FILE | --plant ID] [--run] [--rate R] [--presentation] [--fresh]
+// The last session (scenario, window layout, plot options) is restored unless --preset, --plant
+// or --fresh says otherwise; --rate and --presentation win over the restored options.
 #include "LabWindow.h"
 
 #ifdef HSMC_HAVE_PRESETS
@@ -17,6 +19,7 @@
 int main(int argc, char** argv)
 {
     QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("hsmc-lab"));
     QApplication::setApplicationName(QStringLiteral("hsmc-lab"));
     QApplication::setApplicationDisplayName(QStringLiteral("HSMC Lab"));
     QApplication::setApplicationVersion(QStringLiteral(HSMC_LAB_VERSION));
@@ -40,6 +43,10 @@ int main(int argc, char** argv)
         QStringLiteral("Start on the paper case of a plant: pendubot or cart-double-pendulum."), QStringLiteral("ID"));
     const QCommandLineOption presentationOpt(QStringLiteral("presentation"),
                                              QStringLiteral("Start in presentation mode (large fonts, thick lines)."));
+    const QCommandLineOption freshOpt(
+        QStringLiteral("fresh"),
+        QStringLiteral("Do not restore the last session's scenario (start on the default preset)."));
+    cli.addOption(freshOpt);
     cli.addOption(plantOpt);
     cli.addOption(presentationOpt);
     cli.addOption(presetOpt);
@@ -80,7 +87,11 @@ int main(int argc, char** argv)
     }
 
     hsmc::ui::LabWindow window(scenario);
-    window.setRate(rate);
+    // The command line wins over the restored session.
+    const bool explicitScenario = cli.isSet(presetOpt) || cli.isSet(plantOpt) || cli.isSet(freshOpt);
+    window.startSession(!explicitScenario);
+    if (cli.isSet(presetOpt)) window.openPresetFile(presetPath);  // its name in the title, Save writes to it
+    if (cli.isSet(rateOpt)) window.setRate(rate);
     if (cli.isSet(presentationOpt)) window.action(QStringLiteral("actionPresentation"))->setChecked(true);
     window.show();
     if (cli.isSet(runOpt)) window.run();

@@ -9,9 +9,7 @@
 #include "widgets/HelpBrowser.h"
 #include "widgets/PlantView.h"
 
-#ifdef HSMC_HAVE_PRESETS
 #include "io/Preset.h"
-#endif
 
 #include <QAction>
 #include <QActionGroup>
@@ -19,9 +17,11 @@
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDesktopServices>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
@@ -32,6 +32,7 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
+#include <QUrl>
 
 #include <algorithm>
 #include <cmath>
@@ -56,6 +57,23 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
 {
     setObjectName(QStringLiteral("labWindow"));
     setWindowTitle(tr("HSMC Lab — hierarchical sliding mode control"));
+    prompts_.file = [this](const QString& title, const QString& filter, bool save, const QString& suggestion) {
+        return save ? QFileDialog::getSaveFileName(this, title, suggestion, filter)
+                    : QFileDialog::getOpenFileName(this, title, suggestion, filter);
+    };
+    prompts_.directory = [this](const QString& title) { return QFileDialog::getExistingDirectory(this, title); };
+    prompts_.ask = [this](const QString& title, const QString& text, QMessageBox::StandardButtons buttons,
+                          QMessageBox::StandardButton def) {
+        return QMessageBox::question(this, title, text, buttons, def);
+    };
+    prompts_.warn = [this](const QString& title, const QString& text) { QMessageBox::warning(this, title, text); };
+    prompts_.imageOptions = [this](ImageExportOptions& o, const QString& what) {
+        ImageExportDialog d(o, what, this);
+        if (d.exec() != QDialog::Accepted) return false;
+        o = d.options();
+        return true;
+    };
+    prompts_.openUrl = [](const QUrl& url) { QDesktopServices::openUrl(url); };
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
     baseFontPt_ = QApplication::font().pointSizeF();
 
@@ -73,8 +91,11 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
         plots_->clear();
         metrics_->clear();
         haveLatest_ = false;
+        recorder_.start(bridge_->scenario());  // load or reset: a new recording
     });
     connect(bridge_, &SimulationBridge::editApplied, plots_, &PlotPanel::addMark);
+    connect(bridge_, &SimulationBridge::editApplied, this,
+            [this](double t, const QString& what) { recorder_.addEdit(t, what); });
     connect(bridge_, &SimulationBridge::statusChanged, this,
             [this](const BridgeStatus& s) { syncRunAction(s.running); });
     connect(bridge_, &SimulationBridge::stopped, this, [this](const QString& message) {
@@ -197,9 +218,7 @@ void LabWindow::buildActions()
 void LabWindow::buildMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* open = file->addAction(tr("&Open preset…"), this, &LabWindow::openPreset);
-    open->setShortcut(QKeySequence::Open);
-    addAction(open);
+    buildFileMenu(file);
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -218,6 +237,8 @@ void LabWindow::buildMenus()
     sim->addSeparator();
     QMenu* plants = sim->addMenu(tr("&Plant"));
     plants->addActions(plantGroup_->actions());
+    sim->addSeparator();
+    buildReproduceAction(sim);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->addAction(overlayAct_);
@@ -414,6 +435,9 @@ void LabWindow::buildStatusBar()
         mk(QStringLiteral("rtfLabel"), tr("Measured real-time factor (simulated s per wall s) / requested rate"));
     droppedLabel_ = mk(QStringLiteral("droppedLabel"), tr("Samples dropped because the GUI fell behind"));
     frameLabel_ = mk(QStringLiteral("frameLabel"), tr("Mean time to drain and replot one frame"));
+    recordLabel_ = mk(QStringLiteral("recordLabel"),
+                      tr("The run is recorded for File ▸ Export run to CSV: the first %1 min of simulated time")
+                          .arg(RunRecorder::kMaxSeconds / 60.0, 0, 'g', 3));
 }
 
 bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
@@ -459,6 +483,9 @@ bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
         tr("Loaded: %1")
             .arg(QString::fromUtf8(plant_->displayName().data(), static_cast<qsizetype>(plant_->displayName().size()))),
         4000);
+    savedJson_ = io::presetToJson(sc);
+    installPlotMenus();  // the plots were rebuilt
+    updateModified();
     return true;
 }
 
@@ -472,7 +499,6 @@ void LabWindow::switchPlant(const QString& plantId)
         refuse(QString::fromUtf8(e.what()));
         return;
     }
-#ifdef HSMC_HAVE_PRESETS
     // The built-in preset of the plant's paper case, when there is one (same numbers, plus labels).
     for (const QString& path : io::builtInPresets()) {
         if (path.contains(plantId + QStringLiteral("-paper-k1-0.01"))) {
@@ -481,12 +507,12 @@ void LabWindow::switchPlant(const QString& plantId)
             break;
         }
     }
-#endif
     QString error;
     if (!loadScenario(s, &error)) {
         refuse(error);
         return;
     }
+    setDocument({}, {}, {});
     if (wasRunning) run();
 }
 
@@ -522,6 +548,7 @@ void LabWindow::applyDuration()
         bridge_->setDuration(durationBox_->value());
     else
         bridge_->setDuration(std::nullopt);
+    updateModified();
 }
 
 void LabWindow::onParameterEdited(Target target, const QString& name, double value)
@@ -571,6 +598,7 @@ void LabWindow::accepted()
 {
     params_->showError({});
     params_->showScenario(bridge_->scenario());
+    updateModified();
 }
 
 void LabWindow::onFrame()
@@ -582,9 +610,11 @@ void LabWindow::onFrame()
             plots_->append(lane, p.lane[lane]);
             metrics_->add(lane, p.lane[lane]);
         }
+        recorder_.add(p);
         latest_ = p;
         haveLatest_ = true;
     });
+    if (n > 0) recorder_.flush();  // one write per frame
     if (n > 0 && haveLatest_) {
         for (int lane = 0; lane < 2; ++lane)
             views_[lane]->setState(latest_.lane[lane].x, latest_.lane[lane].control.u, latest_.lane[lane].t);
@@ -601,6 +631,17 @@ void LabWindow::onFrame()
         droppedLabel_->setText(tr("dropped %1").arg(s.dropped));
         droppedLabel_->setStyleSheet(s.dropped > 0 ? QStringLiteral("color: #b00020;") : QString());
         frameLabel_->setText(tr("frame %1 ms").arg(frameMsMean_, 0, 'f', 1));
+        if (!recorder_.error().isEmpty()) {
+            recordLabel_->setText(tr("recording stopped"));
+            recordLabel_->setToolTip(recorder_.error());
+            recordLabel_->setStyleSheet(QStringLiteral("color: #b00020;"));
+        } else if (recorder_.capped()) {
+            recordLabel_->setText(tr("CSV: first %1 s only").arg(recorder_.lastTime(), 0, 'f', 0));
+            recordLabel_->setStyleSheet(QStringLiteral("color: #b06000; font-weight: bold;"));
+        } else {
+            recordLabel_->setText(tr("rec %1 s").arg(recorder_.lastTime(), 0, 'f', 1));
+            recordLabel_->setStyleSheet(QString());
+        }
     }
     if (replotted || n > 0) {
         const double ms = static_cast<double>(t.nsecsElapsed()) * 1e-6;
@@ -632,21 +673,19 @@ void LabWindow::showHelp(const QString& page)
 
 void LabWindow::openPreset()
 {
-#ifdef HSMC_HAVE_PRESETS
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("Open preset"), QString(), tr("HSMC Lab presets (*.json)"));
-    if (path.isEmpty()) return;
-    const io::PresetResult r = io::loadPreset(path);
-    QString error = r.error;
-    if (!r.ok() || !loadScenario(*r.scenario, &error))
-        QMessageBox::warning(this, tr("Open preset"), tr("Could not load %1:\n%2").arg(path, error));
-#else
-    statusBar()->showMessage(tr("Presets are not available in this build."), 5000);
-#endif
+    if (!maybeSave()) return;
+    const QString path = prompts_.file(tr("Open preset"), tr("HSMC Lab presets (*.json);;All files (*)"), false,
+                                       QFileInfo(currentFile_).absolutePath());
+    if (!path.isEmpty()) openPresetFile(path);
 }
 
 void LabWindow::closeEvent(QCloseEvent* event)
 {
+    if (!closing_ && !maybeSave()) {
+        event->ignore();
+        return;
+    }
+    saveSession();
     frame_->stop();
     bridge_->pause();
     if (help_) help_->close();

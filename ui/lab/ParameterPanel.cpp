@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -63,6 +64,31 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
                        " border-radius: 3px; padding: 3px; }"));
     error_->hide();
     layout_->addWidget(error_);
+
+    notice_ = new QLabel(this);
+    notice_->setObjectName(QStringLiteral("parameterNotice"));
+    notice_->setWordWrap(true);
+    notice_->setStyleSheet(
+        QStringLiteral("QLabel { color: #6d4c00; background: #fff4d6; border: 1px solid #f0d38a;"
+                       " border-radius: 3px; padding: 3px; }"));
+    notice_->hide();
+    layout_->addWidget(notice_);
+    noticeTimer_ = new QTimer(this);
+    noticeTimer_->setSingleShot(true);
+    noticeTimer_->setInterval(10000);
+    connect(noticeTimer_, &QTimer::timeout, notice_, &QWidget::hide);
+}
+
+void ParameterPanel::showNotice(const QString& message)
+{
+    notice_->setText(message);
+    notice_->setVisible(!message.isEmpty());
+    if (!message.isEmpty()) noticeTimer_->start();
+}
+
+QString ParameterPanel::notice() const
+{
+    return notice_->isVisible() ? notice_->text() : QString();
 }
 
 Target ParameterPanel::target() const
@@ -93,6 +119,17 @@ ParameterSlider* ParameterPanel::addSlider(QWidget* box, const QString& name, co
     grid->addWidget(l, row, 0);
     grid->addWidget(s, row, 1);
     controls_.insert(name, s);
+    connect(s, &ParameterSlider::clamped, this,
+            [this, label, unit](const QString&, double typed, double clamped, double lo, double hi) {
+                const QString u = unit.isEmpty() ? QString() : QStringLiteral(" ") + unit;
+                showNotice(tr("%1: %2%5 is outside %3 … %4%5 — clamped to %6%5.")
+                               .arg(label)
+                               .arg(typed, 0, 'g', 6)
+                               .arg(lo, 0, 'g', 6)
+                               .arg(hi, 0, 'g', 6)
+                               .arg(u)
+                               .arg(clamped, 0, 'g', 6));
+            });
     connect(s, &ParameterSlider::edited, this, [this](const QString& key, double v) {
         if (key == QStringLiteral("amplitude") || key == QStringLiteral("ts")) {
             core::SimulationConfig c = scenario_.sim;
@@ -119,7 +156,7 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
     auto* v = new QVBoxLayout(body_);
     v->setContentsMargins(0, 0, 0, 0);
     v->setSpacing(4);
-    layout_->insertWidget(2, body_);  // below the target selector and the error line
+    layout_->insertWidget(3, body_);  // below the target selector, the error and the notice lines
 
     const int n = s.hrsmc.n;
     const core::SubVec bounds = plant_ ? plant_->slopeBounds() : core::SubVec{};

@@ -20,6 +20,7 @@ class QCheckBox;
 class QComboBox;
 class QLabel;
 class QSpinBox;
+class QTimer;
 class QVBoxLayout;
 
 namespace hsmc::ui {
@@ -37,6 +38,9 @@ public:
     void showScenario(const core::Scenario& s);
     /// A visible message under the controls; empty clears it.
     void showError(const QString& message);
+    /// A visible note (amber) that stays a few seconds, e.g. a typed value that was clamped.
+    void showNotice(const QString& message);
+    [[nodiscard]] QString notice() const;
 
     [[nodiscard]] Target target() const;
     /// The control for a controller parameter name ("c1", "k1", …) or a run setting
@@ -63,6 +67,8 @@ private:
     QCheckBox* disturbanceBox_ = nullptr;
     QSpinBox* seedBox_ = nullptr;
     QLabel* error_ = nullptr;
+    QLabel* notice_ = nullptr;
+    QTimer* noticeTimer_ = nullptr;
     QMap<QString, ParameterSlider*> controls_;
     QMap<QString, QLabel*> badges_;
 };

@@ -7,12 +7,52 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <optional>
 
 namespace hsmc::ui {
 
 namespace {
 constexpr int kSteps = 1000;
-}
+
+/// A QDoubleSpinBox that lets an out-of-range number be typed (the stock one refuses the
+/// keystroke silently) and, on Enter or focus out, clamps it and reports the clamp.
+class ClampingSpinBox : public QDoubleSpinBox {
+public:
+    using QDoubleSpinBox::QDoubleSpinBox;
+    std::function<void(double typed, double clamped)> onClamp;
+
+    QValidator::State validate(QString& input, int& pos) const override
+    {
+        const QValidator::State st = QDoubleSpinBox::validate(input, pos);
+        if (st == QValidator::Invalid && number(input)) return QValidator::Intermediate;
+        return st;
+    }
+    void fixup(QString& input) const override
+    {
+        if (const auto v = number(input); v && (*v < minimum() || *v > maximum())) {
+            const double c = std::clamp(*v, minimum(), maximum());
+            input = textFromValue(c);
+            if (onClamp) onClamp(*v, c);
+            return;
+        }
+        QDoubleSpinBox::fixup(input);
+    }
+
+private:
+    [[nodiscard]] std::optional<double> number(QString text) const
+    {
+        if (!prefix().isEmpty() && text.startsWith(prefix())) text.remove(0, prefix().size());
+        if (!suffix().isEmpty() && text.endsWith(suffix())) text.chop(suffix().size());
+        text = text.trimmed();
+        bool ok = false;
+        double v = locale().toDouble(text, &ok);
+        if (!ok) v = text.toDouble(&ok);
+        if (!ok || !std::isfinite(v)) return std::nullopt;
+        return v;
+    }
+};
+}  // namespace
 
 ParameterSlider::ParameterSlider(const QString& name, const Range& range, const QString& unit, const QString& tooltip,
                                  QWidget* parent)
@@ -27,7 +67,11 @@ ParameterSlider::ParameterSlider(const QString& name, const Range& range, const 
     slider_->setRange(0, kSteps);
     slider_->setPageStep(kSteps / 20);
     slider_->setMinimumWidth(60);
-    spin_ = new QDoubleSpinBox(this);
+    auto* spin = new ClampingSpinBox(this);
+    spin->onClamp = [this](double typed, double c) {
+        emit clamped(name_, typed, c, spin_->minimum(), spin_->maximum());
+    };
+    spin_ = spin;
     spin_->setObjectName(objectName() + QStringLiteral("_spin"));
     spin_->setDecimals(range.decimals);
     spin_->setRange(range.min, range.max);

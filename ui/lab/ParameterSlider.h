@@ -1,7 +1,8 @@
 #pragma once
 // ParameterSlider: one tunable as a labelled slider + spin box pair (linear or logarithmic
 // slider, the spin box shows the unit). GUI thread only. setValue() never emits; a user edit of
-// either control moves the other and emits edited() once.
+// either control moves the other and emits edited() once. A typed value outside the range is
+// not swallowed: it is clamped to the nearest end, and clamped() says so before edited().
 #include <QString>
 #include <QWidget>
 
@@ -30,6 +31,8 @@ public:
 
 signals:
     void edited(const QString& name, double value);
+    /// The user typed `typed`, outside [min, max]; the control took `clamped` instead.
+    void clamped(const QString& name, double typed, double clamped, double min, double max);
 
 private:
     [[nodiscard]] int toSlider(double v) const;

@@ -1,0 +1,261 @@
+#include "PlotExport.h"
+
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QImage>
+#include <QLabel>
+#include <QPageSize>
+#include <QPainter>
+#include <QPdfWriter>
+#include <QSaveFile>
+#include <QSpinBox>
+#include <QSvgGenerator>
+
+#include <qwt_plot.h>
+#include <qwt_plot_renderer.h>
+
+#include <cmath>
+#include <functional>
+
+namespace hsmc::ui {
+
+namespace {
+constexpr double kMmPerInch = 25.4;
+
+QString native(const QString& path)
+{
+    return QDir::toNativeSeparators(path);
+}
+
+void render(QwtPlot* plot, QPainter* painter, const QRectF& rect)
+{
+    QwtPlotRenderer r;
+    // The export is for a paper or a slide: a white background, no widget frames.
+    r.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
+    r.setDiscardFlag(QwtPlotRenderer::DiscardCanvasBackground, false);
+    r.setDiscardFlag(QwtPlotRenderer::DiscardCanvasFrame, true);
+    r.setLayoutFlag(QwtPlotRenderer::FrameWithScales, true);
+    r.render(plot, painter, rect);
+}
+
+/// Opens path through QSaveFile, lets paint() draw on a painter of the right device for the
+/// format, and commits. paint gets the painter and the target rectangle in device units.
+bool paintTo(const QString& path, const ImageExportOptions& o, QString* error,
+             const std::function<void(QPainter&, const QRectF&, double dpi)>& paint)
+{
+    auto fail = [&](const QString& why) {
+        if (error) *error = QStringLiteral("cannot write %1: %2").arg(native(path), why);
+        return false;
+    };
+    const QString format = imageFormat(path);
+    if (format.isEmpty()) return fail(QStringLiteral("the name must end in .png, .svg or .pdf"));
+    const QSize px = o.pixels();
+    if (px.width() < 16 || px.height() < 16 || px.width() > 20000 || px.height() > 20000)
+        return fail(QStringLiteral("the size %1 × %2 px is outside 16 … 20000 px").arg(px.width()).arg(px.height()));
+    if (QFileInfo(path).isDir()) return fail(QStringLiteral("it is a folder"));
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly)) return fail(file.errorString());
+
+    if (format == QLatin1String("png")) {
+        QImage image(px, QImage::Format_ARGB32);
+        if (image.isNull())
+            return fail(QStringLiteral("not enough memory for %1 × %2 px").arg(px.width()).arg(px.height()));
+        const int dpm = static_cast<int>(std::lround(o.dpi / 0.0254));
+        image.setDotsPerMeterX(dpm);
+        image.setDotsPerMeterY(dpm);
+        image.fill(Qt::white);
+        {
+            QPainter painter(&image);
+            paint(painter, QRectF(0, 0, px.width(), px.height()), o.dpi);
+        }
+        if (!image.save(&file, "PNG"))
+            return fail(file.errorString().isEmpty() ? QStringLiteral("PNG encoding failed") : file.errorString());
+    } else if (format == QLatin1String("svg")) {
+        QSvgGenerator svg;
+        svg.setOutputDevice(&file);
+        svg.setSize(px);
+        svg.setViewBox(QRectF(0, 0, px.width(), px.height()));
+        svg.setResolution(o.dpi);
+        svg.setTitle(QFileInfo(path).completeBaseName());
+        svg.setDescription(QStringLiteral("HSMC Lab"));
+        QPainter painter;
+        if (!painter.begin(&svg)) return fail(QStringLiteral("the SVG generator did not start"));
+        painter.fillRect(QRectF(0, 0, px.width(), px.height()), Qt::white);
+        paint(painter, QRectF(0, 0, px.width(), px.height()), o.dpi);
+        painter.end();
+    } else {
+        QPdfWriter pdf(&file);
+        pdf.setCreator(QStringLiteral("HSMC Lab"));
+        pdf.setTitle(QFileInfo(path).completeBaseName());
+        pdf.setResolution(o.dpi);
+        pdf.setPageSize(QPageSize(o.millimetres(), QPageSize::Millimeter, QString(), QPageSize::ExactMatch));
+        pdf.setPageMargins(QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter);
+        QPainter painter;
+        if (!painter.begin(&pdf)) return fail(QStringLiteral("the PDF writer did not start"));
+        const QRectF page(0, 0, pdf.width(), pdf.height());
+        painter.fillRect(page, Qt::white);
+        paint(painter, page, o.dpi);
+        painter.end();
+    }
+    if (file.error() != QFileDevice::NoError) return fail(file.errorString());
+    if (!file.commit()) return fail(file.errorString());
+    return true;
+}
+}  // namespace
+
+QSize ImageExportOptions::pixels() const
+{
+    if (unit == Unit::Pixels)
+        return {static_cast<int>(std::lround(size.width())), static_cast<int>(std::lround(size.height()))};
+    return {static_cast<int>(std::lround(size.width() / kMmPerInch * dpi)),
+            static_cast<int>(std::lround(size.height() / kMmPerInch * dpi))};
+}
+
+QSizeF ImageExportOptions::millimetres() const
+{
+    if (unit == Unit::Millimetres) return size;
+    return {size.width() / dpi * kMmPerInch, size.height() / dpi * kMmPerInch};
+}
+
+QString imageFormat(const QString& path)
+{
+    const QString s = QFileInfo(path).suffix().toLower();
+    return s == QLatin1String("png") || s == QLatin1String("svg") || s == QLatin1String("pdf") ? s : QString();
+}
+
+bool exportPlot(QwtPlot* plot, const QString& path, const ImageExportOptions& options, QString* error)
+{
+    if (!plot) {
+        if (error) *error = QStringLiteral("there is no plot to export");
+        return false;
+    }
+    return paintTo(path, options, error, [plot](QPainter& p, const QRectF& r, double) { render(plot, &p, r); });
+}
+
+bool exportDashboard(const QList<DashboardCell>& cells, const QString& title, const QStringList& columnTitles,
+                     const QString& path, const ImageExportOptions& options, QString* error)
+{
+    if (cells.isEmpty()) {
+        if (error) *error = QStringLiteral("there are no plots to export");
+        return false;
+    }
+    int rows = 0, columns = 0;
+    for (const DashboardCell& c : cells) {
+        rows = std::max(rows, c.row + 1);
+        columns = std::max(columns, c.column + 1);
+    }
+    return paintTo(path, options, error, [&](QPainter& p, const QRectF& page, double dpi) {
+        // Text sizes in points, converted with the export's resolution: the same look at any size.
+        const double pt = dpi / 72.0;
+        QFont titleFont = p.font();
+        titleFont.setPixelSize(std::max(8, static_cast<int>(std::lround(12.0 * pt))));
+        titleFont.setBold(true);
+        QFont columnFont = titleFont;
+        columnFont.setPixelSize(std::max(7, static_cast<int>(std::lround(10.0 * pt))));
+        const double margin = 6.0 * pt;
+        const double titleH = QFontMetricsF(titleFont).height() * 1.5;
+        const double columnH = columnTitles.isEmpty() ? 0.0 : QFontMetricsF(columnFont).height() * 1.4;
+
+        p.save();
+        p.setPen(Qt::black);
+        p.setFont(titleFont);
+        p.drawText(QRectF(page.left() + margin, page.top(), page.width() - 2 * margin, titleH),
+                   Qt::AlignLeft | Qt::AlignVCenter, title);
+        const double gridTop = page.top() + titleH + columnH;
+        const double cellW = (page.width() - 2 * margin) / columns;
+        const double cellH = (page.bottom() - margin - gridTop) / rows;
+        p.setFont(columnFont);
+        for (int c = 0; c < columns && c < columnTitles.size(); ++c)
+            p.drawText(QRectF(page.left() + margin + c * cellW, page.top() + titleH, cellW, columnH), Qt::AlignCenter,
+                       columnTitles[c]);
+        p.restore();
+        for (const DashboardCell& c : cells) {
+            const QRectF r(page.left() + margin + c.column * cellW, gridTop + c.row * cellH, cellW, cellH);
+            render(c.plot, &p, r.adjusted(2 * pt, 2 * pt, -2 * pt, -2 * pt));
+        }
+    });
+}
+
+ImageExportDialog::ImageExportDialog(const ImageExportOptions& initial, const QString& what, QWidget* parent)
+    : QDialog(parent)
+{
+    setObjectName(QStringLiteral("imageExportDialog"));
+    setWindowTitle(tr("Export %1").arg(what));
+    auto* form = new QFormLayout(this);
+    width_ = new QDoubleSpinBox(this);
+    width_->setObjectName(QStringLiteral("exportWidth"));
+    height_ = new QDoubleSpinBox(this);
+    height_->setObjectName(QStringLiteral("exportHeight"));
+    for (QDoubleSpinBox* b : {width_, height_}) {
+        b->setRange(1.0, 20000.0);
+        b->setDecimals(1);
+        b->setKeyboardTracking(false);
+    }
+    unit_ = new QComboBox(this);
+    unit_->setObjectName(QStringLiteral("exportUnit"));
+    unit_->addItem(tr("mm"));
+    unit_->addItem(tr("px"));
+    dpi_ = new QSpinBox(this);
+    dpi_->setObjectName(QStringLiteral("exportDpi"));
+    dpi_->setRange(36, 1200);
+    dpi_->setSuffix(tr(" dpi"));
+    dpi_->setToolTip(tr("Resolution: sets the pixel count of a size in mm, and the size of fonts and lines"));
+    note_ = new QLabel(this);
+    note_->setObjectName(QStringLiteral("exportNote"));
+    note_->setWordWrap(true);
+    form->addRow(tr("Width"), width_);
+    form->addRow(tr("Height"), height_);
+    form->addRow(tr("Unit"), unit_);
+    form->addRow(tr("Resolution"), dpi_);
+    form->addRow(note_);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    form->addRow(buttons);
+    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+
+    width_->setValue(initial.size.width());
+    height_->setValue(initial.size.height());
+    unit_->setCurrentIndex(initial.unit == ImageExportOptions::Unit::Pixels ? 1 : 0);
+    dpi_->setValue(initial.dpi);
+    // Switching the unit converts the numbers: the same picture, described the other way.
+    connect(unit_, &QComboBox::currentIndexChanged, this, [this](int i) {
+        ImageExportOptions o = options();
+        o.unit = i == 1 ? ImageExportOptions::Unit::Millimetres : ImageExportOptions::Unit::Pixels;
+        const QSizeF s = i == 1 ? QSizeF(o.pixels()) : o.millimetres();
+        width_->setValue(s.width());
+        height_->setValue(s.height());
+        updateNote();
+    });
+    for (QDoubleSpinBox* b : {width_, height_})
+        connect(b, &QDoubleSpinBox::valueChanged, this, &ImageExportDialog::updateNote);
+    connect(dpi_, &QSpinBox::valueChanged, this, &ImageExportDialog::updateNote);
+    updateNote();
+}
+
+ImageExportOptions ImageExportDialog::options() const
+{
+    ImageExportOptions o;
+    o.size = QSizeF(width_->value(), height_->value());
+    o.unit = unit_->currentIndex() == 1 ? ImageExportOptions::Unit::Pixels : ImageExportOptions::Unit::Millimetres;
+    o.dpi = dpi_->value();
+    return o;
+}
+
+void ImageExportDialog::updateNote()
+{
+    const ImageExportOptions o = options();
+    const QSize px = o.pixels();
+    const QSizeF mm = o.millimetres();
+    note_->setText(tr("%1 × %2 px = %3 × %4 mm at %5 dpi (PNG and SVG use the pixels, PDF the millimetres).")
+                       .arg(px.width())
+                       .arg(px.height())
+                       .arg(mm.width(), 0, 'f', 1)
+                       .arg(mm.height(), 0, 'f', 1)
+                       .arg(o.dpi));
+}
+
+}  // namespace hsmc::ui
