@@ -1,3 +1,5 @@
 # tests/ui/lab
 hsmc_add_test(tracebuffer SOURCES tst_tracebuffer.cpp LIBS hsmc_ui LABELS ui lab)
 hsmc_add_test(labwindow SOURCES tst_labwindow.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
+hsmc_add_test(longrun SOURCES tst_longrun.cpp LIBS hsmc_ui GUI LABELS ui soak TIMEOUT 1500)
+hsmc_add_test(labfiles SOURCES tst_labfiles.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
