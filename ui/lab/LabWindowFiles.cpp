@@ -430,7 +430,7 @@ bool LabWindow::exportDashboardImage(const QString& path, const ImageExportOptio
 {
     const QString title = tr("%1 — t = %2 s")
                               .arg(windowTitle().remove(QStringLiteral("[*]")).remove(tr(" — HSMC Lab")))
-                              .arg(bridge_->status().simTime, 0, 'f', 2);
+                              .arg(recorder_.lastTime(), 0, 'f', 2);
     const QStringList columns = plots_->overlay() ? QStringList{tr("HRSMC (blue) and HRFSMC (orange)")}
                                                   : QStringList{tr("HRSMC"), tr("HRFSMC")};
     QString error;

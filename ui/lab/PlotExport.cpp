@@ -35,8 +35,9 @@ void render(QwtPlot* plot, QPainter* painter, const QRectF& rect)
 {
     QwtPlotRenderer r;
     // The export is for a paper or a slide: a white background, no widget frames.
-    r.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
-    r.setDiscardFlag(QwtPlotRenderer::DiscardCanvasBackground, false);
+    // The page is filled white first; the widgets' own (themed, often grey) backgrounds are left out.
+    r.setDiscardFlag(QwtPlotRenderer::DiscardBackground, true);
+    r.setDiscardFlag(QwtPlotRenderer::DiscardCanvasBackground, true);
     r.setDiscardFlag(QwtPlotRenderer::DiscardCanvasFrame, true);
     r.setLayoutFlag(QwtPlotRenderer::FrameWithScales, true);
     r.render(plot, painter, rect);

@@ -317,6 +317,9 @@ private slots:
             a->trigger();
         }
         QVERIFY2(warnings_.isEmpty(), qPrintable(warnings_.join('\n')));
+        // HSMC_KEEP_EXPORTS=DIR keeps the files, to look at them.
+        if (const QString keep = qEnvironmentVariable("HSMC_KEEP_EXPORTS"); !keep.isEmpty())
+            QFile::copy(path, QDir(keep).filePath(QFileInfo(path).fileName()));
         const QByteArray bytes = readAll(path);
         if (suffix == QLatin1String("png")) {
             QImage img;
