@@ -33,7 +33,7 @@ using namespace hsmc::core;
 namespace {
 
 constexpr std::uint64_t kSeed = 0x48534d43'4c616221ULL;  // "HSMCLab!"
-constexpr int kRuns = 600;                               // simulator runs
+constexpr int kRuns = 1000;                              // simulator runs
 constexpr int kLawCases = 20000;                         // direct evaluations of the law
 constexpr const char* kPlants[] = {"pendubot", "cart-double-pendulum"};
 
@@ -131,7 +131,8 @@ ControllerParams randomParams(Draw& r, const Plant& plant, const State& x0)
     return p;
 }
 
-Scenario randomScenario(Draw& r)
+// controlledShare: the fraction of runs on the error-controlled Cash–Karp stepper (the rest RK4).
+Scenario randomScenario(Draw& r, double controlledShare)
 {
     Scenario sc = Scenario::paper(kPlants[r.integer(0, 1)]);
     const auto plant = makePlant(sc.plant, sc.plantParams);
@@ -149,7 +150,7 @@ Scenario randomScenario(Draw& r)
     if (r.chance(0.3)) sc.hrfsmc = sc.hrsmc;  // the same gains through both switching laws
     sc.sim.ts = r.logUniform(1e-5, 0.05);
     sc.sim.substeps = std::array{1, 1, 2, 4, 4, 10, 25}[r.integer(0, 6)];
-    if (r.chance(0.25)) {
+    if (r.chance(controlledShare)) {
         sc.sim.integrator = Integrator::Controlled;
         sc.sim.absTol = sc.sim.relTol = r.logUniform(1e-10, 1e-4);
     }
@@ -188,9 +189,9 @@ std::string nonFinite(const Sample& s)
     return {};
 }
 
-std::string caseHeader(int index)
+std::string caseHeader(std::uint64_t seed, int index)
 {
-    return "seed 0x" + QByteArray::number(static_cast<qulonglong>(kSeed), 16).toStdString() + " case " +
+    return "seed 0x" + QByteArray::number(static_cast<qulonglong>(seed), 16).toStdString() + " case " +
            std::to_string(index) + ": ";
 }
 
@@ -202,6 +203,7 @@ private slots:
     void singularLambdaIsReportedNotDivided_data();
     void singularLambdaIsReportedNotDivided();
     void lawNeverDividesBySingular();
+    void randomRunsStayFiniteOrStop_data();
     void randomRunsStayFiniteOrStop();
 };
 
@@ -278,7 +280,7 @@ void TestProperties::lawNeverDividesBySingular()
         const auto law = makeController(i % 4 < 2 ? "hrsmc" : "hrfsmc", p);
         const Dynamics fb = plant->dynamics(x);
         const ControlOutput out = law->compute(x, fb);
-        const std::string where = caseHeader(i) + plant->id().data() + " " + describe(p);
+        const std::string where = caseHeader(kSeed ^ 0x1, i) + plant->id().data() + " " + describe(p);
         QVERIFY2(std::isfinite(out.denominator), where.c_str());
         const bool expectSingular = std::abs(out.denominator) < p.singularThreshold;
         QVERIFY2(out.singular == expectSingular, where.c_str());
@@ -294,16 +296,28 @@ void TestProperties::lawNeverDividesBySingular()
     QVERIFY2(singular > 100, std::to_string(singular).c_str());  // the generator does reach the singular set
 }
 
+void TestProperties::randomRunsStayFiniteOrStop_data()
+{
+    QTest::addColumn<int>("runs");
+    QTest::addColumn<double>("controlledShare");
+    QTest::addColumn<quint64>("seed");
+    QTest::newRow("mixed integrators") << kRuns << 0.25 << quint64{kSeed};
+    QTest::newRow("controlled integrator") << kRuns / 4 << 1.0 << quint64{kSeed ^ 0x2};
+}
+
 void TestProperties::randomRunsStayFiniteOrStop()
 {
-    Draw r(kSeed);
+    QFETCH(int, runs);
+    QFETCH(double, controlledShare);
+    QFETCH(quint64, seed);
+    Draw r(seed);
     int finished = 0, diverged = 0, singular = 0;
     std::vector<Sample> rows(2);
     QElapsedTimer clock;
     clock.start();
-    for (int i = 0; i < kRuns; ++i) {
-        const Scenario sc = randomScenario(r);
-        const std::string where = caseHeader(i) + describe(sc);
+    for (int i = 0; i < runs; ++i) {
+        const Scenario sc = randomScenario(r, controlledShare);
+        const std::string where = caseHeader(seed, i) + describe(sc);
         if (auto why = validate(sc)) QFAIL((where + "\n  the generator made an invalid scenario: " + *why).c_str());
         Simulator sim = makeSideBySide(sc);
         // A short run: up to 2000 samples, at least 50, about 0.05–1 s of simulated time.
@@ -357,7 +371,7 @@ void TestProperties::randomRunsStayFiniteOrStop()
             }
         }
     }
-    qInfo("%d runs in %lld ms: %d finished, %d diverged, %d singular", kRuns, static_cast<long long>(clock.elapsed()),
+    qInfo("%d runs in %lld ms: %d finished, %d diverged, %d singular", runs, static_cast<long long>(clock.elapsed()),
           finished, diverged, singular);
     // The generator covers every outcome (otherwise the property says little).
     QVERIFY(finished > 0);
