@@ -71,7 +71,7 @@ void TestLongRun::oneHourAtFullSpeedThenRealTime()
     QVERIFY(baseline > 0.0);
     const qint64 warmUpMs = wall.elapsed();
 
-    QTRY_VERIFY2_WITH_TIMEOUT(trace.lastTime() >= kHour || !stopped.isEmpty(), stopMessage().constData(), 1500000);
+    QTRY_VERIFY2_WITH_TIMEOUT(trace.lastTime() >= kHour || !stopped.isEmpty(), stopMessage().constData(), 1400000);
     QVERIFY2(stopped.isEmpty(), stopMessage().constData());
     const double end = residentMb();
     const qint64 hourMs = wall.elapsed();
