@@ -1,7 +1,5 @@
 #include "plants/CartDoublePendulum.h"
 
-#include <Eigen/Dense>
-
 #include <cmath>
 #include <stdexcept>
 
@@ -14,12 +12,8 @@ struct Lumped {
 };
 Lumped lumped(const CartDoublePendulum::Parameters& p)
 {
-    return {p.cartMass + p.m1 + p.m2,
-            p.m1 * p.l1 / 2.0 + p.m2 * p.l1,
-            p.m1 * p.l1 * p.l1 / 3.0 + p.m2 * p.l1 * p.l1,
-            p.m2 * p.l2 / 2.0,
-            p.m2 * p.l1 * p.l2 / 2.0,
-            p.m2 * p.l2 * p.l2 / 3.0};
+    return {p.cartMass + p.m1 + p.m2, p.m1 * p.l1 / 2.0 + p.m2 * p.l1, p.m1 * p.l1 * p.l1 / 3.0 + p.m2 * p.l1 * p.l1,
+            p.m2 * p.l2 / 2.0,        p.m2 * p.l1 * p.l2 / 2.0,        p.m2 * p.l2 * p.l2 / 3.0};
 }
 }  // namespace
 
@@ -45,23 +39,25 @@ Dynamics CartDoublePendulum::dynamics(const State& x) const
     const double s12 = s1 * c2 - c1 * s2;  // sin(th1 − th2)
     const double c12 = c1 * c2 + s1 * s2;  // cos(th1 − th2)
 
-    Eigen::Matrix3d mass;
-    mass << C, E * c12, B * c1,
-            E * c12, F, D2 * c2,
-            B * c1, D2 * c2, A;
-    // rhs = r0 + [0, 0, 1] u
-    const Eigen::Vector3d r0(-E * s12 * q.dth2 * q.dth2 + B * g * s1,
-                             E * s12 * q.dth1 * q.dth1 + D2 * g * s2,
-                             B * s1 * q.dth1 * q.dth1 + D2 * s2 * q.dth2 * q.dth2);
-    // Fixed-size 3×3 inverse is closed-form (cofactors) in Eigen; the mass matrix is SPD.
-    const Eigen::Matrix3d inv = mass.inverse();
-    const Eigen::Vector3d acc0 = inv * r0;   // [th1'', th2'', xc''] with u = 0
-    const Eigen::Vector3d accU = inv.col(2);  // their change per unit force
+    // M q'' = r0 + [0, 0, 1] u with the symmetric mass matrix
+    //   M = [a b c; b d e; c e f] = [C, E c12, B c1; E c12, F, D2 c2; B c1, D2 c2, A],
+    // solved by its adjugate (closed form, no general 3×3 inverse): M⁻¹ = adj(M) / det M. M is SPD.
+    const double a = C, b = E * c12, c = B * c1, dd = F, e = D2 * c2, f = A;
+    const double a11 = dd * f - e * e, a12 = c * e - b * f, a13 = b * e - dd * c;
+    const double a22 = a * f - c * c, a23 = b * c - a * e, a33 = a * dd - b * b;
+    const double inv = 1.0 / (a * a11 + b * a12 + c * a13);
+    const double r1 = -E * s12 * q.dth2 * q.dth2 + B * g * s1;
+    const double r2 = E * s12 * q.dth1 * q.dth1 + D2 * g * s2;
+    const double r3 = B * s1 * q.dth1 * q.dth1 + D2 * s2 * q.dth2 * q.dth2;
+    // [th1'', th2'', xc''] with u = 0, and their change per unit force (M⁻¹'s last column).
+    const double acc0[3] = {(a11 * r1 + a12 * r2 + a13 * r3) * inv, (a12 * r1 + a22 * r2 + a23 * r3) * inv,
+                            (a13 * r1 + a23 * r2 + a33 * r3) * inv};
+    const double accU[3] = {a13 * inv, a23 * inv, a33 * inv};
 
     // Controller coordinates: x1'' = th2'' − th1'', x3'' = th1'', x5'' = xc''.
     Dynamics d;
-    d.f = {acc0(1) - acc0(0), acc0(0), acc0(2)};
-    d.b = {accU(1) - accU(0), accU(0), accU(2)};
+    d.f = {acc0[1] - acc0[0], acc0[0], acc0[2]};
+    d.b = {accU[1] - accU[0], accU[0], accU[2]};
     return d;
 }
 
@@ -69,9 +65,8 @@ double CartDoublePendulum::energy(const State& x) const
 {
     const auto [A, B, C, D2, E, F] = lumped(p_);
     const Physical q = toPhysical(x);
-    return 0.5 * A * q.dxc * q.dxc + B * std::cos(q.th1) * q.dxc * q.dth1 +
-           D2 * std::cos(q.th2) * q.dxc * q.dth2 + 0.5 * C * q.dth1 * q.dth1 +
-           E * std::cos(q.th1 - q.th2) * q.dth1 * q.dth2 + 0.5 * F * q.dth2 * q.dth2 +
+    return 0.5 * A * q.dxc * q.dxc + B * std::cos(q.th1) * q.dxc * q.dth1 + D2 * std::cos(q.th2) * q.dxc * q.dth2 +
+           0.5 * C * q.dth1 * q.dth1 + E * std::cos(q.th1 - q.th2) * q.dth1 * q.dth2 + 0.5 * F * q.dth2 * q.dth2 +
            B * p_.g * std::cos(q.th1) + D2 * p_.g * std::cos(q.th2);
 }
 
@@ -127,9 +122,12 @@ PaperCase CartDoublePendulum::paperCase() const
 
 std::string CartDoublePendulum::stateName(int j) const
 {
-    static const char* names[] = {"x1 = θ2 − θ1 (upper rod relative to lower)", "x2 = x1' (its rate)",
-                                  "x3 = θ1 (lower rod from upright)", "x4 = θ1' (its rate)",
-                                  "x5 = cart position", "x6 = cart velocity"};
+    static const char* names[] = {"x1 = θ2 − θ1 (upper rod relative to lower)",
+                                  "x2 = x1' (its rate)",
+                                  "x3 = θ1 (lower rod from upright)",
+                                  "x4 = θ1' (its rate)",
+                                  "x5 = cart position",
+                                  "x6 = cart velocity"};
     if (j < 0 || j >= states()) throw std::out_of_range("the cart double pendulum has 6 states");
     return names[j];
 }

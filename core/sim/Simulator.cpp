@@ -46,6 +46,7 @@ Simulator::Simulator(std::shared_ptr<const Plant> plant, std::vector<std::unique
     if (auto why = validate(config_)) throw std::invalid_argument(*why);
     setInitialState(x0);
     scratch_.resize(controllers_.size());
+    fb_.resize(controllers_.size());
     reset();
 }
 
@@ -88,18 +89,39 @@ void Simulator::setPlant(std::shared_ptr<const Plant> plant)
     plant_ = std::move(plant);
 }
 
-void Simulator::integrate(State& x, double t, double u, const SubVec& d) const
+void Simulator::integrate(State& x, double t, double u, const SubVec& d, const Dynamics& fbAtX) const
 {
     const Plant& plant = *plant_;
-    auto system = [&plant, u, &d](const State& s, State& dsdt, double) { plant.derivative(s, u, d, dsdt); };
     const double h = config_.ts / config_.substeps;
     if (config_.integrator == Integrator::Rk4) {
-        // do_step in a plain loop: no observer, no step-size logic, no allocation.
-        odeint::runge_kutta4<State> rk4;
-        for (int j = 0; j < config_.substeps; ++j) rk4.do_step(system, x, t + j * h, h);
+        // Classic RK4 written out, in odeint's runge_kutta4 order of operations: no observer, no
+        // step-size logic, no allocation, and the first stage of the first substep is f(x) the
+        // controller already asked for, so each sample costs 4·substeps − 1 plant evaluations.
+        const int ns = plant.states();
+        const double half = h * 0.5, sixth = h * (1.0 / 6.0), third = h * (1.0 / 3.0);
+        State k1{}, k2{}, k3{}, k4{}, xt{};
+        for (int j = 0; j < config_.substeps; ++j) {
+            if (j == 0) {
+                for (int i = 0; i < ns / 2; ++i) {
+                    k1[2 * i] = x[2 * i + 1];
+                    k1[2 * i + 1] = fbAtX.f[i] + fbAtX.b[i] * u + d[i];
+                }
+            } else {
+                plant.derivative(x, u, d, k1);
+            }
+            for (int i = 0; i < ns; ++i) xt[i] = x[i] + half * k1[i];
+            plant.derivative(xt, u, d, k2);
+            for (int i = 0; i < ns; ++i) xt[i] = x[i] + half * k2[i];
+            plant.derivative(xt, u, d, k3);
+            for (int i = 0; i < ns; ++i) xt[i] = x[i] + h * k3[i];
+            plant.derivative(xt, u, d, k4);
+            for (int i = 0; i < ns; ++i) x[i] = x[i] + sixth * k1[i] + third * k2[i] + third * k3[i] + sixth * k4[i];
+        }
     } else {
+        auto system = [&plant, u, &d](const State& s, State& dsdt, double) { plant.derivative(s, u, d, dsdt); };
         // Cash–Karp has no first-same-as-last memory, so u jumping between samples is harmless.
-        auto stepper = odeint::make_controlled(config_.absTol, config_.relTol, odeint::runge_kutta_cash_karp54<State>());
+        auto stepper =
+            odeint::make_controlled(config_.absTol, config_.relTol, odeint::runge_kutta_cash_karp54<State>());
         odeint::integrate_adaptive(stepper, system, x, t, t + config_.ts, h);
     }
 }
@@ -118,7 +140,8 @@ bool Simulator::step(std::span<Sample> out)
             if (!std::isfinite(x[j]) || std::abs(x[j]) > config_.divergenceLimit) {
                 state_.status = RunStatus::Diverged;
                 state_.message = std::string(controllers_[lane]->displayName()) + " diverged at t = " + num(t) +
-                                 " s: x" + num(j + 1) + " = " + num(x[j]) + " (limit ±" + num(config_.divergenceLimit) + ")";
+                                 " s: x" + num(j + 1) + " = " + num(x[j]) + " (limit ±" + num(config_.divergenceLimit) +
+                                 ")";
                 return false;
             }
         }
@@ -128,15 +151,17 @@ bool Simulator::step(std::span<Sample> out)
 
     for (std::size_t lane = 0; lane < controllers_.size(); ++lane) {
         const State& x = state_.x[lane];
-        scratch_[lane] = controllers_[lane]->compute(x, plant_->dynamics(x));
+        fb_[lane] = plant_->dynamics(x);
+        scratch_[lane] = controllers_[lane]->compute(x, fb_[lane]);
         const ControlOutput& c = scratch_[lane];
         if (c.singular || !std::isfinite(c.u)) {
             state_.status = c.singular ? RunStatus::Singular : RunStatus::Diverged;
-            state_.message = std::string(controllers_[lane]->displayName()) + (c.singular ?
-                             " law is singular at t = " + num(t) + " s: |Σ αᵢ bᵢ| = " + num(std::abs(c.denominator)) +
-                             " is below " + num(controllers_[lane]->params().singularThreshold) +
-                             " (change lambda or the plant)" :
-                             " produced a non-finite u at t = " + num(t) + " s");
+            state_.message =
+                std::string(controllers_[lane]->displayName()) +
+                (c.singular ? " law is singular at t = " + num(t) + " s: |Σ αᵢ bᵢ| = " + num(std::abs(c.denominator)) +
+                                  " is below " + num(controllers_[lane]->params().singularThreshold) +
+                                  " (change lambda or the plant)"
+                            : " produced a non-finite u at t = " + num(t) + " s");
             return false;
         }
     }
@@ -146,7 +171,7 @@ bool Simulator::step(std::span<Sample> out)
         out[lane].x = state_.x[lane];
         out[lane].control = scratch_[lane];
         out[lane].d = d;
-        integrate(state_.x[lane], t, scratch_[lane].u, d);
+        integrate(state_.x[lane], t, scratch_[lane].u, d, fb_[lane]);
     }
     ++state_.steps;
     return true;

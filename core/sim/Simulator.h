@@ -75,7 +75,8 @@ public:
     [[nodiscard]] const std::string& message() const { return state_.message; }
 
 private:
-    void integrate(State& x, double t, double u, const SubVec& d) const;
+    /// fbAtX: the plant's f, b at x (already computed for the controller), RK4's first stage.
+    void integrate(State& x, double t, double u, const SubVec& d, const Dynamics& fbAtX) const;
 
     std::shared_ptr<const Plant> plant_;
     std::vector<std::unique_ptr<SlidingModeController>> controllers_;
@@ -83,6 +84,7 @@ private:
     State x0_{};
     SimulatorState state_;
     std::vector<ControlOutput> scratch_;
+    std::vector<Dynamics> fb_;  // f, b at each lane's x_k: for the law and RK4's first stage
 };
 
 template <typename Sink>
