@@ -1,7 +1,14 @@
 # hsmc-bench: benchmarks (Google Benchmark), never run by ctest: timing is not a test.
 find_package(benchmark REQUIRED)
 set(bench_sources bench_main.cpp BenchCommon.h bench_core.cpp)
+# The dashboard cases need the widgets; without the GUI they are simply not there.
+if(HSMC_BUILD_GUI)
+  list(APPEND bench_sources bench_gui.cpp)
+endif()
 add_executable(hsmc-bench ${bench_sources})
 set_target_properties(hsmc-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 target_link_libraries(hsmc-bench PRIVATE hsmc_core hsmc_batch benchmark::benchmark)
+if(HSMC_BUILD_GUI)
+  target_link_libraries(hsmc-bench PRIVATE hsmc_ui)
+endif()
 hsmc_warnings(hsmc-bench)
