@@ -28,32 +28,83 @@ namespace hsmc::ui {
 
 namespace {
 
-// One channel of a TraceBuffer as Qwt series data, read in place (no copy per frame): the
-// recent ring when the panel shows the last N seconds, the min/max buckets for the whole run.
+// One channel of a TraceBuffer as Qwt series data, read in place: the recent ring when the panel
+// shows the last N seconds, the min/max buckets for the whole run. For the recent window the panel
+// calls prepare() before each replot: the 10 000 samples of a 10 s window then reach Qwt as the
+// min and max of each pixel column (~2 per column), because mapping every raw point through a
+// virtual sample() call was the largest single cost of a frame. The reduced points are used only
+// while the plot's x-range is the one they were made for (Qwt reports it through
+// setRectOfInterest before it paints); a zoom or pan shows the raw ring until the next frame.
 class TraceSeries final : public QwtSeriesData<QPointF> {
 public:
     TraceSeries(const TraceBuffer* buffer, Channel channel, const double* window)
         : buffer_(buffer), channel_(channel), window_(window)
     {
     }
-    size_t size() const override { return whole() ? buffer_->wholeSize() : buffer_->recentSize(); }
+    size_t size() const override
+    {
+        if (reduced()) return points_.size();
+        return sourceSize();
+    }
     QPointF sample(size_t i) const override
     {
+        if (reduced()) return points_[i];
         return whole() ? buffer_->wholePoint(channel_, i) : buffer_->recentPoint(channel_, i);
     }
     // The panel sets the scales itself (no autoscale), so a cheap, conservative rectangle is enough.
     QRectF boundingRect() const override
     {
-        if (size() == 0) return {1.0, 1.0, -2.0, -2.0};  // invalid: nothing to show
-        const QPointF first = sample(0);
+        if (sourceSize() == 0) return {1.0, 1.0, -2.0, -2.0};  // invalid: nothing to show
+        const QPointF first = whole() ? buffer_->wholePoint(channel_, 0) : buffer_->recentPoint(channel_, 0);
         return {first.x(), -1e300, buffer_->lastTime() - first.x(), 2e300};
     }
+    void setRectOfInterest(const QRectF& rect) override
+    {
+        roiX0_ = rect.left();
+        roiX1_ = rect.right();
+    }
+    /// Reduces the recent window over [x0, x1] to `columns` pixel columns (no-op for the whole run
+    /// or when there are fewer samples than 4 per column).
+    void prepare(double x0, double x1, int columns)
+    {
+        valid_ = false;
+        if (whole() || columns < 1 || buffer_->recentSize() <= 4 * static_cast<std::size_t>(columns)) return;
+        buffer_->decimate(channel_, x0, x1, columns, points_);
+        x0_ = x0;
+        x1_ = x1;
+        valid_ = true;
+    }
+    /// min/max of the reduced points over [x0, x1] — the same as the raw samples' there, since
+    /// each column keeps its extremes. False when not reduced or nothing lies there.
+    bool reducedRange(double& lo, double& hi) const
+    {
+        if (!valid_) return false;
+        bool any = false;
+        for (const QPointF& p : points_) {
+            if (p.x() < x0_ || p.x() > x1_) continue;
+            lo = any ? std::min(lo, p.y()) : p.y();
+            hi = any ? std::max(hi, p.y()) : p.y();
+            any = true;
+        }
+        return any;
+    }
+    [[nodiscard]] std::size_t sourceSize() const { return whole() ? buffer_->wholeSize() : buffer_->recentSize(); }
 
 private:
     [[nodiscard]] bool whole() const { return *window_ <= 0.0; }
+    [[nodiscard]] bool reduced() const
+    {
+        if (!valid_ || whole()) return false;
+        const double tol = 1e-9 * std::max(1.0, std::abs(x1_ - x0_));
+        return std::abs(roiX0_ - x0_) <= tol && std::abs(roiX1_ - x1_) <= tol;
+    }
     const TraceBuffer* buffer_;
     Channel channel_;
     const double* window_;
+    std::vector<QPointF> points_;
+    bool valid_ = false;
+    double x0_ = 0.0, x1_ = 0.0;
+    double roiX0_ = 0.0, roiX1_ = 0.0;
 };
 
 QString subscript(int i)
@@ -332,7 +383,11 @@ void PlotPanel::attachCurves()
 
 void PlotPanel::applyStyle()
 {
-    const double base = presentation_ ? 2.5 : 1.2;
+    // Lines of at most 1 px take the raster engine's cosmetic stroker; wider ones (1.2 px was the
+    // old default) go through the general path stroker and, dashed, through QDashStroker — about
+    // 2.5× the paint time of a dashboard of 10 000-point curves. So 1 px on screen; thick lines
+    // only in presentation mode, where they are needed on a projector.
+    const double base = presentation_ ? 2.5 : 1.0;
     QFont axisFont = font();
     axisFont.setPointSizeF(presentation_ ? 13.0 : 8.5);
     QFont titleFont = axisFont;
@@ -350,8 +405,8 @@ void PlotPanel::applyStyle()
                     pen = QPen(c, base * 0.8);
                     static const Qt::PenStyle styles[] = {Qt::DashLine, Qt::DotLine, Qt::DashDotLine};
                     pen.setStyle(styles[static_cast<int>(ch) - static_cast<int>(Channel::S1)]);
-                } else if (ch == Channel::Sn) {
-                    pen.setWidthF(base * 1.4);
+                } else if (ch == Channel::Sn && presentation_) {
+                    pen.setWidthF(base * 1.4);  // on screen S_n stands out by being solid and opaque
                 }
                 row.curves[lane][k]->setPen(pen);
             }
@@ -536,6 +591,13 @@ bool PlotPanel::refresh()
     }
     const bool whole = windowSeconds_ <= 0.0;
     for (Row& row : rows_) {
+        if (!whole) {
+            for (int lane = 0; lane < 2; ++lane) {
+                const int columns = row.plot[overlay_ ? 0 : lane]->canvas()->width();
+                for (QwtPlotCurve* curve : row.curves[lane])
+                    static_cast<TraceSeries*>(curve->data())->prepare(x0, x1, columns);
+            }
+        }
         double y0 = row.lastY0, y1 = row.lastY1;
         if (row.userY) {
             y0 = row.userY0;
@@ -544,9 +606,13 @@ bool PlotPanel::refresh()
             bool any = false;
             double lo = 0.0, hi = 0.0;
             for (int lane = 0; lane < 2; ++lane) {
-                for (Channel ch : row.channels) {
-                    double l, h;
-                    if (!buffers_[lane].range(ch, x0, x1, whole, l, h)) continue;
+                for (std::size_t k = 0; k < row.channels.size(); ++k) {
+                    double l = 0.0, h = 0.0;
+                    const auto* series = static_cast<const TraceSeries*>(row.curves[lane][k]->data());
+                    // The reduced points when there are (a 10 s window: 10 000 samples per channel
+                    // scanned again otherwise), the buffer's samples when not.
+                    if (!series->reducedRange(l, h) && !buffers_[lane].range(row.channels[k], x0, x1, whole, l, h))
+                        continue;
                     if (!std::isfinite(l) || !std::isfinite(h)) continue;
                     lo = any ? std::min(lo, l) : l;
                     hi = any ? std::max(hi, h) : h;
@@ -589,8 +655,9 @@ bool PlotPanel::refresh()
 std::size_t PlotPanel::curvePoints(int row, int lane) const
 {
     if (row < 0 || row >= rowCount() || rows_[row].curves[lane].empty()) return 0;
+    // The samples behind the curve, not the reduced points a frame draws.
     const QwtPlotCurve* c = rows_[row].curves[lane].front();
-    return c->plot() ? c->dataSize() : 0;
+    return c->plot() ? static_cast<const TraceSeries*>(c->data())->sourceSize() : 0;
 }
 
 QwtPlot* PlotPanel::plot(int row, int column) const

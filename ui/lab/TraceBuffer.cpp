@@ -76,11 +76,13 @@ void TraceBuffer::add(const core::Sample& s)
 
     // Recent window: overwrite the oldest row when full.
     if (count_ < ring_.size()) {
-        ring_[(head_ + count_) % ring_.size()] = r;
+        std::size_t k = head_ + count_;
+        if (k >= ring_.size()) k -= ring_.size();
+        ring_[k] = r;
         ++count_;
     } else {
         ring_[head_] = r;
-        head_ = (head_ + 1) % ring_.size();
+        if (++head_ == ring_.size()) head_ = 0;
     }
 
     // Whole run: extend the last bucket or open a new one (merging pairs first when full).
@@ -138,6 +140,65 @@ QPointF TraceBuffer::wholePoint(Channel c, std::size_t i) const
     return {b.t + 0.5 * bucketWidth_, static_cast<double>(b.hi[k])};
 }
 
+std::size_t TraceBuffer::lowerBound(double t) const
+{
+    // Times are increasing: bisection.
+    std::size_t a = 0, z = count_;
+    while (a < z) {
+        const std::size_t m = (a + z) / 2;
+        if (rowAt(m).t < t)
+            a = m + 1;
+        else
+            z = m;
+    }
+    return a;
+}
+
+void TraceBuffer::decimate(Channel c, double t0, double t1, int columns, std::vector<QPointF>& out) const
+{
+    out.clear();
+    if (count_ == 0 || !(t1 > t0) || columns < 1) return;
+    const int k = static_cast<int>(c);
+    const double width = (t1 - t0) / columns;  // s per column
+    auto push = [&](std::size_t lo, std::size_t hi) {
+        const Row& a = rowAt(std::min(lo, hi));
+        out.emplace_back(a.t, static_cast<double>(a.v[k]));
+        if (lo != hi) {
+            const Row& b = rowAt(std::max(lo, hi));
+            out.emplace_back(b.t, static_cast<double>(b.v[k]));
+        }
+    };
+    std::size_t i = lowerBound(t0);
+    if (i > 0) push(i - 1, i - 1);  // the sample before the left edge
+    while (i < count_) {
+        const Row& first = rowAt(i);
+        if (first.t > t1) {
+            push(i, i);  // the sample after the right edge ends the line
+            break;
+        }
+        // Rows up to the column's right boundary; the bound is a time, so the scan is one compare.
+        const double column = std::min(std::floor((first.t - t0) / width), columns - 1.0);
+        const double end = column + 1.0 >= columns ? t1 : t0 + (column + 1.0) * width;
+        std::size_t lo = i, hi = i;
+        float vlo = first.v[k], vhi = vlo;
+        std::size_t j = i + 1;
+        for (; j < count_; ++j) {
+            const Row& r = rowAt(j);
+            if (r.t >= end && !(column + 1.0 >= columns && r.t <= t1)) break;
+            const float v = r.v[k];
+            if (v < vlo) {
+                vlo = v;
+                lo = j;
+            } else if (v > vhi) {
+                vhi = v;
+                hi = j;
+            }
+        }
+        push(lo, hi);
+        i = j;
+    }
+}
+
 bool TraceBuffer::range(Channel c, double t0, double t1, bool whole, double& lo, double& hi) const
 {
     const int k = static_cast<int>(c);
@@ -156,16 +217,7 @@ bool TraceBuffer::range(Channel c, double t0, double t1, bool whole, double& lo,
             }
         }
     } else {
-        // Times are increasing: find the first row at or after t0 by bisection.
-        std::size_t a = 0, z = count_;
-        while (a < z) {
-            const std::size_t m = (a + z) / 2;
-            if (rowAt(m).t < t0)
-                a = m + 1;
-            else
-                z = m;
-        }
-        for (std::size_t i = a; i < count_; ++i) {
+        for (std::size_t i = lowerBound(t0); i < count_; ++i) {
             const Row& r = rowAt(i);
             if (r.t > t1) break;
             if (!any) {

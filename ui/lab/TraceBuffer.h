@@ -48,6 +48,12 @@ public:
     [[nodiscard]] QPointF wholePoint(Channel c, std::size_t i) const;
     [[nodiscard]] double bucketWidth() const { return bucketWidth_; }
 
+    /// The recent window of a channel over t in [t0, t1] reduced to what `columns` pixel columns
+    /// can show: per column its min and max sample, in time order (one point if they coincide),
+    /// plus the nearest sample outside each edge so the line enters and leaves the window. The
+    /// extremes are kept exactly, so the drawn envelope is the raw one. Replaces `out`'s content.
+    void decimate(Channel c, double t0, double t1, int columns, std::vector<QPointF>& out) const;
+
     /// min/max of a channel over t in [t0, t1], from the recent window (whole = false) or the
     /// buckets; returns false when no point lies there.
     bool range(Channel c, double t0, double t1, bool whole, double& lo, double& hi) const;
@@ -63,7 +69,14 @@ private:
         double t;
         std::array<float, kChannels> lo, hi;
     };
-    [[nodiscard]] const Row& rowAt(std::size_t i) const { return ring_[(head_ + i) % ring_.size()]; }
+    // No modulo: the index is at most 2·size − 1, and a division per point showed in the profile.
+    [[nodiscard]] const Row& rowAt(std::size_t i) const
+    {
+        std::size_t k = head_ + i;
+        if (k >= ring_.size()) k -= ring_.size();
+        return ring_[k];
+    }
+    [[nodiscard]] std::size_t lowerBound(double t) const;  // first recent row with time ≥ t
     void compact();
 
     std::vector<Row> ring_;
