@@ -14,6 +14,7 @@
 
 #include <QApplication>
 #include <QCoreApplication>
+#include <QtGlobal>
 
 #include <boost/lockfree/spsc_queue.hpp>
 
@@ -35,6 +36,15 @@ QApplication& app()
     static char* argv[] = {name, nullptr};
     static std::unique_ptr<QApplication> instance = [] {
         qputenv("QT_QPA_PLATFORM", "offscreen");
+        // The offscreen platform warns once per top-level widget (size hints) and about XDG_RUNTIME_DIR;
+        // the output should stay one table.
+        static const QtMessageHandler previous = qInstallMessageHandler(nullptr);
+        qInstallMessageHandler([](QtMsgType type, const QMessageLogContext& context, const QString& message) {
+            if (message.contains(QLatin1String("propagateSizeHints")) ||
+                message.contains(QLatin1String("XDG_RUNTIME_DIR")))
+                return;
+            if (previous) previous(type, context, message);
+        });
         return std::make_unique<QApplication>(argc, argv);
     }();
     return *instance;
@@ -111,5 +121,7 @@ void BM_RingDrain(benchmark::State& st, const char* plantId)
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_DashboardReplot, cart - double - pendulum, "cart-double-pendulum")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RingDrain, cart - double - pendulum, "cart-double-pendulum")->Unit(benchmark::kMillisecond);
+// clang-format off
+BENCHMARK_CAPTURE(BM_DashboardReplot, cart-double-pendulum, "cart-double-pendulum")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RingDrain, cart-double-pendulum, "cart-double-pendulum")->Unit(benchmark::kMillisecond);
+// clang-format on
