@@ -25,6 +25,20 @@ constexpr double kHour = 3600.0;  // s of simulated time
 constexpr double kWarmUp = 60.0;  // s: RSS baseline after the first simulated minute
 constexpr double kMaxGrowthMb = 10.0;
 
+// Under ASan, freed blocks sit in its quarantine (256 MB by default) and every allocation gets
+// shadow memory, so RSS measures the sanitizer, not the lab: there LSan checks for leaks instead.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kRssMeaningful = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kRssMeaningful = false;
+#else
+constexpr bool kRssMeaningful = true;
+#endif
+#else
+constexpr bool kRssMeaningful = true;
+#endif
+
 // Resident set size of this process, MB (Linux /proc; -1 when unavailable).
 double residentMb()
 {
@@ -79,8 +93,9 @@ void TestLongRun::oneHourAtFullSpeedThenRealTime()
         "one simulated hour in %.1f s wall (%.0fx real time; first minute %.1f s); RSS %.1f MB after 1 min, "
         "%.1f MB after 1 h; mean frame %.2f ms",
         hourMs / 1000.0, kHour / (hourMs / 1000.0), warmUpMs / 1000.0, baseline, end, w.meanFrameMs());
+    if (!kRssMeaningful) qInfo("AddressSanitizer build: the RSS bound is not checked");
     QVERIFY2(
-        end - baseline < kMaxGrowthMb,
+        !kRssMeaningful || end - baseline < kMaxGrowthMb,
         qPrintable(QStringLiteral("RSS grew by %1 MB (from %2 to %3)").arg(end - baseline).arg(baseline).arg(end)));
     QCOMPARE(w.bridge()->status().dropped, std::uint64_t{0});
     // Every sample of the hour reached the plot buffers (Ts = 1 ms).
