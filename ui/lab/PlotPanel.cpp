@@ -213,6 +213,10 @@ QwtPlot* PlotPanel::makePlot(int row, int column, const QString& yTitle, const Q
     plot->setMinimumSize(150, 90);
     auto* canvas = qobject_cast<QwtPlotCanvas*>(plot->canvas());
     if (canvas) {
+        // Every frame replots every plot, so Qwt's own backing store only costs: a new canvas-sized
+        // pixmap per replot (malloc, page faults, fill) and a copy into the window's backing store,
+        // which Qt double-buffers already. Without it the canvas paints straight into the window.
+        canvas->setPaintAttribute(QwtPlotCanvas::BackingStore, false);
         canvas->setFrameStyle(QFrame::Box | QFrame::Plain);
         canvas->setLineWidth(1);
         canvas->setPalette(QPalette(QColor(0xbb, 0xbb, 0xbb)));
