@@ -21,7 +21,6 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <memory>
 #include <span>
 #include <vector>
 
@@ -34,7 +33,8 @@ QApplication& app()
     static int argc = 1;
     static char name[] = "hsmc-bench";
     static char* argv[] = {name, nullptr};
-    static std::unique_ptr<QApplication> instance = [] {
+    // Never destroyed: a QApplication torn down among the static destructors after main() crashes.
+    static QApplication* instance = [] {
         qputenv("QT_QPA_PLATFORM", "offscreen");
         // The offscreen platform warns once per top-level widget (size hints) and about XDG_RUNTIME_DIR;
         // the output should stay one table.
@@ -45,7 +45,7 @@ QApplication& app()
                 return;
             if (previous) previous(type, context, message);
         });
-        return std::make_unique<QApplication>(argc, argv);
+        return new QApplication(argc, argv);
     }();
     return *instance;
 }
