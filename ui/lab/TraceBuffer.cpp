@@ -177,8 +177,11 @@ void TraceBuffer::decimate(Channel c, double t0, double t1, int columns, std::ve
             break;
         }
         // Rows up to the column's right boundary; the bound is a time, so the scan is one compare.
-        const double column = std::min(std::floor((first.t - t0) / width), columns - 1.0);
-        const double end = column + 1.0 >= columns ? t1 : t0 + (column + 1.0) * width;
+        double column = std::clamp(std::floor((first.t - t0) / width), 0.0, columns - 1.0);
+        auto columnEnd = [&](double col) { return col + 1.0 >= columns ? t1 : t0 + (col + 1.0) * width; };
+        double end = columnEnd(column);
+        // The division and the boundary can round apart by one ulp: the boundary decides.
+        while (first.t >= end && column + 1.0 < columns) end = columnEnd(++column);
         std::size_t lo = i, hi = i;
         float vlo = first.v[k], vhi = vlo;
         std::size_t j = i + 1;
@@ -197,6 +200,8 @@ void TraceBuffer::decimate(Channel c, double t0, double t1, int columns, std::ve
         push(lo, hi);
         i = j;
     }
+    // A live window ends at the newest sample, not at its last column's extreme.
+    if (i == count_ && !out.empty() && out.back().x() < rowAt(count_ - 1).t) push(count_ - 1, count_ - 1);
 }
 
 bool TraceBuffer::range(Channel c, double t0, double t1, bool whole, double& lo, double& hi) const

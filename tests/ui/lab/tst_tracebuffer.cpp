@@ -5,6 +5,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <vector>
 
 using hsmc::core::Sample;
 using hsmc::ui::Channel;
@@ -54,6 +55,45 @@ private slots:
         QVERIFY(first.x() >= runSeconds - window - 10 * ts);  // at most a few samples of slack
         for (std::size_t i = 1; i < b.recentSize(); ++i)
             QVERIFY(b.recentPoint(Channel::X1, i).x() > b.recentPoint(Channel::X1, i - 1).x());
+    }
+
+    void decimateKeepsEachColumnsExtremes_data()
+    {
+        QTest::addColumn<int>("columns");
+        QTest::newRow("1000 columns for 10 000 samples") << 1000;
+        QTest::newRow("37 columns (uneven)") << 37;
+        QTest::newRow("more columns than samples") << 20000;
+    }
+    void decimateKeepsEachColumnsExtremes()
+    {
+        QFETCH(int, columns);
+        // u = ±1 alternating every sample (chattering): every column of the window holds a +1 and a
+        // −1, so the reduced curve must touch both in each column.
+        const double ts = 1e-3;
+        TraceBuffer b(10.0, ts);
+        for (int k = 0; k <= 12000; ++k) b.add(sampleAt(k * ts, k % 2 ? 1.0 : -1.0));
+        const double t0 = 2.0, t1 = 12.0;
+        std::vector<QPointF> pts;
+        b.decimate(Channel::U, t0, t1, columns, pts);
+        QVERIFY(!pts.empty());
+        QVERIFY(pts.size() <= 2 * static_cast<std::size_t>(columns) + 3);
+        for (std::size_t i = 1; i < pts.size(); ++i) QVERIFY(pts[i].x() > pts[i - 1].x());  // time order
+        // The extremes over [t0, t1] are exactly those of the raw samples (what range() finds).
+        double lo = 0.0, hi = 0.0, rlo = 1e9, rhi = -1e9;
+        QVERIFY(b.range(Channel::U, t0, t1, false, lo, hi));
+        for (const QPointF& p : pts) {
+            if (p.x() < t0 || p.x() > t1) continue;
+            rlo = std::min(rlo, p.y());
+            rhi = std::max(rhi, p.y());
+        }
+        QCOMPARE(rlo, lo);
+        QCOMPARE(rhi, hi);
+        // Every column holds a +1 and a −1 sample, so each reduced point is one of them.
+        if (columns <= 1000)
+            for (const QPointF& p : pts) QCOMPARE(std::abs(p.y()), 1.0);
+        // The line starts at the sample before t0 and ends at the last one.
+        QVERIFY(pts.front().x() < t0);
+        QCOMPARE(pts.back().x(), 12.0);
     }
 
     void wholeRunIsBoundedAndKeepsTheEnvelope()
