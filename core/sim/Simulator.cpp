@@ -14,11 +14,17 @@
 #endif
 
 #include <cmath>
+#include <algorithm>
 #include <stdexcept>
 
 namespace hsmc::core {
 
 namespace odeint = boost::numeric::odeint;
+
+namespace {
+// Step attempts the controlled stepper may make within one control sample (a few are normal).
+constexpr int kMaxStepAttempts = 20000;
+}  // namespace
 
 std::optional<std::string> validate(const SimulationConfig& c)
 {
@@ -26,8 +32,9 @@ std::optional<std::string> validate(const SimulationConfig& c)
     if (c.ts > 1.0) return std::string("the sample period Ts must be at most 1 s");
     if (c.substeps < 1 || c.substeps > 10000) return std::string("substeps must be between 1 and 10000");
     if (!std::isfinite(c.amplitude) || c.amplitude < 0.0) return std::string("the disturbance amplitude must be ≥ 0");
-    if (!std::isfinite(c.absTol) || !std::isfinite(c.relTol) || !(c.absTol > 0.0) || !(c.relTol > 0.0))
-        return std::string("integrator tolerances must be finite numbers > 0");
+    if (!std::isfinite(c.absTol) || !std::isfinite(c.relTol) || !(c.absTol >= 1e-15) || !(c.relTol >= 1e-15) ||
+        c.absTol > 1.0 || c.relTol > 1.0)
+        return std::string("integrator tolerances must be between 1e-15 (what a double can resolve) and 1");
     if (!std::isfinite(c.divergenceLimit) || c.divergenceLimit <= 0.0)
         return std::string("the divergence limit must be > 0");
     return std::nullopt;
@@ -93,36 +100,33 @@ void Simulator::integrate(State& x, double t, double u, const SubVec& d, const D
 {
     const Plant& plant = *plant_;
     const double h = config_.ts / config_.substeps;
+    auto system = [&plant, u, &d](const State& s, State& dsdt, double) { plant.derivative(s, u, d, dsdt); };
     if (config_.integrator == Integrator::Rk4) {
-        // Classic RK4 written out, in odeint's runge_kutta4 order of operations: no observer, no
-        // step-size logic, no allocation, and the first stage of the first substep is f(x) the
-        // controller already asked for, so each sample costs 4·substeps − 1 plant evaluations.
-        const int ns = plant.states();
-        const double half = h * 0.5, sixth = h * (1.0 / 6.0), third = h * (1.0 / 3.0);
-        State k1{}, k2{}, k3{}, k4{}, xt{};
-        for (int j = 0; j < config_.substeps; ++j) {
-            if (j == 0) {
-                for (int i = 0; i < ns / 2; ++i) {
-                    k1[2 * i] = x[2 * i + 1];
-                    k1[2 * i + 1] = fbAtX.f[i] + fbAtX.b[i] * u + d[i];
-                }
-            } else {
-                plant.derivative(x, u, d, k1);
-            }
-            for (int i = 0; i < ns; ++i) xt[i] = x[i] + half * k1[i];
-            plant.derivative(xt, u, d, k2);
-            for (int i = 0; i < ns; ++i) xt[i] = x[i] + half * k2[i];
-            plant.derivative(xt, u, d, k3);
-            for (int i = 0; i < ns; ++i) xt[i] = x[i] + h * k3[i];
-            plant.derivative(xt, u, d, k4);
-            for (int i = 0; i < ns; ++i) x[i] = x[i] + sixth * k1[i] + third * k2[i] + third * k3[i] + sixth * k4[i];
+        // odeint's classic RK4, stepped by hand: no observer and no step-size logic. The first
+        // stage of the first substep is f(x) + b(x)·u + d, which the controller has just asked
+        // the plant for, so do_step is given that derivative instead of evaluating it again.
+        odeint::runge_kutta4<State> rk4;
+        State dxdt{};
+        for (int i = 0; i < plant.subsystems(); ++i) {
+            dxdt[2 * i] = x[2 * i + 1];
+            dxdt[2 * i + 1] = fbAtX.f[i] + fbAtX.b[i] * u + d[i];
         }
+        rk4.do_step(system, x, dxdt, t, h);
+        for (int j = 1; j < config_.substeps; ++j) rk4.do_step(system, x, t + j * h, h);
     } else {
-        auto system = [&plant, u, &d](const State& s, State& dsdt, double) { plant.derivative(s, u, d, dsdt); };
         // Cash–Karp has no first-same-as-last memory, so u jumping between samples is harmless.
         auto stepper =
             odeint::make_controlled(config_.absTol, config_.relTol, odeint::runge_kutta_cash_karp54<State>());
-        odeint::integrate_adaptive(stepper, system, x, t, t + config_.ts, h);
+        // try_step in our own loop rather than integrate_adaptive: a step size that collapses
+        // (a state the tolerance cannot follow) must end the run with a message, never spin.
+        const double end = t + config_.ts;
+        double tt = t, dt = h;
+        for (int attempts = 0; end - tt > 1e-12 * config_.ts; ++attempts) {
+            if (attempts == kMaxStepAttempts || !(dt > 0.0))
+                throw std::runtime_error("no progress: the step size collapsed to " + num(dt) + " s within one sample");
+            dt = std::min(dt, end - tt);
+            (void)stepper.try_step(system, x, tt, dt);
+        }
     }
 }
 
@@ -171,7 +175,16 @@ bool Simulator::step(std::span<Sample> out)
         out[lane].x = state_.x[lane];
         out[lane].control = scratch_[lane];
         out[lane].d = d;
-        integrate(state_.x[lane], t, scratch_[lane].u, d, fb_[lane]);
+        try {
+            integrate(state_.x[lane], t, scratch_[lane].u, d, fb_[lane]);
+        } catch (const std::exception& e) {
+            // odeint's controlled stepper gives up (throws) when it cannot meet its tolerance
+            // with a step it can still take: that is a run that left the modelled region.
+            // Sample k is valid; the run stops before the next one.
+            state_.status = RunStatus::Diverged;
+            state_.message = std::string(controllers_[lane]->displayName()) + ": the integrator failed after t = " +
+                             num(t) + " s (" + e.what() + ")";
+        }
     }
     ++state_.steps;
     return true;

@@ -265,7 +265,7 @@ void TestPreset::roundTripIsExact_data()
     awkward.hrfsmc.mismatch = MismatchTerm::Sat;
     awkward.hrfsmc.singularThreshold = 1e-9;
     awkward.sim.ts = 1.0 / 3000.0;
-    awkward.sim.absTol = 2.2250738585072014e-308;
+    awkward.sim.absTol = 1.0000000000000002e-15;  // the smallest tolerance accepted, plus one ulp
     awkward.sim.relTol = 1e-14;
     awkward.sim.amplitude = 0.30000000000000004;
     awkward.sim.divergenceLimit = 12345.678901234567;
@@ -497,7 +497,7 @@ void TestPreset::refusesWithTheFieldNamed_data()
     row("substeps zero", edited(base, "simulation.substeps", 0), "simulation.substeps: must be a whole number from 1");
     row("integrator unknown", edited(base, "simulation.integrator", "euler"),
         "simulation.integrator: must be \"rk4\" or");
-    row("abs_tol zero", edited(base, "simulation.abs_tol", 0), "simulation.abs_tol: must be a number > 0");
+    row("abs_tol zero", edited(base, "simulation.abs_tol", 0), "simulation.abs_tol: must be a number from 1e-15 to 1");
     row("rel_tol missing", edited(base, "simulation.rel_tol", kRemove), "simulation.rel_tol: missing");
     row("divergence limit zero", edited(base, "simulation.divergence_limit", 0),
         "simulation.divergence_limit: must be a number > 0");

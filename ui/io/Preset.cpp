@@ -105,6 +105,8 @@ const Rule kAny = [](double) { return true; };
 const Rule kPositive = [](double v) { return v > 0.0; };
 const Rule kNonNegative = [](double v) { return v >= 0.0; };
 const Rule kNonZero = [](double v) { return v != 0.0; };
+// core::validate(SimulationConfig): a tolerance a double can resolve, and not above 1.
+const Rule kTolerance = [](double v) { return v >= 1e-15 && v <= 1.0; };
 
 // `rule` is the words after "must be", e.g. "a number > 0"; the value must also be finite
 // (JSON has no inf or nan, but a parser may turn 1e999 into inf).
@@ -284,8 +286,8 @@ core::SimulationConfig readSimulation(const QJsonObject& root)
         c.integrator = core::Integrator::Controlled;
     else
         refuse(QStringLiteral("simulation.integrator: must be \"rk4\" or \"controlled\", got ") + describe(integrator));
-    c.absTol = numberField(o, path, QStringLiteral("abs_tol"), "a number > 0", kPositive);
-    c.relTol = numberField(o, path, QStringLiteral("rel_tol"), "a number > 0", kPositive);
+    c.absTol = numberField(o, path, QStringLiteral("abs_tol"), "a number from 1e-15 to 1", kTolerance);
+    c.relTol = numberField(o, path, QStringLiteral("rel_tol"), "a number from 1e-15 to 1", kTolerance);
     if (o.contains(QStringLiteral("divergence_limit")))
         c.divergenceLimit = numberField(o, path, QStringLiteral("divergence_limit"), "a number > 0", kPositive);
 

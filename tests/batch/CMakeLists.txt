@@ -1,0 +1,1 @@
+hsmc_add_test(montecarlo SOURCES tst_montecarlo.cpp LIBS hsmc_batch LABELS batch threads)
