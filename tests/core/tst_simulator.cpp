@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 
 using namespace hsmc::core;
@@ -92,6 +93,9 @@ double maxAbs(const std::vector<Sample>& rows, int j, double fromTime)
 class TestSimulator : public QObject {
     Q_OBJECT
 private slots:
+    void tolerancesADoubleCannotResolveAreRefused_data();
+    void tolerancesADoubleCannotResolveAreRefused();
+    void tightestToleranceStillFinishes();
     void settlesFromPaperX0_data();
     void settlesFromPaperX0();
     void speedOrdering_data();
@@ -529,6 +533,50 @@ void TestSimulator::invalidEditsRefused()
     Scenario wrong = s;
     wrong.plant = "cart-double-pendulum";  // parameters for n = 2 on a 3-subsystem plant
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (void)makeSideBySide(wrong));
+}
+
+void TestSimulator::tolerancesADoubleCannotResolveAreRefused_data()
+{
+    // A relative tolerance below double precision (~1.1e-16 per step) can never be met: the
+    // controlled stepper would shrink its step for ever. Such settings are refused up front.
+    QTest::addColumn<double>("absTol");
+    QTest::addColumn<double>("relTol");
+    QTest::addColumn<bool>("accepted");
+    QTest::newRow("1e-300 absolute") << 1e-300 << 1e-10 << false;
+    QTest::newRow("1e-300 relative") << 1e-10 << 1e-300 << false;
+    QTest::newRow("zero") << 0.0 << 1e-10 << false;
+    QTest::newRow("infinite") << 1e-10 << std::numeric_limits<double>::infinity() << false;
+    QTest::newRow("above 1") << 2.0 << 1e-10 << false;
+    QTest::newRow("1e-15 both") << 1e-15 << 1e-15 << true;
+    QTest::newRow("default") << 1e-10 << 1e-10 << true;
+}
+
+void TestSimulator::tolerancesADoubleCannotResolveAreRefused()
+{
+    QFETCH(double, absTol);
+    QFETCH(double, relTol);
+    QFETCH(bool, accepted);
+    hsmc::core::SimulationConfig c;
+    c.integrator = hsmc::core::Integrator::Controlled;
+    c.absTol = absTol;
+    c.relTol = relTol;
+    const auto why = hsmc::core::validate(c);
+    QCOMPARE(!why.has_value(), accepted);
+    if (why) QVERIFY(why->find("tolerance") != std::string::npos);
+}
+
+void TestSimulator::tightestToleranceStillFinishes()
+{
+    // The tightest accepted tolerance on the paper's Pendubot: the run ends (ctest's timeout
+    // would catch a stepper that never does), every sample on the 1 ms grid.
+    auto s = hsmc::core::Scenario::paper("pendubot", 0.01);
+    s.sim.integrator = hsmc::core::Integrator::Controlled;
+    s.sim.absTol = s.sim.relTol = 1e-15;
+    auto sim = hsmc::core::makeSideBySide(s);
+    int rows = 0;
+    sim.run(0.05, [&](std::uint64_t, std::span<const hsmc::core::Sample>) { ++rows; });
+    QCOMPARE(rows, 51);
+    QVERIFY(sim.status() == hsmc::core::RunStatus::Running);
 }
 
 QTEST_APPLESS_MAIN(TestSimulator)
