@@ -199,7 +199,7 @@ void TestBridgeStress::editsStormAFastRun()
     QVERIFY(!applied.isEmpty());
     // The last paramsApplied of each lane carries the last value sent.
     for (int lane = 0; lane < 2; ++lane) {
-        for (int j = applied.count() - 1; j >= 0; --j) {
+        for (qsizetype j = applied.count() - 1; j >= 0; --j) {
             if (applied.at(j).at(0).toInt() != lane) continue;
             const auto p = applied.at(j).at(1).value<ControllerParams>();
             QVERIFY2(difference(p, expected[lane]).empty(), difference(p, expected[lane]).c_str());

@@ -81,14 +81,14 @@ void TestLongRun::oneHourAtFullSpeedThenRealTime()
     QVERIFY2(stopped.isEmpty(), stopMessage().constData());
     const double baseline = residentMb();
     qInfo("t = %.1f s (bridge %.1f s) after %.1f s wall; RSS %.1f MB", trace.lastTime(), w.bridge()->status().simTime,
-          wall.elapsed() / 1000.0, baseline);
+          static_cast<double>(wall.elapsed()) / 1000.0, baseline);
     QVERIFY(baseline > 0.0);
-    const qint64 warmUpMs = wall.elapsed();
+    const double warmUpMs = static_cast<double>(wall.elapsed());
 
     QTRY_VERIFY2_WITH_TIMEOUT(trace.lastTime() >= kHour || !stopped.isEmpty(), stopMessage().constData(), 1400000);
     QVERIFY2(stopped.isEmpty(), stopMessage().constData());
     const double end = residentMb();
-    const qint64 hourMs = wall.elapsed();
+    const double hourMs = static_cast<double>(wall.elapsed());
     qInfo(
         "one simulated hour in %.1f s wall (%.0fx real time; first minute %.1f s); RSS %.1f MB after 1 min, "
         "%.1f MB after 1 h; mean frame %.2f ms",
@@ -113,7 +113,8 @@ void TestLongRun::oneHourAtFullSpeedThenRealTime()
     QTRY_VERIFY_WITH_TIMEOUT(paced.elapsed() >= 2000, 10000);  // the event loop keeps draining meanwhile
     const double t1 = trace.lastTime();
     const double rtf = (t1 - t0) / (static_cast<double>(paced.elapsed()) / 1000.0);
-    qInfo("at 1x: %.3f s simulated in %.3f s wall, RTF %.3f (bridge meter %.3f)", t1 - t0, paced.elapsed() / 1000.0,
+    qInfo("at 1x: %.3f s simulated in %.3f s wall, RTF %.3f (bridge meter %.3f)", t1 - t0,
+          static_cast<double>(paced.elapsed()) / 1000.0,
           rtf, w.bridge()->status().realTimeFactor);
     QVERIFY2(rtf > 0.8 && rtf < 1.2, qPrintable(QStringLiteral("RTF %1 at 1x").arg(rtf)));
     QVERIFY2(stopped.isEmpty(), stopMessage().constData());
