@@ -91,10 +91,10 @@ fetch_qwt_tarball() {
   fi
   uri=$(debian_uri)
   work=$(mktemp -d)
-  mkdir -p "$work/lists/partial" "$work/dl"
+  mkdir -p "$work/lists/partial" "$work/cache/archives/partial" "$work/dl"
   printf 'deb-src %s sid main\n' "$uri" > "$work/sources.list"
   local opts=(-o "Dir::Etc::SourceList=$work/sources.list" -o Dir::Etc::SourceParts=/dev/null
-              -o "Dir::State::Lists=$work/lists" -o Acquire::Check-Valid-Until=false -q)
+              -o "Dir::State::Lists=$work/lists" -o "Dir::Cache=$work/cache" -o Acquire::Check-Valid-Until=false -q)
   say "fetching Debian's Qwt $qwt_version source package (sid)"
   apt-get "${opts[@]}" update >"$work/update.log" 2>&1 || true
   # apt may fail on the .dsc while the tarball arrives: judge by the tarball and its checksum.
