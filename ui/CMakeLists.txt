@@ -1,5 +1,5 @@
 # The Qt layer (namespace hsmc::ui / hsmc::io).
-add_subdirectory(batch)       # hsmc_batch: Monte-Carlo runs on every core (QtConcurrent)
+add_subdirectory(batch)       # hsmc_batch: Monte-Carlo runs on every core (std::thread)
 add_subdirectory(io)          # hsmc_io: presets (JSON), CSV export; QtCore only, used by the CLI too
 if(NOT HSMC_BUILD_GUI)
   return()

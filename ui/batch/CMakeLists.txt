@@ -1,5 +1,6 @@
-# hsmc_batch: many runs over every core (QtConcurrent); used by the CLI and the benchmarks.
+# hsmc_batch: many runs over every core (std::thread); used by the benchmarks and batch studies.
 add_library(hsmc_batch STATIC MonteCarlo.h MonteCarlo.cpp)
 target_include_directories(hsmc_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hsmc_batch PUBLIC hsmc_core Qt6::Core Qt6::Concurrent)
+find_package(Threads REQUIRED)
+target_link_libraries(hsmc_batch PUBLIC hsmc_core PRIVATE Threads::Threads)
 hsmc_warnings(hsmc_batch)

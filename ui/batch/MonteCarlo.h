@@ -1,6 +1,6 @@
 #pragma once
-// Robustness studies: many seeded side-by-side runs of one scenario, spread over every core with
-// QtConcurrent. The core stays single-threaded; each run owns its Simulator, so runs share nothing
+// Robustness studies: many seeded side-by-side runs of one scenario, spread over every core
+// (one std::thread per core). The core stays single-threaded; each run owns its Simulator, so runs share nothing
 // but the immutable scenario. Callable from any thread; blocks until every run is done.
 #include "metrics/Metrics.h"
 #include "sim/Scenario.h"
