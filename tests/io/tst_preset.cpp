@@ -2,6 +2,7 @@
 // from the code), exact round trips, field-named refusals, 64-bit seeds and atomic saving.
 #include "Preset.h"
 #include "ScenarioCompare.h"
+#include "TestFiles.h"
 
 #include <QDir>
 #include <QFile>
@@ -30,18 +31,8 @@ namespace {
 
 using Values = std::vector<double>;
 
-QByteArray readAll(const QString& path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) return {};
-    return f.readAll();
-}
-
-bool writeAll(const QString& path, const QByteArray& bytes)
-{
-    QFile f(path);
-    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
-}
+using hsmc::test::readAll;
+using hsmc::test::writeAll;
 
 // ---- editing a JSON document by a path such as "hrfsmc.fuzzy.peaks[3]" ---------------------
 using Step = std::variant<QString, int>;

@@ -1,6 +1,7 @@
 // Trace CSV export (ui/io/TraceExport.h): what is written reads back through core::readCsv bit
 // for bit, the preset in the comments replays the scenario, and a failed export changes nothing.
 #include "ScenarioCompare.h"
+#include "TestFiles.h"
 #include "TraceExport.h"
 
 #include <QDir>
@@ -23,18 +24,8 @@ Q_DECLARE_METATYPE(std::vector<core::Sample>)
 
 namespace {
 
-QByteArray readAll(const QString& path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) return {};
-    return f.readAll();
-}
-
-bool writeAll(const QString& path, const QByteArray& bytes)
-{
-    QFile f(path);
-    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
-}
+using hsmc::test::readAll;
+using hsmc::test::writeAll;
 
 // A real side-by-side run of s for `steps` samples.
 std::pair<std::vector<Sample>, std::vector<Sample>> run(const Scenario& s, int steps)
