@@ -140,7 +140,10 @@ configure_and_build() {
   if ! system_qwt; then build_qwt; hint=(-DQWT_ROOT="$qwt_prefix"); fi
   local want="$build_type ${hint[*]:-} $*"
   if [ ! -f "$build_dir/CMakeCache.txt" ] || [ "$(cat "$build_dir/.bootstrap-config" 2>/dev/null)" != "$want" ]; then
-    cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "${hint[@]}" "$@"
+    # The product's parts are named explicitly so an older cache in build/ cannot leave one out;
+    # a verb's own arguments come last and win (the fuzz build turns the GUI off).
+    cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "${hint[@]}" \
+      -DHSMC_BUILD_GUI=ON -DHSMC_BUILD_TESTS=ON -DHSMC_BUILD_BENCH=ON "$@"
     printf '%s' "$want" > "$build_dir/.bootstrap-config"
   fi
   cmake --build "$build_dir" -j"$(nproc)" ${build_targets[@]:+--target "${build_targets[@]}"}
