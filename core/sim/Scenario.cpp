@@ -57,9 +57,10 @@ std::optional<std::string> validate(const Scenario& s)
 }
 
 namespace {
+// s has been validated by the caller (before its controllers were built, so a bad value is
+// reported with the field's name rather than by a controller's constructor).
 Simulator build(const Scenario& s, std::vector<std::unique_ptr<SlidingModeController>> lanes)
 {
-    if (auto why = validate(s)) throw std::invalid_argument(*why);
     return Simulator(makePlant(s.plant, s.plantParams), std::move(lanes), s.sim, s.x0);
 }
 }  // namespace

@@ -2,6 +2,7 @@
 // numbers. The test builds Mass·[th1'', th2'', x''] = rhs itself, solves it with Eigen and maps
 // the result to the controller coordinates x1 = th2 − th1, x3 = th1, x5 = x (SPEC §5.2).
 #include "CoreTestTypes.h"
+#include "EnergyDrift.h"
 #include "plants/CartDoublePendulum.h"
 
 #include <Eigen/Dense>
@@ -236,17 +237,9 @@ void TestCartDoublePendulum::energyConserved()
     const CartDoublePendulum plant(p);
     const auto L = lumped(p);
     const double scale = (L.B + L.D2) * p.g;
-    const SubVec noD{};
-    auto rhs = [&](const State& x, State& dx, double) { plant.derivative(x, 0.0, noD, dx); };
-    boost::numeric::odeint::runge_kutta4<State> rk4;
     State x = x0;
-    const double e0 = referenceEnergy(p, x0);
-    const double h = 5e-5;
-    double worst = 0.0;
-    for (int k = 0; k < 100000; ++k) {
-        rk4.do_step(rhs, x, k * h, h);
-        if (k % 200 == 199) worst = std::max(worst, std::abs(referenceEnergy(p, x) - e0) / scale);
-    }
+    const double worst = hsmc::test::worstEnergyDrift(
+        plant, [&](const State& s) { return referenceEnergy(p, s); }, x, 5e-5, 100000, 200, scale);
     QVERIFY2(worst < 1e-9, qPrintable(QString("relative energy drift %1").arg(worst)));
     QVERIFY(std::abs(x[2] - x0[2]) > 0.1);
 }

@@ -2,6 +2,7 @@
 // The test writes SPEC's M, h, G and E itself, so every check compares the plant against an
 // independent evaluation of the same equations, never against the plant's own output.
 #include "CoreTestTypes.h"
+#include "EnergyDrift.h"
 #include "plants/Pendubot.h"
 
 #include <Eigen/Dense>
@@ -205,17 +206,9 @@ void TestPendubot::energyConserved()
     const Pendubot plant;
     const auto& p = plant.params();
     const double scale = (p.theta4 + p.theta5) * p.g;
-    const SubVec noD{};
-    auto rhs = [&](const State& x, State& dx, double) { plant.derivative(x, 0.0, noD, dx); };
-    boost::numeric::odeint::runge_kutta4<State> rk4;
     State x = x0;
-    const double e0 = referenceEnergy(p, x0);
-    const double h = 1e-4;
-    double worst = 0.0;
-    for (int k = 0; k < 50000; ++k) {
-        rk4.do_step(rhs, x, k * h, h);
-        if (k % 100 == 99) worst = std::max(worst, std::abs(referenceEnergy(p, x) - e0) / scale);
-    }
+    const double worst = hsmc::test::worstEnergyDrift(
+        plant, [&](const State& s) { return referenceEnergy(p, s); }, x, 1e-4, 50000, 100, scale);
     QVERIFY2(worst < 1e-9, qPrintable(QString("relative energy drift %1").arg(worst)));
     // The plant really moved: the test is not passing on a state at rest.
     QVERIFY(std::abs(x[0] - x0[0]) + std::abs(x[2] - x0[2]) > 0.1);
