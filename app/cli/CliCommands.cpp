@@ -54,11 +54,11 @@ const char* kOverview =
 
 // Options shared by every command that builds a scenario.
 struct ScenarioOptions {
-    QCommandLineOption preset{"preset", "Start from a preset file (or a built-in :/presets/NAME.json); other options override it.",
-                              "FILE"};
+    QCommandLineOption preset{
+        "preset", "Start from a preset file (or a built-in :/presets/NAME.json); other options override it.", "FILE"};
     QCommandLineOption plant{"plant", "pendubot (default) or cart-double-pendulum.", "P", "pendubot"};
-    QCommandLineOption gains{"gains", "Gains, e.g. c1=5.8,lambda1=1.8,k=3.7,eta=1.4,dbar1=0.2 (also k1, s_scale, p1..p7, y1..y7).",
-                             "LIST"};
+    QCommandLineOption gains{
+        "gains", "Gains, e.g. c1=5.8,lambda1=1.8,k=3.7,eta=1.4,dbar1=0.2 (also k1, s_scale, p1..p7, y1..y7).", "LIST"};
 };
 
 std::optional<double> number(const QCommandLineParser& p, const QCommandLineOption& o, QString& error)
@@ -146,7 +146,8 @@ int cmdRun(const QStringList& args)
     ScenarioOptions so;
     QCommandLineOption controller{"controller", "hrsmc or hrfsmc (required).", "C"};
     QCommandLineOption k1{"k1", "HRFSMC post-processing gain k1 > 0 (default 0.01).", "X"};
-    QCommandLineOption sScale{"s-scale", "S_scale > 0: fuzzy input z = S_n / S_scale, and the sat boundary layer (default 1).", "X"};
+    QCommandLineOption sScale{
+        "s-scale", "S_scale > 0: fuzzy input z = S_n / S_scale, and the sat boundary layer (default 1).", "X"};
     QCommandLineOption mismatch{"mismatch", "How D enters the law: sgn (default), sat or none.", "M"};
     QCommandLineOption ts{"ts", "Control sample period Ts in s (default 0.001).", "S"};
     QCommandLineOption substeps{"substeps", "RK4 steps per sample (default 4).", "N"};
@@ -157,14 +158,15 @@ int cmdRun(const QStringList& args)
     QCommandLineOption noDisturbance{"no-disturbance", "Run without the mismatched disturbance."};
     QCommandLineOption x0{"x0", "Initial state, 2n comma-separated values in controller coordinates.", "a,b,…"};
     QCommandLineOption csv{"csv", "Where to write the trace: a file, or - for standard output (required).", "FILE"};
-    p.addOptions({so.preset, so.plant, controller, so.gains, k1, sScale, mismatch, ts, substeps, integrator, duration, seed,
-                  amplitude, noDisturbance, x0, csv});
+    p.addOptions({so.preset, so.plant, controller, so.gains, k1, sScale, mismatch, ts, substeps, integrator, duration,
+                  seed, amplitude, noDisturbance, x0, csv});
     if (!p.parse(QStringList{"hsmc-cli run"} + args)) return usageError(p.errorText());
     if (p.isSet("help")) {
         QTextStream(stdout) << p.helpText();
         return kExitOk;
     }
-    if (!p.positionalArguments().isEmpty()) return usageError("unexpected argument '" + p.positionalArguments().first() + "'");
+    if (!p.positionalArguments().isEmpty())
+        return usageError("unexpected argument '" + p.positionalArguments().first() + "'");
     if (!p.isSet(controller)) return usageError("--controller is required (hrsmc or hrfsmc)");
     const QString ctl = p.value(controller);
     if (ctl != "hrsmc" && ctl != "hrfsmc") return usageError("--controller: '" + ctl + "' is not hrsmc or hrfsmc");
@@ -200,9 +202,12 @@ int cmdRun(const QStringList& args)
     }
     if (p.isSet(integrator)) {
         const QString name = p.value(integrator);
-        if (name == "rk4") s.sim.integrator = core::Integrator::Rk4;
-        else if (name == "controlled") s.sim.integrator = core::Integrator::Controlled;
-        else return usageError("--integrator: '" + name + "' is not rk4 or controlled");
+        if (name == "rk4")
+            s.sim.integrator = core::Integrator::Rk4;
+        else if (name == "controlled")
+            s.sim.integrator = core::Integrator::Controlled;
+        else
+            return usageError("--integrator: '" + name + "' is not rk4 or controlled");
     }
     if (p.isSet(seed)) {
         bool ok = false;
@@ -276,7 +281,8 @@ int cmdRun(const QStringList& args)
     report << plant.displayName().data() << " under " << sim.controller(0).displayName().data() << ": "
            << QString::number(sim.time() - s.sim.ts, 'g', 6) << " s, Ts = " << s.sim.ts << " s, " << s.sim.substeps
            << (s.sim.integrator == core::Integrator::Rk4 ? " RK4 substeps" : " (controlled stepper)")
-           << ", disturbance " << (s.sim.disturbance ? QString("±%1, seed %2").arg(s.sim.amplitude).arg(s.sim.seed) : QString("off"))
+           << ", disturbance "
+           << (s.sim.disturbance ? QString("±%1, seed %2").arg(s.sim.amplitude).arg(s.sim.seed) : QString("off"))
            << ", mismatch term " << core::toString(cp.mismatch).data();
     if (ctl == "hrfsmc") report << ", k1 = " << cp.fuzzy.k1 << ", S_scale = " << cp.sScale;
     report << '\n';
@@ -303,7 +309,8 @@ int cmdBounds(const QStringList& args)
         QTextStream(stdout) << p.helpText();
         return kExitOk;
     }
-    if (!p.positionalArguments().isEmpty()) return usageError("unexpected argument '" + p.positionalArguments().first() + "'");
+    if (!p.positionalArguments().isEmpty())
+        return usageError("unexpected argument '" + p.positionalArguments().first() + "'");
     QString error;
     auto s = baseScenario(p, so, error);
     if (!s) return usageError(error);

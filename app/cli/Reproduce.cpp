@@ -30,8 +30,10 @@ int cmdReproduce(const QStringList& args)
         "reproduces it by a stated numeric criterion.");
     p.addHelpOption();
     QCommandLineOption outOpt{"out", "Output directory (required; created if missing).", "DIR"};
-    QCommandLineOption scaleOpt{"duration-scale", "Run each case for its paper duration × X (0 < X ≤ 100, default 1).", "X"};
-    QCommandLineOption shortOpt{"short", "Quick look: the same as --duration-scale 0.2 (verdicts then do not judge the paper)."};
+    QCommandLineOption scaleOpt{"duration-scale", "Run each case for its paper duration × X (0 < X ≤ 100, default 1).",
+                                "X"};
+    QCommandLineOption shortOpt{"short",
+                                "Quick look: the same as --duration-scale 0.2 (verdicts then do not judge the paper)."};
     QCommandLineOption widthOpt{"width", "Figure width in pixels (default 1800).", "PX"};
     QCommandLineOption heightOpt{"height", "Figure height in pixels (default 700).", "PX"};
     QCommandLineOption noSvgOpt{"no-svg", "Write PNG figures only."};
@@ -46,7 +48,8 @@ int cmdReproduce(const QStringList& args)
         QTextStream(stdout) << p.helpText();
         return kExitOk;
     }
-    if (!p.positionalArguments().isEmpty()) return usage("unexpected argument '" + p.positionalArguments().first() + "'");
+    if (!p.positionalArguments().isEmpty())
+        return usage("unexpected argument '" + p.positionalArguments().first() + "'");
     if (!p.isSet(outOpt) || p.value(outOpt).isEmpty()) return usage("--out DIR is required");
     if (p.isSet(scaleOpt) && p.isSet(shortOpt)) return usage("--short and --duration-scale together: give one");
 
@@ -71,8 +74,10 @@ int cmdReproduce(const QStringList& args)
         into = v;
         return true;
     };
-    if (!pixels(widthOpt, o.figureSize.widthPx)) return usage("--width: '" + p.value(widthOpt) + "' is not 200…10000 pixels");
-    if (!pixels(heightOpt, o.figureSize.heightPx)) return usage("--height: '" + p.value(heightOpt) + "' is not 200…10000 pixels");
+    if (!pixels(widthOpt, o.figureSize.widthPx))
+        return usage("--width: '" + p.value(widthOpt) + "' is not 200…10000 pixels");
+    if (!pixels(heightOpt, o.figureSize.heightPx))
+        return usage("--height: '" + p.value(heightOpt) + "' is not 200…10000 pixels");
     o.svg = !p.isSet(noSvgOpt);
     QStringList cmd{"hsmc-cli", "reproduce"};
     cmd += args;
@@ -94,7 +99,8 @@ int cmdReproduce(const QStringList& args)
     out << "wrote " << result.files.size() << " files to " << o.outDir << " (report: " << o.outDir << "/report.md)\n";
     for (const auto& s : result.settings) {
         out << s.id << ":\n";
-        for (const auto& v : s.verdicts) out << "  " << v.id << " " << report::outcomeText(v.outcome) << " — " << v.claim << '\n';
+        for (const auto& v : s.verdicts)
+            out << "  " << v.id << " " << report::outcomeText(v.outcome) << " — " << v.claim << '\n';
     }
     for (const auto& w : result.warnings) err << "hsmc-cli: warning: " << w << '\n';
     return kExitOk;

@@ -18,10 +18,10 @@
 
 #include <QAction>
 #include <QApplication>
-#include <QTimer>
 #include <QCommandLineParser>
 #include <QIcon>
 #include <QTextStream>
+#include <QTimer>
 
 #include <exception>
 
@@ -104,9 +104,9 @@ int main(int argc, char** argv)
         QStringLiteral("export"),
         QStringLiteral("Headless: run the scenario to its end and write the dashboard to FILE (.png, .svg or .pdf)."),
         QStringLiteral("FILE"));
-    const QCommandLineOption exportSizeOpt(QStringLiteral("export-size"),
-                                           QStringLiteral("Size of the exported dashboard in pixels (default 1800x1200)."),
-                                           QStringLiteral("WxH"), QStringLiteral("1800x1200"));
+    const QCommandLineOption exportSizeOpt(
+        QStringLiteral("export-size"), QStringLiteral("Size of the exported dashboard in pixels (default 1800x1200)."),
+        QStringLiteral("WxH"), QStringLiteral("1800x1200"));
     const QCommandLineOption dpiOpt(QStringLiteral("dpi"), QStringLiteral("Resolution of the export (default 150)."),
                                     QStringLiteral("N"), QStringLiteral("150"));
     const QCommandLineOption durationOpt(QStringLiteral("duration"),

@@ -9,9 +9,12 @@ namespace hsmc::core {
 std::string_view toString(MismatchTerm m)
 {
     switch (m) {
-    case MismatchTerm::Sgn: return "sgn";
-    case MismatchTerm::Sat: return "sat";
-    case MismatchTerm::None: return "none";
+        case MismatchTerm::Sgn:
+            return "sgn";
+        case MismatchTerm::Sat:
+            return "sat";
+        case MismatchTerm::None:
+            return "none";
     }
     return "sgn";
 }
@@ -33,7 +36,8 @@ std::optional<std::string> validate(const ControllerParams& p)
         if (!finite(p.dbar[i]) || p.dbar[i] < 0.0) return "dbar" + num(i + 1) + " must be a finite number ≥ 0";
     }
     for (int i = 0; i + 1 < p.n; ++i)
-        if (!finite(p.lambda[i]) || p.lambda[i] == 0.0) return "lambda" + num(i + 1) + " must be a finite, non-zero number";
+        if (!finite(p.lambda[i]) || p.lambda[i] == 0.0)
+            return "lambda" + num(i + 1) + " must be a finite, non-zero number";
     if (!finite(p.k) || p.k < 0.0) return std::string("k must be a finite number ≥ 0");
     if (!finite(p.eta) || p.eta < 0.0) return std::string("eta must be a finite number ≥ 0");
     if (!finite(p.sScale) || p.sScale <= 0.0) return std::string("s_scale must be a finite number > 0");
@@ -42,8 +46,8 @@ std::optional<std::string> validate(const ControllerParams& p)
         if (!finite(p.fuzzy.peaks[j])) return "fuzzy peak p" + num(j + 1) + " must be finite";
         if (!finite(p.fuzzy.centres[j])) return "fuzzy centre y" + num(j + 1) + " must be finite";
         if (j > 0 && !(p.fuzzy.peaks[j] > p.fuzzy.peaks[j - 1]))
-            return "fuzzy peaks must increase: p" + num(j + 1) + " = " + num(p.fuzzy.peaks[j]) +
-                   " is not above p" + num(j) + " = " + num(p.fuzzy.peaks[j - 1]);
+            return "fuzzy peaks must increase: p" + num(j + 1) + " = " + num(p.fuzzy.peaks[j]) + " is not above p" +
+                   num(j) + " = " + num(p.fuzzy.peaks[j - 1]);
     }
     if (!finite(p.singularThreshold) || p.singularThreshold <= 0.0)
         return std::string("the singularity threshold must be > 0");

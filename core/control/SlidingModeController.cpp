@@ -42,9 +42,15 @@ ControlOutput SlidingModeController::compute(const State& x, const Dynamics& fb)
     }
     double m = 0.0;
     switch (p_.mismatch) {
-    case MismatchTerm::Sgn: m = sgn(Sn); break;
-    case MismatchTerm::Sat: m = sat(Sn / p_.sScale); break;
-    case MismatchTerm::None: m = 0.0; break;
+        case MismatchTerm::Sgn:
+            m = sgn(Sn);
+            break;
+        case MismatchTerm::Sat:
+            m = sat(Sn / p_.sScale);
+            break;
+        case MismatchTerm::None:
+            m = 0.0;
+            break;
     }
     out.uEquivalent = equivalent / den;
     out.uReaching = -p_.k * Sn / den;
@@ -54,7 +60,10 @@ ControlOutput SlidingModeController::compute(const State& x, const Dynamics& fb)
     return out;
 }
 
-double Hrfsmc::switchingGain(double Sn) const { return FuzzyGain::eta(p_.fuzzy, p_.sScale, Sn); }
+double Hrfsmc::switchingGain(double Sn) const
+{
+    return FuzzyGain::eta(p_.fuzzy, p_.sScale, Sn);
+}
 
 std::unique_ptr<SlidingModeController> makeController(std::string_view id, const ControllerParams& p)
 {

@@ -57,7 +57,10 @@ public:
     [[nodiscard]] std::string_view id() const override { return "hrsmc"; }
     [[nodiscard]] std::string_view displayName() const override { return "HRSMC"; }
     [[nodiscard]] double switchingGain(double) const override { return p_.eta; }
-    [[nodiscard]] std::unique_ptr<SlidingModeController> clone() const override { return std::make_unique<Hrsmc>(*this); }
+    [[nodiscard]] std::unique_ptr<SlidingModeController> clone() const override
+    {
+        return std::make_unique<Hrsmc>(*this);
+    }
 };
 
 class Hrfsmc final : public SlidingModeController {
@@ -66,15 +69,24 @@ public:
     [[nodiscard]] std::string_view id() const override { return "hrfsmc"; }
     [[nodiscard]] std::string_view displayName() const override { return "HRFSMC"; }
     [[nodiscard]] double switchingGain(double Sn) const override;
-    [[nodiscard]] std::unique_ptr<SlidingModeController> clone() const override { return std::make_unique<Hrfsmc>(*this); }
+    [[nodiscard]] std::unique_ptr<SlidingModeController> clone() const override
+    {
+        return std::make_unique<Hrfsmc>(*this);
+    }
 };
 
 /// "hrsmc" or "hrfsmc"; throws std::invalid_argument for another id or invalid parameters.
 [[nodiscard]] std::unique_ptr<SlidingModeController> makeController(std::string_view id, const ControllerParams& p);
 
 /// sgn with sgn(0) = 0.
-[[nodiscard]] constexpr double sgn(double v) { return (v > 0.0) - (v < 0.0); }
+[[nodiscard]] constexpr double sgn(double v)
+{
+    return (v > 0.0) - (v < 0.0);
+}
 /// sat(v) = clamp(v, −1, 1).
-[[nodiscard]] constexpr double sat(double v) { return v > 1.0 ? 1.0 : (v < -1.0 ? -1.0 : v); }
+[[nodiscard]] constexpr double sat(double v)
+{
+    return v > 1.0 ? 1.0 : (v < -1.0 ? -1.0 : v);
+}
 
 }  // namespace hsmc::core

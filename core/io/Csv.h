@@ -32,9 +32,9 @@ private:
 /// A parsed CSV table of numbers (leading text columns are kept as text).
 struct CsvTable {
     std::vector<std::string> header;
-    std::vector<std::vector<double>> rows;  ///< numeric columns only, in header order
+    std::vector<std::vector<double>> rows;       ///< numeric columns only, in header order
     std::vector<std::vector<std::string>> text;  ///< text columns, per row (empty if none)
-    std::vector<bool> isText;                ///< per header column
+    std::vector<bool> isText;                    ///< per header column
 };
 
 /// Reads a table written by CsvWriter (or any comma-separated table with a header and numeric

@@ -33,7 +33,10 @@ std::vector<std::string_view> items(std::string_view text)
     }
     return out;
 }
-std::string quoted(std::string_view s) { return "'" + std::string(s.substr(0, 40)) + (s.size() > 40 ? "…'" : "'"); }
+std::string quoted(std::string_view s)
+{
+    return "'" + std::string(s.substr(0, 40)) + (s.size() > 40 ? "…'" : "'");
+}
 }  // namespace
 
 std::optional<std::vector<double>> parseNumberList(std::string_view text, std::string& error)

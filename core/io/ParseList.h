@@ -17,6 +17,6 @@ namespace hsmc::core {
 
 /// "c1=5.8,k=3.7" → {{"c1", 5.8}, {"k", 3.7}} in order; names are [A-Za-z_][A-Za-z0-9_]*.
 [[nodiscard]] std::optional<std::vector<std::pair<std::string, double>>> parseAssignments(std::string_view text,
-                                                                                        std::string& error);
+                                                                                          std::string& error);
 
 }  // namespace hsmc::core

@@ -14,6 +14,9 @@ namespace hsmc::core {
     auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
     return ec == std::errc{} ? std::string(buf, ptr) : std::string("?");
 }
-[[nodiscard]] inline std::string num(int v) { return std::to_string(v); }
+[[nodiscard]] inline std::string num(int v)
+{
+    return std::to_string(v);
+}
 
 }  // namespace hsmc::core

@@ -56,8 +56,7 @@ SubVec Pendubot::slopeBounds() const
 {
     const auto& [t1, t2, t3, t4, t5, g] = p_;
     const double den = t1 * t2 - t3 * t3;
-    return {g * std::abs((t3 * t5 - t2 * t4) / den),
-            g * std::abs((t5 * (t1 + t3) - t4 * (t2 + t3)) / den), 0.0};
+    return {g * std::abs((t3 * t5 - t2 * t4) / den), g * std::abs((t5 * (t1 + t3) - t4 * (t2 + t3)) / den), 0.0};
 }
 
 std::vector<PlantParameter> Pendubot::parameters() const

@@ -9,7 +9,10 @@
 
 namespace hsmc::core {
 
-std::vector<std::string> plantIds() { return {"pendubot", "cart-double-pendulum"}; }
+std::vector<std::string> plantIds()
+{
+    return {"pendubot", "cart-double-pendulum"};
+}
 
 namespace {
 // Applies overrides to the named fields of a parameter struct; every value must be > 0.
@@ -37,8 +40,12 @@ std::shared_ptr<const Plant> makePlant(std::string_view id, const std::map<std::
         Pendubot::Parameters p;
         using P = Pendubot::Parameters;
         applyOverrides(p, id, overrides,
-                       {{"theta1", &P::theta1}, {"theta2", &P::theta2}, {"theta3", &P::theta3},
-                        {"theta4", &P::theta4}, {"theta5", &P::theta5}, {"g", &P::g}});
+                       {{"theta1", &P::theta1},
+                        {"theta2", &P::theta2},
+                        {"theta3", &P::theta3},
+                        {"theta4", &P::theta4},
+                        {"theta5", &P::theta5},
+                        {"g", &P::g}});
         if (p.theta1 * p.theta2 - p.theta3 * p.theta3 <= 0.0)
             throw std::invalid_argument("Pendubot parameters need θ1·θ2 > θ3² (a positive-definite inertia)");
         return std::make_shared<Pendubot>(p);
@@ -46,9 +53,9 @@ std::shared_ptr<const Plant> makePlant(std::string_view id, const std::map<std::
     if (id == "cart-double-pendulum") {
         CartDoublePendulum::Parameters p;
         using P = CartDoublePendulum::Parameters;
-        applyOverrides(p, id, overrides,
-                       {{"M", &P::cartMass}, {"m1", &P::m1}, {"m2", &P::m2}, {"l1", &P::l1}, {"l2", &P::l2},
-                        {"g", &P::g}});
+        applyOverrides(
+            p, id, overrides,
+            {{"M", &P::cartMass}, {"m1", &P::m1}, {"m2", &P::m2}, {"l1", &P::l1}, {"l2", &P::l2}, {"g", &P::g}});
         return std::make_shared<CartDoublePendulum>(p);
     }
     throw std::invalid_argument("unknown plant '" + std::string(id) + "' (known: pendubot, cart-double-pendulum)");

@@ -23,20 +23,20 @@ struct PlantParameter {
 
 /// What to draw: a chain of points from the pivot to the last tip, optionally on a cart.
 struct PlantPose {
-    bool onCart = false;     ///< the chain's first point is on a cart riding y = 0
+    bool onCart = false;            ///< the chain's first point is on a cart riding y = 0
     std::array<Point2, 4> chain{};  ///< pivot, joints, tip (m)
     int chainSize = 0;
 };
 
 /// The paper's case for a plant (SPEC §5): gains, initial state and duration.
 struct PaperCase {
-    SubVec c{};                          ///< subsystem slopes c_i, 1/s
+    SubVec c{};                                       ///< subsystem slopes c_i, 1/s
     std::array<double, kMaxSubsystems - 1> lambda{};  ///< layer weights lambda_i
-    double k = 0.0;                      ///< reaching gain k, 1/s
-    double eta = 0.0;                    ///< switching gain eta
-    SubVec dbar{};                       ///< assumed mismatch bounds dbar_i
-    State x0{};                          ///< initial state in controller coordinates
-    double duration = 0.0;               ///< s
+    double k = 0.0;                                   ///< reaching gain k, 1/s
+    double eta = 0.0;                                 ///< switching gain eta
+    SubVec dbar{};                                    ///< assumed mismatch bounds dbar_i
+    State x0{};                                       ///< initial state in controller coordinates
+    double duration = 0.0;                            ///< s
 };
 
 class Plant {

@@ -18,7 +18,7 @@ struct Scenario {
     std::string plant = "pendubot";
     std::map<std::string, double> plantParams;  ///< overrides of the plant's paper parameters
     State x0{};
-    double duration = 5.0;                      ///< s
+    double duration = 5.0;  ///< s
     ControllerParams hrsmc;
     ControllerParams hrfsmc;
     SimulationConfig sim;

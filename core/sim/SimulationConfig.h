@@ -12,15 +12,15 @@ enum class Integrator {
 };
 
 struct SimulationConfig {
-    double ts = 1e-3;            ///< control sample period Ts, s (zero-order hold)
-    int substeps = 4;            ///< RK4 steps per sample: h = Ts / substeps
+    double ts = 1e-3;  ///< control sample period Ts, s (zero-order hold)
+    int substeps = 4;  ///< RK4 steps per sample: h = Ts / substeps
     Integrator integrator = Integrator::Rk4;
-    double absTol = 1e-10;       ///< controlled stepper tolerances
+    double absTol = 1e-10;  ///< controlled stepper tolerances
     double relTol = 1e-10;
-    bool disturbance = true;     ///< d_i = amplitude·(2r − 1), r ~ U[0, 1), new every sample
+    bool disturbance = true;  ///< d_i = amplitude·(2r − 1), r ~ U[0, 1), new every sample
     double amplitude = 0.1;
-    std::uint64_t seed = 1;      ///< a run is reproducible from its seed
-    double divergenceLimit = 1e3;///< stop when any |x_j| exceeds this or is not finite
+    std::uint64_t seed = 1;        ///< a run is reproducible from its seed
+    double divergenceLimit = 1e3;  ///< stop when any |x_j| exceeds this or is not finite
 };
 
 /// The first thing wrong with c, in words a user can act on; nullopt when usable.

@@ -13,8 +13,8 @@
 #pragma GCC diagnostic pop
 #endif
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace hsmc::core {
@@ -182,8 +182,8 @@ bool Simulator::step(std::span<Sample> out)
             // with a step it can still take: that is a run that left the modelled region.
             // Sample k is valid; the run stops before the next one.
             state_.status = RunStatus::Diverged;
-            state_.message = std::string(controllers_[lane]->displayName()) + ": the integrator failed after t = " +
-                             num(t) + " s (" + e.what() + ")";
+            state_.message = std::string(controllers_[lane]->displayName()) +
+                             ": the integrator failed after t = " + num(t) + " s (" + e.what() + ")";
         }
     }
     ++state_.steps;

@@ -31,12 +31,12 @@ enum class RunStatus { Running, Diverged, Singular };
 
 /// Everything that changes during a run, in one copyable struct: reset is an assignment.
 struct SimulatorState {
-    double t0 = 0.0;           ///< time at which the current Ts took effect
-    std::uint64_t steps = 0;   ///< samples since t0: t_k = t0 + steps·Ts
-    std::vector<State> x;      ///< one state per lane
+    double t0 = 0.0;          ///< time at which the current Ts took effect
+    std::uint64_t steps = 0;  ///< samples since t0: t_k = t0 + steps·Ts
+    std::vector<State> x;     ///< one state per lane
     Disturbance disturbance;
     RunStatus status = RunStatus::Running;
-    std::string message;       ///< why the run stopped, for people
+    std::string message;  ///< why the run stopped, for people
 };
 
 class Simulator {

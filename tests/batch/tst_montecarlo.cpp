@@ -65,7 +65,10 @@ private slots:
         const auto summary = io::runMonteCarlo(s, 5, 1);
         QCOMPARE(summary.stoppedRuns, 5);
     }
-    void zeroRunsIsEmpty() { QCOMPARE(io::runMonteCarlo(core::Scenario::paper("pendubot"), 0).runs.size(), std::size_t{0}); }
+    void zeroRunsIsEmpty()
+    {
+        QCOMPARE(io::runMonteCarlo(core::Scenario::paper("pendubot"), 0).runs.size(), std::size_t{0});
+    }
 };
 
 QTEST_GUILESS_MAIN(TestMonteCarlo)

@@ -70,12 +70,16 @@ void BM_MonteCarlo(benchmark::State& st)
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_ControlLaw, pendubot/hrsmc, "pendubot", "hrsmc");
-BENCHMARK_CAPTURE(BM_ControlLaw, pendubot/hrfsmc, "pendubot", "hrfsmc");
-BENCHMARK_CAPTURE(BM_ControlLaw, cart-double-pendulum/hrsmc, "cart-double-pendulum", "hrsmc");
-BENCHMARK_CAPTURE(BM_ControlLaw, cart-double-pendulum/hrfsmc, "cart-double-pendulum", "hrfsmc");
+BENCHMARK_CAPTURE(BM_ControlLaw, pendubot / hrsmc, "pendubot", "hrsmc");
+BENCHMARK_CAPTURE(BM_ControlLaw, pendubot / hrfsmc, "pendubot", "hrfsmc");
+BENCHMARK_CAPTURE(BM_ControlLaw, cart - double - pendulum / hrsmc, "cart-double-pendulum", "hrsmc");
+BENCHMARK_CAPTURE(BM_ControlLaw, cart - double - pendulum / hrfsmc, "cart-double-pendulum", "hrfsmc");
 BENCHMARK_CAPTURE(BM_Derivative, pendubot, "pendubot");
-BENCHMARK_CAPTURE(BM_Derivative, cart-double-pendulum, "cart-double-pendulum");
+BENCHMARK_CAPTURE(BM_Derivative, cart - double - pendulum, "cart-double-pendulum");
 BENCHMARK_CAPTURE(BM_SideBySide, pendubot, "pendubot")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SideBySide, cart-double-pendulum, "cart-double-pendulum")->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MonteCarlo)->Name("BM_MonteCarlo/pendubot/1000")->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SideBySide, cart - double - pendulum, "cart-double-pendulum")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MonteCarlo)
+    ->Name("BM_MonteCarlo/pendubot/1000")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();

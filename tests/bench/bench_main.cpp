@@ -41,7 +41,8 @@ public:
     void Finalize() override
     {
         std::vector<std::pair<std::string, Case>> rows(cases_.begin(), cases_.end());
-        std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.second.order < b.second.order; });
+        std::sort(rows.begin(), rows.end(),
+                  [](const auto& a, const auto& b) { return a.second.order < b.second.order; });
         std::printf("%-44s %12s %12s %12s %14s\n", "case", "median", "min", "max", "real-time ×");
         for (auto& [name, c] : rows) {
             if (!c.error.empty() || c.seconds.empty()) {
@@ -68,10 +69,14 @@ private:
     static std::string human(double s)
     {
         char buf[32];
-        if (s >= 1.0) std::snprintf(buf, sizeof buf, "%.3f s", s);
-        else if (s >= 1e-3) std::snprintf(buf, sizeof buf, "%.3f ms", s * 1e3);
-        else if (s >= 1e-6) std::snprintf(buf, sizeof buf, "%.3f µs", s * 1e6);
-        else std::snprintf(buf, sizeof buf, "%.1f ns", s * 1e9);
+        if (s >= 1.0)
+            std::snprintf(buf, sizeof buf, "%.3f s", s);
+        else if (s >= 1e-3)
+            std::snprintf(buf, sizeof buf, "%.3f ms", s * 1e3);
+        else if (s >= 1e-6)
+            std::snprintf(buf, sizeof buf, "%.3f µs", s * 1e6);
+        else
+            std::snprintf(buf, sizeof buf, "%.1f ns", s * 1e9);
         return buf;
     }
     std::map<std::string, Case> cases_;

@@ -61,10 +61,14 @@ void TestCli::runWritesPaperCase_data()
     QTest::addColumn<QString>("controller");
     QTest::addColumn<int>("states");
     QTest::addColumn<double>("duration");  // SPEC §5: 5 s and 6 s
-    QTest::newRow("pendubot hrsmc") << "pendubot" << "hrsmc" << 4 << 5.0;
-    QTest::newRow("pendubot hrfsmc") << "pendubot" << "hrfsmc" << 4 << 5.0;
-    QTest::newRow("cart hrsmc") << "cart-double-pendulum" << "hrsmc" << 6 << 6.0;
-    QTest::newRow("cart hrfsmc") << "cart-double-pendulum" << "hrfsmc" << 6 << 6.0;
+    QTest::newRow("pendubot hrsmc") << "pendubot"
+                                    << "hrsmc" << 4 << 5.0;
+    QTest::newRow("pendubot hrfsmc") << "pendubot"
+                                     << "hrfsmc" << 4 << 5.0;
+    QTest::newRow("cart hrsmc") << "cart-double-pendulum"
+                                << "hrsmc" << 6 << 6.0;
+    QTest::newRow("cart hrfsmc") << "cart-double-pendulum"
+                                 << "hrfsmc" << 6 << 6.0;
 }
 
 void TestCli::runWritesPaperCase()
@@ -92,7 +96,8 @@ void TestCli::runWritesPaperCase()
     QCOMPARE(table.rows.front()[0], 0.0);
     QVERIFY(std::abs(table.rows.back()[0] - duration) < 1e-9);
     // The plant is balanced at the end: every position within 0.02 of upright/home.
-    for (int j = 1; j <= states; j += 2) QVERIFY2(std::abs(table.rows.back()[j]) < 0.02, qPrintable(QString("x%1").arg(j)));
+    for (int j = 1; j <= states; j += 2)
+        QVERIFY2(std::abs(table.rows.back()[j]) < 0.02, qPrintable(QString("x%1").arg(j)));
 }
 
 void TestCli::badInputWritesNothing_data()
@@ -100,7 +105,8 @@ void TestCli::badInputWritesNothing_data()
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<QString>("message");
     const QStringList base{"run", "--controller", "hrsmc"};
-    QTest::newRow("unknown plant") << QStringList{"run", "--plant", "segway", "--controller", "hrsmc"} << "unknown plant";
+    QTest::newRow("unknown plant") << QStringList{"run", "--plant", "segway", "--controller", "hrsmc"}
+                                   << "unknown plant";
     QTest::newRow("wrong x0 length") << base + QStringList{"--x0", "0.1,0.2"} << "4 states";
     QTest::newRow("x0 not a number") << base + QStringList{"--x0", "0.1,abc,0,0"} << "not a finite number";
     QTest::newRow("ts zero") << base + QStringList{"--ts", "0"} << "Ts";

@@ -12,8 +12,8 @@ namespace hsmc::io {
 
 struct MonteCarloRun {
     std::uint64_t seed = 0;
-    core::Metrics lane[2];        ///< HRSMC, HRFSMC
-    bool stopped = false;         ///< diverged or singular before the end
+    core::Metrics lane[2];  ///< HRSMC, HRFSMC
+    bool stopped = false;   ///< diverged or singular before the end
 };
 
 struct MonteCarloSummary {

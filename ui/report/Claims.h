@@ -36,12 +36,12 @@ struct Verdict {
 };
 
 // Criteria, in one place so the report and the tests quote the same numbers.
-inline constexpr double kAboutTolerance = 0.5;           ///< "about T s": settling time within T·(1 ± 0.5)
-inline constexpr double kPendubotLink1Time = 0.6;        ///< s
-inline constexpr double kPendubotLink2Time = 1.5;        ///< s
-inline constexpr double kDoublePendulumTime = 3.5;       ///< s
-inline constexpr double kChatteringGoneRatio = 0.05;     ///< RMS(u, last s) of HRFSMC < 5 % of HRSMC's
-inline constexpr double kSwitchingGoneRatio = 0.25;      ///< and its sign changes (last s) < 25 % of HRSMC's
+inline constexpr double kAboutTolerance = 0.5;        ///< "about T s": settling time within T·(1 ± 0.5)
+inline constexpr double kPendubotLink1Time = 0.6;     ///< s
+inline constexpr double kPendubotLink2Time = 1.5;     ///< s
+inline constexpr double kDoublePendulumTime = 3.5;    ///< s
+inline constexpr double kChatteringGoneRatio = 0.05;  ///< RMS(u, last s) of HRFSMC < 5 % of HRSMC's
+inline constexpr double kSwitchingGoneRatio = 0.25;   ///< and its sign changes (last s) < 25 % of HRSMC's
 
 /// One verdict per claim of SPEC §7, in the order C1..C5.
 [[nodiscard]] std::vector<Verdict> judgeClaims(const SettingMetrics& m);

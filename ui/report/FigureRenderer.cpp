@@ -58,8 +58,8 @@ bool rangeOver(const FigureSpec& spec, double from, double to, double& lo, doubl
     return true;
 }
 
-std::unique_ptr<QwtPlot> makePlot(const FigureSpec& spec, const QString& title, double from, double to,
-                                  bool zoom, double penWidth)
+std::unique_ptr<QwtPlot> makePlot(const FigureSpec& spec, const QString& title, double from, double to, bool zoom,
+                                  double penWidth)
 {
     auto plot = std::make_unique<QwtPlot>();
     plot->setTitle(text(title, 10.5));
@@ -150,9 +150,9 @@ void paint(QPainter& painter, const QRectF& rect, const FigureSpec& spec, double
     const QRectF rb(rect.left() + wa + gap, top, rect.width() - wa - gap, h);
 
     const auto full = makePlot(spec, QStringLiteral("(a) time series"), 0.0, tEnd > 0 ? tEnd : 1.0, false, penWidth);
-    const auto zoom = makePlot(spec,
-                               QString("(b) zoom, %1–%2 s").arg(spec.zoomFrom, 0, 'g', 3).arg(spec.zoomTo, 0, 'g', 3),
-                               spec.zoomFrom, spec.zoomTo, true, std::max(1.0, 0.7 * penWidth));
+    const auto zoom =
+        makePlot(spec, QString("(b) zoom, %1–%2 s").arg(spec.zoomFrom, 0, 'g', 3).arg(spec.zoomTo, 0, 'g', 3),
+                 spec.zoomFrom, spec.zoomTo, true, std::max(1.0, 0.7 * penWidth));
     QwtPlotRenderer renderer;
     renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, true);
     renderer.setDiscardFlag(QwtPlotRenderer::DiscardLegend, true);  // the legend is drawn inside the canvas

@@ -13,23 +13,23 @@
 namespace hsmc::report {
 
 struct FigureSeries {
-    QString label;     ///< legend text
+    QString label;  ///< legend text
     QColor color;
-    QVector<double> t; ///< s
-    QVector<double> y; ///< in the figure's y unit
+    QVector<double> t;  ///< s
+    QVector<double> y;  ///< in the figure's y unit
 };
 
 struct FigureSpec {
-    QString title;                ///< caption above both panels
-    QString yTitle;               ///< y axis title with its unit, e.g. "x1 = q1 − π/2 [rad]"
+    QString title;   ///< caption above both panels
+    QString yTitle;  ///< y axis title with its unit, e.g. "x1 = q1 − π/2 [rad]"
     std::vector<FigureSeries> series;
     double zoomFrom = 2.0, zoomTo = 3.0;  ///< s, panel (b)
 };
 
 struct FigureSize {
-    int widthPx = 1800;   ///< PNG width; the SVG has the same size in pixels at `dpi`
+    int widthPx = 1800;  ///< PNG width; the SVG has the same size in pixels at `dpi`
     int heightPx = 700;
-    double dpi = 150.0;   ///< sets the physical size, hence how big fonts and lines are
+    double dpi = 150.0;  ///< sets the physical size, hence how big fonts and lines are
 };
 
 /// The colours of SPEC §7's figures (matplotlib's first three).

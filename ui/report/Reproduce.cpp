@@ -39,7 +39,10 @@ constexpr PlantDef kPlants[] = {
 };
 constexpr double kK1[] = {0.01, 5.0};
 
-QString k1Text(double k1) { return k1 < 1.0 ? QStringLiteral("0.01") : QStringLiteral("5"); }
+QString k1Text(double k1)
+{
+    return k1 < 1.0 ? QStringLiteral("0.01") : QStringLiteral("5");
+}
 
 QString presetName(const SettingDef& s, const PlantDef& p, double k1)
 {
@@ -89,25 +92,31 @@ struct FigureDef {
     Lanes lanes;
 };
 constexpr FigureDef kFigures[] = {
-    {7, 0, Quantity::Link1, Lanes::HrsmcAndSmall},  {8, 0, Quantity::Link2, Lanes::HrsmcAndSmall},
-    {9, 0, Quantity::Input, Lanes::HrsmcOnly},      {10, 0, Quantity::Input, Lanes::SmallOnly},
-    {11, 0, Quantity::Link1, Lanes::HrsmcAndLarge}, {12, 0, Quantity::Link2, Lanes::HrsmcAndLarge},
-    {13, 0, Quantity::Input, Lanes::HrsmcAndLarge}, {15, 1, Quantity::Theta1, Lanes::HrsmcAndSmall},
+    {7, 0, Quantity::Link1, Lanes::HrsmcAndSmall},   {8, 0, Quantity::Link2, Lanes::HrsmcAndSmall},
+    {9, 0, Quantity::Input, Lanes::HrsmcOnly},       {10, 0, Quantity::Input, Lanes::SmallOnly},
+    {11, 0, Quantity::Link1, Lanes::HrsmcAndLarge},  {12, 0, Quantity::Link2, Lanes::HrsmcAndLarge},
+    {13, 0, Quantity::Input, Lanes::HrsmcAndLarge},  {15, 1, Quantity::Theta1, Lanes::HrsmcAndSmall},
     {16, 1, Quantity::Theta2, Lanes::HrsmcAndSmall}, {17, 1, Quantity::Cart, Lanes::HrsmcAndSmall},
-    {18, 1, Quantity::Input, Lanes::HrsmcOnly},     {19, 1, Quantity::Input, Lanes::SmallOnly},
+    {18, 1, Quantity::Input, Lanes::HrsmcOnly},      {19, 1, Quantity::Input, Lanes::SmallOnly},
     {20, 1, Quantity::Theta1, Lanes::HrsmcAndLarge}, {21, 1, Quantity::Theta2, Lanes::HrsmcAndLarge},
-    {22, 1, Quantity::Cart, Lanes::HrsmcAndLarge},  {23, 1, Quantity::Input, Lanes::HrsmcAndLarge},
+    {22, 1, Quantity::Cart, Lanes::HrsmcAndLarge},   {23, 1, Quantity::Input, Lanes::HrsmcAndLarge},
 };
 
 double value(const core::Sample& s, Quantity q)
 {
     switch (q) {
-        case Quantity::Link1: return s.x[0];           // x1 = q1 − π/2
-        case Quantity::Link2: return s.x[2];           // x3 = q2
-        case Quantity::Theta1: return s.x[2];          // x3 = θ1
-        case Quantity::Theta2: return s.x[0] + s.x[2]; // θ2 = x1 + x3
-        case Quantity::Cart: return s.x[4];            // x5
-        case Quantity::Input: return s.control.u;
+        case Quantity::Link1:
+            return s.x[0];  // x1 = q1 − π/2
+        case Quantity::Link2:
+            return s.x[2];  // x3 = q2
+        case Quantity::Theta1:
+            return s.x[2];  // x3 = θ1
+        case Quantity::Theta2:
+            return s.x[0] + s.x[2];  // θ2 = x1 + x3
+        case Quantity::Cart:
+            return s.x[4];  // x5
+        case Quantity::Input:
+            return s.control.u;
     }
     return 0.0;
 }
@@ -115,12 +124,18 @@ double value(const core::Sample& s, Quantity q)
 const char* quantityKey(Quantity q)
 {
     switch (q) {
-        case Quantity::Link1: return "link1";
-        case Quantity::Link2: return "link2";
-        case Quantity::Theta1: return "theta1";
-        case Quantity::Theta2: return "theta2";
-        case Quantity::Cart: return "cart";
-        case Quantity::Input: return "u";
+        case Quantity::Link1:
+            return "link1";
+        case Quantity::Link2:
+            return "link2";
+        case Quantity::Theta1:
+            return "theta1";
+        case Quantity::Theta2:
+            return "theta2";
+        case Quantity::Cart:
+            return "cart";
+        case Quantity::Input:
+            return "u";
     }
     return "";
 }
@@ -128,12 +143,18 @@ const char* quantityKey(Quantity q)
 QString quantityTitle(Quantity q)
 {
     switch (q) {
-        case Quantity::Link1: return QStringLiteral("link 1 angle q1 − π/2 [rad]");
-        case Quantity::Link2: return QStringLiteral("link 2 angle q2 [rad]");
-        case Quantity::Theta1: return QStringLiteral("pendulum 1 angle θ1 [rad]");
-        case Quantity::Theta2: return QStringLiteral("pendulum 2 angle θ2 [rad]");
-        case Quantity::Cart: return QStringLiteral("cart position x [m]");
-        case Quantity::Input: return QStringLiteral("control u [N·m]");
+        case Quantity::Link1:
+            return QStringLiteral("link 1 angle q1 − π/2 [rad]");
+        case Quantity::Link2:
+            return QStringLiteral("link 2 angle q2 [rad]");
+        case Quantity::Theta1:
+            return QStringLiteral("pendulum 1 angle θ1 [rad]");
+        case Quantity::Theta2:
+            return QStringLiteral("pendulum 2 angle θ2 [rad]");
+        case Quantity::Cart:
+            return QStringLiteral("cart position x [m]");
+        case Quantity::Input:
+            return QStringLiteral("control u [N·m]");
     }
     return {};
 }
@@ -141,12 +162,18 @@ QString quantityTitle(Quantity q)
 QString quantityCaption(Quantity q, int plant)
 {
     switch (q) {
-        case Quantity::Link1: return QStringLiteral("angle of link 1");
-        case Quantity::Link2: return QStringLiteral("angle of link 2");
-        case Quantity::Theta1: return QStringLiteral("angle of pendulum 1");
-        case Quantity::Theta2: return QStringLiteral("angle of pendulum 2");
-        case Quantity::Cart: return QStringLiteral("cart position");
-        case Quantity::Input: return plant == 0 ? QStringLiteral("torque on link 1") : QStringLiteral("force on the cart");
+        case Quantity::Link1:
+            return QStringLiteral("angle of link 1");
+        case Quantity::Link2:
+            return QStringLiteral("angle of link 2");
+        case Quantity::Theta1:
+            return QStringLiteral("angle of pendulum 1");
+        case Quantity::Theta2:
+            return QStringLiteral("angle of pendulum 2");
+        case Quantity::Cart:
+            return QStringLiteral("cart position");
+        case Quantity::Input:
+            return plant == 0 ? QStringLiteral("torque on link 1") : QStringLiteral("force on the cart");
     }
     return {};
 }
@@ -154,10 +181,14 @@ QString quantityCaption(Quantity q, int plant)
 QString lanesKey(Lanes l)
 {
     switch (l) {
-        case Lanes::HrsmcAndSmall: return QStringLiteral("k1-0.01");
-        case Lanes::HrsmcOnly: return QStringLiteral("hrsmc");
-        case Lanes::SmallOnly: return QStringLiteral("hrfsmc-k1-0.01");
-        case Lanes::HrsmcAndLarge: return QStringLiteral("k1-5");
+        case Lanes::HrsmcAndSmall:
+            return QStringLiteral("k1-0.01");
+        case Lanes::HrsmcOnly:
+            return QStringLiteral("hrsmc");
+        case Lanes::SmallOnly:
+            return QStringLiteral("hrfsmc-k1-0.01");
+        case Lanes::HrsmcAndLarge:
+            return QStringLiteral("k1-5");
     }
     return {};
 }
@@ -165,10 +196,14 @@ QString lanesKey(Lanes l)
 QString lanesCaption(Lanes l)
 {
     switch (l) {
-        case Lanes::HrsmcAndSmall: return QStringLiteral("HRSMC vs HRFSMC, k1 = 0.01");
-        case Lanes::HrsmcOnly: return QStringLiteral("HRSMC");
-        case Lanes::SmallOnly: return QStringLiteral("HRFSMC, k1 = 0.01");
-        case Lanes::HrsmcAndLarge: return QStringLiteral("HRSMC vs HRFSMC, k1 = 5");
+        case Lanes::HrsmcAndSmall:
+            return QStringLiteral("HRSMC vs HRFSMC, k1 = 0.01");
+        case Lanes::HrsmcOnly:
+            return QStringLiteral("HRSMC");
+        case Lanes::SmallOnly:
+            return QStringLiteral("HRFSMC, k1 = 0.01");
+        case Lanes::HrsmcAndLarge:
+            return QStringLiteral("HRSMC vs HRFSMC, k1 = 5");
     }
     return {};
 }
@@ -201,7 +236,9 @@ std::optional<QString> checkOptions(const ReproduceOptions& o)
         return QString("--duration-scale: must be a number > 0 and at most 100, got %1").arg(o.durationScale);
     const auto& f = o.figureSize;
     if (f.widthPx < 200 || f.widthPx > 10000 || f.heightPx < 150 || f.heightPx > 10000)
-        return QString("figure size %1×%2 px: each side must be 200…10000 px (height ≥ 150)").arg(f.widthPx).arg(f.heightPx);
+        return QString("figure size %1×%2 px: each side must be 200…10000 px (height ≥ 150)")
+            .arg(f.widthPx)
+            .arg(f.heightPx);
     if (!std::isfinite(f.dpi) || f.dpi < 30.0 || f.dpi > 1200.0)
         return QString("figure DPI must be 30…1200, got %1").arg(f.dpi);
     return std::nullopt;
@@ -234,7 +271,8 @@ QStringList expectedFiles(const ReproduceOptions& options)
             if (options.svg) files << QString("%1/%2.svg").arg(s.id, figureBase(f));
         }
     }
-    files << "report.md" << "report.html";
+    files << "report.md"
+          << "report.html";
     return files;
 }
 
@@ -257,7 +295,8 @@ ReproduceResult reproduce(const ReproduceOptions& options, const ProgressCallbac
     for (const auto& s : kSettings) {
         const QString dir = out.filePath(QString::fromLatin1(s.id));
         if (!QDir().mkpath(dir) || !QFileInfo(dir).isDir())
-            return ioError(QString("cannot create the output directory %1 (is a parent a file, or not writable?)").arg(dir));
+            return ioError(
+                QString("cannot create the output directory %1 (is a parent a file, or not writable?)").arg(dir));
         if (!QFileInfo(dir).isWritable()) return ioError(QString("the output directory %1 is not writable").arg(dir));
     }
 
@@ -272,7 +311,8 @@ ReproduceResult reproduce(const ReproduceOptions& options, const ProgressCallbac
                 r.k1 = ki;
                 const QString path = ":/presets/" + presetName(kSettings[si], kPlants[pi], kK1[ki]) + ".json";
                 auto loaded = io::loadPreset(path);
-                if (!loaded.ok()) return ioError(QString("the built-in preset %1 cannot be read: %2").arg(path, loaded.error));
+                if (!loaded.ok())
+                    return ioError(QString("the built-in preset %1 cannot be read: %2").arg(path, loaded.error));
                 r.scenario = *loaded.scenario;
                 r.scenario.duration *= options.durationScale;
                 runs.push_back(std::move(r));
@@ -315,14 +355,17 @@ ReproduceResult reproduce(const ReproduceOptions& options, const ProgressCallbac
 
     // Traces.
     for (const auto& r : runs) {
-        const QString rel = QString("%1/%2.csv").arg(kSettings[r.setting].id, presetName(kSettings[r.setting], kPlants[r.plant], kK1[r.k1]));
+        const QString rel =
+            QString("%1/%2.csv")
+                .arg(kSettings[r.setting].id, presetName(kSettings[r.setting], kPlants[r.plant], kK1[r.k1]));
         io::PresetInfo info;
         info.name = QString("hsmc-cli reproduce: %1").arg(runTitle(r));
         QString why;
         const QByteArray csv = io::traceCsv(r.scenario, r.hrsmc, r.hrfsmc, &why, info);
         if (csv.isEmpty()) return ioError("cannot make the trace " + rel + ": " + why);
         if (!write(rel, csv)) return result;
-        if (!r.stopped.isEmpty()) result.warnings << QString("%1: the run stopped early: %2").arg(runTitle(r), r.stopped);
+        if (!r.stopped.isEmpty())
+            result.warnings << QString("%1: the run stopped early: %2").arg(runTitle(r), r.stopped);
         step("wrote " + rel);
     }
 
@@ -338,16 +381,18 @@ ReproduceResult reproduce(const ReproduceOptions& options, const ProgressCallbac
             const Run& small = findRun(si, f.plant, 0);
             const Run& large = findRun(si, f.plant, 1);
             FigureSpec spec;
-            spec.title = QString("Fig. %1 — %2, %3: %4 (%5)")
-                             .arg(f.number)
-                             .arg(p.title, quantityCaption(f.quantity, f.plant), lanesCaption(f.lanes), kSettings[si].id);
+            spec.title =
+                QString("Fig. %1 — %2, %3: %4 (%5)")
+                    .arg(f.number)
+                    .arg(p.title, quantityCaption(f.quantity, f.plant), lanesCaption(f.lanes), kSettings[si].id);
             spec.yTitle = quantityTitle(f.quantity);
             if (f.quantity == Quantity::Input && f.plant == 1) spec.yTitle = QStringLiteral("control u [N]");
             // The paper's zoom window, scaled with a shortened run so that it stays inside it.
             const double zoomScale = std::min(1.0, options.durationScale);
             spec.zoomFrom = p.zoomFrom * zoomScale;
             spec.zoomTo = p.zoomTo * zoomScale;
-            if (f.lanes != Lanes::SmallOnly) spec.series.push_back(series(small.hrsmc, f.quantity, "HRSMC", kHrsmcColor));
+            if (f.lanes != Lanes::SmallOnly)
+                spec.series.push_back(series(small.hrsmc, f.quantity, "HRSMC", kHrsmcColor));
             if (f.lanes == Lanes::HrsmcAndSmall || f.lanes == Lanes::SmallOnly)
                 spec.series.push_back(series(small.hrfsmc, f.quantity, "HRFSMC, k1 = 0.01", kHrfsmcSmallK1Color));
             if (f.lanes == Lanes::HrsmcAndLarge)
@@ -385,10 +430,11 @@ ReproduceResult reproduce(const ReproduceOptions& options, const ProgressCallbac
     const auto& s0 = runs.front().scenario;
     md += "# HSMC Lab — reproduction of the paper's Figures 7–13 and 15–23\n\n";
     md += "Rerun with:\n\n```\n" + command + "\n```\n\n";
-    md += QString("Every case is a built-in preset (resources/presets), run for its paper duration × %1 "
-                  "(Pendubot %2 s, cart double pendulum %3 s); Ts = %4 s, %5 RK4 substeps, disturbance %6 "
-                  "with seed %7, the same for every run; HRSMC and HRFSMC run side by side on copies of the "
-                  "plant from the same x0 with the same disturbance sequence.\n\n")
+    md += QString(
+              "Every case is a built-in preset (resources/presets), run for its paper duration × %1 "
+              "(Pendubot %2 s, cart double pendulum %3 s); Ts = %4 s, %5 RK4 substeps, disturbance %6 "
+              "with seed %7, the same for every run; HRSMC and HRFSMC run side by side on copies of the "
+              "plant from the same x0 with the same disturbance sequence.\n\n")
               .arg(options.durationScale, 0, 'g', 6)
               .arg(findRun(0, 0, 0).scenario.duration, 0, 'g', 6)
               .arg(findRun(0, 1, 0).scenario.duration, 0, 'g', 6)
@@ -408,24 +454,27 @@ ReproduceResult reproduce(const ReproduceOptions& options, const ProgressCallbac
                   .arg(names.join(", "));
     }
     if (options.durationScale != 1.0)
-        md += "\n**Note:** the runs are shortened, so settling times are capped by the run length and the verdicts "
-              "below do not judge the paper; rerun without --short / --duration-scale for that.\n";
+        md +=
+            "\n**Note:** the runs are shortened, so settling times are capped by the run length and the verdicts "
+            "below do not judge the paper; rerun without --short / --duration-scale for that.\n";
     if (!result.warnings.isEmpty()) {
         md += "\n**Warnings:**\n\n";
         for (const auto& w : result.warnings) md += "- " + w + "\n";
     }
 
-    md += "\n## Verdicts\n\n"
-          "What a faithful simulation of SPEC §2–6 is expected to show (SPEC §7): convergence and the ordering "
-          "of speeds are reproduced; chattering is reduced, not removed, unless the mismatch term is `none` or "
-          "`sat`; \"k1 = 5 chatters more\" only when the fuzzy input saturates early (S_scale ≈ 0.001).\n\n"
-          "Settling time = the last time |x_j| is outside 2 % of its peak |x_j| (core Metrics); whole-plant "
-          "settling = the largest over the position states.\n\n";
+    md +=
+        "\n## Verdicts\n\n"
+        "What a faithful simulation of SPEC §2–6 is expected to show (SPEC §7): convergence and the ordering "
+        "of speeds are reproduced; chattering is reduced, not removed, unless the mismatch term is `none` or "
+        "`sat`; \"k1 = 5 chatters more\" only when the fuzzy input saturates early (S_scale ≈ 0.001).\n\n"
+        "Settling time = the last time |x_j| is outside 2 % of its peak |x_j| (core Metrics); whole-plant "
+        "settling = the largest over the position states.\n\n";
     md += "| Claim | default | paper-like |\n|---|---|---|\n";
     for (std::size_t c = 0; c < result.settings[0].verdicts.size(); ++c)
         md += QString("| %1 %2 | %3 | %4 |\n")
                   .arg(result.settings[0].verdicts[c].id, result.settings[0].verdicts[c].claim,
-                       outcomeText(result.settings[0].verdicts[c].outcome), outcomeText(result.settings[1].verdicts[c].outcome));
+                       outcomeText(result.settings[0].verdicts[c].outcome),
+                       outcomeText(result.settings[1].verdicts[c].outcome));
     for (const auto& o : result.settings) {
         md += "\n### " + o.id + "\n\n";
         for (const auto& v : o.verdicts)
@@ -437,7 +486,8 @@ ReproduceResult reproduce(const ReproduceOptions& options, const ProgressCallbac
     for (int si = 0; si < 2; ++si) {
         for (int pi = 0; pi < 2; ++pi) {
             const auto plant = core::makePlant(kPlants[pi].id);
-            const QString u = QString::fromUtf8(plant->inputUnit().data(), static_cast<qsizetype>(plant->inputUnit().size()));
+            const QString u =
+                QString::fromUtf8(plant->inputUnit().data(), static_cast<qsizetype>(plant->inputUnit().size()));
             const Run& a = findRun(si, pi, 0);
             const Run& b = findRun(si, pi, 1);
             const core::Metrics* ms[] = {&a.mHrsmc, &a.mHrfsmc, &b.mHrfsmc};
@@ -453,17 +503,26 @@ ReproduceResult reproduce(const ReproduceOptions& options, const ProgressCallbac
                 for (const auto* m : ms) md += " " + cell(get(*m), decimals) + " |";
                 md += "\n";
             };
-            row("whole-plant settling time [s]", [](const core::Metrics& m) { return m.settlingTimeAll(); }, 3);
-            row("peak \\|u\\| [" + u + "]", [](const core::Metrics& m) { return m.peakAbsU; }, 3);
-            row("chattering index Σ\\|Δu\\|/T [" + u + "/s]", [](const core::Metrics& m) { return m.chatteringIndex; }, 2);
-            row("RMS of u over the last second [" + u + "]", [](const core::Metrics& m) { return m.rmsULastSecond; }, 4);
-            row("sign changes of u over the last second", [](const core::Metrics& m) { return double(m.signChangesLastSecond); }, 0);
+            row(
+                "whole-plant settling time [s]", [](const core::Metrics& m) { return m.settlingTimeAll(); }, 3);
+            row(
+                "peak \\|u\\| [" + u + "]", [](const core::Metrics& m) { return m.peakAbsU; }, 3);
+            row(
+                "chattering index Σ\\|Δu\\|/T [" + u + "/s]", [](const core::Metrics& m) { return m.chatteringIndex; },
+                2);
+            row(
+                "RMS of u over the last second [" + u + "]", [](const core::Metrics& m) { return m.rmsULastSecond; },
+                4);
+            row(
+                "sign changes of u over the last second",
+                [](const core::Metrics& m) { return double(m.signChangesLastSecond); }, 0);
         }
     }
 
-    md += "\n## Figures\n\nEach figure: (a) the whole run, (b) the paper's zoom window. HRSMC blue, HRFSMC "
-          "k1 = 0.01 orange, HRFSMC k1 = 5 green. Pendubot angles are controller coordinates (x1 = q1 − π/2, "
-          "x3 = q2); for the cart double pendulum θ1 = x3 and θ2 = x1 + x3.\n";
+    md +=
+        "\n## Figures\n\nEach figure: (a) the whole run, (b) the paper's zoom window. HRSMC blue, HRFSMC "
+        "k1 = 0.01 orange, HRFSMC k1 = 5 green. Pendubot angles are controller coordinates (x1 = q1 − π/2, "
+        "x3 = q2); for the cart double pendulum θ1 = x3 and θ2 = x1 + x3.\n";
     for (int si = 0; si < 2; ++si) {
         md += "\n### " + QString::fromLatin1(kSettings[si].title) + "\n\n";
         for (const auto& f : figureMarkdown[si]) md += f + "\n\n";

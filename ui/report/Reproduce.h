@@ -22,17 +22,17 @@
 namespace hsmc::report {
 
 struct ReproduceOptions {
-    QString outDir;               ///< created if missing
-    double durationScale = 1.0;   ///< each case runs for its paper duration × this (0 < x ≤ 100)
-    FigureSize figureSize;        ///< PNG size in pixels and the DPI that sizes fonts and lines
-    bool svg = true;              ///< also write each figure as SVG
-    bool parallel = true;         ///< run the cases on the global thread pool
-    QString command;              ///< how to rerun, quoted in the report; empty: built from the options
+    QString outDir;              ///< created if missing
+    double durationScale = 1.0;  ///< each case runs for its paper duration × this (0 < x ≤ 100)
+    FigureSize figureSize;       ///< PNG size in pixels and the DPI that sizes fonts and lines
+    bool svg = true;             ///< also write each figure as SVG
+    bool parallel = true;        ///< run the cases on the global thread pool
+    QString command;             ///< how to rerun, quoted in the report; empty: built from the options
 };
 
 /// One setting's outcome, for a caller that shows it without parsing the report.
 struct SettingOutcome {
-    QString id;                   ///< "default" or "paper-like"
+    QString id;  ///< "default" or "paper-like"
     SettingMetrics metrics;
     std::vector<Verdict> verdicts;  ///< C1..C5
 };
@@ -40,10 +40,10 @@ struct SettingOutcome {
 struct ReproduceResult {
     enum class Error { None, BadOptions, Io };
     Error error = Error::None;
-    QString message;              ///< set when error != None: what went wrong, naming the file
-    QStringList files;            ///< every file written, relative to outDir, in writing order
+    QString message;    ///< set when error != None: what went wrong, naming the file
+    QStringList files;  ///< every file written, relative to outDir, in writing order
     std::vector<SettingOutcome> settings;
-    QStringList warnings;         ///< e.g. a run that diverged (its trace is written up to then)
+    QStringList warnings;  ///< e.g. a run that diverged (its trace is written up to then)
     [[nodiscard]] bool ok() const { return error == Error::None; }
 };
 

@@ -38,9 +38,12 @@ private slots:
     {
         QTest::addColumn<QString>("plant");
         QTest::addColumn<QString>("suffix");
-        QTest::newRow("pendubot png") << "pendubot" << "png";
-        QTest::newRow("pendubot svg") << "pendubot" << "svg";
-        QTest::newRow("cart pdf") << "cart-double-pendulum" << "pdf";
+        QTest::newRow("pendubot png") << "pendubot"
+                                      << "png";
+        QTest::newRow("pendubot svg") << "pendubot"
+                                      << "svg";
+        QTest::newRow("cart pdf") << "cart-double-pendulum"
+                                  << "pdf";
     }
     void exportsEachFormat()
     {
@@ -57,7 +60,8 @@ private slots:
             // Not a blank page: the HRSMC blue (#1f77b4) of the curves is somewhere in it.
             bool blue = false;
             for (int y = 0; y < img.height() && !blue; y += 2)
-                for (int x = 0; x < img.width() && !blue; x += 2) blue = img.pixelColor(x, y) == QColor(0x1f, 0x77, 0xb4);
+                for (int x = 0; x < img.width() && !blue; x += 2)
+                    blue = img.pixelColor(x, y) == QColor(0x1f, 0x77, 0xb4);
             QVERIFY(blue);
         } else if (suffix == "svg") {
             const QByteArray h = head(out, 200);

@@ -114,8 +114,7 @@ void TestLongRun::oneHourAtFullSpeedThenRealTime()
     const double t1 = trace.lastTime();
     const double rtf = (t1 - t0) / (static_cast<double>(paced.elapsed()) / 1000.0);
     qInfo("at 1x: %.3f s simulated in %.3f s wall, RTF %.3f (bridge meter %.3f)", t1 - t0,
-          static_cast<double>(paced.elapsed()) / 1000.0,
-          rtf, w.bridge()->status().realTimeFactor);
+          static_cast<double>(paced.elapsed()) / 1000.0, rtf, w.bridge()->status().realTimeFactor);
     QVERIFY2(rtf > 0.8 && rtf < 1.2, qPrintable(QStringLiteral("RTF %1 at 1x").arg(rtf)));
     QVERIFY2(stopped.isEmpty(), stopMessage().constData());
     w.pause();

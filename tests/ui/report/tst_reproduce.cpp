@@ -89,14 +89,34 @@ private slots:
         auto& pb = s.pendubot;
         auto& dp = s.cartDoublePendulum;
         switch (change) {
-            case 0: pb.hrsmc.settlingTime[0] = pb.hrfsmcK1Small.settlingTime[0] = 2.0; pb.hrsmc.settlingTime[2] = 2.5; break;
-            case 1: pb.hrsmc.settlingTime[2] = 1.7; break;
-            case 2: pb.hrfsmcK1Small.rmsULastSecond = 0.06; dp.hrfsmcK1Small.rmsULastSecond = 0.06; break;
-            case 3: pb.hrfsmcK1Small.rmsULastSecond = 0.049; dp.hrfsmcK1Small.rmsULastSecond = 0.049; break;
-            case 4: pb.hrfsmcK1Large.rmsULastSecond = 0.5; break;
-            case 5: pb.hrfsmcK1Large.rmsULastSecond = 0.5; pb.hrfsmcK1Large.settlingTime[2] = 3.0; break;
-            case 6: dp.hrfsmcK1Large.settlingTime[4] = 5.3; break;
-            case 8: pb.hrfsmcK1Small.signChangesLastSecond = 900; break;
+            case 0:
+                pb.hrsmc.settlingTime[0] = pb.hrfsmcK1Small.settlingTime[0] = 2.0;
+                pb.hrsmc.settlingTime[2] = 2.5;
+                break;
+            case 1:
+                pb.hrsmc.settlingTime[2] = 1.7;
+                break;
+            case 2:
+                pb.hrfsmcK1Small.rmsULastSecond = 0.06;
+                dp.hrfsmcK1Small.rmsULastSecond = 0.06;
+                break;
+            case 3:
+                pb.hrfsmcK1Small.rmsULastSecond = 0.049;
+                dp.hrfsmcK1Small.rmsULastSecond = 0.049;
+                break;
+            case 4:
+                pb.hrfsmcK1Large.rmsULastSecond = 0.5;
+                break;
+            case 5:
+                pb.hrfsmcK1Large.rmsULastSecond = 0.5;
+                pb.hrfsmcK1Large.settlingTime[2] = 3.0;
+                break;
+            case 6:
+                dp.hrfsmcK1Large.settlingTime[4] = 5.3;
+                break;
+            case 8:
+                pb.hrfsmcK1Small.signChangesLastSecond = 900;
+                break;
             case 7:
                 for (auto* m : {&dp.hrsmc, &dp.hrfsmcK1Small, &dp.hrfsmcK1Large})
                     m->settlingTime.fill(std::numeric_limits<double>::quiet_NaN());
@@ -146,7 +166,8 @@ private slots:
                     for (int x = 0; x < img.width(); x += 2) {
                         const QRgb c = img.pixel(x, y);
                         colours.insert(c);
-                        blue = blue || (qAbs(qRed(c) - 0x1f) < 12 && qAbs(qGreen(c) - 0x77) < 12 && qAbs(qBlue(c) - 0xb4) < 12);
+                        blue = blue ||
+                               (qAbs(qRed(c) - 0x1f) < 12 && qAbs(qGreen(c) - 0x77) < 12 && qAbs(qBlue(c) - 0xb4) < 12);
                     }
                 QVERIFY2(colours.size() > 20, qPrintable(f));
                 if (!f.contains("hrfsmc-k1")) QVERIFY2(blue, qPrintable(f + " has no HRSMC blue"));
