@@ -1,9 +1,10 @@
 # hsmc_core: the Qt-free numerics (plants, controllers, fuzzy gain, simulator, metrics, CSV).
 add_library(hsmc_core STATIC
-  model/Types.h
+  model/Types.h model/Format.h
   plants/Plant.h plants/Plant.cpp
   plants/Pendubot.h plants/Pendubot.cpp
   plants/CartDoublePendulum.h plants/CartDoublePendulum.cpp
+  control/ControllerKind.h control/ControllerKind.cpp
   control/ControllerParams.h control/ControllerParams.cpp
   control/FuzzyGain.h control/FuzzyGain.cpp
   control/HierarchicalSurfaces.h control/HierarchicalSurfaces.cpp
@@ -11,8 +12,11 @@ add_library(hsmc_core STATIC
   sim/SimulationConfig.h sim/Disturbance.h sim/Sample.h
   sim/Simulator.h sim/Simulator.cpp
   sim/Scenario.h sim/Scenario.cpp
+  sim/PaperCases.h sim/PaperCases.cpp
+  sim/Signals.h sim/Signals.cpp
+  sim/EventLog.h sim/EventLog.cpp
   metrics/Metrics.h metrics/Metrics.cpp
-  io/Text.h io/Csv.h io/Csv.cpp
+  io/Csv.h io/Csv.cpp
   io/ParseList.h io/ParseList.cpp
 )
 add_library(hsmc::core ALIAS hsmc_core)

@@ -80,7 +80,7 @@ bool applyGains(core::Scenario& s, const QString& text, QString& error)
         return false;
     }
     for (const auto& [name, value] : *assignments) {
-        for (auto* params : {&s.hrsmc, &s.hrfsmc}) {
+        for (auto* params : {&s.lanes[0].params, &s.lanes[1].params}) {
             if (auto refused = core::setParameter(*params, name, value)) {
                 error = "--gains: " + QString::fromStdString(*refused);
                 return false;
@@ -179,7 +179,7 @@ int cmdRun(const QStringList& args)
     if (p.isSet(so.gains) && !applyGains(s, p.value(so.gains), error)) return usageError(error);
 
     auto setBoth = [&](const char* name, double v) {
-        for (auto* params : {&s.hrsmc, &s.hrfsmc})
+        for (auto* params : {&s.lanes[0].params, &s.lanes[1].params})
             if (auto refused = core::setParameter(*params, name, v)) error = QString::fromStdString(*refused);
     };
     if (auto v = number(p, k1, error)) setBoth("k1", *v);
@@ -188,7 +188,7 @@ int cmdRun(const QStringList& args)
     if (p.isSet(mismatch)) {
         const auto m = core::mismatchFromString(p.value(mismatch).toStdString());
         if (!m) return usageError("--mismatch: '" + p.value(mismatch) + "' is not sgn, sat or none");
-        s.hrsmc.mismatch = s.hrfsmc.mismatch = *m;
+        s.lanes[0].params.mismatch = s.lanes[1].params.mismatch = *m;
     }
     if (auto v = number(p, ts, error)) s.sim.ts = *v;
     if (auto v = number(p, duration, error)) s.duration = *v;
@@ -249,7 +249,9 @@ int cmdRun(const QStringList& args)
         device = &saveFile;
     }
 
-    core::Simulator sim = core::makeSingle(s, ctl.toStdString());
+    const auto lane = core::findLane(s, ctl.toStdString());
+    if (!lane) return usageError("--controller: the scenario has no " + ctl + " lane");
+    core::Simulator sim = core::makeSingle(s, *lane);
     const core::Plant& plant = sim.plant();
     core::MetricsAccumulator metrics(plant.states(), s.sim.ts);
     {
@@ -321,7 +323,7 @@ int cmdBounds(const QStringList& args)
     out << plant->displayName().data() << ": slope bounds c_i0 (SPEC §4)\n";
     bool allInside = true;
     for (int i = 0; i < plant->subsystems(); ++i) {
-        const double c = s->hrsmc.c[i];
+        const double c = s->lanes[0].params.c[i];
         const bool inside = c > 0.0 && c < bounds[i];
         allInside = allInside && inside;
         out << QString("  c%1 = %2   c%1_0 = %3   %4\n")

@@ -2,7 +2,7 @@
 
 #include <charconv>
 #include <cmath>
-#include "io/Text.h"
+#include "model/Format.h"
 
 namespace hsmc::core {
 

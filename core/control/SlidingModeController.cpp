@@ -1,5 +1,6 @@
 #include "control/SlidingModeController.h"
 
+#include "control/ControllerKind.h"
 #include "control/FuzzyGain.h"
 
 #include <cmath>
@@ -69,7 +70,8 @@ std::unique_ptr<SlidingModeController> makeController(std::string_view id, const
 {
     if (id == "hrsmc") return std::make_unique<Hrsmc>(p);
     if (id == "hrfsmc") return std::make_unique<Hrfsmc>(p);
-    throw std::invalid_argument("unknown controller '" + std::string(id) + "' (known: hrsmc, hrfsmc)");
+    (void)controllerKind(id);  // throws, listing the known controllers
+    throw std::invalid_argument("controller '" + std::string(id) + "' cannot run on a sliding-mode lane");
 }
 
 }  // namespace hsmc::core

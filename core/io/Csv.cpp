@@ -1,6 +1,6 @@
 #include "io/Csv.h"
 
-#include "io/Text.h"
+#include "model/Format.h"
 
 #include <algorithm>
 #include <charconv>

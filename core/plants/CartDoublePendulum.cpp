@@ -107,19 +107,6 @@ PlantPose CartDoublePendulum::pose(const State& x) const
     return pose;
 }
 
-PaperCase CartDoublePendulum::paperCase() const
-{
-    PaperCase pc;
-    pc.c = {7.317, 3.876, 1.956};
-    pc.lambda = {0.819, 0.317};
-    pc.k = 3.502;
-    pc.eta = 8.691;
-    pc.dbar = {0.2, 0.2, 0.2};
-    pc.x0 = {-0.1, 0.0, 0.1, 0.0, 0.1, 0.0};
-    pc.duration = 6.0;
-    return pc;
-}
-
 std::string CartDoublePendulum::stateName(int j) const
 {
     static const char* names[] = {"x1 = θ2 − θ1 (upper rod relative to lower)",

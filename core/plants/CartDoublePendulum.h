@@ -37,7 +37,6 @@ public:
     [[nodiscard]] std::vector<PlantParameter> parameters() const override;
     [[nodiscard]] PlantPose pose(const State& x) const override;
     [[nodiscard]] double reach() const override { return p_.l1 + p_.l2; }
-    [[nodiscard]] PaperCase paperCase() const override;
     [[nodiscard]] std::string stateName(int j) const override;
     [[nodiscard]] std::string stateUnit(int j) const override;
     [[nodiscard]] std::string_view inputUnit() const override { return "N"; }

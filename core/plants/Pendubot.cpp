@@ -83,19 +83,6 @@ PlantPose Pendubot::pose(const State& x) const
     return pose;
 }
 
-PaperCase Pendubot::paperCase() const
-{
-    PaperCase pc;
-    pc.c = {5.807, 7.346, 0.0};
-    pc.lambda = {1.826, 0.0};
-    pc.k = 3.687;
-    pc.eta = 1.427;
-    pc.dbar = {0.2, 0.2, 0.0};
-    pc.x0 = {0.1, 0.1, -0.1, -0.2, 0.0, 0.0};
-    pc.duration = 5.0;
-    return pc;
-}
-
 std::string Pendubot::stateName(int j) const
 {
     static const char* names[] = {"x1 = q1 − π/2 (link 1 from upright)", "x2 = q1' (link 1 rate)",

@@ -28,17 +28,6 @@ struct PlantPose {
     int chainSize = 0;
 };
 
-/// The paper's case for a plant (SPEC §5): gains, initial state and duration.
-struct PaperCase {
-    SubVec c{};                                       ///< subsystem slopes c_i, 1/s
-    std::array<double, kMaxSubsystems - 1> lambda{};  ///< layer weights lambda_i
-    double k = 0.0;                                   ///< reaching gain k, 1/s
-    double eta = 0.0;                                 ///< switching gain eta
-    SubVec dbar{};                                    ///< assumed mismatch bounds dbar_i
-    State x0{};                                       ///< initial state in controller coordinates
-    double duration = 0.0;                            ///< s
-};
-
 class Plant {
 public:
     virtual ~Plant() = default;
@@ -78,9 +67,6 @@ public:
     [[nodiscard]] virtual PlantPose pose(const State& x) const = 0;
     /// Total length of the chain (m), so a view can scale the drawing.
     [[nodiscard]] virtual double reach() const = 0;
-
-    /// The paper's gains, initial state and duration for this plant (SPEC §5).
-    [[nodiscard]] virtual PaperCase paperCase() const = 0;
 
     /// Name and unit of state entry j (0-based), e.g. {"x1 = q1 − π/2", "rad"}.
     [[nodiscard]] virtual std::string stateName(int j) const = 0;

@@ -1,5 +1,9 @@
 #include "sim/Scenario.h"
 
+#include "control/ControllerKind.h"
+#include "model/Format.h"
+#include "sim/PaperCases.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -7,7 +11,7 @@ namespace hsmc::core {
 
 ControllerParams paperParams(const Plant& plant, double k1)
 {
-    const PaperCase pc = plant.paperCase();
+    const PaperCase& pc = paperCase(plant.id());
     ControllerParams p;
     p.n = plant.subsystems();
     p.c = pc.c;
@@ -22,12 +26,12 @@ ControllerParams paperParams(const Plant& plant, double k1)
 Scenario Scenario::paper(std::string_view plantId, double k1)
 {
     const auto plant = makePlant(plantId);
+    const PaperCase& pc = paperCase(plantId);
     Scenario s;
     s.plant = std::string(plantId);
-    s.x0 = plant->paperCase().x0;
-    s.duration = plant->paperCase().duration;
-    s.hrsmc = paperParams(*plant, k1);
-    s.hrfsmc = s.hrsmc;
+    s.x0 = pc.x0;
+    s.duration = pc.duration;
+    for (Lane& lane : s.lanes) lane.params = paperParams(*plant, k1);
     return s;
 }
 
@@ -45,41 +49,54 @@ std::optional<std::string> validate(const Scenario& s)
         if (j >= plant->states() && s.x0[j] != 0.0)
             return std::string(plant->displayName()) + " has " + std::to_string(plant->states()) + " states";
     }
-    for (const auto* p : {&s.hrsmc, &s.hrfsmc}) {
-        const char* who = p == &s.hrsmc ? "HRSMC: " : "HRFSMC: ";
-        if (p->n != plant->subsystems())
-            return who + std::string("parameters are for ") + std::to_string(p->n) + " subsystems, the " +
+    if (s.lanes.empty() || s.lanes.size() > kMaxLanes)
+        return "a scenario runs 1 to " + num(static_cast<int>(kMaxLanes)) + " controllers side by side";
+    for (std::size_t i = 0; i < s.lanes.size(); ++i) {
+        const Lane& lane = s.lanes[i];
+        const ControllerKind* kind = findControllerKind(lane.controller);
+        if (!kind)
+            return "lane " + num(static_cast<int>(i + 1)) + ": unknown controller '" + lane.controller +
+                   "' (known: " + controllerIdList() + ")";
+        const std::string who = std::string(kind->displayName) + ": ";
+        if (lane.params.n != plant->subsystems())
+            return who + "parameters are for " + std::to_string(lane.params.n) + " subsystems, the " +
                    std::string(plant->displayName()) + " has " + std::to_string(plant->subsystems());
-        if (auto why = validate(*p)) return who + *why;
+        if (auto why = validate(lane.params)) return who + *why;
     }
     if (auto why = validate(s.sim)) return why;
+    return std::nullopt;
+}
+
+std::optional<std::size_t> findLane(const Scenario& s, std::string_view controllerId)
+{
+    for (std::size_t i = 0; i < s.lanes.size(); ++i)
+        if (s.lanes[i].controller == controllerId) return i;
     return std::nullopt;
 }
 
 namespace {
 // s has been validated by the caller (before its controllers were built, so a bad value is
 // reported with the field's name rather than by a controller's constructor).
-Simulator build(const Scenario& s, std::vector<std::unique_ptr<SlidingModeController>> lanes)
+Simulator build(const Scenario& s, std::span<const Lane> lanes)
 {
-    return Simulator(makePlant(s.plant, s.plantParams), std::move(lanes), s.sim, s.x0);
+    std::vector<std::unique_ptr<SlidingModeController>> controllers;
+    for (const Lane& lane : lanes) controllers.push_back(makeController(lane.controller, lane.params));
+    return Simulator(makePlant(s.plant, s.plantParams), std::move(controllers), s.sim, s.x0);
 }
 }  // namespace
 
-Simulator makeSideBySide(const Scenario& s)
+Simulator makeSimulator(const Scenario& s)
 {
     if (auto why = validate(s)) throw std::invalid_argument(*why);
-    std::vector<std::unique_ptr<SlidingModeController>> lanes;
-    lanes.push_back(std::make_unique<Hrsmc>(s.hrsmc));
-    lanes.push_back(std::make_unique<Hrfsmc>(s.hrfsmc));
-    return build(s, std::move(lanes));
+    return build(s, s.lanes);
 }
 
-Simulator makeSingle(const Scenario& s, std::string_view controllerId)
+Simulator makeSingle(const Scenario& s, std::size_t lane)
 {
     if (auto why = validate(s)) throw std::invalid_argument(*why);
-    std::vector<std::unique_ptr<SlidingModeController>> lanes;
-    lanes.push_back(makeController(controllerId, controllerId == "hrsmc" ? s.hrsmc : s.hrfsmc));
-    return build(s, std::move(lanes));
+    if (lane >= s.lanes.size())
+        throw std::invalid_argument("the scenario has no lane " + num(static_cast<int>(lane + 1)));
+    return build(s, std::span<const Lane>(&s.lanes[lane], 1));
 }
 
 }  // namespace hsmc::core

@@ -11,19 +11,34 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace hsmc::core {
+
+/// One controller on one copy of the plant.
+struct Lane {
+    std::string controller = "hrsmc";  ///< a ControllerKind id (control/ControllerKind.h)
+    ControllerParams params;
+};
+
+/// Most lanes a scenario may run side by side; the lab shows two.
+inline constexpr std::size_t kMaxLanes = 4;
+/// The lab's side-by-side pair: lane 0 and lane 1 (by default HRSMC | HRFSMC).
+inline constexpr std::size_t kLabLanes = 2;
 
 struct Scenario {
     std::string plant = "pendubot";
     std::map<std::string, double> plantParams;  ///< overrides of the plant's paper parameters
     State x0{};
     double duration = 5.0;  ///< s
-    ControllerParams hrsmc;
-    ControllerParams hrfsmc;
+    /// The controllers side by side, each on its own copy of the plant, all from x0 and with the
+    /// same disturbance sequence. Default: HRSMC | HRFSMC.
+    std::vector<Lane> lanes{Lane{"hrsmc", {}}, Lane{"hrfsmc", {}}};
     SimulationConfig sim;
 
-    /// The paper's case for a plant (SPEC §5), HRFSMC with post-processing gain k1.
+    /// The paper's case for a plant (Help ▸ Method, "The plants"); every lane gets the paper's
+    /// gains, HRFSMC's post-processing gain is k1.
     /// Throws std::invalid_argument for an unknown plant.
     [[nodiscard]] static Scenario paper(std::string_view plantId, double k1 = 0.01);
 };
@@ -34,9 +49,12 @@ struct Scenario {
 /// The paper's controller parameters for a plant (both controllers start from these).
 [[nodiscard]] ControllerParams paperParams(const Plant& plant, double k1 = 0.01);
 
-/// A simulator with lanes {HRSMC, HRFSMC} for s. Throws std::invalid_argument if s is invalid.
-[[nodiscard]] Simulator makeSideBySide(const Scenario& s);
-/// A simulator with a single lane: "hrsmc" or "hrfsmc".
-[[nodiscard]] Simulator makeSingle(const Scenario& s, std::string_view controllerId);
+/// The index of the first lane running controller id, or nullopt.
+[[nodiscard]] std::optional<std::size_t> findLane(const Scenario& s, std::string_view controllerId);
+
+/// A simulator with every lane of s. Throws std::invalid_argument if s is invalid.
+[[nodiscard]] Simulator makeSimulator(const Scenario& s);
+/// A simulator with lane `lane` of s alone. Throws std::invalid_argument if s is invalid.
+[[nodiscard]] Simulator makeSingle(const Scenario& s, std::size_t lane);
 
 }  // namespace hsmc::core

@@ -1,6 +1,6 @@
 #include "sim/Simulator.h"
 
-#include "io/Text.h"
+#include "model/Format.h"
 
 // GCC 12 warns of maybe-uninitialised members inside odeint's Cash–Karp stepper copy; they are
 // written before they are read (odeint's own resizer), so silence it for this header only.

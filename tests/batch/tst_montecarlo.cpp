@@ -10,7 +10,7 @@ namespace {
 io::MonteCarloRun sequential(core::Scenario s, std::uint64_t seed)
 {
     s.sim.seed = seed;
-    core::Simulator sim = core::makeSideBySide(s);
+    core::Simulator sim = core::makeSimulator(s);
     core::MetricsAccumulator a(sim.plant().states(), s.sim.ts), b(sim.plant().states(), s.sim.ts);
     sim.run(s.duration, [&](std::uint64_t, std::span<const core::Sample> rows) {
         a.add(rows[0]);

@@ -1,6 +1,7 @@
 // Core benchmarks: one control-law evaluation, one plant derivative, a 10 s side-by-side run,
 // and a 1000-run Monte-Carlo study on every core. Names are fixed so results compare over time.
 #include "BenchCommon.h"
+#include "sim/PaperCases.h"
 
 #include "MonteCarlo.h"
 #include "sim/Scenario.h"
@@ -14,7 +15,7 @@ using namespace hsmc;
 // A state near the paper's initial state, where every term of the law is active.
 core::State probeState(const core::Plant& plant)
 {
-    core::State x = plant.paperCase().x0;
+    core::State x = core::paperCase(plant.id()).x0;
     for (int j = 0; j < plant.states(); ++j) x[j] *= 0.7;
     return x;
 }
@@ -50,7 +51,7 @@ void BM_SideBySide(benchmark::State& st, const char* plantId)
     core::Scenario s = core::Scenario::paper(plantId, 0.01);
     s.duration = 10.0;
     for (auto _ : st) {
-        core::Simulator sim = core::makeSideBySide(s);
+        core::Simulator sim = core::makeSimulator(s);
         double sink = 0.0;
         sim.run(s.duration, [&](std::uint64_t, std::span<const core::Sample> rows) { sink += rows[1].control.u; });
         benchmark::DoNotOptimize(sink);

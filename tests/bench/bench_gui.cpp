@@ -56,7 +56,7 @@ std::vector<ui::SamplePair> recordRun(const char* plantId, double seconds)
 {
     core::Scenario s = core::Scenario::paper(plantId, 0.01);
     s.duration = seconds;
-    core::Simulator sim = core::makeSideBySide(s);
+    core::Simulator sim = core::makeSimulator(s);
     std::vector<ui::SamplePair> out;
     out.reserve(static_cast<std::size_t>(seconds / s.sim.ts) + 2);
     sim.run(s.duration, [&](std::uint64_t, std::span<const core::Sample> rows) {

@@ -14,6 +14,8 @@ set(hsmc_core_tests
   metrics                # metrics/Metrics
   csv                    # io/Csv
   parselist              # io/ParseList
+  signals                # sim/Signals
+  eventlog               # sim/EventLog
 )
 foreach(name IN LISTS hsmc_core_tests)
   hsmc_add_test(${name} SOURCES tst_${name}.cpp CoreTestTypes.h LIBS hsmc_core LABELS core TIMEOUT 120)

@@ -4,6 +4,7 @@
 #include "CoreTestTypes.h"
 #include "EnergyDrift.h"
 #include "plants/CartDoublePendulum.h"
+#include "sim/PaperCases.h"
 
 #include <Eigen/Dense>
 #include <boost/numeric/odeint.hpp>
@@ -126,7 +127,7 @@ void TestCartDoublePendulum::referenceNumbers()
     QVERIFY2(std::abs(c0[2] - 11.445) < 5e-4, qPrintable(QString::number(c0[2], 'g', 10)));
     // SPEC's note: with c30's last "/2" read as "/4" the bound would be 13.08.
     QVERIFY(std::abs(referenceBounds(plant.params(), 4.0)[2] - 13.08) < 5e-3);
-    for (int i = 0; i < 3; ++i) QVERIFY(plant.paperCase().c[i] < c0[i]);
+    for (int i = 0; i < 3; ++i) QVERIFY(hsmc::core::paperCase(plant.id()).c[i] < c0[i]);
 }
 
 void TestCartDoublePendulum::slopeBoundsFollowSpec_data()
@@ -146,7 +147,7 @@ void TestCartDoublePendulum::slopeBoundsFollowSpec()
 
 void TestCartDoublePendulum::paperCase()
 {
-    const PaperCase pc = CartDoublePendulum().paperCase();
+    const PaperCase& pc = hsmc::core::paperCase("cart-double-pendulum");
     const double c[] = {7.317, 3.876, 1.956};
     for (int i = 0; i < 3; ++i) {
         QCOMPARE(pc.c[i], c[i]);

@@ -49,13 +49,13 @@ void TestControllerParams::paperParamsAreValid()
 {
     for (const char* id : {"pendubot", "cart-double-pendulum"}) {
         const Scenario s = Scenario::paper(id);
-        QVERIFY(!validate(s.hrsmc));
-        QVERIFY(!validate(s.hrfsmc));
-        QVERIFY(s.hrsmc.mismatch == MismatchTerm::Sgn);  // SPEC §3: sgn is the default
-        QCOMPARE(s.hrsmc.sScale, 1.0);
-        QCOMPARE(s.hrfsmc.fuzzy.k1, 0.01);
+        QVERIFY(!validate(s.lanes[0].params));
+        QVERIFY(!validate(s.lanes[1].params));
+        QVERIFY(s.lanes[0].params.mismatch == MismatchTerm::Sgn);  // SPEC §3: sgn is the default
+        QCOMPARE(s.lanes[0].params.sScale, 1.0);
+        QCOMPARE(s.lanes[1].params.fuzzy.k1, 0.01);
     }
-    QCOMPARE(Scenario::paper("pendubot", 5.0).hrfsmc.fuzzy.k1, 5.0);
+    QCOMPARE(Scenario::paper("pendubot", 5.0).lanes[1].params.fuzzy.k1, 5.0);
 }
 
 void TestControllerParams::names()
@@ -72,7 +72,7 @@ void TestControllerParams::names()
 
 void TestControllerParams::getAndSetEveryName()
 {
-    ControllerParams p = Scenario::paper("cart-double-pendulum").hrsmc;
+    ControllerParams p = Scenario::paper("cart-double-pendulum").lanes[0].params;
     QCOMPARE(*getParameter(p, "c2"), 3.876);
     QCOMPARE(*getParameter(p, "lambda2"), 0.317);
     QCOMPARE(*getParameter(p, "y7"), 1.0);
@@ -102,7 +102,7 @@ void TestControllerParams::unknownNames_data()
 void TestControllerParams::unknownNames()
 {
     QFETCH(std::string, name);
-    ControllerParams p = Scenario::paper("pendubot").hrsmc;
+    ControllerParams p = Scenario::paper("pendubot").lanes[0].params;
     QVERIFY(!getParameter(p, name));
     const auto before = snapshot(p);
     const auto why = setParameter(p, name, 1.0);
@@ -143,7 +143,7 @@ void TestControllerParams::refusedEdits()
     QFETCH(std::string, name);
     QFETCH(double, value);
     QFETCH(QString, mentions);
-    ControllerParams p = Scenario::paper("pendubot").hrsmc;
+    ControllerParams p = Scenario::paper("pendubot").lanes[0].params;
     const auto before = snapshot(p);
     const auto why = setParameter(p, name, value);
     QVERIFY2(why, "setParameter accepted an invalid value");
@@ -164,7 +164,7 @@ void TestControllerParams::validateStruct()
 {
     QFETCH(int, field);
     QFETCH(QString, mentions);
-    ControllerParams p = Scenario::paper("pendubot").hrsmc;
+    ControllerParams p = Scenario::paper("pendubot").lanes[0].params;
     if (field == 0) p.n = 0;
     if (field == 1) p.n = 4;
     if (field == 2) p.singularThreshold = 0.0;

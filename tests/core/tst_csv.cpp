@@ -122,7 +122,7 @@ void TestCsv::roundTripBitForBit()
 {
     QFETCH(QString, plant);
     const Scenario s = Scenario::paper(plant.toStdString(), 5.0);
-    Simulator sim = makeSideBySide(s);
+    Simulator sim = makeSimulator(s);
     const int n = sim.plant().subsystems();
     std::vector<Sample> samples;
     std::vector<std::string> names;

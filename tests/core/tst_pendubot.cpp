@@ -4,6 +4,7 @@
 #include "CoreTestTypes.h"
 #include "EnergyDrift.h"
 #include "plants/Pendubot.h"
+#include "sim/PaperCases.h"
 
 #include <Eigen/Dense>
 #include <boost/numeric/odeint.hpp>
@@ -86,14 +87,14 @@ void TestPendubot::referenceNumbers()
     QVERIFY2(std::abs(c0[0] - 66.97) < 5e-3, qPrintable(QString::number(c0[0], 'g', 10)));
     QVERIFY2(std::abs(c0[1] - 68.68) < 5e-3, qPrintable(QString::number(c0[1], 'g', 10)));
     // The paper's slopes lie within their bounds.
-    QVERIFY(plant.paperCase().c[0] < c0[0]);
-    QVERIFY(plant.paperCase().c[1] < c0[1]);
+    QVERIFY(hsmc::core::paperCase(plant.id()).c[0] < c0[0]);
+    QVERIFY(hsmc::core::paperCase(plant.id()).c[1] < c0[1]);
 }
 
 void TestPendubot::paperCase()
 {
     // SPEC §5.1, the paper's gains and initial state.
-    const PaperCase pc = Pendubot().paperCase();
+    const PaperCase& pc = hsmc::core::paperCase("pendubot");
     QCOMPARE(pc.c[0], 5.807);
     QCOMPARE(pc.c[1], 7.346);
     QCOMPARE(pc.lambda[0], 1.826);

@@ -74,7 +74,7 @@ std::string describe(const Scenario& sc)
          " integrator=" + (sc.sim.integrator == Integrator::Rk4 ? "rk4" : "controlled") + " tol=" + str(sc.sim.absTol) +
          " amplitude=" + str(sc.sim.amplitude) + " seed=" + std::to_string(sc.sim.seed) +
          " limit=" + str(sc.sim.divergenceLimit);
-    s += "\n  hrsmc: " + describe(sc.hrsmc) + "\n  hrfsmc: " + describe(sc.hrfsmc);
+    s += "\n  hrsmc: " + describe(sc.lanes[0].params) + "\n  hrfsmc: " + describe(sc.lanes[1].params);
     return s;
 }
 
@@ -145,9 +145,9 @@ Scenario randomScenario(Draw& r, double controlledShare)
         for (int j = 0; j < ns; ++j)
             sc.x0[j] = scale * ((j % 2 == 0) ? r.uniform(-3.14159, 3.14159) : r.uniform(-30.0, 30.0));
     }
-    sc.hrsmc = randomParams(r, *plant, sc.x0);
-    sc.hrfsmc = randomParams(r, *plant, sc.x0);
-    if (r.chance(0.3)) sc.hrfsmc = sc.hrsmc;  // the same gains through both switching laws
+    sc.lanes[0].params = randomParams(r, *plant, sc.x0);
+    sc.lanes[1].params = randomParams(r, *plant, sc.x0);
+    if (r.chance(0.3)) sc.lanes[1].params = sc.lanes[0].params;  // the same gains through both switching laws
     sc.sim.ts = r.logUniform(1e-5, 0.05);
     sc.sim.substeps = std::array{1, 1, 2, 4, 4, 10, 25}[r.integer(0, 6)];
     if (r.chance(controlledShare)) {
@@ -224,7 +224,7 @@ void TestProperties::singularLambdaIsReportedNotDivided()
     Scenario s = Scenario::paper(plant.toStdString());
     const auto p = makePlant(s.plant, s.plantParams);
     const Dynamics fb0 = p->dynamics(State{});
-    ControllerParams& cp = controller == "hrsmc" ? s.hrsmc : s.hrfsmc;
+    ControllerParams& cp = controller == "hrsmc" ? s.lanes[0].params : s.lanes[1].params;
     placeNearSingular(cp, fb0, 0.0);
     if (plant == "pendubot") {
         // The Pendubot's singular weight at the origin, lambda1 = −b2(0)/b1(0) ≈ 1.896 (next to the
@@ -254,7 +254,7 @@ void TestProperties::singularLambdaIsReportedNotDivided()
     QVERIFY(atX.surfaces.Sn != 0.0);
     QCOMPARE(atX.u, 0.0);
 
-    Simulator sim = makeSingle(s, controller.toStdString());
+    Simulator sim = makeSingle(s, controller == "hrsmc" ? 0 : 1);
     std::vector<Sample> rows(1);
     rows[0].t = -1.0;  // a marker: a refused step writes nothing
     QVERIFY(!sim.step(rows));
@@ -319,7 +319,7 @@ void TestProperties::randomRunsStayFiniteOrStop()
         const Scenario sc = randomScenario(r, controlledShare);
         const std::string where = caseHeader(seed, i) + describe(sc);
         if (auto why = validate(sc)) QFAIL((where + "\n  the generator made an invalid scenario: " + *why).c_str());
-        Simulator sim = makeSideBySide(sc);
+        Simulator sim = makeSimulator(sc);
         // A short run: up to 2000 samples, at least 50, about 0.05–1 s of simulated time.
         const double horizon = r.uniform(0.05, 1.0);
         const auto steps = std::clamp<long long>(std::llround(horizon / sc.sim.ts), 50, 2000);

@@ -138,7 +138,7 @@ void TestSimulator::settlesFromPaperX0()
     QFETCH(double, k1);
     QFETCH(double, convergedBy);
     const Scenario s = Scenario::paper(plant.toStdString(), k1);
-    Simulator sim = makeSideBySide(s);
+    Simulator sim = makeSimulator(s);
     const Trace trace = record(sim, s.duration);
     QVERIFY2(sim.status() == RunStatus::Running, sim.message().c_str());
     const int n = sim.plant().subsystems();
@@ -171,7 +171,7 @@ void TestSimulator::speedOrdering()
     QFETCH(QString, plant);
     auto settling = [&](double k1) {
         const Scenario s = Scenario::paper(plant.toStdString(), k1);
-        Simulator sim = makeSideBySide(s);
+        Simulator sim = makeSimulator(s);
         std::vector<MetricsAccumulator> acc(2, MetricsAccumulator(sim.plant().states(), s.sim.ts));
         sim.run(s.duration, [&](std::uint64_t, std::span<const Sample> rows) {
             for (std::size_t l = 0; l < 2; ++l) acc[l].add(rows[l]);
@@ -204,22 +204,22 @@ void TestSimulator::chatteringAmplitude()
     QFETCH(QString, plant);
     QFETCH(hsmc::core::MismatchTerm, mismatch);
     Scenario s = Scenario::paper(plant.toStdString());
-    s.hrsmc.mismatch = s.hrfsmc.mismatch = mismatch;
-    Simulator sim = makeSideBySide(s);
+    s.lanes[0].params.mismatch = s.lanes[1].params.mismatch = mismatch;
+    Simulator sim = makeSimulator(s);
     const Trace trace = record(sim, s.duration);
     QVERIFY(sim.status() == RunStatus::Running);
-    const Prediction pr = predict(sim.plant(), s.hrsmc);
+    const Prediction pr = predict(sim.plant(), s.lanes[0].params);
     const double hrsmcRms = rmsLastSecond(trace[0], s.sim.ts);
     const double hrfsmcRms = rmsLastSecond(trace[1], s.sim.ts);
     const double fuzzyPrediction = pr.D / std::abs(pr.den0);
     if (mismatch == MismatchTerm::Sgn) {
-        const double expected = (s.hrsmc.eta + pr.D) / std::abs(pr.den0);
+        const double expected = (s.lanes[0].params.eta + pr.D) / std::abs(pr.den0);
         QVERIFY2(std::abs(hrsmcRms / expected - 1) < 0.1,
                  qPrintable(QString("HRSMC RMS %1, predicted %2").arg(hrsmcRms).arg(expected)));
         QVERIFY2(std::abs(hrfsmcRms / fuzzyPrediction - 1) < 0.1,
                  qPrintable(QString("HRFSMC RMS %1, predicted %2").arg(hrfsmcRms).arg(fuzzyPrediction)));
     } else {
-        const double expected = s.hrsmc.eta / std::abs(pr.den0);
+        const double expected = s.lanes[0].params.eta / std::abs(pr.den0);
         QVERIFY2(std::abs(hrsmcRms / expected - 1) < 0.1,
                  qPrintable(QString("HRSMC RMS %1, predicted %2").arg(hrsmcRms).arg(expected)));
         // What remains is the smooth response to the disturbance: far below the square wave.
@@ -234,8 +234,8 @@ void TestSimulator::sameSeedSameTrace()
 {
     Scenario s = Scenario::paper("pendubot");
     s.sim.seed = 42;
-    Simulator a = makeSideBySide(s);
-    Simulator b = makeSideBySide(s);
+    Simulator a = makeSimulator(s);
+    Simulator b = makeSimulator(s);
     const Trace ta = record(a, 2.0);
     const Trace tb = record(b, 2.0);
     QCOMPARE(ta[0].size(), tb[0].size());
@@ -255,9 +255,9 @@ void TestSimulator::differentSeedDiffers()
 {
     Scenario s = Scenario::paper("pendubot");
     s.sim.seed = 1;
-    Simulator a = makeSideBySide(s);
+    Simulator a = makeSimulator(s);
     s.sim.seed = 2;
-    Simulator b = makeSideBySide(s);
+    Simulator b = makeSimulator(s);
     const Trace ta = record(a, 2.0), tb = record(b, 2.0);
     QVERIFY(ta[0][0].d != tb[0][0].d);
     QVERIFY(csvText(ta, 2) != csvText(tb, 2));
@@ -278,7 +278,7 @@ void TestSimulator::zeroOrderHold()
     // SPEC §6: row k holds x(t_k) and the u computed from it, held with d over [t_k, t_k + Ts).
     QFETCH(QString, plant);
     const Scenario s = Scenario::paper(plant.toStdString(), 5.0);
-    Simulator sim = makeSideBySide(s);
+    Simulator sim = makeSimulator(s);
     const Trace trace = record(sim, 1.0);
     const Plant& pl = sim.plant();
     const double ts = s.sim.ts, h = ts / s.sim.substeps;
@@ -311,7 +311,7 @@ void TestSimulator::sampleTimes()
 {
     Scenario s = Scenario::paper("pendubot");
     s.sim.ts = 2.5e-3;
-    Simulator sim = makeSideBySide(s);
+    Simulator sim = makeSimulator(s);
     const Trace trace = record(sim, 1.0);
     // Rows t = 0, Ts, …, duration: 1 / 2.5e-3 + 1 = 401 rows, t_k = k·Ts.
     QCOMPARE(trace[0].size(), std::size_t(401));
@@ -342,7 +342,7 @@ void TestSimulator::disturbance()
     Scenario s = Scenario::paper(plant.toStdString());
     s.sim.disturbance = on;
     s.sim.amplitude = amplitude;
-    Simulator sim = makeSideBySide(s);
+    Simulator sim = makeSimulator(s);
     const Trace trace = record(sim, 3.0);
     const int n = sim.plant().subsystems();
     double sum = 0, sumSq = 0;
@@ -407,9 +407,9 @@ void TestSimulator::divergenceStops()
     QFETCH(bool, rowsExpected);
     Scenario s = Scenario::paper("pendubot");
     s.x0 = x0;
-    s.hrsmc.k = s.hrfsmc.k = k;
+    s.lanes[0].params.k = s.lanes[1].params.k = k;
     s.sim.ts = ts;
-    Simulator sim = makeSideBySide(s);
+    Simulator sim = makeSimulator(s);
     const Trace trace = record(sim, s.duration);
     QVERIFY(sim.status() == RunStatus::Diverged);
     QVERIFY2(QString::fromStdString(sim.message()).contains("diverged"), sim.message().c_str());
@@ -431,9 +431,9 @@ void TestSimulator::singularStops()
     // lambda1 = −b2(0)/b1(0) makes Σ alpha_i b_i = 0 at x0 = 0: the law is singular there.
     Scenario s = Scenario::paper("pendubot");
     const Dynamics fb0 = makePlant("pendubot")->dynamics(State{});
-    s.hrsmc.lambda[0] = -fb0.b[1] / fb0.b[0];
+    s.lanes[0].params.lambda[0] = -fb0.b[1] / fb0.b[0];
     s.x0 = State{};
-    Simulator sim = makeSingle(s, "hrsmc");
+    Simulator sim = makeSingle(s, 0);
     std::vector<Sample> rows(1);
     QVERIFY(!sim.step(rows));
     QVERIFY(sim.status() == RunStatus::Singular);
@@ -445,9 +445,9 @@ void TestSimulator::controlledStepperAgrees()
     // Before the surface is reached sgn(S_n) is the same for both integrators, so the traces
     // agree to integration accuracy; afterwards compare stable quantities only.
     Scenario s = Scenario::paper("pendubot");
-    Simulator rk4 = makeSideBySide(s);
+    Simulator rk4 = makeSimulator(s);
     s.sim.integrator = Integrator::Controlled;
-    Simulator ck = makeSideBySide(s);
+    Simulator ck = makeSimulator(s);
     const Trace a = record(rk4, s.duration), b = record(ck, s.duration);
     QVERIFY(ck.status() == RunStatus::Running);
     for (std::size_t l = 0; l < 2; ++l) {
@@ -469,7 +469,7 @@ void TestSimulator::controlledStepperAgrees()
 void TestSimulator::changingTsKeepsTimeContinuous()
 {
     Scenario s = Scenario::paper("pendubot");
-    Simulator sim = makeSideBySide(s);
+    Simulator sim = makeSimulator(s);
     std::vector<Sample> rows(2);
     std::vector<double> t;
     for (int k = 0; k < 250; ++k) {
@@ -501,28 +501,28 @@ void TestSimulator::changingTsKeepsTimeContinuous()
 void TestSimulator::editsApplyAtNextStep()
 {
     Scenario s = Scenario::paper("pendubot");
-    Simulator sim = makeSideBySide(s);
+    Simulator sim = makeSimulator(s);
     std::vector<Sample> rows(2);
     for (int k = 0; k < 10; ++k) QVERIFY(sim.step(rows));
-    ControllerParams p = s.hrsmc;
+    ControllerParams p = s.lanes[0].params;
     p.k = 7.0;
     sim.setParams(0, p);
     QVERIFY(sim.step(rows));
     QCOMPARE(sim.controller(0).params().k, 7.0);
     const ControlOutput u = sim.controller(0).compute(rows[0].x, sim.plant().dynamics(rows[0].x));
     QCOMPARE(rows[0].control.u, u.u);
-    QCOMPARE(sim.controller(1).params().k, s.hrfsmc.k);
+    QCOMPARE(sim.controller(1).params().k, s.lanes[1].params.k);
 }
 
 void TestSimulator::invalidEditsRefused()
 {
     Scenario s = Scenario::paper("pendubot");
-    Simulator sim = makeSideBySide(s);
-    ControllerParams bad = s.hrsmc;
+    Simulator sim = makeSimulator(s);
+    ControllerParams bad = s.lanes[0].params;
     bad.k = -1;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, sim.setParams(0, bad));
-    QCOMPARE(sim.controller(0).params().k, s.hrsmc.k);
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, sim.setParams(5, s.hrsmc));
+    QCOMPARE(sim.controller(0).params().k, s.lanes[0].params.k);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, sim.setParams(5, s.lanes[0].params));
     SimulationConfig c = sim.config();
     c.ts = 0;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, sim.setConfig(c));
@@ -532,7 +532,7 @@ void TestSimulator::invalidEditsRefused()
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, sim.setPlant(makePlant("cart-double-pendulum")));
     Scenario wrong = s;
     wrong.plant = "cart-double-pendulum";  // parameters for n = 2 on a 3-subsystem plant
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (void)makeSideBySide(wrong));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (void)makeSimulator(wrong));
 }
 
 void TestSimulator::tolerancesADoubleCannotResolveAreRefused_data()
@@ -572,7 +572,7 @@ void TestSimulator::tightestToleranceStillFinishes()
     auto s = hsmc::core::Scenario::paper("pendubot", 0.01);
     s.sim.integrator = hsmc::core::Integrator::Controlled;
     s.sim.absTol = s.sim.relTol = 1e-15;
-    auto sim = hsmc::core::makeSideBySide(s);
+    auto sim = hsmc::core::makeSimulator(s);
     int rows = 0;
     sim.run(0.05, [&](std::uint64_t, std::span<const hsmc::core::Sample>) { ++rows; });
     QCOMPARE(rows, 51);

@@ -210,7 +210,7 @@ void TestSlidingModeController::lyapunovAlongTrace()
     QFETCH(double, amplitude);
     Scenario s = Scenario::paper(plant.toStdString(), k1);
     s.sim.amplitude = amplitude;
-    Simulator sim = makeSideBySide(s);
+    Simulator sim = makeSimulator(s);
     const Plant& pl = sim.plant();
     std::size_t checked = 0, nonzero = 0;
     QString failure;

@@ -35,8 +35,11 @@ inline QString firstDifference(const core::Scenario& a, const core::Scenario& b)
     }
     for (int j = 0; j < core::kMaxStates; ++j) check(QStringLiteral("x0[%1]").arg(j), a.x0[j], b.x0[j]);
     check(QStringLiteral("duration"), a.duration, b.duration);
-    for (const auto& [name, pa, pb] : {std::tuple{QStringLiteral("hrsmc"), &a.hrsmc, &b.hrsmc},
-                                       std::tuple{QStringLiteral("hrfsmc"), &a.hrfsmc, &b.hrfsmc}}) {
+    if (a.lanes.size() != b.lanes.size()) return QStringLiteral("lanes size");
+    for (std::size_t i = 0; i < a.lanes.size(); ++i)
+        if (a.lanes[i].controller != b.lanes[i].controller) return QStringLiteral("lanes[%1].controller").arg(i);
+    for (const auto& [name, pa, pb] : {std::tuple{QStringLiteral("hrsmc"), &a.lanes[0].params, &b.lanes[0].params},
+                                       std::tuple{QStringLiteral("hrfsmc"), &a.lanes[1].params, &b.lanes[1].params}}) {
         if (!why.isEmpty()) break;
         if (pa->n != pb->n) return name + QStringLiteral(".n");
         if (pa->mismatch != pb->mismatch) return name + QStringLiteral(".mismatch");

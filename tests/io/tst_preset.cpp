@@ -173,7 +173,7 @@ void TestPreset::builtInPresetsMatchSpec()
 
     for (int j = 0; j < core::kMaxStates; ++j) QCOMPARE(s.x0[j], j < 2 * n ? x0[j] : 0.0);
     QCOMPARE(s.duration, duration);
-    for (const auto* p : {&s.hrsmc, &s.hrfsmc}) {
+    for (const auto* p : {&s.lanes[0].params, &s.lanes[1].params}) {
         QCOMPARE(p->n, n);
         for (int i = 0; i < n; ++i) {
             QCOMPARE(p->c[i], c[i]);
@@ -189,7 +189,7 @@ void TestPreset::builtInPresetsMatchSpec()
             QCOMPARE(p->fuzzy.centres[j], centres[j]);
         }
     }
-    QCOMPARE(s.hrfsmc.fuzzy.k1, k1);
+    QCOMPARE(s.lanes[1].params.fuzzy.k1, k1);
     // SPEC §6: Ts = 1 ms, 4 RK4 substeps, d_i = 0.1 (2r − 1), seed 1.
     QCOMPARE(s.sim.ts, 0.001);
     QCOMPARE(s.sim.substeps, 4);
@@ -245,16 +245,17 @@ void TestPreset::roundTripIsExact_data()
     Scenario awkward = Scenario::paper("pendubot", 0.1 + 0.2);
     awkward.x0 = {1.0 / 3.0, 1e-320, std::nextafter(0.1, 1.0), -5e-324};
     awkward.duration = 2.0 / 3.0 * 10.0;
-    awkward.hrsmc.c = {std::sqrt(2.0), std::numbers::pi, 0};
-    awkward.hrsmc.lambda = {-1e-300, 0};
-    awkward.hrsmc.k = 0.0;
-    awkward.hrsmc.eta = 1.7976931348623157e308;
-    awkward.hrsmc.dbar = {0.0, 4.9406564584124654e-324, 0};
-    awkward.hrfsmc.fuzzy.peaks = {-1e300, -0.5, -1e-17, 0.0, 1e-17, 0.5, 1e300};
-    awkward.hrfsmc.fuzzy.centres = {-1e-300, 9007199254740993.0, 1e22, 123456789012345678.0, -2.5, 0.1, 1e-310};
-    awkward.hrfsmc.sScale = 0.001;
-    awkward.hrfsmc.mismatch = MismatchTerm::Sat;
-    awkward.hrfsmc.singularThreshold = 1e-9;
+    awkward.lanes[0].params.c = {std::sqrt(2.0), std::numbers::pi, 0};
+    awkward.lanes[0].params.lambda = {-1e-300, 0};
+    awkward.lanes[0].params.k = 0.0;
+    awkward.lanes[0].params.eta = 1.7976931348623157e308;
+    awkward.lanes[0].params.dbar = {0.0, 4.9406564584124654e-324, 0};
+    awkward.lanes[1].params.fuzzy.peaks = {-1e300, -0.5, -1e-17, 0.0, 1e-17, 0.5, 1e300};
+    awkward.lanes[1].params.fuzzy.centres = {-1e-300, 9007199254740993.0, 1e22, 123456789012345678.0, -2.5, 0.1,
+                                             1e-310};
+    awkward.lanes[1].params.sScale = 0.001;
+    awkward.lanes[1].params.mismatch = MismatchTerm::Sat;
+    awkward.lanes[1].params.singularThreshold = 1e-9;
     awkward.sim.ts = 1.0 / 3000.0;
     awkward.sim.absTol = 1.0000000000000002e-15;  // the smallest tolerance accepted, plus one ulp
     awkward.sim.relTol = 1e-14;
@@ -265,8 +266,8 @@ void TestPreset::roundTripIsExact_data()
     Scenario tuned = Scenario::paper("cart-double-pendulum", 0.5);
     tuned.plantParams = {{"M", 2.5}, {"m2", 0.75}, {"l1", 0.12}, {"g", 9.80665}};
     tuned.x0 = {0.05, -0.01, 0.2, 0.0, -0.3, 0.125};
-    tuned.hrsmc.mismatch = MismatchTerm::None;
-    tuned.hrfsmc.mismatch = MismatchTerm::Sat;
+    tuned.lanes[0].params.mismatch = MismatchTerm::None;
+    tuned.lanes[1].params.mismatch = MismatchTerm::Sat;
     tuned.sim.integrator = core::Integrator::Controlled;
     tuned.sim.absTol = 1e-8;
     tuned.sim.relTol = 1e-6;
@@ -566,7 +567,7 @@ void TestPreset::failedSaveLeavesOldFile()
     } else {
         untouched = dir.filePath("preset.json");
         target = untouched;
-        s.hrsmc.c[0] = -1.0;
+        s.lanes[0].params.c[0] = -1.0;
     }
     QVERIFY(writeAll(untouched, old));
     if (kind == "read-only") {

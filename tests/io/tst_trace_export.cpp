@@ -30,7 +30,7 @@ using hsmc::test::writeAll;
 // A real side-by-side run of s for `steps` samples.
 std::pair<std::vector<Sample>, std::vector<Sample>> run(const Scenario& s, int steps)
 {
-    auto sim = core::makeSideBySide(s);
+    auto sim = core::makeSimulator(s);
     std::vector<Sample> a, b;
     std::vector<Sample> row(2);
     for (int k = 0; k < steps && sim.step(row); ++k) {

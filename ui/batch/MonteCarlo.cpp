@@ -11,7 +11,7 @@ MonteCarloRun runOne(const core::Scenario& s, std::uint64_t seed)
 {
     core::Scenario mine = s;
     mine.sim.seed = seed;
-    core::Simulator sim = core::makeSideBySide(mine);
+    core::Simulator sim = core::makeSimulator(mine);
     const int states = sim.plant().states();
     core::MetricsAccumulator a(states, mine.sim.ts), b(states, mine.sim.ts);
     sim.run(mine.duration, [&](std::uint64_t, std::span<const core::Sample> rows) {

@@ -1,7 +1,7 @@
 #include "SimulationBridge.h"
 
 #include "RealtimePacer.h"
-#include "io/Text.h"
+#include "model/Format.h"
 
 #include <QMetaType>
 #include <QTimer>
@@ -223,7 +223,7 @@ struct SimulationBridge::Worker {
         pacer.resync();
         pacer.resetMeter();
         try {
-            sim.emplace(core::makeSideBySide(c.scenario));
+            sim.emplace(core::makeSimulator(c.scenario));
         } catch (const std::exception& e) {
             // The GUI validated the scenario, so this is a core inconsistency; say so, run nothing.
             sim.reset();
@@ -445,7 +445,7 @@ bool SimulationBridge::editLanes(Target target, QString* error, const std::strin
         if (error) *error = QStringLiteral("no scenario is loaded");
         return false;
     }
-    core::ControllerParams* lanes[2] = {&scenario_.hrsmc, &scenario_.hrfsmc};
+    core::ControllerParams* lanes[2] = {&scenario_.lanes[0].params, &scenario_.lanes[1].params};
     core::ControllerParams next[2] = {*lanes[0], *lanes[1]};
     const bool on[2] = {target != Target::Hrfsmc, target != Target::Hrsmc};
     // All or nothing: both lanes are checked before either is sent.

@@ -1,7 +1,7 @@
 #include "Preset.h"
 
 #include "JsonWriter.h"
-#include "io/Text.h"
+#include "model/Format.h"
 
 #include <QDir>
 #include <QFile>
@@ -362,8 +362,8 @@ core::Scenario readScenario(const QJsonObject& root)
                                  QStringLiteral("the %1 needs %2").arg(who, values(plant->states())), "a number", kAny);
     for (int j = 0; j < plant->states(); ++j) s.x0[j] = x0[j];
     s.duration = numberField(root, {}, QStringLiteral("duration"), "a number > 0 (seconds)", kPositive);
-    s.hrsmc = readController(root, QStringLiteral("hrsmc"), *plant);
-    s.hrfsmc = readController(root, QStringLiteral("hrfsmc"), *plant);
+    s.lanes[0].params = readController(root, QStringLiteral("hrsmc"), *plant);
+    s.lanes[1].params = readController(root, QStringLiteral("hrfsmc"), *plant);
     s.sim = readSimulation(root);
     if (auto why = core::validate(s)) refuse(qs(*why));
     return s;
@@ -481,8 +481,8 @@ QByteArray presetToJson(const core::Scenario& s, const PresetInfo& info)
 
     w.field("x0", std::span<const double>(s.x0.data(), static_cast<std::size_t>(states)));
     w.field("duration", s.duration);
-    writeController(w, "hrsmc", s.hrsmc);
-    writeController(w, "hrfsmc", s.hrfsmc);
+    writeController(w, "hrsmc", s.lanes[0].params);
+    writeController(w, "hrfsmc", s.lanes[1].params);
 
     w.beginObject("simulation");
     w.field("ts", s.sim.ts);

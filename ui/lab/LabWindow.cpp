@@ -459,7 +459,7 @@ bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
     plots_->setPlant(plant_, sc.sim.ts);
     params_->setScenario(sc, plant_);
     params_->showError({});
-    fuzzy_->setParams(sc.hrfsmc.fuzzy, sc.hrfsmc.sScale);
+    fuzzy_->setParams(sc.lanes[1].params.fuzzy, sc.lanes[1].params.sScale);
     metrics_->setPlant(plant_, sc.sim.ts);
     for (PlantView* v : views_) {
         v->setPlant(plant_);
@@ -560,7 +560,7 @@ void LabWindow::onParameterEdited(Target target, const QString& name, double val
     }
     accepted();
     if (name == QStringLiteral("k1") || name == QStringLiteral("s_scale"))
-        fuzzy_->setParams(bridge_->scenario().hrfsmc.fuzzy, bridge_->scenario().hrfsmc.sScale);
+        fuzzy_->setParams(bridge_->scenario().lanes[1].params.fuzzy, bridge_->scenario().lanes[1].params.sScale);
 }
 
 void LabWindow::onSimulationEdited(const core::SimulationConfig& config)
@@ -581,7 +581,7 @@ void LabWindow::onFuzzyEdited(const core::FuzzyParams& fuzzy)
     QString error;
     if (!bridge_->setFuzzy(Target::Hrfsmc, fuzzy, &error)) {
         refuse(error);
-        fuzzy_->setParams(bridge_->scenario().hrfsmc.fuzzy, bridge_->scenario().hrfsmc.sScale);
+        fuzzy_->setParams(bridge_->scenario().lanes[1].params.fuzzy, bridge_->scenario().lanes[1].params.sScale);
         return;
     }
     accepted();

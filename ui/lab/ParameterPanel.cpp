@@ -1,4 +1,5 @@
 #include "ParameterPanel.h"
+#include "sim/PaperCases.h"
 
 #include "ParameterSlider.h"
 
@@ -105,7 +106,7 @@ Target ParameterPanel::target() const
 
 const core::ControllerParams& ParameterPanel::shown() const
 {
-    return target() == Target::Hrfsmc ? scenario_.hrfsmc : scenario_.hrsmc;
+    return target() == Target::Hrfsmc ? scenario_.lanes[1].params : scenario_.lanes[0].params;
 }
 
 ParameterSlider* ParameterPanel::addSlider(QWidget* box, const QString& name, const QString& label, const QString& unit,
@@ -158,14 +159,15 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
     v->setSpacing(4);
     layout_->insertWidget(3, body_);  // below the target selector, the error and the notice lines
 
-    const int n = s.hrsmc.n;
+    const int n = s.lanes[0].params.n;
     const core::SubVec bounds = plant_ ? plant_->slopeBounds() : core::SubVec{};
-    const core::PaperCase paper = plant_ ? plant_->paperCase() : core::PaperCase{};
+    const core::PaperCase* paperRow = plant_ ? &core::paperCase(plant_->id()) : nullptr;
+    const core::SubVec paperC = paperRow ? paperRow->c : core::SubVec{};
 
     auto* surfaces = group(tr("Sliding surfaces"), body_);
     for (int i = 0; i < n; ++i) {
         const QString key = QStringLiteral("c%1").arg(i + 1);
-        const double hi = std::max({1.5 * bounds[i], 3.0 * paper.c[i], 10.0});
+        const double hi = std::max({1.5 * bounds[i], 3.0 * paperC[i], 10.0});
         auto* c = addSlider(surfaces, key, QStringLiteral("c") + sub(i + 1), tr("1/s"), 0.1, hi, 3, true,
                             tr("Slope of the subsystem surface s%1 = c%1·x%2 + x%3. On the surface x%2 decays "
                                "like exp(−c%1·t): a larger c%1 is faster but asks for more control. The stability "
@@ -300,7 +302,7 @@ void ParameterPanel::showScenario(const core::Scenario& s)
         else {
             // Both: HRFSMC's own gains come from HRFSMC, the rest from HRSMC.
             const bool fuzzyKey = key == QStringLiteral("k1") || key == QStringLiteral("s_scale");
-            const core::ControllerParams& from = (fuzzyKey && target() == Target::Both) ? s.hrfsmc : p;
+            const core::ControllerParams& from = (fuzzyKey && target() == Target::Both) ? s.lanes[1].params : p;
             if (auto v = core::getParameter(from, key.toStdString())) it.value()->setValue(*v);
         }
     }

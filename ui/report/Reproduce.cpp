@@ -61,7 +61,7 @@ struct Run {
 void simulate(Run& r)
 {
     try {
-        core::Simulator sim = core::makeSideBySide(r.scenario);
+        core::Simulator sim = core::makeSimulator(r.scenario);
         const auto& plant = sim.plant();
         core::MetricsAccumulator a(plant.states(), r.scenario.sim.ts), b(plant.states(), r.scenario.sim.ts);
         const auto rows = static_cast<std::size_t>(std::llround(r.scenario.duration / r.scenario.sim.ts)) + 1;
@@ -449,8 +449,8 @@ ReproduceResult reproduce(const ReproduceOptions& options, const ProgressCallbac
         for (int pi = 0; pi < 2; ++pi)
             for (int ki = 0; ki < 2; ++ki) names << "`" + presetName(kSettings[si], kPlants[pi], kK1[ki]) + ".json`";
         md += QString("| %1 | %2 | %3 | %4 |\n")
-                  .arg(kSettings[si].id, QString::fromUtf8(core::toString(sc.hrfsmc.mismatch).data()))
-                  .arg(sc.hrfsmc.sScale, 0, 'g', 6)
+                  .arg(kSettings[si].id, QString::fromUtf8(core::toString(sc.lanes[1].params.mismatch).data()))
+                  .arg(sc.lanes[1].params.sScale, 0, 'g', 6)
                   .arg(names.join(", "));
     }
     if (options.durationScale != 1.0)

@@ -103,7 +103,7 @@ void TestBridgeStress::editsStormAFastRun()
     int sent = 0, refused = 0, switches = 0;
     for (int i = 0; i < kEdits; ++i) {
         const Scenario& sc = b.scenario();
-        const ControllerParams& base = sc.hrsmc;
+        const ControllerParams& base = sc.lanes[0].params;
         const int n = base.n;
         // Values near the paper's, always valid: the edits are accepted, the run mostly keeps going.
         const Scenario paper = Scenario::paper(sc.plant);
@@ -113,17 +113,17 @@ void TestBridgeStress::editsStormAFastRun()
             case 0: {
                 const int j = pick(n);
                 name = "c" + std::to_string(j + 1);
-                value = paper.hrsmc.c[j] * uniform(0.7, 1.3);
+                value = paper.lanes[0].params.c[j] * uniform(0.7, 1.3);
                 break;
             }
             case 1: {
                 const int j = pick(n - 1);
                 name = "lambda" + std::to_string(j + 1);
-                value = paper.hrsmc.lambda[j] * uniform(0.8, 1.02);
+                value = paper.lanes[0].params.lambda[j] * uniform(0.8, 1.02);
                 break;
             }
             case 2:
-                name = "k", value = paper.hrsmc.k * uniform(0.5, 2.0);
+                name = "k", value = paper.lanes[0].params.k * uniform(0.5, 2.0);
                 break;
             case 3:
                 name = "eta", value = uniform(0.0, 3.0);
@@ -155,7 +155,7 @@ void TestBridgeStress::editsStormAFastRun()
         if (i % 211 == 5) b.stepOnce();
         if (i % 503 == 101) b.reset();
         if (i % 389 == 17) {
-            hsmc::core::FuzzyParams f = b.scenario().hrfsmc.fuzzy;
+            hsmc::core::FuzzyParams f = b.scenario().lanes[1].params.fuzzy;
             f.k1 = uniform(0.001, 0.1);
             QVERIFY(b.setFuzzy(Target::Hrfsmc, f));
         }
@@ -187,7 +187,7 @@ void TestBridgeStress::editsStormAFastRun()
     b.pause();
     QVERIFY(b.setParameter(Target::Hrsmc, "k", 2.5));
     QVERIFY(b.setParameter(Target::Hrfsmc, "k", 3.25));
-    const ControllerParams expected[2] = {b.scenario().hrsmc, b.scenario().hrfsmc};
+    const ControllerParams expected[2] = {b.scenario().lanes[0].params, b.scenario().lanes[1].params};
     b.reset();  // a fresh run, so the next step is not refused by an earlier stop
     const std::size_t before = delivered;
     QSignalSpy applied(&b, &SimulationBridge::paramsApplied);

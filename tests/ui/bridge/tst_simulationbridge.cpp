@@ -58,7 +58,7 @@ private slots:
     {
         SimulationBridge b;
         Scenario s = Scenario::paper("pendubot");
-        s.hrsmc.k = -1.0;
+        s.lanes[0].params.k = -1.0;
         QString error;
         QVERIFY(!b.load(s, &error));
         QVERIFY(!error.isEmpty());
@@ -89,7 +89,7 @@ private slots:
             QVERIFY(lane.x == s.x0);
         }
         QTRY_VERIFY_WITH_TIMEOUT(applied.count() >= 2, kLongWaitMs);  // load reports both lanes
-        QCOMPARE(b.appliedParams(0).n, s.hrsmc.n);
+        QCOMPARE(b.appliedParams(0).n, s.lanes[0].params.n);
         QTRY_VERIFY_WITH_TIMEOUT(b.status().produced == 1, kLongWaitMs);
         QVERIFY(!b.status().running);
         // Exactly one: a second step gives the next row, nothing came in between.
@@ -138,7 +138,7 @@ private slots:
         QVERIFY(!b.setParameter(Target::Both, "no_such_parameter", 1.0, &error));
         const double k = 7.25;
         QVERIFY(b.setParameter(Target::Both, "k", k, &error));
-        QCOMPARE(b.scenario().hrsmc.k, k);
+        QCOMPARE(b.scenario().lanes[0].params.k, k);
         QTRY_VERIFY_WITH_TIMEOUT(b.appliedParams(0).k == k && b.appliedParams(1).k == k, kLongWaitMs);
         QVERIFY(applied.count() >= 2);
         QTRY_VERIFY_WITH_TIMEOUT(edits.count() >= 1, kLongWaitMs);
@@ -224,7 +224,7 @@ private slots:
         // law report itself singular on the first sample.
         SimulationBridge b;
         Scenario s = Scenario::paper("pendubot");
-        s.hrfsmc.singularThreshold = 1e6;
+        s.lanes[1].params.singularThreshold = 1e6;
         QVERIFY(b.load(s));
         QSignalSpy stopped(&b, &SimulationBridge::stopped);
         b.setRate(0.0);
@@ -342,7 +342,7 @@ private slots:
         const double duration = 0.3;
 
         std::vector<SamplePair> direct;
-        auto sim = hsmc::core::makeSideBySide(s);
+        auto sim = hsmc::core::makeSimulator(s);
         sim.run(duration, [&](std::uint64_t, std::span<const Sample> rows) {
             direct.push_back(SamplePair{{rows[0], rows[1]}});
         });

@@ -131,7 +131,7 @@ private slots:
         QVERIFY(w);
         QVERIFY(!w->isWindowModified());
         editC1(*w, QStringLiteral("4.5"));
-        QCOMPARE(w->bridge()->scenario().hrsmc.c[0], 4.5);
+        QCOMPARE(w->bridge()->scenario().lanes[0].params.c[0], 4.5);
         QVERIFY(w->isWindowModified());
         QVERIFY(w->windowTitle().contains(QStringLiteral("[*]")));
 
@@ -154,7 +154,7 @@ private slots:
         nextFile_.clear();
         w2->action(QStringLiteral("actionSave"))->trigger();
         QVERIFY(!w2->isWindowModified());
-        QCOMPARE(io::loadPreset(dir_.filePath(QStringLiteral("mine.json"))).scenario->hrsmc.c[0], 3.25);
+        QCOMPARE(io::loadPreset(dir_.filePath(QStringLiteral("mine.json"))).scenario->lanes[0].params.c[0], 3.25);
     }
 
     void builtInPresetsAreInTheMenu()
@@ -169,7 +169,7 @@ private slots:
                  io::presetInfoFromFile(QStringLiteral(":/presets/cart-double-pendulum-paper-k1-5.json")).name);
         cart->trigger();
         QCOMPARE(w->bridge()->scenario().plant, std::string("cart-double-pendulum"));
-        QCOMPARE(w->bridge()->scenario().hrfsmc.fuzzy.k1, 5.0);
+        QCOMPARE(w->bridge()->scenario().lanes[1].params.fuzzy.k1, 5.0);
         QVERIFY(w->windowTitle().startsWith(cart->text()));
         QVERIFY(!w->isWindowModified());
     }
@@ -445,7 +445,7 @@ private slots:
         QVERIFY(max < 999.0);
         typeInto(c1->spinBox(), QStringLiteral("999"));
         QCOMPARE(c1->value(), max);
-        QCOMPARE(w->bridge()->scenario().hrsmc.c[0], max);
+        QCOMPARE(w->bridge()->scenario().lanes[0].params.c[0], max);
         QVERIFY2(w->parameters()->notice().contains(QStringLiteral("clamped")), qPrintable(w->parameters()->notice()));
         QVERIFY(w->parameters()->notice().contains(QStringLiteral("999")));
         // Below the minimum too.

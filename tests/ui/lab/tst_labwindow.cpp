@@ -153,7 +153,8 @@ private slots:
         emit w.parameters()->parameterEdited(ui::Target::Both, QStringLiteral("lambda1"), 0.0);
         QVERIFY(error->isVisible());
         QVERIFY(error->text().contains(QStringLiteral("lambda1")));
-        QCOMPARE(w.bridge()->scenario().hrsmc.lambda[0], core::Scenario::paper("pendubot").hrsmc.lambda[0]);
+        QCOMPARE(w.bridge()->scenario().lanes[0].params.lambda[0],
+                 core::Scenario::paper("pendubot").lanes[0].params.lambda[0]);
     }
 
     void fuzzyEditReachesHrfsmc()

@@ -1,0 +1,45 @@
+#include "sim/PaperCases.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace hsmc::core {
+
+namespace {
+// Pendubot: x0 = [q1 − π/2, q1', q2, q2'] from the paper's X0 = [π/2 + 0.1, 0.1, −0.1, −0.2].
+// Cart double pendulum: x0 in the controller's coordinates (x1 = θ2 − θ1, x3 = θ1, x5 = x).
+constexpr std::array<PaperCase, 2> kCases{{
+    {"pendubot",
+     {5.807, 7.346, 0.0},
+     {1.826, 0.0},
+     3.687,
+     1.427,
+     {0.2, 0.2, 0.0},
+     {0.1, 0.1, -0.1, -0.2, 0.0, 0.0},
+     5.0,
+     "Vu, Huang & Tran (2019), section 5.1"},
+    {"cart-double-pendulum",
+     {7.317, 3.876, 1.956},
+     {0.819, 0.317},
+     3.502,
+     8.691,
+     {0.2, 0.2, 0.2},
+     {-0.1, 0.0, 0.1, 0.0, 0.1, 0.0},
+     6.0,
+     "Vu, Huang & Tran (2019), section 5.2"},
+}};
+}  // namespace
+
+std::span<const PaperCase> paperCases()
+{
+    return kCases;
+}
+
+const PaperCase& paperCase(std::string_view plantId)
+{
+    for (const PaperCase& c : kCases)
+        if (c.plant == plantId) return c;
+    throw std::invalid_argument("no paper case for plant '" + std::string(plantId) + "'");
+}
+
+}  // namespace hsmc::core
