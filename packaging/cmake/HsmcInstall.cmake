@@ -30,7 +30,9 @@ endif()
 install(DIRECTORY "${_src}/resources/presets/" DESTINATION ${CMAKE_INSTALL_DATADIR}/hsmc-lab/presets
         FILES_MATCHING PATTERN "*.json" PATTERN "*.md")
 if(EXISTS "${_src}/resources/help")
-  install(DIRECTORY "${_src}/resources/help/" DESTINATION ${CMAKE_INSTALL_DATADIR}/hsmc-lab/help)
+  # The pages and their typeset equations; the LaTeX sources and the script stay in the repository.
+  install(DIRECTORY "${_src}/resources/help/" DESTINATION ${CMAKE_INSTALL_DATADIR}/hsmc-lab/help
+          FILES_MATCHING PATTERN "*.md" PATTERN "*.svg")
 endif()
 install(FILES "${_src}/packaging/man/hsmc-cli.1" "${_src}/packaging/man/hsmc-lab.1"
         DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

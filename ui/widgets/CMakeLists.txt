@@ -15,11 +15,16 @@ hsmc_warnings(hsmc_widgets)
 # Resources are attached to the target: Qt 6 turns them into object files that travel with the
 # static library to whatever links it, so no Q_INIT_RESOURCE is needed in the executables.
 set(_res "${PROJECT_SOURCE_DIR}/resources")
-set(HSMC_HELP_PAGES index method parameters plants class-demo figures)
+set(HSMC_HELP_PAGES index method conventions plants parameters class-demo figures design)
 set(_help_files "")
 foreach(page IN LISTS HSMC_HELP_PAGES)
   list(APPEND _help_files "${_res}/help/${page}.md")
 endforeach()
+# The pages' equations: SVGs typeset once by resources/help/make-equations.sh and committed (the
+# build needs no TeX). Drawn at run time by Qt's SVG image plugin (libqt6svg6, which the lab
+# already links through Qt6::Svg).
+file(GLOB _help_equations CONFIGURE_DEPENDS "${_res}/help/equations/*.svg")
+list(APPEND _help_files ${_help_equations})
 qt_add_resources(hsmc_widgets "help" PREFIX "/help" BASE "${_res}/help" FILES ${_help_files})
 qt_add_resources(hsmc_widgets "icons" PREFIX "/icons" BASE "${_res}/icons" FILES
   "${_res}/icons/hsmc-lab.svg"
