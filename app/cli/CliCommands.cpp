@@ -44,7 +44,8 @@ const char* kOverview =
     "HRFSMC exactly as the lab does, writes the trace as CSV and prints the metrics.\n\n"
     "Commands:\n"
     "  run      simulate one controller on one plant (defaults: the paper's case)\n"
-    "  bounds   print each slope bound c_i0 (SPEC §4) and whether the gains respect it\n"
+    "  bounds   print each slope bound c_i0 (the lab's Help ▸ Method, slope bounds) and whether the\n"
+    "           gains respect it\n"
     "  presets  list the built-in presets (use them with --preset :/presets/NAME.json)\n"
     "  reproduce  run the paper's cases; write its figures (PNG, SVG), the traces and a report\n"
     "           judging each claim of the paper (--out DIR [--short | --duration-scale X])\n\n"
@@ -139,8 +140,8 @@ int cmdRun(const QStringList& args)
     QCommandLineParser p;
     p.setApplicationDescription(
         "Simulate one controller on one plant and write its trace as CSV.\n"
-        "Defaults are the paper's case for the plant (SPEC §5): its gains, x0, duration, Ts = 1 ms,\n"
-        "4 RK4 substeps, disturbance 0.1·(2r − 1) with seed 1.\n"
+        "Defaults are the paper's case for the plant (see the lab's help, page Conventions): its gains,\n"
+        "x0, duration, Ts = 1 ms, 4 RK4 substeps, disturbance 0.1·(2r − 1) with seed 1.\n"
         "CSV columns: t,x1..x2n,u,s1..sn,Sn,S1..S(n-1),eta,u_eq,u_reach,u_switch,u_mismatch,d1..dn.");
     p.addHelpOption();
     ScenarioOptions so;
@@ -302,7 +303,8 @@ int cmdBounds(const QStringList& args)
 {
     QCommandLineParser p;
     p.setApplicationDescription(
-        "Print each slope bound c_i0 of SPEC §4 (eq. 4: 0 < c_i < c_i0) and whether the gains respect it.");
+        "Print each slope bound c_i0 (eq. 4: 0 < c_i < c_i0; the lab's Help ▸ Method, slope bounds) and\n"
+        "whether the gains respect it.");
     p.addHelpOption();
     ScenarioOptions so;
     p.addOptions({so.preset, so.plant, so.gains});
@@ -320,7 +322,7 @@ int cmdBounds(const QStringList& args)
     const auto plant = core::makePlant(s->plant, s->plantParams);
     const auto bounds = plant->slopeBounds();
     QTextStream out(stdout);
-    out << plant->displayName().data() << ": slope bounds c_i0 (SPEC §4)\n";
+    out << plant->displayName().data() << ": slope bounds c_i0 (eq. 4: 0 < c_i < c_i0)\n";
     bool allInside = true;
     for (int i = 0; i < plant->subsystems(); ++i) {
         const double c = s->lanes[0].params.c[i];

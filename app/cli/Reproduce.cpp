@@ -26,7 +26,7 @@ int cmdReproduce(const QStringList& args)
         "Reproduce the paper: run its cases (the eight built-in presets: Pendubot and cart double pendulum,\n"
         "k1 = 0.01 and k1 = 5, default settings and paper-like settings), and write into DIR the figures\n"
         "equivalent to the paper's Figures 7–13 and 15–23 (PNG and SVG), the CSV trace of every run and\n"
-        "report.md / report.html: metrics per case and, for every claim of SPEC §7, whether this run\n"
+        "report.md / report.html: metrics per case and, for every claim of the paper, whether this run\n"
         "reproduces it by a stated numeric criterion.");
     p.addHelpOption();
     QCommandLineOption outOpt{"out", "Output directory (required; created if missing).", "DIR"};
