@@ -171,7 +171,7 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
         auto* c = addSlider(surfaces, key, QStringLiteral("c") + sub(i + 1), tr("1/s"), 0.1, hi, 3, true,
                             tr("Slope of the subsystem surface s%1 = c%1·x%2 + x%3. On the surface x%2 decays "
                                "like exp(−c%1·t): a larger c%1 is faster but asks for more control. The stability "
-                               "condition of SPEC §4 needs 0 < c%1 < c%10 = %4.")
+                               "condition (Help ▸ Method, slope bounds) needs 0 < c%1 < c%10 = %4.")
                                 .arg(i + 1)
                                 .arg(2 * i + 1)
                                 .arg(2 * i + 2)
@@ -219,8 +219,8 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
         mismatchBox_->addItem(tr("sat (smoothed)"));
         mismatchBox_->addItem(tr("none (paper's figures)"));
         const QString tip =
-            tr("How the lumped bound D enters the law (SPEC §3). With sgn both controllers keep a "
-               "residual square wave in u of about D/|Σαᵢbᵢ|; sat or none remove it, which is what "
+            tr("How the lumped bound D enters the law (Help ▸ Method, the mismatch term). With sgn both "
+               "controllers keep a residual square wave in u of about D/|Σαᵢbᵢ|; sat or none remove it, which is what "
                "the paper's HRFSMC figures show.\n"
                "sgn: −D·sgn(Sₙ), Lyapunov-consistent (default). sat: −D·sat(Sₙ/S_scale). "
                "none: dropped, as in the paper's figures.");
@@ -333,7 +333,7 @@ void ParameterPanel::updateBadges()
         const bool ok = p.c[i] > 0.0 && p.c[i] < bounds[i];
         QLabel* b = it.value();
         b->setText(ok ? QStringLiteral("< c%10 ✓").arg(i + 1) : QStringLiteral("≥ c%10 ✗").arg(i + 1));
-        b->setToolTip(tr("c%1 = %2, bound c%10 = %3 (SPEC §4, eq. 4): %4")
+        b->setToolTip(tr("c%1 = %2, bound c%10 = %3 (eq. 4; Help ▸ Method, slope bounds): %4")
                           .arg(i + 1)
                           .arg(p.c[i], 0, 'g', 4)
                           .arg(bounds[i], 0, 'f', 2)

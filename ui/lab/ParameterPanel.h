@@ -1,6 +1,7 @@
 #pragma once
-// ParameterPanel: every tunable of HRSMC/HRFSMC and the run (SPEC §2–3, §6) as labelled slider +
-// spin box pairs with units and tooltips, a badge per c_i telling whether c_i < c_i0 (SPEC §4),
+// ParameterPanel: every tunable of HRSMC/HRFSMC and the run (help: method.md, conventions.md) as
+// labelled slider + spin box pairs with units and tooltips, a badge per c_i telling whether
+// c_i < c_i0 (help: method.md, section 8),
 // and a selector for which controller an edit applies to (Both by default).
 //
 // GUI thread only. The panel does not talk to the simulation: it emits what the user edited and

@@ -1,6 +1,6 @@
 # hsmc_report: `hsmc-cli reproduce` and the lab's "Reproduce the paper" — runs the paper's cases,
 # renders the figures (offscreen QwtPlot → PNG and SVG), writes the traces and a report that
-# judges each claim of SPEC §7 by stated numeric criteria.
+# judges each claim of the paper (help: figures.md) by stated numeric criteria.
 add_library(hsmc_report STATIC
   Claims.h Claims.cpp
   FigureRenderer.h FigureRenderer.cpp

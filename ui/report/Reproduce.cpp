@@ -464,8 +464,9 @@ ReproduceResult reproduce(const ReproduceOptions& options, const ProgressCallbac
 
     md +=
         "\n## Verdicts\n\n"
-        "What a faithful simulation of SPEC §2–6 is expected to show (SPEC §7): convergence and the ordering "
-        "of speeds are reproduced; chattering is reduced, not removed, unless the mismatch term is `none` or "
+        "What a faithful simulation of the method is expected to show (HSMC Lab's help: Reproducing the paper's "
+        "figures): convergence and the ordering of speeds are reproduced; chattering is reduced, not removed, unless "
+        "the mismatch term is `none` or "
         "`sat`; \"k1 = 5 chatters more\" only when the fuzzy input saturates early (S_scale ≈ 0.001).\n\n"
         "Settling time = the last time |x_j| is outside 2 % of its peak |x_j| (core Metrics); whole-plant "
         "settling = the largest over the position states.\n\n";

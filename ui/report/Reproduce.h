@@ -1,8 +1,8 @@
 #pragma once
-// "Reproduce the paper": runs the paper's cases (SPEC §5) under the default settings (mismatch
+// "Reproduce the paper": runs the paper's cases (help: conventions.md) under the default settings (mismatch
 // sgn, S_scale 1) and the paper-like ones (mismatch none, S_scale 0.001) — the eight built-in
 // presets — and writes into one directory
-//   report.md, report.html                      metrics per case, a verdict per claim of SPEC §7
+//   report.md, report.html                      metrics per case, a verdict per claim (help: figures.md)
 //   <setting>/<preset>.csv                      every run's trace (ui/io TraceExport format)
 //   <setting>/figNN_<plant>_<quantity>_<k1>.png/.svg   the paper's Figures 7–13 and 15–23
 // with <setting> = "default" or "paper-like". Every file goes through QSaveFile.

@@ -296,7 +296,7 @@ void FuzzyEditor::refreshMemberships()
     const int last = core::kFuzzySets - 1;
     memberPlot_->setAxisScale(QwtPlot::xBottom, zMin(), zMax());
     for (int j = 0; j <= last; ++j) {
-        // Triangles reach their neighbours' peaks; A and G are shoulders (SPEC §3).
+        // Triangles reach their neighbours' peaks; A and G are shoulders (help: method.md, section 6).
         QPolygonF pts;
         pts << QPointF(j == 0 ? zMin() : p[j - 1], j == 0 ? 1.0 : 0.0) << QPointF(p[j], 1.0)
             << QPointF(j == last ? zMax() : p[j + 1], j == last ? 1.0 : 0.0);

@@ -1,5 +1,5 @@
 #pragma once
-// FuzzyEditor: HRFSMC's fuzzy block (SPEC §3) as something a student can grab.
+// FuzzyEditor: HRFSMC's fuzzy block (help: method.md, section 6) as something a student can grab.
 //  - Left, top: the seven input memberships A..G over z = S_n / S_scale. Each peak has a
 //    diamond handle; drag it sideways. A peak stops just short of its neighbours (its handle
 //    turns red and the hint says why) — the order of the sets is never changed behind the
