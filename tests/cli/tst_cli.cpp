@@ -53,6 +53,8 @@ private slots:
     void boundsReportsSpecValues();
     void presetStartsTheRun();
     void badPresetWritesNothing();
+    void userTextCitesOnlyTheLab_data();
+    void userTextCitesOnlyTheLab();
 };
 
 void TestCli::runWritesPaperCase_data()
@@ -226,6 +228,29 @@ void TestCli::badPresetWritesNothing()
                 "--csv", csv});
     QCOMPARE(r.exitCode, 2);
     QVERIFY(!QFile::exists(csv));
+}
+
+void TestCli::userTextCitesOnlyTheLab_data()
+{
+    QTest::addColumn<QStringList>("args");
+    QTest::newRow("overview") << QStringList{"--help"};
+    QTest::newRow("run --help") << QStringList{"run", "--help"};
+    QTest::newRow("bounds --help") << QStringList{"bounds", "--help"};
+    QTest::newRow("bounds") << QStringList{"bounds", "--plant", "cart-double-pendulum"};
+    QTest::newRow("presets") << QStringList{"presets"};
+}
+
+void TestCli::userTextCitesOnlyTheLab()
+{
+    // A user has the lab and its help pages, not the developers' files: nothing the CLI prints
+    // points at a specification or a path outside the product.
+    QFETCH(QStringList, args);
+    const Result r = runCli(args);
+    QCOMPARE(r.exitCode, 0);
+    const QByteArray text = r.out + r.err;
+    QVERIFY(text.size() > 40);
+    for (const char* outside : {"SPEC", "../shared", "seed-paper"})
+        QVERIFY2(!text.contains(outside), qPrintable(QString("'%1' in: %2").arg(outside, QString::fromUtf8(text))));
 }
 
 QTEST_GUILESS_MAIN(TestCli)

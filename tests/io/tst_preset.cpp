@@ -211,6 +211,8 @@ void TestPreset::builtInPresetsMatchSpec()
 
     QVERIFY(!presetInfoFromFile(path).name.isEmpty());
     QVERIFY(!presetInfoFromFile(path).description.isEmpty());
+    // Words for people cite the lab's help pages, never a file a user does not have.
+    QVERIFY2(!presetInfoFromFile(path).description.contains(QLatin1String("SPEC")), qPrintable(path));
 }
 
 void TestPreset::builtInListIsCompleteAndDefaultFirst()
