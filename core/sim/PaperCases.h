@@ -1,5 +1,5 @@
 #pragma once
-// The paper's cases in one table (Help ▸ Method, "The plants"): for each plant the paper treats,
+// The paper's cases in one table (help: conventions.md, "The paper's cases"): for each plant the paper treats,
 // its gains, initial state and duration. Scenario::paper builds a run from a row. A plant the
 // paper does not treat has no row here until the lab states its own default case.
 #include "model/Types.h"

@@ -37,7 +37,7 @@ struct Scenario {
     std::vector<Lane> lanes{Lane{"hrsmc", {}}, Lane{"hrfsmc", {}}};
     SimulationConfig sim;
 
-    /// The paper's case for a plant (Help ▸ Method, "The plants"); every lane gets the paper's
+    /// The paper's case for a plant (help: conventions.md, "The paper's cases"); every lane gets the paper's
     /// gains, HRFSMC's post-processing gain is k1.
     /// Throws std::invalid_argument for an unknown plant.
     [[nodiscard]] static Scenario paper(std::string_view plantId, double k1 = 0.01);
