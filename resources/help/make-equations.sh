@@ -14,9 +14,10 @@
 # image plugin (libqt6svg6) draws them; the box is the ink's exact extent plus a 1.5 pt margin.
 # Units are TeX points at 12 pt type: the help browser scales each equation to its text size.
 #
-# Idempotent: the same sources give byte-identical SVGs (dvisvgm writes no date), and a file is
-# replaced only when its content changes, so a second run rewrites nothing. An SVG whose .tex is
-# gone is removed. Usage: resources/help/make-equations.sh [NAME ...]   (default: every equation)
+# Idempotent: the same sources give byte-identical SVGs — dvisvgm writes no date, and the glyph
+# definitions, which it emits in no fixed order, are sorted — and a file is replaced only when its
+# content changes, so a second run rewrites nothing. An SVG whose .tex is gone is removed.
+# Usage: resources/help/make-equations.sh [NAME ...]   (default: every equation)
 set -eu
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -34,7 +35,11 @@ trap 'rm -rf "$work"' EXIT INT TERM
 if [ $# -gt 0 ]; then
   names="$*"
 else
-  names=$(cd "$dir" && ls -- *.tex | sed -n 's/\.tex$//p' | grep -vx preamble)
+  names=""
+  for src in "$dir"/*.tex; do
+    base=$(basename "$src" .tex)
+    [ "$base" = preamble ] || names="$names $base"
+  done
   # Orphans: an SVG without its source.
   for svg in "$dir"/*.svg; do
     [ -e "$svg" ] || continue
@@ -42,6 +47,17 @@ else
     [ -e "$dir/$base.tex" ] || { rm -f -- "$svg"; echo "removed equations/$base.svg (no $base.tex)"; }
   done
 fi
+
+# dvisvgm writes one glyph definition per line between <defs> and </defs>, in an order that
+# changes from run to run; sorting them makes the file a function of its source alone.
+sort_defs() {
+  awk '
+    $0 == "<defs>"  { print; inside = 1; next }
+    $0 == "</defs>" { close(sorter); inside = 0; print; next }
+    inside          { sorter = "LC_ALL=C sort"; print | sorter; next }
+    { print }' "$1" >"$1.sorted"
+  mv "$1.sorted" "$1"
+}
 
 changed=0
 for name in $names; do
@@ -64,10 +80,11 @@ for name in $names; do
     cat "$work/$name.svg.log" >&2
     exit 1
   }
+  sort_defs "$work/$name.svg"
   if ! cmp -s "$work/$name.svg" "$dir/$name.svg"; then
     cp "$work/$name.svg" "$dir/$name.svg"
     echo "wrote equations/$name.svg"
     changed=$((changed + 1))
   fi
 done
-echo "make-equations.sh: $changed of $(echo $names | wc -w) equations changed"
+echo "make-equations.sh: $changed of $(echo "$names" | wc -w) equations changed"
