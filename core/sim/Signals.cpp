@@ -11,7 +11,7 @@ std::vector<SignalInfo> signalCatalog(const Plant& plant)
     std::vector<SignalInfo> c;
     c.reserve(static_cast<std::size_t>(4 * n + 8));
     for (int j = 0; j < 2 * n; ++j)
-        c.push_back({"x" + num(j + 1), plant.stateName(j), plant.stateUnit(j), "state", SignalKind::State, j});
+        c.push_back({"x" + num(j + 1), plant.stateName(j), plant.stateUnit(j), "state", SignalKind::StateEntry, j});
     c.push_back({"u", "u (control input)", uUnit, "input", SignalKind::Input, 0});
     // A surface s_i = c_i x_{2i−1} + x_{2i} has the unit of the rate x_{2i}.
     for (int i = 0; i < n; ++i)
@@ -44,7 +44,7 @@ double signalValue(const Sample& s, SignalKind kind, int index)
 {
     const ControlOutput& c = s.control;
     switch (kind) {
-        case SignalKind::State:
+        case SignalKind::StateEntry:
             return s.x[static_cast<std::size_t>(index)];
         case SignalKind::Input:
             return c.u;

@@ -12,7 +12,7 @@
 namespace hsmc::core {
 
 enum class SignalKind {
-    State,        ///< x_{index+1}
+    StateEntry,   ///< x_{index+1}
     Input,        ///< u
     Surface,      ///< s_{index+1}
     TopSurface,   ///< S_n
@@ -30,7 +30,7 @@ struct SignalInfo {
     std::string label;  ///< for people, e.g. "x1 = q1 − π/2 (link 1 from upright)"
     std::string unit;   ///< SI unit ("rad", "rad/s", "m", "N·m", "N", "rad/s²", …)
     std::string group;  ///< "state", "input", "surface", "gain", "disturbance"
-    SignalKind kind = SignalKind::State;
+    SignalKind kind = SignalKind::StateEntry;
     int index = 0;
 };
 
