@@ -10,9 +10,16 @@ endif()
 target_compile_definitions(hsmc-cli PRIVATE HSMC_VERSION="${PROJECT_VERSION}")
 hsmc_warnings(hsmc-cli)
 
+# hsmc-lab's command line, QtCore only: read before the GUI application exists, so --help and
+# --version need no display; a test (and a fuzz target) link it without the GUI.
+add_library(hsmc_labcommandline STATIC lab/LabCommandLine.h lab/LabCommandLine.cpp)
+target_include_directories(hsmc_labcommandline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lab)
+target_link_libraries(hsmc_labcommandline PUBLIC Qt6::Core PRIVATE hsmc_core)
+hsmc_warnings(hsmc_labcommandline)
+
 if(HSMC_BUILD_GUI)
   qt_add_executable(hsmc-lab lab/main.cpp)
-  target_link_libraries(hsmc-lab PRIVATE hsmc_ui)
+  target_link_libraries(hsmc-lab PRIVATE hsmc_ui hsmc_labcommandline)
   target_compile_definitions(hsmc-lab PRIVATE HSMC_LAB_VERSION="${PROJECT_VERSION}")
   set_target_properties(hsmc-lab PROPERTIES WIN32_EXECUTABLE ON MACOSX_BUNDLE ON)
   hsmc_warnings(hsmc-lab)
