@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(hsmc-lab VERSION 0.1.0
+project(hsmc-lab VERSION 0.2.0
         DESCRIPTION "HSMC Lab: hierarchical sliding mode control of under-actuated plants"
         LANGUAGES CXX)
 
@@ -22,6 +22,7 @@ option(HSMC_BUILD_FUZZ "Build libFuzzer targets too (needs clang)" OFF)
 set(HSMC_SANITIZE "" CACHE STRING "Sanitizer build: '', 'address' (ASan+UBSan) or 'thread' (TSan)")
 include(HsmcWarnings)
 include(HsmcSanitizers)
+include(HsmcRelease)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)

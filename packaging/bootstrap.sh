@@ -23,7 +23,10 @@ cache="${XDG_CACHE_HOME:-$HOME/.cache}/hsmc-lab"
 qwt_version=6.3.0
 qwt_tarball="qwt_${qwt_version}.orig.tar.bz2"
 qwt_sha256=dcb085896c28aaec5518cbc08c0ee2b4e60ada7ac929d82639f6189851a6129a
-qwt_prefix="$cache/qwt-${qwt_version}-qt6"
+# The recipe number names the prefix: a change to how Qwt is built (below) bumps it, so the new
+# build goes next to the old one and a build tree that links the old one keeps working.
+qwt_recipe=2
+qwt_prefix="$cache/qwt-${qwt_version}-qt6-r${qwt_recipe}"
 build_type=${HSMC_BUILD_TYPE:-Release}
 build_targets=()   # empty: everything
 
@@ -40,13 +43,19 @@ as_root() {
   else die "need root (or sudo) to run: $*"; fi
 }
 
-# Every tool this script, the build and the tests call.
+# Every tool this script, the build and the tests call, on a minimal Debian 12 (the verbs add
+# their own: test and package the checkers, fuzz clang).
 packages=(
-  build-essential cmake ninja-build pkg-config git ca-certificates bzip2 xz-utils file
+  build-essential cmake ninja-build pkg-config git ca-certificates bzip2 xz-utils file gzip
   qt6-base-dev qt6-base-dev-tools qmake6 qt6-svg-dev libqt6opengl6-dev libqt6svg6 qt6-qpa-plugins
   libgl-dev libeigen3-dev libboost-dev libbenchmark-dev
   xvfb xauth fonts-dejavu-core dpkg-dev desktop-file-utils appstream
 )
+# The package test (and the package verb) run lintian; the style tests run clang-format-14
+# (pinned: another version formats differently) on the files git tracks.
+checker_packages=(lintian clang-format-14)
+# Others install packages on the same machine: wait for dpkg's lock instead of failing.
+apt_opts=(-o DPkg::Lock::Timeout=900 -q)
 
 install_missing() {
   local missing=() p
@@ -56,8 +65,8 @@ install_missing() {
   [ ${#missing[@]} -eq 0 ] && return 0
   say "installing: ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
-  as_root apt-get update -q || die "apt-get update failed; install by hand: ${missing[*]}"
-  as_root apt-get install -y -q --no-install-recommends "${missing[@]}" ||
+  as_root apt-get "${apt_opts[@]}" update || die "apt-get update failed; install by hand: ${missing[*]}"
+  as_root apt-get "${apt_opts[@]}" install -y --no-install-recommends "${missing[@]}" ||
     die "apt-get install failed; install by hand: ${missing[*]}"
 }
 
@@ -94,7 +103,8 @@ fetch_qwt_tarball() {
   mkdir -p "$work/lists/partial" "$work/cache/archives/partial" "$work/dl"
   printf 'deb-src %s sid main\n' "$uri" > "$work/sources.list"
   local opts=(-o "Dir::Etc::SourceList=$work/sources.list" -o Dir::Etc::SourceParts=/dev/null
-              -o "Dir::State::Lists=$work/lists" -o "Dir::Cache=$work/cache" -o Acquire::Check-Valid-Until=false -q)
+              -o "Dir::State::Lists=$work/lists" -o "Dir::Cache=$work/cache" -o Acquire::Check-Valid-Until=false
+              "${apt_opts[@]}")
   say "fetching Debian's Qwt $qwt_version source package (sid)"
   apt-get "${opts[@]}" update >"$work/update.log" 2>&1 || true
   # apt may fail on the .dsc while the tarball arrives: judge by the tarball and its checksum.
@@ -112,8 +122,16 @@ fetch_qwt_tarball() {
   rm -rf "$work"
 }
 
+# Qwt as Debian builds a library (dpkg-buildflags with hardening=+all, without -g: the package
+# strips it anyway), and its licence kept beside it: the package quotes COPYING in its copyright
+# file (packaging/cmake/HsmcInstall.cmake finds it in the prefix).
 build_qwt() {
   [ -f "$qwt_prefix/.complete" ] && return 0
+  mkdir -p "$cache"
+  # Another clone on this machine may be building the same prefix: wait for it, then reuse it.
+  exec 9>"$cache/.qwt-build.lock"
+  flock 9
+  if [ -f "$qwt_prefix/.complete" ]; then exec 9>&-; return 0; fi
   say "building Qwt $qwt_version for Qt 6 into $qwt_prefix (once; about 3 minutes)"
   local work; work=$(mktemp -d)
   fetch_qwt_tarball "$work"
@@ -128,10 +146,19 @@ build_qwt() {
          -e 's|^\(\s*QWT_CONFIG\s*+=\s*QwtTests\)|#\1|' "$src/qwtconfig.pri"
   grep -q "QWT_INSTALL_PREFIX *= *$qwt_prefix" "$src/qwtconfig.pri" || die "could not set the Qwt install prefix"
   rm -rf "$qwt_prefix"
-  (cd "$src" && qmake6 qwt.pro >/dev/null && make -j"$(nproc)" >"$work/make.log" 2>&1 && make install >>"$work/make.log" 2>&1) ||
+  local cxxflags="" ldflags=""
+  if command -v dpkg-buildflags >/dev/null 2>&1; then
+    cxxflags=$(export DEB_BUILD_MAINT_OPTIONS=hardening=+all; echo "$(dpkg-buildflags --get CPPFLAGS) $(dpkg-buildflags --get CXXFLAGS)" |
+               sed -e 's/\(^\| \)-g\( \|$\)/ /g')
+    ldflags=$(DEB_BUILD_MAINT_OPTIONS=hardening=+all dpkg-buildflags --get LDFLAGS)
+  fi
+  (cd "$src" && qmake6 qwt.pro "QMAKE_CXXFLAGS+=$cxxflags" "QMAKE_LFLAGS+=$ldflags" >/dev/null &&
+    make -j"$(nproc)" >"$work/make.log" 2>&1 && make install >>"$work/make.log" 2>&1) ||
     { tail -n 40 "$work/make.log" >&2; die "Qwt build failed (log above)"; }
+  cp "$src/COPYING" "$qwt_prefix/COPYING"
   touch "$qwt_prefix/.complete"
   rm -rf "$work"
+  exec 9>&-
 }
 
 configure_and_build() {
@@ -164,6 +191,7 @@ run_tests() {
       *) extra+=("$1"); shift ;;
     esac
   done
+  packages+=("${checker_packages[@]}")
   case "$sanitize" in
     "") configure_and_build ;;
     address|thread)
@@ -173,8 +201,9 @@ run_tests() {
       export LSAN_OPTIONS="suppressions=$root/packaging/sanitizers/lsan.supp:print_suppressions=0"
       export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
       export TSAN_OPTIONS="suppressions=$root/packaging/sanitizers/tsan.supp:halt_on_error=1:second_deadlock_stack=1"
-      # TSan checks the code that has threads: the bridge and the Monte-Carlo runner.
-      if [ "$sanitize" = thread ]; then extra=(-L threads "${extra[@]}"); else extra=(-LE package "${extra[@]}"); fi ;;
+      # TSan checks the code that has threads: the bridge and the Monte-Carlo runner. The package
+      # and style checks do not depend on how the code was compiled: the normal suite runs them.
+      if [ "$sanitize" = thread ]; then extra=(-L threads "${extra[@]}"); else extra=(-LE "package|style" "${extra[@]}"); fi ;;
     *) die "--sanitize takes address or thread, not '$sanitize'" ;;
   esac
   QT_QPA_PLATFORM=offscreen ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" "${extra[@]}"
@@ -205,8 +234,15 @@ case "$verb" in
   run)   configure_and_build; with_display "$build_dir/bin/hsmc-lab" "$@" ;;
   test)  run_tests "$@" ;;
   fuzz)  run_fuzz "$@" ;;
-  package) configure_and_build
-         (cd "$build_dir" && cpack -B "$build_dir/packages" "$@") && ls -l "$build_dir/packages"/*.deb "$build_dir/packages"/*.tar.gz ;;
+  package) packages+=(lintian); configure_and_build
+         rm -f "$build_dir/packages"/*.deb "$build_dir/packages"/*.tar.gz
+         (cd "$build_dir" && cpack -B "$build_dir/packages" "$@")
+         ls -l "$build_dir/packages"/*.deb "$build_dir/packages"/*.tar.gz
+         # Debian's checker on what was built, as the package test runs it: silent but for the
+         # overrides explained in packaging/deb/lintian-overrides.
+         for deb in "$build_dir/packages"/*.deb; do
+           bash "$root/packaging/deb/lintian-check.sh" "$deb" || die "lintian: $(basename "$deb") is not clean (above)"
+         done ;;
   bench) configure_and_build; "$build_dir/bin/hsmc-bench" "$@" ;;
   -h|--help|help) usage ;;
   *) usage >&2; exit 2 ;;

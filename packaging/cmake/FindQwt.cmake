@@ -2,7 +2,8 @@
 #
 # Qwt ships no CMake package. Searched, in order: QWT_ROOT (CMake variable or environment),
 # the names distributions give a Qt 6 build (libqwt-qt6, Homebrew's qwt framework), then the
-# prefix packaging/bootstrap.sh builds into (~/.cache/hsmc-lab/qwt-6.3.0-qt6).
+# prefix packaging/bootstrap.sh builds into (~/.cache/hsmc-lab/qwt-6.3.0-qt6-r2: keep the name in
+# step with bootstrap.sh's qwt_recipe).
 # Result variables: Qwt_FOUND, Qwt_VERSION, Qwt_INCLUDE_DIR, Qwt_LIBRARY.
 include(FindPackageHandleStandardArgs)
 
@@ -11,7 +12,27 @@ if(NOT _qwt_cache)
   set(_qwt_cache "$ENV{HOME}/.cache")
 endif()
 set(_qwt_hints ${QWT_ROOT} $ENV{QWT_ROOT})
-set(_qwt_fallback "${_qwt_cache}/hsmc-lab/qwt-6.3.0-qt6")
+set(_qwt_fallback "${_qwt_cache}/hsmc-lab/qwt-6.3.0-qt6-r2")
+
+# A Qwt found earlier outside the QWT_ROOT given now (bootstrap.sh moved to a new Qwt build) is
+# searched for again, instead of the old one being kept from the cache.
+if(_qwt_hints AND Qwt_LIBRARY)
+  set(_qwt_under_hint FALSE)
+  foreach(_hint IN LISTS _qwt_hints)
+    file(REAL_PATH "${_hint}" _hint_real)
+    file(REAL_PATH "${Qwt_LIBRARY}" _lib_real)
+    string(FIND "${_lib_real}" "${_hint_real}/" _at)
+    if(_at EQUAL 0)
+      set(_qwt_under_hint TRUE)
+    endif()
+  endforeach()
+  if(NOT _qwt_under_hint)
+    message(STATUS "FindQwt: ${Qwt_LIBRARY} is not under QWT_ROOT (${_qwt_hints}): searching again")
+    unset(Qwt_INCLUDE_DIR CACHE)
+    unset(Qwt_LIBRARY CACHE)
+    unset(HSMC_QWT_LICENSE CACHE)
+  endif()
+endif()
 
 find_path(Qwt_INCLUDE_DIR NAMES qwt_plot.h
   HINTS ${_qwt_hints}

@@ -266,9 +266,12 @@ void LabWindow::buildMenus()
     }
     help->addSeparator();
     help->addAction(tr("&About HSMC Lab"), this, [this] {
+        // The version is the CMake project's, set by main() as the application version.
         QMessageBox::about(this, tr("About HSMC Lab"),
-                           tr("<b>HSMC Lab</b><br>Hierarchical robust (fuzzy) sliding mode control of under-actuated "
-                              "plants, after Vu, Huang &amp; Tran, TELKOMNIKA 17(6), 2019."));
+                           tr("<b>HSMC Lab %1</b><br>Hierarchical robust (fuzzy) sliding mode control of "
+                              "under-actuated plants, after Vu, Huang &amp; Tran, TELKOMNIKA 17(6), 2019."
+                              "<p>MIT licence. Built with Qt %2; based in part on the work of the Qwt project.</p>")
+                               .arg(QCoreApplication::applicationVersion(), QString::fromLatin1(qVersion())));
     });
 }
 
