@@ -64,6 +64,10 @@ std::optional<std::string> validate(const Scenario& s)
         if (auto why = validate(lane.params)) return who + *why;
     }
     if (auto why = validate(s.sim)) return why;
+    // A run shorter than one sample period has one row at t = 0 and says nothing.
+    if (s.duration < s.sim.ts)
+        return "duration (" + num(s.duration) + " s) is shorter than one sample period Ts (" + num(s.sim.ts) +
+               " s): nothing would be simulated";
     return std::nullopt;
 }
 

@@ -44,6 +44,7 @@ struct Scenario {
 };
 
 /// The first thing wrong with s, naming the field; nullopt when a simulator can be built.
+/// Besides each part's own checks: the duration is at least one sample period Ts.
 [[nodiscard]] std::optional<std::string> validate(const Scenario& s);
 
 /// The paper's controller parameters for a plant (both controllers start from these).
