@@ -3,6 +3,8 @@ add_library(hsmc_io STATIC
   Preset.h Preset.cpp
   JsonWriter.h JsonWriter.cpp
   TraceExport.h TraceExport.cpp
+  SafeFile.h SafeFile.cpp
+  BoundedReader.h BoundedReader.cpp
 )
 add_library(hsmc::io ALIAS hsmc_io)
 # Both spellings work: #include "io/Preset.h" (from ui/) and #include "Preset.h".

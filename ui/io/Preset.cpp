@@ -1,5 +1,6 @@
 #include "Preset.h"
 
+#include "BoundedReader.h"
 #include "JsonWriter.h"
 #include "model/Format.h"
 
@@ -11,7 +12,6 @@
 #include <QJsonObject>
 #include <QJsonParseError>
 #include <QJsonValue>
-#include <QSaveFile>
 
 #include <charconv>
 #include <cmath>
@@ -424,20 +424,22 @@ PresetResult presetFromJson(const QByteArray& json)
 
 PresetResult loadPreset(const QString& path)
 {
-    PresetResult result;
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        result.error = QStringLiteral("cannot open %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
-        return result;
+    QString error;
+    BoundedReader::Limits limits;
+    limits.maxBytes = kMaxPresetBytes;
+    limits.what = QStringLiteral("a preset");
+    const auto bytes = BoundedReader::read(path, limits, &error);
+    if (!bytes) {
+        PresetResult r;
+        r.error = error;
+        return r;
     }
-    if (file.size() > kMaxPresetBytes) {
-        result.error = QStringLiteral("%1 is %2 bytes: too large for a preset (at most %3)")
-                           .arg(QDir::toNativeSeparators(path))
-                           .arg(file.size())
-                           .arg(kMaxPresetBytes);
-        return result;
+    if (bytes->isEmpty()) {
+        PresetResult r;
+        r.error = QStringLiteral("%1 is empty (nothing was loaded)").arg(path);
+        return r;
     }
-    return presetFromJson(file.readAll());
+    return presetFromJson(*bytes);
 }
 
 QByteArray presetToJson(const core::Scenario& s)
@@ -503,27 +505,6 @@ QByteArray presetToJson(const core::Scenario& s, const PresetInfo& info)
     return w.finish();
 }
 
-bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* error)
-{
-    auto fail = [&](const QString& why) {
-        if (error) *error = QStringLiteral("could not save %1: %2").arg(QDir::toNativeSeparators(path), why);
-        return false;
-    };
-    // QSaveFile writes a temporary file beside the target and renames it over the target
-    // only on commit(): a full disk or a crash mid-write never leaves half a file. Its direct
-    // write fallback stays off, so a directory where no temporary file can be made fails
-    // instead of overwriting in place.
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) return fail(file.errorString());
-    if (file.write(bytes) != bytes.size()) {
-        const QString why = file.errorString();
-        file.cancelWriting();
-        return fail(why);
-    }
-    if (!file.commit()) return fail(file.errorString());
-    return true;
-}
-
 bool savePreset(const QString& path, const core::Scenario& s, QString* error)
 {
     return savePreset(path, s, PresetInfo{}, error);
@@ -533,7 +514,7 @@ bool savePreset(const QString& path, const core::Scenario& s, const PresetInfo& 
 {
     // A file that would be refused on loading is not worth writing: say so now.
     if (auto why = core::validate(s)) {
-        if (error) *error = QStringLiteral("not saved: %1").arg(qs(*why));
+        if (error) *error = QStringLiteral("%1 was NOT saved: %2").arg(path, qs(*why));
         return false;
     }
     return writeFileAtomically(path, presetToJson(s, info), error);
@@ -547,9 +528,11 @@ PresetInfo presetInfo(const QByteArray& json)
 
 PresetInfo presetInfoFromFile(const QString& path)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly) || file.size() > kMaxPresetBytes) return {};
-    return presetInfo(file.readAll());
+    BoundedReader::Limits limits;
+    limits.maxBytes = kMaxPresetBytes;
+    limits.idleTimeoutMs = 1000;  // a menu label is not worth waiting for
+    const auto bytes = BoundedReader::read(path, limits);
+    return bytes ? presetInfo(*bytes) : PresetInfo{};
 }
 
 QStringList builtInPresets()

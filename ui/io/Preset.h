@@ -1,7 +1,9 @@
 #pragma once
 // Presets: a run's full description (core::Scenario) as a JSON file (schema in
 // resources/presets/README.md). Loading validates everything and names the offending field;
-// a refused preset changes nothing. Saving goes through QSaveFile.
+// a refused preset changes nothing. Saving goes through SafeFile (the old file survives any
+// failure); reading through BoundedReader (no input can grow memory or block).
+#include "SafeFile.h"
 #include "sim/Scenario.h"
 
 #include <QByteArray>
@@ -49,11 +51,6 @@ bool savePreset(const QString& path, const core::Scenario& s, const PresetInfo& 
 /// can always show something: fall back to the file name).
 [[nodiscard]] PresetInfo presetInfo(const QByteArray& json);
 [[nodiscard]] PresetInfo presetInfoFromFile(const QString& path);
-
-/// Writes bytes to path through QSaveFile: either the whole new content is there afterwards or
-/// the old file is untouched. On failure returns false and sets *error to a sentence naming
-/// the path and the reason.
-bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* error = nullptr);
 
 /// Seeds are 64-bit but JSON numbers are doubles: integers above 2^53 are not exact in them.
 /// A preset stores a seed ≤ 2^53 as a number and a larger one as a decimal string.

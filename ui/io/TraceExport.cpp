@@ -1,8 +1,10 @@
 #include "TraceExport.h"
 
+#include "BoundedReader.h"
+#include "SafeFile.h"
+#include "control/ControllerKind.h"
+
 #include <QDir>
-#include <QFile>
-#include <QSaveFile>
 
 #include <algorithm>
 #include <array>
@@ -15,7 +17,7 @@ namespace {
 
 constexpr char kPresetBegin[] = "# --- preset ---";
 constexpr char kPresetEnd[] = "# --- end preset ---";
-// Rows are handed to QSaveFile in blocks of about this size: few system calls, bounded memory.
+// Rows are handed to the file in blocks of about this size: few system calls, bounded memory.
 constexpr std::streamoff kFlushBytes = 1 << 20;
 // Comments longer than this are not ours (a preset is a few kB); stop reading instead of
 // scanning a huge file line by line.
@@ -52,6 +54,15 @@ int subsystemsOf(const core::Scenario& s, QString* error, const char* verb)
     return core::makePlant(s.plant, s.plantParams)->subsystems();
 }
 
+// The controller column's text for lane 0 and lane 1 of a valid scenario.
+std::array<std::string, 2> laneNames(const core::Scenario& s)
+{
+    std::array<std::string, 2> names{laneName(Lane::Hrsmc), laneName(Lane::Hrfsmc)};
+    for (std::size_t i = 0; i < 2 && i < s.lanes.size(); ++i)
+        if (const auto* kind = core::findControllerKind(s.lanes[i].controller)) names[i] = kind->displayName;
+    return names;
+}
+
 // Row k of each lane in turn, the order a live run produces them.
 template <typename Row>
 void interleave(std::span<const core::Sample> hrsmc, std::span<const core::Sample> hrfsmc, Row&& row)
@@ -79,7 +90,7 @@ QByteArray traceCsv(const core::Scenario& s, std::span<const core::Sample> hrsmc
     out << commentBlock(s, info);
     core::CsvWriter csv(out, n, {"controller"});
     csv.writeHeader();
-    const std::array<std::string, 2> names{laneName(Lane::Hrsmc), laneName(Lane::Hrfsmc)};
+    const std::array<std::string, 2> names = laneNames(s);
     interleave(hrsmc, hrfsmc, [&](Lane lane, const core::Sample& sample) {
         csv.writeRow(sample, std::span(&names[lane == Lane::Hrsmc ? 0 : 1], 1));
     });
@@ -103,21 +114,23 @@ TraceCsvWriter::~TraceCsvWriter()
     cancel();
 }
 
-bool TraceCsvWriter::open(const QString& path, const core::Scenario& s, QString* error, const PresetInfo& info)
+bool TraceCsvWriter::open(const QString& path, const core::Scenario& s, QString* error, const PresetInfo& info,
+                          const QByteArray& leadingComments)
 {
     cancel();
     const int n = subsystemsOf(s, error, "exported");
     if (n == 0) return false;
     path_ = path;
-    file_ = std::make_unique<QSaveFile>(path);
+    file_ = std::make_unique<SafeFile>(path);
     if (!file_->open(QIODevice::WriteOnly)) {
-        if (error)
-            *error = QStringLiteral("could not save %1: %2").arg(QDir::toNativeSeparators(path), file_->errorString());
+        if (error) *error = file_->errorString();
         file_.reset();
         return false;
     }
+    names_ = laneNames(s);
     failed_ = false;
     buffer_.str({});
+    buffer_.write(leadingComments.constData(), leadingComments.size());
     buffer_ << commentBlock(s, info);
     csv_.emplace(buffer_, n, std::vector<std::string>{"controller"});
     csv_->writeHeader();
@@ -132,8 +145,7 @@ bool TraceCsvWriter::isOpen() const
 void TraceCsvWriter::append(Lane lane, const core::Sample& sample)
 {
     if (!file_) return;
-    static const std::array<std::string, 2> names{laneName(Lane::Hrsmc), laneName(Lane::Hrfsmc)};
-    csv_->writeRow(sample, std::span(&names[lane == Lane::Hrsmc ? 0 : 1], 1));
+    csv_->writeRow(sample, std::span(&names_[lane == Lane::Hrsmc ? 0 : 1], 1));
     flush(false);
 }
 
@@ -141,7 +153,7 @@ void TraceCsvWriter::flush(bool force)
 {
     if (!force && buffer_.tellp() < kFlushBytes) return;
     const std::string block = buffer_.str();
-    // After a failed write QSaveFile refuses to commit anyway; keep writing nothing more.
+    // After a failed write the file refuses to commit anyway; write nothing more.
     if (!failed_ && file_->write(block.data(), static_cast<qint64>(block.size())) != static_cast<qint64>(block.size()))
         failed_ = true;
     buffer_.str({});
@@ -154,14 +166,9 @@ bool TraceCsvWriter::commit(QString* error)
         return false;
     }
     flush(true);
-    QString why;
-    if (failed_) {
-        why = file_->errorString();
-        file_->cancelWriting();
-    }
-    const bool ok = file_->commit() && !failed_;
-    if (!ok && why.isEmpty()) why = file_->errorString();
-    if (!ok && error) *error = QStringLiteral("could not save %1: %2").arg(QDir::toNativeSeparators(path_), why);
+    const bool ok = !failed_ && file_->commit();
+    if (!ok && error) *error = file_->errorString();
+    if (!ok) file_->cancelWriting();
     file_.reset();
     csv_.reset();
     return ok;
@@ -171,7 +178,7 @@ void TraceCsvWriter::cancel()
 {
     if (!file_) return;
     file_->cancelWriting();
-    file_.reset();  // QSaveFile's destructor removes the temporary file without touching path
+    file_.reset();
     csv_.reset();
     buffer_.str({});
 }
@@ -216,20 +223,30 @@ PresetResult presetFromCsvText(const QByteArray& csv)
 
 PresetResult presetFromCsvComments(const QString& path)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
+    // Read just the comment block, bounded: the rows after it may be hundreds of MB, and a file
+    // whose first "line" is 300 MB long must not be read whole before it is refused.
+    BoundedReader::Limits limits;
+    limits.maxBytes = kMaxCommentBytes;
+    limits.what = QStringLiteral("the comment block of a trace CSV");
+    limits.enough = [](const QByteArray& head) {
+        // Enough once a whole line is the end marker, or once a line is not a comment.
+        for (qsizetype pos = 0;;) {
+            const qsizetype nl = head.indexOf('\n', pos);
+            if (nl < 0) return pos < head.size() && head.at(pos) != '#';
+            QByteArrayView line(head.constData() + pos, nl - pos);
+            if (line.endsWith('\r')) line.chop(1);
+            if (!line.startsWith('#') || line == QByteArrayView(kPresetEnd)) return true;
+            pos = nl + 1;
+        }
+    };
+    QString error;
+    const auto head = BoundedReader::read(path, limits, &error);
+    if (!head) {
         PresetResult r;
-        r.error = QStringLiteral("cannot open %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
+        r.error = error;
         return r;
     }
-    // Read just the comment block: the rows after it may be hundreds of MB.
-    QByteArray head;
-    while (!file.atEnd() && head.size() < kMaxCommentBytes) {
-        const QByteArray line = file.readLine();
-        head += line;
-        if (!line.startsWith('#')) break;
-    }
-    return presetFromCsvText(head);
+    return presetFromCsvText(*head);
 }
 
 }  // namespace hsmc::io

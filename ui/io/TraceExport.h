@@ -10,8 +10,9 @@
 // The columns after `controller` are core::CsvWriter's, numbers in shortest round-trip form, so
 // core::readCsv(…, {"controller"}) reads back the exact doubles; pandas.read_csv(path,
 // comment="#") and MATLAB readtable(path, "CommentStyle", "#") read it as a table. Rows
-// alternate HRSMC, HRFSMC per control sample (the order a live run produces them).
-// Files are written through QSaveFile: an export that fails leaves any old file untouched.
+// alternate lane 0, lane 1 per control sample (the order a live run produces them); the
+// controller column holds each lane's controller name (core/control/ControllerKind.h).
+// Files are written through SafeFile: an export that fails leaves any old file untouched.
 //
 // Threads: a TraceCsvWriter is used from one thread at a time (it is not synchronised).
 #include "Preset.h"
@@ -21,18 +22,20 @@
 #include <QByteArray>
 #include <QString>
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <span>
 #include <sstream>
 
-class QSaveFile;
-
 namespace hsmc::io {
 
-/// Which controller a row belongs to; its text in the `controller` column.
+class SafeFile;
+
+/// Which of the two lanes a row belongs to (lane 0, lane 1 of the scenario).
 enum class Lane { Hrsmc, Hrfsmc };
-[[nodiscard]] const char* laneName(Lane lane);  ///< "HRSMC" / "HRFSMC"
+/// The default pair's names, "HRSMC" / "HRFSMC"; a file names each lane by its controller.
+[[nodiscard]] const char* laneName(Lane lane);
 
 /// Writes a whole run: row k of hrsmc, then row k of hrfsmc, for every k (a lane that stopped
 /// early, e.g. on divergence, just has fewer rows). Refuses an invalid scenario (the comments
@@ -46,7 +49,8 @@ bool exportTraceCsv(const QString& path, const core::Scenario& s, std::span<cons
                                   std::span<const core::Sample> hrfsmc, QString* error = nullptr,
                                   const PresetInfo& info = {});
 
-/// Streams rows to a file as a run produces them; nothing appears at path until commit().
+/// Streams rows to a file as a run produces them; nothing appears at path until commit() (a
+/// device or FIFO is written in place, see SafeFile.h).
 class TraceCsvWriter {
 public:
     TraceCsvWriter();
@@ -54,8 +58,10 @@ public:
     TraceCsvWriter(const TraceCsvWriter&) = delete;
     TraceCsvWriter& operator=(const TraceCsvWriter&) = delete;
 
-    /// Starts a file for a run of s: writes the comments and the header.
-    bool open(const QString& path, const core::Scenario& s, QString* error = nullptr, const PresetInfo& info = {});
+    /// Starts a file for a run of s: writes leadingComments (whole "# …" lines, e.g. what the
+    /// rows are a part of), the comments with the preset, and the header.
+    bool open(const QString& path, const core::Scenario& s, QString* error = nullptr, const PresetInfo& info = {},
+              const QByteArray& leadingComments = {});
     [[nodiscard]] bool isOpen() const;
     /// One row. Cheap: rows are buffered and written in large blocks.
     void append(Lane lane, const core::Sample& sample);
@@ -66,7 +72,8 @@ public:
 
 private:
     void flush(bool force);
-    std::unique_ptr<QSaveFile> file_;
+    std::unique_ptr<SafeFile> file_;
+    std::array<std::string, 2> names_;
     std::ostringstream buffer_;
     std::optional<core::CsvWriter> csv_;  // writes into buffer_
     QString path_;
