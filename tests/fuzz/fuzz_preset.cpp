@@ -1,5 +1,6 @@
-// Fuzz target: the preset loader. Invariant: never crash; a preset it accepts is a valid
-// scenario, and writing it back and reading it again gives the same JSON text.
+// Fuzz target: the preset loader (any schema version it reads). Invariant: never crash; a
+// preset it accepts is a valid scenario, and writing it back (scenario, words and events) and
+// reading it again gives the same JSON text.
 #include "Preset.h"
 
 #include <cstdint>
@@ -11,9 +12,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto result = hsmc::io::presetFromJson(json);
     if (result.ok()) {
         if (hsmc::core::validate(*result.scenario)) std::abort();
-        const QByteArray again = hsmc::io::presetToJson(*result.scenario);
+        const QByteArray again = hsmc::io::presetToJson({*result.scenario, result.info, result.events});
         const auto reread = hsmc::io::presetFromJson(again);
-        if (!reread.ok() || hsmc::io::presetToJson(*reread.scenario) != again) std::abort();
+        if (!reread.ok() || hsmc::io::presetToJson({*reread.scenario, reread.info, reread.events}) != again)
+            std::abort();
     } else if (result.error.isEmpty()) {
         std::abort();
     }

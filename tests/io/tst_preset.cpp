@@ -87,6 +87,13 @@ QJsonArray array(const Values& v)
 
 const QJsonValue kRemove(QJsonValue::Undefined);
 
+// A literal with its NUL bytes kept (QByteArray(const char*) stops at the first).
+template <std::size_t N>
+QByteArray withNul(const char (&text)[N])
+{
+    return QByteArray(text, static_cast<qsizetype>(N - 1));
+}
+
 }  // namespace
 
 class TestPreset : public QObject {
@@ -110,6 +117,14 @@ private slots:
     void failedSaveLeavesOldFile();
     void saveReplacesOldFile();
     void nameAndDescriptionSurvive();
+    void limitsAreTheCoresWords();
+    void extremeButValidValuesLoad();
+    void schemaOneMigrates_data();
+    void schemaOneMigrates();
+    void schemaOneRefusalsNameItsFields();
+    void lanesRoundTrip();
+    void eventsRoundTrip();
+    void defaultPresetOfAPlant();
 };
 
 // ---- built-in presets -------------------------------------------------------------------
@@ -413,23 +428,25 @@ void TestPreset::refusesWithTheFieldNamed_data()
 
     // Not a preset at all.
     row("not JSON", "hello", "not JSON: ");
-    row("not JSON gives offset and line", "{\n  \"schema_version\": 1,,\n}", "at offset ");
-    row("not JSON gives the line", "{\n  \"schema_version\": 1,,\n}", "(line 2, column ");
+    row("not JSON gives offset and line", "{\n  \"schema_version\": 2,,\n}", "at offset ");
+    row("not JSON gives the line", "{\n  \"schema_version\": 2,,\n}", "(line 2, column ");
     row("truncated", base.left(base.size() / 2), "not JSON: ");
     row("empty file", "", "not JSON: ");
     row("top level is an array", "[1, 2]", "top level must be a JSON object");
     // Schema version.
-    row("newer schema", edited(base, "schema_version", 2),
-        "schema_version 2 is newer than this HSMC Lab understands (1)");
+    row("newer schema", edited(base, "schema_version", 3),
+        "schema_version 3 is newer than this HSMC Lab understands (2)");
     row("newer schema with new fields", edited(edited(base, "schema_version", 7), "future", true),
         "schema_version 7 is newer");
     row("schema version missing", edited(base, "schema_version", kRemove), "schema_version: missing");
-    row("schema version a string", edited(base, "schema_version", "1"), "schema_version: must be a whole number");
+    row("schema version a string", edited(base, "schema_version", "2"), "schema_version: must be a whole number");
     row("schema version 0", edited(base, "schema_version", 0), "schema_version: must be");
+    row("a later schema-2 field", edited(base, "true_plant", QJsonObject{}), "true_plant: this preset uses a feature");
     // Unknown fields, at every level.
     row("unknown top-level field", edited(base, "colour", "red"), "unknown field 'colour'");
-    row("unknown controller field", edited(base, "hrsmc.gain", 3), "unknown field 'hrsmc.gain'");
-    row("unknown fuzzy field", edited(base, "hrfsmc.fuzzy.width", 1), "unknown field 'hrfsmc.fuzzy.width'");
+    row("schema-1 controller object in schema 2", edited(base, "hrsmc", QJsonObject{}), "unknown field 'hrsmc'");
+    row("unknown lane field", edited(base, "lanes[0].gain", 3), "unknown field 'lanes[0].gain'");
+    row("unknown fuzzy field", edited(base, "lanes[1].fuzzy.width", 1), "unknown field 'lanes[1].fuzzy.width'");
     row("unknown simulation field", edited(base, "simulation.dt", 1), "unknown field 'simulation.dt'");
     row("unknown disturbance field", edited(base, "simulation.disturbance.kind", "gauss"),
         "unknown field 'simulation.disturbance.kind'");
@@ -442,67 +459,108 @@ void TestPreset::refusesWithTheFieldNamed_data()
     row("plant id a number", edited(base, "plant.id", 3), "plant.id: must be a string");
     row("plant parameter missing", edited(base, "plant.parameters.theta3", kRemove),
         "plant.parameters.theta3: missing");
-    row("plant parameter negative", edited(base, "plant.parameters.theta1", -0.03),
-        "plant.parameters.theta1: must be a number > 0");
+    row("plant parameter negative", edited(base, "plant.parameters.theta1", -0.03), "plant.parameters.theta1: ");
     row("plant parameter a string", edited(base, "plant.parameters.g", "9.81"),
-        "plant.parameters.g: must be a number > 0");
-    row("plant inertia not positive definite", edited(base, "plant.parameters.theta3", 0.1), "plant.parameters: ");
+        "plant.parameters.g: must be a number, got the string \"9.81\"");
+    row("plant inertia not positive definite", edited(base, "plant.parameters.theta3", 0.1),
+        "plant.parameters.theta3: Pendubot parameters need θ1·θ2 > θ3²");
+    // Each value alone is fine (with the others at the paper's), together they are not.
+    row("plant inertia, two values together",
+        edited(edited(base, "plant.parameters.theta1", 0.01), "plant.parameters.theta3", 0.018),
+        "plant.parameters: Pendubot parameters need θ1·θ2 > θ3²");
     // Initial state and duration.
     row("x0 too short", edited(base, "x0", array({0.1, 0.1, -0.1})), "x0: the Pendubot needs 4 values, got 3");
     row("x0 too long for the cart", edited(cart, "x0", array({0, 0, 0, 0})),
         "x0: the Cart double inverted pendulum needs 6 values, got 4");
     row("x0 entry not a number", edited(base, "x0[2]", "zero"), "x0[2]: must be a number");
     row("x0 not an array", edited(base, "x0", 0.1), "x0: must be an array");
-    row("duration zero", edited(base, "duration", 0), "duration: must be a number > 0");
+    row("duration zero", edited(base, "duration", 0), "duration: duration must be a finite number > 0 s, got 0");
     row("duration missing", edited(base, "duration", kRemove), "duration: missing");
-    // Controllers.
-    row("hrsmc missing", edited(base, "hrsmc", kRemove), "hrsmc: missing");
-    row("hrfsmc not an object", edited(base, "hrfsmc", QJsonArray{}), "hrfsmc: must be an object");
-    row("slope zero", edited(base, "hrsmc.c[1]", 0), "hrsmc.c[1]: must be a number > 0");
-    row("slopes, wrong count", edited(base, "hrsmc.c", array({1, 2, 3})), "hrsmc.c: the Pendubot has 2 subsystems");
-    row("lambda zero", edited(base, "hrfsmc.lambda[0]", 0), "hrfsmc.lambda[0]: must be a non-zero number");
-    row("lambda, wrong count", edited(cart, "hrsmc.lambda", array({0.8})), "hrsmc.lambda: ");
-    row("k negative", edited(base, "hrsmc.k", -1), "hrsmc.k: must be a number ≥ 0");
-    row("eta a string", edited(base, "hrsmc.eta", "fast"), "hrsmc.eta: must be a number ≥ 0, got the string \"fast\"");
-    row("eta null", edited(base, "hrfsmc.eta", QJsonValue::Null), "hrfsmc.eta: must be a number ≥ 0, got null");
-    row("dbar negative", edited(base, "hrfsmc.dbar[0]", -0.1), "hrfsmc.dbar[0]: must be a number ≥ 0");
-    row("mismatch unknown", edited(base, "hrsmc.mismatch", "soft"),
-        "hrsmc.mismatch: must be \"sgn\", \"sat\" or \"none\"");
-    row("s_scale zero", edited(base, "hrfsmc.s_scale", 0), "hrfsmc.s_scale: must be a number > 0");
-    row("singular threshold negative", edited(base, "hrsmc.singular_threshold", -1),
-        "hrsmc.singular_threshold: must be a number > 0");
+    row("duration shorter than Ts", edited(base, "duration", 0.0005),
+        "duration: duration (5e-04 s) is shorter than one sample period Ts (0.001 s)");
+    // Lanes.
+    row("lanes missing", edited(base, "lanes", kRemove), "lanes: missing");
+    row("lanes not an array", edited(base, "lanes", QJsonObject{}), "lanes: must be an array");
+    row("no lanes", edited(base, "lanes", QJsonArray{}), "lanes: a scenario runs 1 to 4 controllers");
+    row("a lane not an object", edited(base, "lanes[1]", 3), "lanes[1]: must be an object");
+    row("controller missing", edited(base, "lanes[0].controller", kRemove), "lanes[0].controller: missing");
+    row("controller unknown", edited(base, "lanes[1].controller", "pid"),
+        "lanes[1].controller: unknown controller \"pid\" (known: hrsmc, hrfsmc)");
+    row("slope zero", edited(base, "lanes[0].c[1]", 0), "lanes[0].c[1]: c2 must be a finite number > 0, got 0");
+    row("slopes, wrong count", edited(base, "lanes[0].c", array({1, 2, 3})),
+        "lanes[0].c: the Pendubot has 2 subsystems");
+    row("lambda zero", edited(base, "lanes[1].lambda[0]", 0), "lanes[1].lambda[0]: lambda1 must be a finite, non-zero");
+    row("lambda, wrong count", edited(cart, "lanes[0].lambda", array({0.8})), "lanes[0].lambda: ");
+    row("k negative", edited(base, "lanes[0].k", -1), "lanes[0].k: k must be a finite number ≥ 0, got -1");
+    row("eta a string", edited(base, "lanes[0].eta", "fast"),
+        "lanes[0].eta: must be a number, got the string \"fast\"");
+    row("eta null", edited(base, "lanes[1].eta", QJsonValue::Null), "lanes[1].eta: must be a number, got null");
+    row("dbar negative", edited(base, "lanes[1].dbar[0]", -0.1), "lanes[1].dbar[0]: dbar1 must be");
+    row("mismatch unknown", edited(base, "lanes[0].mismatch", "soft"),
+        "lanes[0].mismatch: must be \"sgn\", \"sat\", \"none\"");
+    row("s_scale zero", edited(base, "lanes[1].s_scale", 0), "lanes[1].s_scale: s_scale must be a finite number > 0");
+    row("singular threshold negative", edited(base, "lanes[0].singular_threshold", -1),
+        "lanes[0].singular_threshold: the singularity threshold must be > 0");
     // The fuzzy block.
-    row("fuzzy missing", edited(base, "hrfsmc.fuzzy", kRemove), "hrfsmc.fuzzy: missing");
-    row("k1 zero", edited(base, "hrfsmc.fuzzy.k1", 0), "hrfsmc.fuzzy.k1: must be a number > 0");
-    row("peaks not increasing", edited(base, "hrfsmc.fuzzy.peaks[3]", -0.5),
-        "hrfsmc.fuzzy.peaks[3]: must be greater than peaks[2]");
-    row("peaks equal", edited(base, "hrfsmc.fuzzy.peaks[6]", 0.667),
-        "hrfsmc.fuzzy.peaks[6]: must be greater than peaks[5]");
-    row("peaks, six of seven", edited(base, "hrfsmc.fuzzy.peaks[6]", kRemove),
-        "hrfsmc.fuzzy.peaks: needs 7 values (one per fuzzy set A..G), got 6");
-    row("centre null", edited(base, "hrfsmc.fuzzy.centres[0]", QJsonValue::Null),
-        "hrfsmc.fuzzy.centres[0]: must be a number");
-    // Simulation.
+    row("fuzzy missing", edited(base, "lanes[1].fuzzy", kRemove), "lanes[1].fuzzy: missing");
+    row("k1 zero", edited(base, "lanes[1].fuzzy.k1", 0), "lanes[1].fuzzy.k1: k1 must be a finite number > 0");
+    row("peaks not increasing", edited(base, "lanes[1].fuzzy.peaks[3]", -0.5),
+        "lanes[1].fuzzy.peaks: fuzzy peaks must increase: p4 = -0.5 is not above p3 = -0.333");
+    row("peaks equal", edited(base, "lanes[1].fuzzy.peaks[6]", 0.667),
+        "lanes[1].fuzzy.peaks: fuzzy peaks must increase: p7");
+    row("peaks, six of seven", edited(base, "lanes[1].fuzzy.peaks[6]", kRemove),
+        "lanes[1].fuzzy.peaks: needs 7 values (one per fuzzy set A..G), got 6");
+    row("centre null", edited(base, "lanes[1].fuzzy.centres[0]", QJsonValue::Null),
+        "lanes[1].fuzzy.centres[0]: must be a number");
+    // Simulation: the allowed values are the core's words, on the field.
     row("simulation missing", edited(base, "simulation", kRemove), "simulation: missing");
-    row("ts zero", edited(base, "simulation.ts", 0), "simulation.ts: must be a number > 0");
-    row("ts negative", edited(base, "simulation.ts", -0.001), "simulation.ts: must be a number > 0");
-    row("ts above 1 s", edited(base, "simulation.ts", 2), "simulation.ts: must be a number > 0 and at most 1");
+    row("ts zero", edited(base, "simulation.ts", 0), "simulation.ts: the sample period Ts must be a finite number > 0");
+    row("ts negative", edited(base, "simulation.ts", -0.001), "simulation.ts: the sample period Ts must be");
+    row("ts above 1 s", edited(base, "simulation.ts", 2),
+        "simulation.ts: the sample period Ts must be at most 1 s, got 2");
+    row("ts above the duration", edited(edited(base, "duration", 0.5), "simulation.ts", 0.8),
+        "duration: duration (0.5 s) is shorter than one sample period Ts (0.8 s)");
     row("substeps fractional", edited(base, "simulation.substeps", 2.5), "simulation.substeps: must be a whole number");
-    row("substeps zero", edited(base, "simulation.substeps", 0), "simulation.substeps: must be a whole number from 1");
+    row("substeps zero", edited(base, "simulation.substeps", 0), "simulation.substeps: substeps must be between 1 and");
     row("integrator unknown", edited(base, "simulation.integrator", "euler"),
         "simulation.integrator: must be \"rk4\" or");
-    row("abs_tol zero", edited(base, "simulation.abs_tol", 0), "simulation.abs_tol: must be a number from 1e-15 to 1");
+    row("abs_tol zero", edited(base, "simulation.abs_tol", 0), "simulation.abs_tol: integrator tolerances must be");
     row("rel_tol missing", edited(base, "simulation.rel_tol", kRemove), "simulation.rel_tol: missing");
     row("divergence limit zero", edited(base, "simulation.divergence_limit", 0),
-        "simulation.divergence_limit: must be a number > 0");
+        "simulation.divergence_limit: the divergence limit must be > 0");
     row("disturbance on a string", edited(base, "simulation.disturbance.on", "yes"),
         "simulation.disturbance.on: must be true or false");
     row("amplitude negative", edited(base, "simulation.disturbance.amplitude", -0.1),
-        "simulation.disturbance.amplitude: must be a number ≥ 0");
+        "simulation.disturbance.amplitude: the disturbance amplitude must be ≥ 0");
     row("seed missing", edited(base, "simulation.disturbance.seed", kRemove), "simulation.disturbance.seed: missing");
+    // Events.
+    row("events missing", edited(base, "events", kRemove), "events: missing");
+    row("event not a string", edited(base, "events", QJsonArray{5}), "events[0]: must be a string");
+    row("event not an event", edited(base, "events", QJsonArray{"c1=5"}), "events[0]: an event starts with @");
+    row("event for a lane the preset lacks", edited(base, "events", QJsonArray{"@10 edit lanes=4 c1=5"}),
+        "events[0]: lanes=4 names a lane the preset does not have (it has 2)");
+    row("events out of order", edited(base, "events", QJsonArray{"@10 edit lanes=1 c1=5", "@5 edit lanes=1 c1=6"}),
+        "events[1]: @5 comes after @10");
     // Words for people.
     row("name a number", edited(base, "name", 5), "name: must be a string");
     row("description an object", edited(base, "description", QJsonObject{}), "description: must be a string");
+    // Not valid JSON, though Qt's parser takes it (refused by key path).
+    row("duplicate key", R"({"schema_version": 2, "duration": -1, "duration": 0.3})",
+        "not valid JSON: duration: the key appears twice");
+    row("duplicate nested key", QByteArray(base).replace("\"ts\": 0.001", "\"ts\": 0.001, \"ts\": 0.002"),
+        "not valid JSON: simulation.ts: the key appears twice");
+    row("duplicate key spelled with an escape", R"({"name": "a", "n\u0061me": "b"})",
+        "not valid JSON: name: the key appears twice");
+    row("raw NUL in a string", withNul("{\"name\": \"a\0b\"}"),
+        "not valid JSON: 'name': a raw control character (U+0000)");
+    row("raw tab in a string", "{\"description\": \"a\tb\"}",
+        "not valid JSON: 'description': a raw control character (U+0009)");
+    row("lone high surrogate", R"({"name": "\ud800"})",
+        "not valid JSON: 'name': \\ud800 is half of a UTF-16 surrogate");
+    row("lone low surrogate", R"({"lanes": [{"controller": "\udc00x"}]})",
+        "not valid JSON: 'lanes[0].controller': \\udc00 is half");
+    row("high surrogate then a non-surrogate", R"({"name": "\ud800\u0041"})", "\\ud800 is half");
+    row("duplicate key with a NUL escape", R"({"a\u0000b": "x", "a\u0000b": 1})", "the key appears twice");
 }
 
 void TestPreset::refusesWithTheFieldNamed()
@@ -624,6 +682,199 @@ void TestPreset::nameAndDescriptionSurvive()
     QCOMPARE(test::firstDifference(*r.scenario, s), QString());
     // Without words the fields are left out.
     QVERIFY(!presetToJson(s).contains("\"name\""));
+}
+
+// ---- limits, migration, lanes, events ---------------------------------------------------
+
+void TestPreset::limitsAreTheCoresWords()
+{
+    // The reader restates no limit: its message carries the core's sentence for the same value.
+    core::SimulationConfig c;
+    c.ts = 2.0;
+    const std::string core = core::validate(c).value();
+    const auto r = presetFromJson(edited(presetToJson(Scenario::paper("pendubot")), "simulation.ts", 2));
+    QVERIFY(!r.ok());
+    QVERIFY2(r.error.startsWith("simulation.ts: ") && r.error.contains(QString::fromStdString(core)),
+             qPrintable(r.error));
+    core::ControllerParams p = core::paperParams(*core::makePlant("pendubot"));
+    p.eta = -1.0;
+    const std::string coreEta = core::validate(p).value();
+    const auto e = presetFromJson(edited(presetToJson(Scenario::paper("pendubot")), "lanes[1].eta", -1));
+    QVERIFY2(e.error.startsWith("lanes[1].eta: ") && e.error.contains(QString::fromStdString(coreEta)),
+             qPrintable(e.error));
+}
+
+void TestPreset::extremeButValidValuesLoad()
+{
+    // A duration of 1e300 s is a valid scenario; what a run may cost is the run's budget
+    // (RunBudget), so the preset is not refused with a command-line option's limit.
+    const auto r = presetFromJson(edited(presetToJson(Scenario::paper("pendubot")), "duration", 1e300));
+    QVERIFY2(r.ok(), qPrintable(r.error));
+    QCOMPARE(r.scenario->duration, 1e300);
+    // Ts equal to the duration: two rows, allowed.
+    const auto eq = presetFromJson(
+        edited(edited(presetToJson(Scenario::paper("pendubot")), "duration", 0.5), "simulation.ts", 0.5));
+    QVERIFY2(eq.ok(), qPrintable(eq.error));
+}
+
+void TestPreset::schemaOneMigrates_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::newRow("the paper's Pendubot as shipped by schema 1") << "pendubot-paper-k1-0.01.json";
+    QTest::newRow("a cart whose two controllers differ") << "cart-tuned.json";
+}
+
+void TestPreset::schemaOneMigrates()
+{
+    QFETCH(QString, file);
+    const QString path = QStringLiteral(HSMC_TEST_DATA "/v1/") + file;
+    QVERIFY(readAll(path).contains("\"schema_version\": 1"));
+    const auto r = loadPreset(path);
+    QVERIFY2(r.ok(), qPrintable(r.error));
+    QCOMPARE(r.schemaVersion, 1);
+    QVERIFY2(r.note.contains("schema 1") && r.note.contains("schema 2"), qPrintable(r.note));
+    QVERIFY(r.events.empty());
+    const Scenario& s = *r.scenario;
+    QCOMPARE(s.lanes.size(), std::size_t{2});
+    QCOMPARE(QString::fromStdString(s.lanes[0].controller), QStringLiteral("hrsmc"));
+    QCOMPARE(QString::fromStdString(s.lanes[1].controller), QStringLiteral("hrfsmc"));
+    Scenario expected;
+    if (file.startsWith("pendubot")) {
+        expected = Scenario::paper("pendubot", 0.01);
+    } else {
+        // Typed from the committed file: "hrsmc" is lane 0, "hrfsmc" lane 1.
+        expected = Scenario::paper("cart-double-pendulum", 5.0);
+        expected.plantParams = {{"M", 2.5}};
+        expected.x0 = {-0.05, 0, 0.1, 0, 0.2, 0};
+        expected.duration = 4.0;
+        auto& a = expected.lanes[0].params;
+        a.c = {7, 4, 2};
+        a.k = 3;
+        a.eta = 9;
+        a.mismatch = MismatchTerm::Sat;
+        auto& b = expected.lanes[1].params;
+        b.c = {6, 3.5, 1.5};
+        b.k = 4;
+        b.fuzzy.k1 = 2.5;
+        b.mismatch = MismatchTerm::None;
+        a.fuzzy.k1 = 5.0;
+        expected.sim.seed = 7;
+    }
+    QCOMPARE(test::firstDifference(s, expected), QString());
+    QCOMPARE(r.info.name, presetInfoFromFile(path).name);
+
+    // Saved again it is schema 2, with the same run and words, and loads without a note.
+    QTemporaryDir dir;
+    const QString again = dir.filePath("again.json");
+    QString error;
+    QVERIFY2(savePreset(again, PresetDocument{s, r.info, r.events}, &error), qPrintable(error));
+    const QJsonObject o = QJsonDocument::fromJson(readAll(again)).object();
+    QCOMPARE(o.value("schema_version").toInt(), 2);
+    QVERIFY(!o.contains("hrsmc") && !o.contains("hrfsmc"));
+    QCOMPARE(o.value("lanes").toArray().size(), 2);
+    QCOMPARE(o.value("lanes").toArray().at(1).toObject().value("controller").toString(), QStringLiteral("hrfsmc"));
+    const auto back = loadPreset(again);
+    QVERIFY2(back.ok(), qPrintable(back.error));
+    QVERIFY(back.note.isEmpty());
+    QCOMPARE(back.schemaVersion, 2);
+    QCOMPARE(test::firstDifference(*back.scenario, expected), QString());
+    QCOMPARE(back.info.name, r.info.name);
+}
+
+void TestPreset::schemaOneRefusalsNameItsFields()
+{
+    const QByteArray v1 = readAll(QStringLiteral(HSMC_TEST_DATA "/v1/pendubot-paper-k1-0.01.json"));
+    QVERIFY(!v1.isEmpty());
+    auto refused = [](const QByteArray& json, const char* expected) {
+        const auto r = presetFromJson(json);
+        return !r.ok() && r.error.contains(QString::fromUtf8(expected)) ? QString() : r.error;
+    };
+    QCOMPARE(refused(edited(v1, "hrsmc.c[1]", 0), "hrsmc.c[1]: c2 must be a finite number > 0"), QString());
+    QCOMPARE(refused(edited(v1, "hrfsmc.fuzzy.k1", -1), "hrfsmc.fuzzy.k1: k1 must be"), QString());
+    QCOMPARE(refused(edited(v1, "hrfsmc", kRemove), "hrfsmc: missing"), QString());
+    // Schema-2 fields are not schema 1's.
+    QCOMPARE(refused(edited(v1, "lanes", QJsonArray{}), "unknown field 'lanes'"), QString());
+    QCOMPARE(refused(edited(v1, "events", QJsonArray{}), "unknown field 'events'"), QString());
+    QCOMPARE(refused(edited(v1, "hrsmc.controller", "hrsmc"), "unknown field 'hrsmc.controller'"), QString());
+}
+
+void TestPreset::lanesRoundTrip()
+{
+    for (const std::vector<std::string>& ids :
+         {std::vector<std::string>{"hrfsmc"}, std::vector<std::string>{"hrsmc", "hrfsmc", "hrsmc"},
+          std::vector<std::string>{"hrfsmc", "hrsmc", "hrfsmc", "hrsmc"}}) {
+        Scenario s = Scenario::paper("cart-double-pendulum", 0.5);
+        s.lanes.clear();
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            core::Lane lane{ids[i], core::paperParams(*core::makePlant(s.plant), 0.5)};
+            lane.params.k = 1.0 + static_cast<double>(i);  // tell the lanes apart
+            s.lanes.push_back(lane);
+        }
+        const QByteArray json = presetToJson(s);
+        const auto r = presetFromJson(json);
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        QCOMPARE(r.scenario->lanes.size(), ids.size());
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            QCOMPARE(r.scenario->lanes[i].controller, ids[i]);
+            QCOMPARE(r.scenario->lanes[i].params.k, 1.0 + static_cast<double>(i));
+        }
+        QCOMPARE(presetToJson(*r.scenario), json);
+    }
+    // Five lanes are more than a scenario runs: the core's words, on "lanes".
+    Scenario five = Scenario::paper("pendubot");
+    five.lanes.resize(5, five.lanes.front());
+    const auto r = presetFromJson(presetToJson(five));
+    QVERIFY(!r.ok());
+    QVERIFY2(r.error.startsWith("lanes: a scenario runs 1 to 4"), qPrintable(r.error));
+}
+
+void TestPreset::eventsRoundTrip()
+{
+    PresetDocument doc{Scenario::paper("pendubot"), {QStringLiteral("with events"), {}}, {}};
+    core::Event edit;
+    edit.sample = 1500;
+    edit.lanes = 3;
+    edit.changes = {{"c1", "6"}, {"mismatch", "sat"}};
+    core::Event sim;
+    sim.sample = 1500;
+    sim.lanes = 0;
+    sim.changes = {{"amplitude", "0.05"}};
+    core::Event kick;
+    kick.sample = 2000;
+    kick.kind = core::EventKind::Kick;
+    kick.joint = 1;
+    kick.size = -0.25;
+    kick.duration = 0.01;
+    doc.events.add(edit);
+    doc.events.add(sim);
+    doc.events.add(kick);
+    const QByteArray json = presetToJson(doc);
+    // The file holds the event log's own text lines, in order (typed from EventLog.h's form).
+    const QJsonArray lines = QJsonDocument::fromJson(json).object().value("events").toArray();
+    QCOMPARE(lines.size(), 3);
+    QCOMPARE(lines.at(0).toString(), QStringLiteral("@1500 edit lanes=3 c1=6 mismatch=sat"));
+    QCOMPARE(lines.at(1).toString(), QStringLiteral("@1500 edit lanes=0 amplitude=0.05"));
+    QCOMPARE(lines.at(2).toString(), QStringLiteral("@2000 kick joint=1 size=-0.25 duration=0.01"));
+    const auto r = presetFromJson(json);
+    QVERIFY2(r.ok(), qPrintable(r.error));
+    QVERIFY(r.events == doc.events);
+    QCOMPARE(presetToJson(PresetDocument{*r.scenario, r.info, r.events}), json);
+    // No events: an empty list is written, and reads back empty.
+    QVERIFY(presetToJson(Scenario::paper("pendubot")).contains("\"events\": []"));
+}
+
+void TestPreset::defaultPresetOfAPlant()
+{
+    QCOMPARE(defaultPresetFor("pendubot"), QStringLiteral(":/presets/pendubot-paper-k1-0.01.json"));
+    QCOMPARE(defaultPresetFor("cart-double-pendulum"),
+             QStringLiteral(":/presets/cart-double-pendulum-paper-k1-0.01.json"));
+    QCOMPARE(defaultPresetFor("acrobot"), QString());
+    // Found by what the file declares: the file's plant is the one asked for.
+    for (const char* id : {"pendubot", "cart-double-pendulum"}) {
+        const auto r = loadPreset(defaultPresetFor(id));
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        QCOMPARE(r.scenario->plant, std::string(id));
+    }
 }
 
 QTEST_APPLESS_MAIN(TestPreset)

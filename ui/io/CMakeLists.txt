@@ -1,10 +1,19 @@
-# hsmc_io: presets (JSON) and trace export (CSV). QtCore only: the headless CLI links it.
+# hsmc_io: presets (JSON), trace export (CSV), safe file writing and bounded reading.
+# QtCore only: the headless CLI links it.
 add_library(hsmc_io STATIC
   Preset.h Preset.cpp
+  PresetDocument.h
+  PresetSchema.h PresetSchema.cpp
+  PresetWriter.h PresetWriter.cpp
+  LaneReader.h LaneReader.cpp
+  CoreVerdict.h
+  JsonFieldReader.h JsonFieldReader.cpp
+  StrictJson.h StrictJson.cpp
   JsonWriter.h JsonWriter.cpp
-  TraceExport.h TraceExport.cpp
+  BuiltinPresets.h BuiltinPresets.cpp
   SafeFile.h SafeFile.cpp
   BoundedReader.h BoundedReader.cpp
+  TraceExport.h TraceExport.cpp
 )
 add_library(hsmc::io ALIAS hsmc_io)
 # Both spellings work: #include "io/Preset.h" (from ui/) and #include "Preset.h".

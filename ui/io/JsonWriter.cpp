@@ -64,11 +64,13 @@ std::string jsonString(const QString& s)
 
 void JsonWriter::member(std::string_view key)
 {
-    if (first_.empty()) return;  // the top-level value has no key
-    if (!first_.back()) out_ += ',';
+    if (open_.empty()) return;  // the top-level value has no key
+    Level& level = open_.back();
+    if (!level.first) out_ += ',';
     out_ += '\n';
-    out_.append(2 * first_.size(), ' ');
-    first_.back() = false;
+    out_.append(2 * open_.size(), ' ');
+    level.first = false;
+    if (level.array) return;  // an element has no key
     out_ += jsonString(QString::fromUtf8(key.data(), static_cast<qsizetype>(key.size())));
     out_ += ": ";
 }
@@ -77,19 +79,44 @@ JsonWriter& JsonWriter::beginObject(std::string_view key)
 {
     member(key);
     out_ += '{';
-    first_.push_back(true);
+    open_.push_back({false, true});
+    return *this;
+}
+
+JsonWriter& JsonWriter::beginArray(std::string_view key)
+{
+    member(key);
+    out_ += '[';
+    open_.push_back({true, true});
+    return *this;
+}
+
+JsonWriter& JsonWriter::close(char bracket)
+{
+    const bool empty = open_.back().first;
+    open_.pop_back();
+    if (!empty) {
+        out_ += '\n';
+        out_.append(2 * open_.size(), ' ');
+    }
+    out_ += bracket;
     return *this;
 }
 
 JsonWriter& JsonWriter::endObject()
 {
-    const bool empty = first_.back();
-    first_.pop_back();
-    if (!empty) {
-        out_ += '\n';
-        out_.append(2 * first_.size(), ' ');
-    }
-    out_ += '}';
+    return close('}');
+}
+
+JsonWriter& JsonWriter::endArray()
+{
+    return close(']');
+}
+
+JsonWriter& JsonWriter::element(const QString& text)
+{
+    member({});
+    out_ += jsonString(text);
     return *this;
 }
 
@@ -134,7 +161,7 @@ QByteArray JsonWriter::finish()
     out_ += '\n';
     QByteArray doc(out_.data(), static_cast<qsizetype>(out_.size()));
     out_.clear();
-    first_.clear();
+    open_.clear();
     return doc;
 }
 

@@ -22,9 +22,15 @@ namespace hsmc::io {
 
 class JsonWriter {
 public:
-    /// Opens an object: the top-level one (empty key) or a member of the current object.
+    /// Opens an object: the top-level one, a member of the current object (its key), or an
+    /// element of the current array (key ignored).
     JsonWriter& beginObject(std::string_view key = {});
     JsonWriter& endObject();
+    /// Opens an array member whose elements go one per line (objects, strings).
+    JsonWriter& beginArray(std::string_view key);
+    JsonWriter& endArray();
+    /// A string element of the current array.
+    JsonWriter& element(const QString& text);
     JsonWriter& field(std::string_view key, double v);
     JsonWriter& field(std::string_view key, bool v);
     JsonWriter& field(std::string_view key, int v);
@@ -40,8 +46,13 @@ public:
 
 private:
     void member(std::string_view key);
+    JsonWriter& close(char bracket);
+    struct Level {
+        bool array = false;
+        bool first = true;  // nothing written in it yet
+    };
     std::string out_;
-    std::vector<bool> first_;  // per open object: no member written yet
+    std::vector<Level> open_;  // the containers open, innermost last
 };
 
 /// s as a JSON string literal, quotes included.

@@ -1,8 +1,15 @@
 #pragma once
-// Presets: a run's full description (core::Scenario) as a JSON file (schema in
-// resources/presets/README.md). Loading validates everything and names the offending field;
-// a refused preset changes nothing. Saving goes through SafeFile (the old file survives any
-// failure); reading through BoundedReader (no input can grow memory or block).
+// Presets: a run's full description (core::Scenario, its event log, a name and a description)
+// as a JSON file (schema in resources/presets/README.md, owned by PresetSchema.h). Loading
+// validates everything and names the offending field; a refused preset changes nothing. Saving
+// goes through SafeFile (the old file survives any failure).
+//
+// The pieces: StrictJson (what Qt's parser lets through), JsonFieldReader and LaneReader
+// (typed fields), PresetSchema (versions and migrations), PresetWriter (the text),
+// BuiltinPresets (the compiled-in files), BoundedReader and SafeFile (files).
+#include "BuiltinPresets.h"
+#include "PresetDocument.h"
+#include "PresetSchema.h"
 #include "SafeFile.h"
 #include "sim/Scenario.h"
 
@@ -10,50 +17,42 @@
 #include <QString>
 #include <QStringList>
 
-#include <cstdint>
-#include <optional>
+#include <string_view>
 
 namespace hsmc::io {
 
-inline constexpr int kPresetSchemaVersion = 1;
+/// The largest preset file read (a preset is a few kB; this keeps a mistaken "open" of a big
+/// file, or of /dev/zero, from reading it into memory).
+inline constexpr qint64 kMaxPresetBytes = 1 << 20;
 
-struct PresetResult {
-    std::optional<core::Scenario> scenario;  ///< set on success
-    QString error;                           ///< set on failure: names the field and the problem
-    [[nodiscard]] bool ok() const { return scenario.has_value(); }
-};
-
-/// Parses and validates preset JSON.
+/// Parses and validates preset JSON (any schema version this build reads).
 [[nodiscard]] PresetResult presetFromJson(const QByteArray& json);
-/// Reads a preset file (a path or a ":/presets/…" resource).
+/// Reads a preset file (a path or a ":/presets/…" resource), bounded (BoundedReader).
 [[nodiscard]] PresetResult loadPreset(const QString& path);
-/// The JSON text of s (indented, stable key order).
+
+/// The JSON text of s (indented, stable key order, current schema, no events).
 [[nodiscard]] QByteArray presetToJson(const core::Scenario& s);
-/// Writes s to path through QSaveFile; on failure returns false, sets *error, leaves the old file.
+/// presetToJson with a name and a description (empty strings are left out of the file).
+[[nodiscard]] QByteArray presetToJson(const core::Scenario& s, const PresetInfo& info);
+/// The JSON text of a whole preset, events included.
+[[nodiscard]] QByteArray presetToJson(const PresetDocument& doc);
+
+/// Writes s to path; on failure returns false, sets *error (it says the file was NOT saved) and
+/// leaves the old file. A scenario core::validate refuses is not written.
 bool savePreset(const QString& path, const core::Scenario& s, QString* error = nullptr);
+bool savePreset(const QString& path, const core::Scenario& s, const PresetInfo& info, QString* error = nullptr);
+bool savePreset(const QString& path, const PresetDocument& doc, QString* error = nullptr);
+
 /// The built-in presets (resource paths ":/presets/….json"), default first.
 [[nodiscard]] QStringList builtInPresets();
 /// The default preset's resource path (the paper's Pendubot, k1 = 0.01).
 [[nodiscard]] QString defaultPresetPath();
+/// The default built-in preset of a plant, by the plant id the preset declares; empty if none.
+[[nodiscard]] QString defaultPresetFor(std::string_view plantId);
 
-// ---- additions beyond the interface above ------------------------------------------------
-
-/// The optional words for people a preset carries ("name", "description"); not part of the run.
-struct PresetInfo {
-    QString name;
-    QString description;
-};
-/// presetToJson with a name and a description (empty strings are left out of the file).
-[[nodiscard]] QByteArray presetToJson(const core::Scenario& s, const PresetInfo& info);
-/// savePreset with a name and a description.
-bool savePreset(const QString& path, const core::Scenario& s, const PresetInfo& info, QString* error = nullptr);
 /// The name and description of preset JSON; empty strings when absent or unreadable (a menu
 /// can always show something: fall back to the file name).
 [[nodiscard]] PresetInfo presetInfo(const QByteArray& json);
 [[nodiscard]] PresetInfo presetInfoFromFile(const QString& path);
-
-/// Seeds are 64-bit but JSON numbers are doubles: integers above 2^53 are not exact in them.
-/// A preset stores a seed ≤ 2^53 as a number and a larger one as a decimal string.
-inline constexpr std::uint64_t kLargestJsonExactInteger = std::uint64_t{1} << 53;
 
 }  // namespace hsmc::io

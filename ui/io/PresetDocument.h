@@ -1,0 +1,40 @@
+#pragma once
+// What a preset file holds, as values: the run (core::Scenario), the words for people, and the
+// event log (schema 2) — and what loading one gives back.
+#include "sim/EventLog.h"
+#include "sim/Scenario.h"
+
+#include <QString>
+
+#include <optional>
+
+namespace hsmc::io {
+
+/// The optional words for people a preset carries ("name", "description"); not part of the run.
+struct PresetInfo {
+    QString name;
+    QString description;
+};
+
+/// A whole preset: the run, its words, and what changes during it.
+struct PresetDocument {
+    core::Scenario scenario;
+    PresetInfo info;
+    /// Parameter edits (later kicks) stamped by sample index (core/sim/EventLog.h); empty for a
+    /// run that changes nothing.
+    core::EventLog events;
+};
+
+struct PresetResult {
+    std::optional<core::Scenario> scenario;  ///< set on success
+    core::EventLog events;                   ///< the preset's events (schema 2); empty otherwise
+    PresetInfo info;                         ///< the preset's name and description
+    QString error;                           ///< set on failure: names the field and the problem
+    /// Set when the file was written by an older HSMC Lab and was read through a migration:
+    /// one sentence a caller can show ("… saving it writes schema 2").
+    QString note;
+    int schemaVersion = 0;  ///< the version the file declared (0 when unreadable)
+    [[nodiscard]] bool ok() const { return scenario.has_value(); }
+};
+
+}  // namespace hsmc::io

@@ -1,0 +1,104 @@
+#include "PresetWriter.h"
+
+#include "JsonWriter.h"
+#include "PresetSchema.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hsmc::io {
+
+namespace {
+
+void writeLane(JsonWriter& w, const core::Lane& lane)
+{
+    const core::ControllerParams& p = lane.params;
+    const auto n = static_cast<std::size_t>(std::clamp(p.n, 1, core::kMaxSubsystems));
+    w.beginObject();
+    w.field("controller", QString::fromStdString(lane.controller));
+    w.field("c", std::span<const double>(p.c.data(), n));
+    w.field("lambda", std::span<const double>(p.lambda.data(), n - 1));
+    w.field("k", p.k);
+    w.field("eta", p.eta);
+    w.field("dbar", std::span<const double>(p.dbar.data(), n));
+    w.field("mismatch", QString::fromUtf8(core::toString(p.mismatch).data()));
+    w.field("s_scale", p.sScale);
+    w.beginObject("fuzzy");
+    w.field("peaks", std::span<const double>(p.fuzzy.peaks));
+    w.field("centres", std::span<const double>(p.fuzzy.centres));
+    w.field("k1", p.fuzzy.k1);
+    w.endObject();
+    w.field("singular_threshold", p.singularThreshold);
+    w.endObject();
+}
+
+}  // namespace
+
+QByteArray PresetWriter::toJson(const PresetDocument& doc)
+{
+    const core::Scenario& s = doc.scenario;
+    JsonWriter w;
+    w.beginObject();
+    w.field("schema_version", kPresetSchemaVersion);
+    if (!doc.info.name.isEmpty()) w.field("name", doc.info.name);
+    if (!doc.info.description.isEmpty()) w.field("description", doc.info.description);
+
+    // Every parameter with its value in effect; an unknown plant or bad parameters fall back
+    // step by step instead of throwing.
+    std::vector<std::pair<std::string, double>> params;
+    int states = core::kMaxStates;
+    try {
+        std::shared_ptr<const core::Plant> plant;
+        try {
+            plant = core::makePlant(s.plant, s.plantParams);
+        } catch (const std::invalid_argument&) {
+            plant = core::makePlant(s.plant);
+        }
+        states = plant->states();
+        for (const auto& p : plant->parameters()) {
+            const auto o = s.plantParams.find(p.name);
+            params.emplace_back(p.name, o == s.plantParams.end() ? p.value : o->second);
+        }
+    } catch (const std::invalid_argument&) {
+        for (const auto& [name, value] : s.plantParams) params.emplace_back(name, value);
+    }
+    w.beginObject("plant");
+    w.field("id", QString::fromStdString(s.plant));
+    w.beginObject("parameters");
+    for (const auto& [name, value] : params) w.field(name, value);
+    w.endObject();
+    w.endObject();
+
+    w.field("x0", std::span<const double>(s.x0.data(), static_cast<std::size_t>(states)));
+    w.field("duration", s.duration);
+    w.beginArray("lanes");
+    for (const core::Lane& lane : s.lanes) writeLane(w, lane);
+    w.endArray();
+
+    w.beginObject("simulation");
+    w.field("ts", s.sim.ts);
+    w.field("substeps", s.sim.substeps);
+    w.field("integrator", s.sim.integrator == core::Integrator::Rk4 ? "rk4" : "controlled");
+    w.field("abs_tol", s.sim.absTol);
+    w.field("rel_tol", s.sim.relTol);
+    w.field("divergence_limit", s.sim.divergenceLimit);
+    w.beginObject("disturbance");
+    w.field("on", s.sim.disturbance);
+    w.field("amplitude", s.sim.amplitude);
+    const std::string seed = std::to_string(s.sim.seed);
+    w.rawField("seed", s.sim.seed <= kLargestJsonExactInteger ? seed : "\"" + seed + "\"");
+    w.endObject();
+    w.endObject();
+
+    w.beginArray("events");
+    for (const core::Event& e : doc.events.events()) w.element(QString::fromStdString(core::toText(e)));
+    w.endArray();
+
+    w.endObject();
+    return w.finish();
+}
+
+}  // namespace hsmc::io
