@@ -1,5 +1,6 @@
 # Thin mains: hsmc-cli (headless runs) and hsmc-lab (the GUI).
 qt_add_executable(hsmc-cli cli/main.cpp cli/CliCommands.h cli/CliCommands.cpp cli/DeviceStreamBuf.h
+                          cli/Console.h cli/Console.cpp cli/OptionValues.h cli/OptionValues.cpp
                           cli/Reproduce.h cli/Reproduce.cpp)
 target_link_libraries(hsmc-cli PRIVATE hsmc_core hsmc_io Qt6::Core)
 if(HSMC_BUILD_GUI)

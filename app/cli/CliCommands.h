@@ -1,7 +1,8 @@
 #pragma once
 // hsmc-cli's commands, kept out of main() so the main stays a thin shell.
-// Exit codes: 0 success, 1 a file could not be written, 2 bad input (nothing written),
-// 3 the run diverged or the law became singular (the trace up to that point is written).
+// Exit codes: 0 success, 1 a file (or standard output) could not be written, 2 bad input or a
+// run over its budget (nothing written), 3 the run diverged, fell or the law became singular
+// (the trace up to that point is written).
 #include <QStringList>
 
 namespace hsmc::app {

@@ -1,5 +1,5 @@
 #pragma once
-// A std::streambuf that writes into a QIODevice (QSaveFile, stdout's QFile), so core::CsvWriter —
+// A std::streambuf that writes into a QIODevice (an io::SafeFile), so core::CsvWriter —
 // which speaks std::ostream to stay Qt-free — can stream a long trace without holding it in
 // memory. Qt has no such adapter.
 #include <QIODevice>

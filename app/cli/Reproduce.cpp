@@ -1,6 +1,8 @@
 #include "Reproduce.h"
 
 #include "CliCommands.h"
+#include "Console.h"
+#include "OptionValues.h"
 
 #include <QCommandLineParser>
 #include <QTextStream>
@@ -40,14 +42,11 @@ int cmdReproduce(const QStringList& args)
     QCommandLineOption quietOpt{"quiet", "No progress on standard error."};
     p.addOptions({outOpt, scaleOpt, shortOpt, widthOpt, heightOpt, noSvgOpt, quietOpt});
     auto usage = [&](const QString& m) {
-        err << "hsmc-cli: " << m << '\n' << "Try 'hsmc-cli reproduce --help'.\n";
+        Console::err("hsmc-cli: " + m + "\nTry 'hsmc-cli reproduce --help'.\n");
         return kExitUsage;
     };
     if (!p.parse(QStringList{"hsmc-cli reproduce"} + args)) return usage(p.errorText());
-    if (p.isSet("help")) {
-        QTextStream(stdout) << p.helpText();
-        return kExitOk;
-    }
+    if (p.isSet("help")) return Console::out(p.helpText()) ? kExitOk : kExitIo;
     if (!p.positionalArguments().isEmpty())
         return usage("unexpected argument '" + p.positionalArguments().first() + "'");
     if (!p.isSet(outOpt) || p.value(outOpt).isEmpty()) return usage("--out DIR is required");
@@ -61,17 +60,16 @@ int cmdReproduce(const QStringList& args)
     o.outDir = p.value(outOpt);
     if (p.isSet(shortOpt)) o.durationScale = report::kShortDurationScale;
     if (p.isSet(scaleOpt)) {
-        bool ok = false;
-        o.durationScale = p.value(scaleOpt).toDouble(&ok);
-        if (!ok || !std::isfinite(o.durationScale) || o.durationScale <= 0.0 || o.durationScale > 100.0)
+        const auto v = OptionValues::number(p.value(scaleOpt));
+        if (!v || *v <= 0.0 || *v > 100.0)
             return usage("--duration-scale: '" + p.value(scaleOpt) + "' is not a number > 0 and at most 100");
+        o.durationScale = *v;
     }
     auto pixels = [&](const QCommandLineOption& opt, int& into) {
         if (!p.isSet(opt)) return true;
-        bool ok = false;
-        const int v = p.value(opt).toInt(&ok);
-        if (!ok || v < 200 || v > 10000) return false;
-        into = v;
+        const auto v = OptionValues::whole(p.value(opt), 200, 10000);
+        if (!v) return false;
+        into = static_cast<int>(*v);
         return true;
     };
     if (!pixels(widthOpt, o.figureSize.widthPx))
@@ -95,7 +93,8 @@ int cmdReproduce(const QStringList& args)
         err << "hsmc-cli: " << result.message << '\n';
         return result.error == report::ReproduceResult::Error::BadOptions ? kExitUsage : kExitIo;
     }
-    QTextStream out(stdout);
+    QString text;
+    QTextStream out(&text);
     out << "wrote " << result.files.size() << " files to " << o.outDir << " (report: " << o.outDir << "/report.md)\n";
     for (const auto& s : result.settings) {
         out << s.id << ":\n";
@@ -103,7 +102,8 @@ int cmdReproduce(const QStringList& args)
             out << "  " << v.id << " " << report::outcomeText(v.outcome) << " — " << v.claim << '\n';
     }
     for (const auto& w : result.warnings) err << "hsmc-cli: warning: " << w << '\n';
-    return kExitOk;
+    out.flush();
+    return Console::out(text) ? kExitOk : kExitIo;
 #endif
 }
 

@@ -13,6 +13,7 @@ add_library(hsmc_io STATIC
   BuiltinPresets.h BuiltinPresets.cpp
   SafeFile.h SafeFile.cpp
   BoundedReader.h BoundedReader.cpp
+  RunBudget.h RunBudget.cpp
   TraceExport.h TraceExport.cpp
 )
 add_library(hsmc::io ALIAS hsmc_io)
