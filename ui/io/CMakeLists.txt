@@ -14,6 +14,7 @@ add_library(hsmc_io STATIC
   SafeFile.h SafeFile.cpp
   BoundedReader.h BoundedReader.cpp
   RunBudget.h RunBudget.cpp
+  SessionSettings.h SessionSettings.cpp
   TraceExport.h TraceExport.cpp
 )
 add_library(hsmc::io ALIAS hsmc_io)
