@@ -1,5 +1,7 @@
 #include "PlotExport.h"
 
+#include "io/SafeFile.h"
+
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
@@ -11,7 +13,6 @@
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
 #include <QSpinBox>
 #include <QSvgGenerator>
 
@@ -43,13 +44,18 @@ void render(QwtPlot* plot, QPainter* painter, const QRectF& rect)
     r.render(plot, painter, rect);
 }
 
-/// Opens path through QSaveFile, lets paint() draw on a painter of the right device for the
+/// Opens path through io::SafeFile, lets paint() draw on a painter of the right device for the
 /// format, and commits. paint gets the painter and the target rectangle in device units.
 bool paintTo(const QString& path, const ImageExportOptions& o, QString* error,
              const std::function<void(QPainter&, const QRectF&, double dpi)>& paint)
 {
     auto fail = [&](const QString& why) {
-        if (error) *error = QStringLiteral("cannot write %1: %2").arg(native(path), why);
+        if (error) *error = QStringLiteral("%1 was NOT saved: %2").arg(native(path), why);
+        return false;
+    };
+    // SafeFile's own messages already name the path and say it was not saved.
+    auto failFile = [&](const io::SafeFile& f) {
+        if (error) *error = f.errorString();
         return false;
     };
     const QString format = imageFormat(path);
@@ -57,9 +63,8 @@ bool paintTo(const QString& path, const ImageExportOptions& o, QString* error,
     const QSize px = o.pixels();
     if (px.width() < 16 || px.height() < 16 || px.width() > 20000 || px.height() > 20000)
         return fail(QStringLiteral("the size %1 × %2 px is outside 16 … 20000 px").arg(px.width()).arg(px.height()));
-    if (QFileInfo(path).isDir()) return fail(QStringLiteral("it is a folder"));
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) return fail(file.errorString());
+    io::SafeFile file(path);
+    if (!file.open(QIODevice::WriteOnly)) return failFile(file);
 
     if (format == QLatin1String("png")) {
         QImage image(px, QImage::Format_ARGB32);
@@ -74,7 +79,7 @@ bool paintTo(const QString& path, const ImageExportOptions& o, QString* error,
             paint(painter, QRectF(0, 0, px.width(), px.height()), o.dpi);
         }
         if (!image.save(&file, "PNG"))
-            return fail(file.errorString().isEmpty() ? QStringLiteral("PNG encoding failed") : file.errorString());
+            return file.failed() ? failFile(file) : fail(QStringLiteral("PNG encoding failed"));
     } else if (format == QLatin1String("svg")) {
         QSvgGenerator svg;
         svg.setOutputDevice(&file);
@@ -102,8 +107,9 @@ bool paintTo(const QString& path, const ImageExportOptions& o, QString* error,
         paint(painter, page, o.dpi);
         painter.end();
     }
-    if (file.error() != QFileDevice::NoError) return fail(file.errorString());
-    if (!file.commit()) return fail(file.errorString());
+    // The SVG and PDF writers do not report a failed write: SafeFile remembers it, and commit()
+    // keeps the old file.
+    if (!file.commit()) return failFile(file);
     return true;
 }
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
 // PlotExport: one Qwt plot, or a grid of them (the dashboard), to PNG, SVG or PDF through
-// QwtPlotRenderer, written through QSaveFile (a failed export leaves an old file untouched).
+// QwtPlotRenderer, written through io::SafeFile (a failed export leaves an old file untouched;
+// a device or FIFO is written in place).
 // ImageExportDialog asks for the size (mm or px) and the resolution.
 //
 // GUI thread only (the plots are widgets).
