@@ -435,9 +435,7 @@ void LabWindow::buildStatusBar()
         mk(QStringLiteral("rtfLabel"), tr("Measured real-time factor (simulated s per wall s) / requested rate"));
     droppedLabel_ = mk(QStringLiteral("droppedLabel"), tr("Samples dropped because the GUI fell behind"));
     frameLabel_ = mk(QStringLiteral("frameLabel"), tr("Mean time to drain and replot one frame"));
-    recordLabel_ = mk(QStringLiteral("recordLabel"),
-                      tr("The run is recorded for File ▸ Export run to CSV: the first %1 min of simulated time")
-                          .arg(RunRecorder::kMaxSeconds / 60.0, 0, 'g', 3));
+    recordLabel_ = mk(QStringLiteral("recordLabel"), RunRecorder::budgetText());
 }
 
 bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
@@ -635,8 +633,8 @@ void LabWindow::onFrame()
             recordLabel_->setText(tr("recording stopped"));
             recordLabel_->setToolTip(recorder_.error());
             recordLabel_->setStyleSheet(QStringLiteral("color: #b00020;"));
-        } else if (recorder_.capped()) {
-            recordLabel_->setText(tr("CSV: first %1 s only").arg(recorder_.lastTime(), 0, 'f', 0));
+        } else if (recorder_.rolled()) {
+            recordLabel_->setText(tr("CSV: last %1 s").arg(recorder_.lastTime() - recorder_.firstTime(), 0, 'f', 0));
             recordLabel_->setStyleSheet(QStringLiteral("color: #b06000; font-weight: bold;"));
         } else {
             recordLabel_->setText(tr("rec %1 s").arg(recorder_.lastTime(), 0, 'f', 1));

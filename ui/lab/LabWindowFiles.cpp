@@ -360,9 +360,12 @@ bool LabWindow::exportRunCsv(const QString& path)
         return false;
     }
     statusBar()->showMessage(
-        recorder_.capped() ? tr("Exported %1 — capped: the first %2 s of simulated time only")
+        recorder_.rolled() ? tr("Exported %1 — the recording rolled: the last %2 samples per controller, t = %3 … "
+                                "%4 s")
                                  .arg(native(path))
-                                 .arg(recorder_.lastTime())
+                                 .arg(recorder_.count())
+                                 .arg(recorder_.firstTime(), 0, 'f', 1)
+                                 .arg(recorder_.lastTime(), 0, 'f', 1)
                            : tr("Exported %1 (%2 samples per controller)").arg(native(path)).arg(recorder_.count()),
         8000);
     return true;

@@ -1,26 +1,30 @@
 #pragma once
-// RunRecorder: the current run, recorded for "File ▸ Export run to CSV…" with bounded memory.
+// RunRecorder: the current run, recorded for "File ▸ Export run to CSV…" within a fixed budget.
 //
 // The lab window hands it every SamplePair it drains from the bridge (add) and calls flush()
 // once per frame: the pairs are appended in one write to a QTemporaryFile as raw core::Sample
 // records (HRSMC then HRFSMC), so memory stays at one frame's batch however long the run. The
-// recording keeps the first kMaxSeconds of simulated time, at most kMaxSamples samples per
-// controller (30 min at Ts = 1 ms is 1.8 million; the temporary file then holds about
-// 2 × 1.8 M × sizeof(core::Sample) bytes); after that capped() is true and later samples are
-// dropped. start() — on load and reset — begins a new recording from the scenario as it is then;
-// edits applied during the run are kept with their times (addEdit) and listed in the CSV's
-// comment header, so a reader knows the preset there is the starting point.
+// file holds at most io::RunBudget::kRecordingBytes (1 GiB): a live run may go on for ever, so
+// the recording rolls — the file is a ring, and once it is full each new pair replaces the
+// oldest. It keeps the most recent capacity() pairs (about 30 min of simulated time at
+// Ts = 1 ms); rolled() says older ones were dropped, and the CSV then says from which time it
+// starts. start() — on load and reset — begins a new recording from the scenario as it is then;
+// edits applied during the run are kept with their times (addEdit, the first kMaxEdits) and
+// listed in the CSV's comment header, so a reader knows the preset there is the starting point.
 //
 // GUI thread only.
 #include "bridge/SimulationBridge.h"
 #include "io/Preset.h"
+#include "io/RunBudget.h"
 #include "sim/Scenario.h"
 
 #include <QByteArray>
 #include <QString>
 #include <QTemporaryFile>
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -28,8 +32,12 @@ namespace hsmc::ui {
 
 class RunRecorder {
 public:
-    static constexpr double kMaxSeconds = 1800.0;          ///< the first 30 min of simulated time
-    static constexpr std::size_t kMaxSamples = 2'000'000;  ///< per controller (Ts < 0.9 ms hits this first)
+    /// Bytes of one recorded pair (both controllers' samples).
+    static constexpr std::size_t kPairBytes = 2 * sizeof(core::Sample);
+    /// Pairs the budget holds.
+    static constexpr std::size_t kCapacity = static_cast<std::size_t>(io::RunBudget::kRecordingBytes) / kPairBytes;
+    /// Edits listed in the CSV at most (later ones are counted, not kept).
+    static constexpr std::size_t kMaxEdits = 100'000;
 
     struct Edit {
         double t;      ///< simulated time the edit took effect, s
@@ -43,31 +51,53 @@ public:
     void start(const core::Scenario& s);
     /// One drained sample pair (buffered until flush()).
     void add(const SamplePair& p);
-    /// Writes the buffered pairs to the temporary file (one write).
+    /// Writes the buffered pairs to the temporary file (one or two writes).
     void flush();
     void addEdit(double t, const QString& what);
 
-    [[nodiscard]] std::size_t count() const { return count_; }  ///< pairs recorded
-    [[nodiscard]] bool capped() const { return capped_; }
+    /// Pairs the recording holds (the most recent ones), at most capacity().
+    [[nodiscard]] std::size_t count() const
+    {
+        return static_cast<std::size_t>(std::min<std::uint64_t>(total_, capacity_));
+    }
+    /// Pairs seen since start().
+    [[nodiscard]] std::uint64_t total() const { return total_; }
+    [[nodiscard]] std::size_t capacity() const { return capacity_; }
+    /// True once older pairs have been dropped to stay within the budget.
+    [[nodiscard]] bool rolled() const { return total_ > capacity_; }
+    /// Simulated time of the oldest pair held, and of the newest.
+    [[nodiscard]] double firstTime() const { return firstT_; }
     [[nodiscard]] double lastTime() const { return lastT_; }
     [[nodiscard]] const core::Scenario& scenario() const { return scenario_; }
     [[nodiscard]] const std::vector<Edit>& edits() const { return edits_; }
     /// Set when the temporary file could not be created or written (the recording stops).
     [[nodiscard]] const QString& error() const { return error_; }
+    /// One line for a status bar tooltip: the budget and what is kept.
+    [[nodiscard]] static QString budgetText();
 
-    /// Writes the recording as a trace CSV (io::TraceCsvWriter format) to path through QSaveFile,
-    /// with the edits and the cap in extra comment lines. False with *error (naming the path and
-    /// the reason) on failure; an old file at path is then left as it was.
+    /// A smaller ring, for tests (takes effect at the next start()).
+    void setCapacity(std::size_t pairs) { requestedCapacity_ = std::max<std::size_t>(1, pairs); }
+
+    /// Writes the recording as a trace CSV (io::TraceCsvWriter format) to path through
+    /// io::SafeFile, with the edits and the roll in extra comment lines. False with *error
+    /// (naming the path and the reason) on failure; an old file at path is then left as it was.
     bool exportCsv(const QString& path, const io::PresetInfo& info, QString* error);
 
 private:
+    bool writeAt(std::uint64_t pair, const char* data, std::size_t pairs);
+    void stop(const QString& why);
+
     std::unique_ptr<QTemporaryFile> file_;
     QByteArray batch_;
+    std::uint64_t batchFirst_ = 0;  // pair index of batch_'s first pair
     core::Scenario scenario_;
     std::vector<Edit> edits_;
-    std::size_t count_ = 0;
+    std::size_t editsDropped_ = 0;
+    std::uint64_t total_ = 0;
+    std::size_t capacity_ = kCapacity;
+    std::size_t requestedCapacity_ = kCapacity;
+    double firstT_ = 0.0;  // of the oldest pair held: read back from the ring after each flush
     double lastT_ = 0.0;
-    bool capped_ = false;
     QString error_;
 };
 
