@@ -5,6 +5,7 @@
 #include "ParameterPanel.h"
 #include "PlotPanel.h"
 
+#include "io/SessionSettings.h"
 #include "io/TraceExport.h"
 
 #include <QAction>
@@ -31,6 +32,8 @@
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_text.h>
+
+#include <utility>
 
 namespace hsmc::ui {
 
@@ -238,17 +241,34 @@ void LabWindow::setAutosaveInterval(int ms)
 
 void LabWindow::startSession(bool restoreScenario)
 {
-    QSettings s;
+    // The session file goes through io::SessionSettings: a failed write keeps the old file and
+    // says so; a hand-edited value that is not what it should be is reported, not guessed.
+    const auto settings = io::SessionSettings::open();
+    QSettings& s = *settings;
+    QStringList problems;
+    auto note = [&problems](const QString& p) {
+        if (!p.isEmpty()) problems << p;
+    };
+    QString problem;
     if (s.contains(QStringLiteral("window/geometry")))
         restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
     if (s.contains(QStringLiteral("window/state"))) restoreState(s.value(QStringLiteral("window/state")).toByteArray());
     if (s.contains(QStringLiteral("plots/window"))) {
-        const int i = windowBox_->findData(s.value(QStringLiteral("plots/window")).toDouble());
+        const int i = windowBox_->findData(
+            io::SessionSettings::numberValue(s, QStringLiteral("plots/window"), plots_->window(), &problem));
+        note(std::exchange(problem, {}));
         if (i >= 0) windowBox_->setCurrentIndex(i);
     }
-    overlayAct_->setChecked(s.value(QStringLiteral("plots/overlay"), false).toBool());
-    presentationAct_->setChecked(s.value(QStringLiteral("plots/presentation"), false).toBool());
-    if (s.contains(QStringLiteral("plots/rate"))) setRate(s.value(QStringLiteral("plots/rate")).toDouble());
+    overlayAct_->setChecked(io::SessionSettings::boolValue(s, QStringLiteral("plots/overlay"), false, &problem));
+    note(std::exchange(problem, {}));
+    presentationAct_->setChecked(
+        io::SessionSettings::boolValue(s, QStringLiteral("plots/presentation"), false, &problem));
+    note(std::exchange(problem, {}));
+    if (s.contains(QStringLiteral("plots/rate"))) {
+        const double rate = io::SessionSettings::numberValue(s, QStringLiteral("plots/rate"), 1.0, &problem);
+        note(std::exchange(problem, {}));
+        setRate(rate);
+    }
 
     if (restoreScenario && s.contains(QStringLiteral("session/scenario"))) {
         const io::PresetResult r = io::presetFromJson(s.value(QStringLiteral("session/scenario")).toByteArray());
@@ -263,7 +283,8 @@ void LabWindow::startSession(bool restoreScenario)
         }
     }
 
-    const bool clean = s.value(QStringLiteral("session/cleanExit"), true).toBool();
+    const bool clean = io::SessionSettings::boolValue(s, QStringLiteral("session/cleanExit"), true, &problem);
+    note(std::exchange(problem, {}));
     const QString autosaved = autosavePath();
     if (!clean && QFile::exists(autosaved)) {
         const QString when = QFileInfo(autosaved).lastModified().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"));
@@ -287,7 +308,8 @@ void LabWindow::startSession(bool restoreScenario)
         }
     }
     s.setValue(QStringLiteral("session/cleanExit"), false);
-    s.sync();
+    note(io::SessionSettings::sync(s));
+    if (!problems.isEmpty()) statusBar()->showMessage(problems.join(QStringLiteral("; ")), 15000);
     sessionStarted_ = true;
     if (!autosaveTimer_) {
         autosaveTimer_ = new QTimer(this);
@@ -314,7 +336,8 @@ void LabWindow::autosave()
 void LabWindow::saveSession()
 {
     if (!sessionStarted_) return;
-    QSettings s;
+    const auto settings = io::SessionSettings::open();
+    QSettings& s = *settings;
     s.setValue(QStringLiteral("window/geometry"), saveGeometry());
     s.setValue(QStringLiteral("window/state"), saveState());
     s.setValue(QStringLiteral("plots/window"), plots_->window());
@@ -329,7 +352,13 @@ void LabWindow::saveSession()
     s.setValue(QStringLiteral("session/name"), documentName_);
     s.setValue(QStringLiteral("session/description"), documentDescription_);
     s.setValue(QStringLiteral("session/cleanExit"), true);
-    s.sync();
+    if (const QString why = io::SessionSettings::sync(s); !why.isEmpty()) {
+        // The autosave stays: the next start still offers the edits back.
+        prompts_.warn(tr("Save the session"),
+                      tr("The session (window layout, plot options, the scenario) was NOT saved.\n\n%1").arg(why));
+        if (autosaveTimer_) autosaveTimer_->stop();
+        return;
+    }
     QFile::remove(autosavePath());
     if (autosaveTimer_) autosaveTimer_->stop();
 }

@@ -11,6 +11,7 @@
 
 #include "io/Csv.h"
 #include "io/Preset.h"
+#include "io/SessionSettings.h"
 #include "io/TraceExport.h"
 
 #include <QAction>
@@ -110,8 +111,9 @@ private slots:
         QStandardPaths::setTestModeEnabled(true);
         QCoreApplication::setOrganizationName(QStringLiteral("hsmc-lab-tests"));
         QCoreApplication::setApplicationName(QStringLiteral("tst_labfiles"));
-        QSettings::setDefaultFormat(QSettings::IniFormat);
-        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
+        // The lab's session format (io::SessionSettings); QSettings() here reads the same file.
+        QSettings::setDefaultFormat(io::SessionSettings::format());
+        QSettings::setPath(io::SessionSettings::format(), QSettings::UserScope, settingsDir_.path());
         QVERIFY(settingsDir_.isValid() && dir_.isValid());
         QVERIFY(QSettings().fileName().startsWith(settingsDir_.path()));
     }
