@@ -126,7 +126,9 @@ std::optional<core::Scenario> baseScenario(const QCommandLineParser& p, const Sc
         const QString path = p.value(so.preset);
         auto loaded = io::loadPreset(path);
         if (!loaded.ok()) {
-            error = "--preset " + path + ": " + loaded.error;
+            // A file's own trouble names the file already; a field's does not.
+            error =
+                loaded.error.contains(path) ? "--preset: " + loaded.error : "--preset " + path + ": " + loaded.error;
             return std::nullopt;
         }
         if (!loaded.note.isEmpty()) Console::err("hsmc-cli: note: " + path + ": " + loaded.note + '\n');

@@ -31,15 +31,17 @@ QString sizeText(qint64 bytes)
     return QStringLiteral("%1 bytes").arg(bytes);
 }
 
+// why is a sentence with %1 where the path goes.
 std::optional<QByteArray> failed(QString* error, const QString& path, const QString& why)
 {
-    if (error) *error = QStringLiteral("%1: %2").arg(native(path), why);
+    if (error) *error = QString(why).replace(QStringLiteral("%1"), native(path));
     return std::nullopt;
 }
 
 QString tooLarge(const BoundedReader::Limits& l)
 {
-    return QStringLiteral("larger than %1, too large for %2 (nothing was loaded)").arg(sizeText(l.maxBytes), l.what);
+    return QStringLiteral("%1 is larger than ") + sizeText(l.maxBytes) + QStringLiteral(", too large for ") + l.what +
+           QStringLiteral(" (nothing was loaded)");
 }
 
 // A regular file or a resource: the size is known, so refuse before reading. Read in chunks
@@ -48,14 +50,14 @@ std::optional<QByteArray> readKnownSize(const QString& path, const BoundedReader
 {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
-        return failed(error, path, QStringLiteral("cannot open: ") + file.errorString());
+        return failed(error, path, QStringLiteral("cannot open %1: ") + file.errorString());
     if (!l.enough && file.size() > l.maxBytes) return failed(error, path, tooLarge(l));
     QByteArray bytes;
     while (true) {
         const QByteArray chunk = file.read(std::min(kChunk, l.maxBytes + 1 - bytes.size()));
         if (chunk.isEmpty()) {
             if (file.error() != QFileDevice::NoError)
-                return failed(error, path, QStringLiteral("cannot read: ") + file.errorString());
+                return failed(error, path, QStringLiteral("cannot read %1: ") + file.errorString());
             break;
         }
         bytes += chunk;
@@ -71,7 +73,7 @@ std::optional<QByteArray> readStream(const QString& path, const BoundedReader::L
 {
     const int fd = ::open(QFile::encodeName(path).constData(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
     if (fd < 0)
-        return failed(error, path, QStringLiteral("cannot open: ") + QString::fromLocal8Bit(std::strerror(errno)));
+        return failed(error, path, QStringLiteral("cannot open %1: ") + QString::fromLocal8Bit(std::strerror(errno)));
     QByteArray bytes;
     char buf[kChunk];
     std::optional<QByteArray> result;
@@ -96,20 +98,20 @@ std::optional<QByteArray> readStream(const QString& path, const BoundedReader::L
         if (errno == EINTR) continue;
         if (errno != EAGAIN && errno != EWOULDBLOCK) {
             result =
-                failed(error, path, QStringLiteral("cannot read: ") + QString::fromLocal8Bit(std::strerror(errno)));
+                failed(error, path, QStringLiteral("cannot read %1: ") + QString::fromLocal8Bit(std::strerror(errno)));
             break;
         }
         pollfd p{fd, POLLIN, 0};
         const int ready = ::poll(&p, 1, l.idleTimeoutMs);
         if (ready == 0) {
             result = failed(error, path,
-                            QStringLiteral("nothing arrived for %1 s (a FIFO or device whose writer is silent); "
-                                           "nothing was loaded")
-                                .arg(l.idleTimeoutMs / 1000.0));
+                            QStringLiteral("nothing arrived from %1 for ") + QString::number(l.idleTimeoutMs / 1000.0) +
+                                QStringLiteral(" s (a FIFO or device whose writer is silent); nothing was loaded"));
             break;
         }
         if (ready < 0 && errno != EINTR) {
-            result = failed(error, path, QString::fromLocal8Bit(std::strerror(errno)));
+            result =
+                failed(error, path, QStringLiteral("cannot read %1: ") + QString::fromLocal8Bit(std::strerror(errno)));
             break;
         }
     }
@@ -123,15 +125,16 @@ std::optional<QByteArray> readStream(const QString& path, const BoundedReader::L
 std::optional<QByteArray> BoundedReader::read(const QString& path, const Limits& limits, QString* error)
 {
     if (path.isEmpty()) return failed(error, path, QStringLiteral("no file name was given"));
+    // (Every message below is a sentence naming the path, so a caller need not add it.)
     if (path.startsWith(u':')) return readKnownSize(path, limits, error);  // a Qt resource
 #ifdef Q_OS_UNIX
     struct stat st {};
     if (::stat(QFile::encodeName(path).constData(), &st) != 0)
-        return failed(error, path, QStringLiteral("cannot open: ") + QString::fromLocal8Bit(std::strerror(errno)));
-    if (S_ISDIR(st.st_mode)) return failed(error, path, QStringLiteral("it is a folder, not a file"));
+        return failed(error, path, QStringLiteral("cannot open %1: ") + QString::fromLocal8Bit(std::strerror(errno)));
+    if (S_ISDIR(st.st_mode)) return failed(error, path, QStringLiteral("%1 is a folder, not a file"));
     if (!S_ISREG(st.st_mode)) return readStream(path, limits, error);
 #else
-    if (QFileInfo(path).isDir()) return failed(error, path, QStringLiteral("it is a folder, not a file"));
+    if (QFileInfo(path).isDir()) return failed(error, path, QStringLiteral("%1 is a folder, not a file"));
 #endif
     return readKnownSize(path, limits, error);
 }

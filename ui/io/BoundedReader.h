@@ -29,7 +29,8 @@ public:
         std::function<bool(const QByteArray&)> enough;
     };
 
-    /// The bytes of path, or nullopt with *error set ("PATH: why", naming the bound).
+    /// The bytes of path, or nullopt with *error set to a sentence naming the path (and the
+    /// bound, when that is why): "/dev/zero is larger than 1 MiB, too large for a preset …".
     [[nodiscard]] static std::optional<QByteArray> read(const QString& path, const Limits& limits,
                                                         QString* error = nullptr);
 };
