@@ -13,6 +13,7 @@
 #include "PlotPanel.h"
 #include "bridge/SimulationBridge.h"
 #include "io/Preset.h"
+#include "io/RunBudget.h"
 
 #include <QAction>
 #include <QApplication>
@@ -87,6 +88,14 @@ int main(int argc, char** argv)
     }
     if (!o.plant.isEmpty()) scenario = hsmc::core::Scenario::paper(o.plant.toStdString());  // a known id
     if (o.exportTo && o.exportTo->duration) scenario.duration = *o.exportTo->duration;
+    if (o.exportTo) {
+        // A headless export runs the whole scenario before it draws: refuse one past the budget
+        // (a preset with Ts = 1e-9 s would otherwise run for hours and fill memory).
+        if (auto why = hsmc::io::RunBudget::dashboardExport().check(scenario)) {
+            QTextStream(stderr) << "hsmc-lab: --export: " << *why << "\n";
+            return 2;
+        }
+    }
 
     // Exporting is headless by definition: no window on the user's screen, no display needed.
     if (o.exportTo && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
