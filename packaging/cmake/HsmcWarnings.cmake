@@ -9,4 +9,15 @@ function(hsmc_warnings target)
       target_compile_options(${target} PRIVATE -Wno-restrict)
     endif()
   endif()
+  hsmc_hardening(${target})
+endfunction()
+
+# Hardened as Debian builds with hardening=+all: glibc's checked string and memory functions
+# (lintian: hardening-no-fortify-functions) and a stack protector, wherever the build optimises
+# (_FORTIFY_SOURCE needs -O) and no sanitizer replaces those functions with its own.
+function(hsmc_hardening target)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT HSMC_SANITIZE)
+    target_compile_options(${target} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-U_FORTIFY_SOURCE -D_FORTIFY_SOURCE=2>
+                           -fstack-protector-strong)
+  endif()
 endfunction()
