@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.25)
 project(hsmc-lab VERSION 0.2.0
         DESCRIPTION "HSMC Lab: hierarchical sliding mode control of under-actuated plants"

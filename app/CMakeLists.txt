@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Thin mains: hsmc-cli (headless runs) and hsmc-lab (the GUI).
 qt_add_executable(hsmc-cli cli/main.cpp cli/CliCommands.h cli/CliCommands.cpp cli/DeviceStreamBuf.h
                           cli/Console.h cli/Console.cpp cli/OptionValues.h cli/OptionValues.cpp

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # hsmc_core: the Qt-free numerics (plants, controllers, fuzzy gain, simulator, metrics, CSV).
 add_library(hsmc_core STATIC
   model/Types.h model/Format.h

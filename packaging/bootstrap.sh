@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # HSMC Lab set-up: installs what is missing, builds, and runs the lab, its tests or benchmarks.
 #
 #   ./packaging/bootstrap.sh build     install missing packages, build Qwt once if needed, build

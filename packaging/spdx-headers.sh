@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # SPDX licence lines at the top of every source file git tracks.
 #
 #   ./packaging/spdx-headers.sh           add "SPDX-License-Identifier: MIT" where it is missing

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 include(HsmcTesting)
 # Each area keeps its own list, so work on one area does not touch another's.
 add_subdirectory(core)

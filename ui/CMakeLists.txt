@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The Qt layer (namespace hsmc::ui / hsmc::io).
 add_subdirectory(batch)       # hsmc_batch: Monte-Carlo runs on every core (std::thread)
 add_subdirectory(io)          # hsmc_io: presets (JSON), CSV export; QtCore only, used by the CLI too

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // hsmc-cli's commands, kept out of main() so the main stays a thin shell.
 // Exit codes: 0 success, 1 a file (or standard output) could not be written, 2 bad input or a

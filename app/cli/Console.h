@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Console: hsmc-cli's standard output and error. Output goes through io::SafeFile on the
 // descriptor, so a failed write (a full disk behind a redirection, a closed terminal) is seen

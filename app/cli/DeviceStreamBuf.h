@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A std::streambuf that writes into a QIODevice (an io::SafeFile), so core::CsvWriter —
 // which speaks std::ostream to stay Qt-free — can stream a long trace without holding it in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "OptionValues.h"
 
 #include "io/ParseList.h"

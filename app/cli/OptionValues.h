@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // OptionValues: strict readers for hsmc-cli's option values. QString::toInt and friends accept
 // surrounding spaces (" 5 " is 5) while the number options refuse them (core::parseNumber), so

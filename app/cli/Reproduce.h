@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // `hsmc-cli reproduce`: the paper's figures, traces and a report with a verdict per claim
 // (ui/report/Reproduce.h). Needs the GUI build (offscreen Qwt plots) and a QApplication.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hsmc-cli: HSMC Lab's headless tool. All the work is in CliCommands.
 #include "CliCommands.h"
 #include "Reproduce.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "LabCommandLine.h"
 
 #include "plants/Plant.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // hsmc-lab's command line, read with QtCore alone: no QApplication, no display, no file opened.
 // main() calls parse() before it creates the GUI application, so `--help`, `--version` and a

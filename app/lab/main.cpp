@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hsmc-lab: the interactive laboratory. A thin main: read the command line (LabCommandLine, before
 // the GUI application exists), load the scenario, build the window.
 //   hsmc-lab [--preset FILE | --plant ID] [--run] [--rate R] [--presentation] [--fresh]

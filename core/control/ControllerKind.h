@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The controllers a lane can hold, in one place: each one's id (presets, the command line), its
 // name for people and its colour (plots, animation, figures — the same everywhere).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "control/ControllerParams.h"
 
 #include <charconv>

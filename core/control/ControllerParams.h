@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Every tunable of HRSMC and HRFSMC (SPEC §2–3) in one copyable struct, plus the one place that
 // validates them and addresses them by name (for sliders, the command line and presets).

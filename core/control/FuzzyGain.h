@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // HRFSMC's switching gain eta(S_n) (SPEC §3, Table 1, eq. 17): a one-input fuzzy system with
 // seven triangular sets on z = S_n / S_scale and centre-average defuzzification.

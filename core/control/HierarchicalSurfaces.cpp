@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "control/HierarchicalSurfaces.h"
 
 namespace hsmc::core {

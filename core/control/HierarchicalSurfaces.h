@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The hierarchical sliding surfaces of SPEC §2 (eqs. 3 and 7):
 //   s_i = c_i x_{2i−1} + x_{2i},   S_1 = s_1,   S_i = lambda_{i−1} S_{i−1} + s_i,

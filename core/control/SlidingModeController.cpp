@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "control/SlidingModeController.h"
 
 #include "control/ControllerKind.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The hierarchical robust sliding mode law shared by HRSMC and HRFSMC (SPEC §2):
 //

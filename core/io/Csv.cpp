@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "io/Csv.h"
 
 #include "model/Format.h"

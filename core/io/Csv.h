@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Traces as CSV (SPEC §6, foundation issue): a header row, then one row per control sample,
 //   t, x1..x2n, u, s1..sn, Sn, then S1..S(n−1), eta, u_eq, u_reach, u_switch, u_mismatch, d1..dn

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "io/ParseList.h"
 
 #include <charconv>

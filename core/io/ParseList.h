@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Strict parsers for the command line's list arguments (--x0 a,b,… and --gains name=value,…).
 // Every number must be a whole, finite decimal token; errors say which item and why.

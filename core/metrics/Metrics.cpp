@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "metrics/Metrics.h"
 
 #include <algorithm>

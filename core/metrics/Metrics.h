@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Performance measures of one controller's trace, computed incrementally so the same code serves
 // a finished CLI run and the GUI's live table. Memory is bounded: only the last second of u is

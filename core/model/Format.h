@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Small text helpers for messages and files. GCC 12 has no <format>, so numbers are written
 // with std::to_chars, which gives the shortest text that reads back to the same double.

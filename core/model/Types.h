@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Fixed-size value types shared by every part of the core. SI units throughout.
 #include <array>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "plants/CartDoublePendulum.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The cart double inverted pendulum (SPEC §5.2): two uniform rods on a cart, force on the cart.
 // Physical coordinates: cart position xc, absolute rod angles th1 (lower), th2 (upper) from the

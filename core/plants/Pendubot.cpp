@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "plants/Pendubot.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The Pendubot (SPEC §5.1): two links, torque on joint 1 only.
 // q1: link 1 from the horizontal; q2: link 2 relative to link 1.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "plants/Plant.h"
 
 #include "plants/CartDoublePendulum.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The interface every benchmark plant offers to the controllers, the simulator and the UI.
 // A Plant is an immutable block of parameters: all that changes during a run lives in the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The seeded mismatch sequence d_i(t_k) = A (2 r − 1) of SPEC §6, held over each sample.
 // r is built from the top 53 bits of std::mt19937_64, whose output the C++ standard fixes,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "sim/EventLog.h"
 
 #include "model/Format.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The event log: what changed during a run, stamped by sample index, so a run can be recorded,
 // written into a CSV header or a preset, and replayed exactly (the CLI, the lab's replay).

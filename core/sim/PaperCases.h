@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The paper's cases in one table (help: conventions.md, "The paper's cases"): for each plant the paper treats,
 // its gains, initial state and duration. Scenario::paper builds a run from a row. A plant the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One control sample of one controller: row k of a trace (SPEC §6) — x(t_k) and the u
 // computed from it, held over [t_k, t_k + Ts). A plain struct: it crosses threads by copy.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A complete, plain description of a side-by-side run: the plant, x0, both controllers'
 // parameters and the simulation settings. Presets serialise it; the CLI, the GUI and the tests

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "sim/Signals.h"
 
 #include "model/Format.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The signals a sample carries, as data: what a plot row can show, what a CSV column holds.
 // A plant with n subsystems has, in this order (the order of the CSV columns after t):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // How a run is sampled, integrated and disturbed (SPEC §6).
 #include <cstdint>

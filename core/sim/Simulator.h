@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Runs one plant under several controllers side by side (SPEC §6). Every lane is a copy of the
 // same plant, starts from the same x0 and sees the same disturbance sequence: the comparison is

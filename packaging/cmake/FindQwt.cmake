@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # FindQwt: locates a Qt 6 build of Qwt and defines the imported target Qwt::Qwt.
 #
 # Qwt ships no CMake package. Searched, in order: QWT_ROOT (CMake variable or environment),

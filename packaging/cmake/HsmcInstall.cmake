@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Install layout (GNUInstallDirs) and packages (CPack: .deb and .tar.gz).
 #
 # Debian 12 has no Qt 6 Qwt package, so a Qwt that is not the system's (the one bootstrap.sh

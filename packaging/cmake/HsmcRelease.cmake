@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # One version from one place: project(hsmc-lab VERSION ...) in CMakeLists.txt. The executables
 # get it as a compile definition (app/CMakeLists.txt), the .deb's file name from CPack; this
 # module makes, when the build is configured, the files that carry the release history from

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # HSMC_SANITIZE=address -> ASan + UBSan; HSMC_SANITIZE=thread -> TSan. Applied to every target.
 if(HSMC_SANITIZE STREQUAL "address")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # CPack pre-build script (CPACK_PRE_BUILD_SCRIPTS, HsmcInstall.cmake): after the install into the
 # staging folder, before the package is made, strip each ELF file as Debian's dh_strip does. CPack's
 # own stripping keeps the .comment and .note sections (lintian: binary-has-unneeded-section);

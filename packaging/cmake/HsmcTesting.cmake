@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # hsmc_add_test(<name> SOURCES <files…> LIBS <targets…> [GUI] [LABELS <labels…>] [TIMEOUT <s>])
 # One QtTest executable per class under test (tests/<area>/tst_<name>.cpp), registered with ctest.
 # GUI tests run on the offscreen platform so they need no display.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # hsmc_warnings(target): the project's warning set, as a usage requirement of nothing else.
 function(hsmc_warnings target)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # lintian-check.sh DEB: Debian's package checker on a built .deb, as the package test and
 # `bootstrap.sh package` run it. Fails (exit 1) on any error, warning or info tag that the
 # package's own overrides (packaging/deb/lintian-overrides, installed where lintian reads it) do

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # make-equations.sh — typeset the help pages' equations, once, from their LaTeX sources.
 #
 #   resources/help/equations/NAME.tex  ──latex──► NAME.dvi ──dvisvgm──►  resources/help/equations/NAME.svg

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # tests/app — the executables' own command lines. LabCommandLine is QtCore-only, so its test runs
 # without the GUI; with the GUI it also drives the real hsmc-lab with no display at all.
 hsmc_add_test(labcommandline SOURCES tst_labcommandline.cpp LIBS hsmc_labcommandline LABELS app cli)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hsmc-lab's command line: LabCommandLine::parse on its own (options, ranges, refusals, Qt's own
 // options), then the real executables with no display at all (env -u DISPLAY -u WAYLAND_DISPLAY
 // -u QT_QPA_PLATFORM): --version, --help and bad input answer before a GUI application exists.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // MonteCarlo: runs spread over threads give exactly what one run per seed gives on its own.
 #include "MonteCarlo.h"
 

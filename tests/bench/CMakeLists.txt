@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # hsmc-bench: benchmarks (Google Benchmark), never run by ctest: timing is not a test.
 find_package(benchmark REQUIRED)
 set(bench_sources bench_main.cpp BenchCommon.h bench_core.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Core benchmarks: one control-law evaluation, one plant derivative, a 10 s side-by-side run,
 // and a 1000-run Monte-Carlo study on every core. Names are fixed so results compare over time.
 #include "BenchCommon.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // GUI benchmarks (built only with HSMC_BUILD_GUI): the two halves of the lab window's frame timer.
 // - BM_DashboardReplot: one full replot of the PlotPanel — cart double inverted pendulum (the most
 //   rows: x1, x3, x5, u, surfaces), both columns, a 10 s window of 1 kHz samples, 1200×800 px —

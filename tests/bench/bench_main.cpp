@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hsmc-bench: Google Benchmark with one summary table (case, median, min, max, real-time factor).
 // With --benchmark_format or --benchmark_out the library's own reporters are used unchanged.
 #include <benchmark/benchmark.h>

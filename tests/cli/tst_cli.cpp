@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hsmc-cli end to end: the real executable through QProcess.
 #include "io/Csv.h"
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # tests/core: the Qt-free core's QtTest suite, one executable per class under test.
 # Every assertion is checked against SPEC.md (closed forms, reference numbers), physics
 # (energy conservation, equilibria), control theory (the Lyapunov inequality, the chattering

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Metatype declarations so QtTest's data-driven rows can carry the core's value types.
 #include "model/Types.h"

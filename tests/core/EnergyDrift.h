@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The energy-conservation check both plant tests share: integrate the unforced, undisturbed plant
 // with odeint's RK4 and report the worst |E(t) − E(0)| / scale seen. `energy` is the test's own

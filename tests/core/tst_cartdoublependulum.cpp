@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Cart double inverted pendulum (SPEC §5.2) against SPEC's mass matrix, energy and reference
 // numbers. The test builds Mass·[th1'', th2'', x''] = rhs itself, solves it with Eigen and maps
 // the result to the controller coordinates x1 = th2 − th1, x3 = th1, x5 = x (SPEC §5.2).

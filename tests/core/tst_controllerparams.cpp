@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // ControllerParams: validation (SPEC §2–3's ranges), names, and setParameter's all-or-nothing edit.
 #include "CoreTestTypes.h"
 #include "control/ControllerParams.h"

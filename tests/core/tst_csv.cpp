@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Trace CSV (io/Csv.h): the column order the header documents, an exact text round trip
 // (shortest round-trip decimal text), and readCsv's errors with line numbers.
 #include "CoreTestTypes.h"

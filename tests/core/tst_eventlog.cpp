@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sim/EventLog: the text form documented in EventLog.h, worked by hand, and the log's order.
 #include "sim/EventLog.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // HRFSMC's fuzzy switching gain (SPEC §3, Table 1, eq. 17) against its definition and hand-worked
 // values: seven triangles reaching their neighbours' peaks, shoulders beyond the end peaks,
 // centre-average defuzzification eta = k1 Σ β_j y_j / Σ β_j.

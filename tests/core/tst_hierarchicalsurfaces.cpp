@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The hierarchical surfaces (SPEC §2, eqs. 3 and 7): s_i, the layered recursion S_i, and the
 // closed form S_n = Σ alpha_i s_i with alpha_i = Π_{j=i}^{n−1} lambda_j.
 #include "CoreTestTypes.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // MetricsAccumulator on hand-made traces whose measures are known by construction.
 // The trace is a ZOH record (SPEC §6): the values of row k hold over [t_k, t_{k+1}), so the
 // integrals are rectangle sums of the row values times Ts (the last row starts a new interval

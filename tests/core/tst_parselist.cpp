@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The command line's strict parsers (io/ParseList.h): whole, finite decimal tokens only.
 #include "CoreTestTypes.h"
 #include "io/ParseList.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Pendubot (SPEC §5.1) against the physics and the reference numbers of SPEC §4–§5.
 // The test writes SPEC's M, h, G and E itself, so every check compares the plant against an
 // independent evaluation of the same equations, never against the plant's own output.

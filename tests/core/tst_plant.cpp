@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // makePlant and plantIds (plants/Plant.h): the factory's errors name what is wrong.
 #include "CoreTestTypes.h"
 #include "plants/CartDoublePendulum.h"

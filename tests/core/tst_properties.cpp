@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Numerical robustness as properties (SPEC §2 "never divide by ~0 silently", §6 stops).
 //
 // Hundreds of short runs with random gains (including lambda at and near the singular value

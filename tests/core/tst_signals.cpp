@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sim/Signals: the catalogue of what a sample carries, against the CSV layout the README
 // documents (t, x1..x2n, u, s1..sn, Sn, S1..S(n−1), eta, u_eq, u_reach, u_switch, u_mismatch, d1..dn)
 // and against a sample whose every field holds a different, hand-chosen number.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The simulator (SPEC §6) and the closed loops it produces (SPEC §5, §7).
 // Transients are compared pointwise; after the surface is reached a sliding-mode trace is
 // chaotic, so the rest is compared through stable quantities: bands, RMS, the chattering

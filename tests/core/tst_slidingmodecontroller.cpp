@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The HRSMC / HRFSMC law (SPEC §2–3) against its formula, written again in this test, and against
 // the theory it was designed for: with |Σ alpha_i d_i| <= D the law gives
 //   S_n S_n' <= −k S_n² − eta |S_n|   at every sample instant (SPEC §2),

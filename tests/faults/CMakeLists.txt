@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # tests/faults: real faults on every write and read path (label `faults`): a full tmpfs (root),
 # RLIMIT_FSIZE (any user), device nodes and FIFOs of the tests' own making, special-file inputs,
 # over-budget runs, invalid JSON. Through the library functions the lab uses and through hsmc-cli.

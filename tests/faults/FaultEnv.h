@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Real faults for the `faults` suite, made by the test itself and undone afterwards:
 // - FullDisk: a 64 KiB tmpfs mounted on a temporary folder and filled to the last byte (root

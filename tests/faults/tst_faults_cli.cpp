@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The `faults` suite through hsmc-cli itself (QProcess): full disks, file-size limits, device
 // nodes and FIFOs of the test's own making, special-file inputs, over-budget runs, invalid
 // JSON, and the small command-line cases of issue 11.

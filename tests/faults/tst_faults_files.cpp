@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The `faults` suite, library side: what the lab and the CLI call to write and read files
 // (ui/io: SafeFile, savePreset, the trace CSV writer, the session settings, BoundedReader,
 // loadPreset, presetFromCsvComments, RunBudget), under real faults made by FaultEnv.h.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The `faults` suite, the lab's own write paths: image export (PlotExport) and the run
 // recording (RunRecorder, its roll within the budget and its CSV export), under real faults.
 #include "FaultEnv.h"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Fuzz targets. In an ordinary build each is linked with replay_main.cpp and run by ctest over
 # its seed corpus and regressions (corpus/<target>/, regressions/<target>/). With
 # HSMC_BUILD_FUZZ=ON and clang, each is also built as a libFuzzer binary (bootstrap.sh fuzz).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the CSV reader. Invariant: never crash; an accepted table is rectangular.
 #include "io/Csv.h"
 

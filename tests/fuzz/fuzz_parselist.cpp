@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the command line's list parsers (--x0 a,b,… and --gains name=value,…), and the
 // named-parameter setter they feed. Invariant: never crash; whatever is accepted is finite and
 // every accepted assignment either sets a valid parameter set or is refused with a message.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the preset loader (any schema version it reads). Invariant: never crash; a
 // preset it accepts is a valid scenario, and writing it back (scenario, words and events) and
 // reading it again gives the same JSON text.

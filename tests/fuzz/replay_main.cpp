@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Replays every file of the given folders through a fuzz target, without libFuzzer: the seed
 // corpus and every crash ever found stay regression tests in the ordinary (GCC) build.
 #include <QDirIterator>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # tests/io: presets and trace export (headless, QtCore only).
 hsmc_add_test(preset SOURCES tst_preset.cpp ScenarioCompare.h TestFiles.h LIBS hsmc_io LABELS io)
 # Committed presets of older schemas, for the migration tests.

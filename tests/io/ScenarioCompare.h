@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Bit-exact comparison of scenarios for the io tests: the first differing field, by name, so a
 // failed round trip says what was lost. Doubles compare by their bits (−0 ≠ +0), which is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Whole-file read and write for the io tests (what they compare byte for byte).
 #include <QByteArray>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Presets (ui/io/Preset.h): the built-in files against SPEC §5 (values typed in here, not read
 // from the code), exact round trips, field-named refusals, 64-bit seeds and atomic saving.
 #include "Preset.h"

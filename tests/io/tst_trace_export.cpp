@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Trace CSV export (ui/io/TraceExport.h): what is written reads back through core::readCsv bit
 // for bit, the preset in the comments replays the scenario, and a failed export changes nothing.
 #include "ScenarioCompare.h"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The .deb is self-contained and lintian-clean (issues: packaging, licence). Labelled "package" so
 # it can be left out (-LE package).
 add_test(NAME package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh ${CMAKE_BINARY_DIR}

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # test_package.sh BUILD VERSION SOURCE: builds the .deb with CPack, checks it the way Debian would
 # (lintian, the freedesktop validators on the installed files, the changelog and the manual pages
 # as policy wants them), unpacks it with dpkg -x into a temporary root and runs the installed

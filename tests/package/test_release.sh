@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # test_release.sh VERSION RELEASE_DIR CHANGELOG_MD: the release history agrees with the CMake
 # project version. Read here independently of packaging/cmake/HsmcRelease.cmake, which made
 # RELEASE_DIR/changelog and the metainfo from CHANGELOG_MD when the build was configured.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Habits CI enforces on the files git tracks: every source file starts with its SPDX licence line,
 # every C++ file is as Debian 12's clang-format-14 formats it with the repository's .clang-format.
 # Both skip (exit 77) outside a git checkout, e.g. in a source tarball: there is no list of

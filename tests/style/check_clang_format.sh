@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # check_clang_format.sh SOURCE: fails naming every tracked C++ file that clang-format-14 (Debian
 # 12's, pinned: another version formats differently) would change under the repository's
 # .clang-format. Fix with: clang-format-14 -i FILE...

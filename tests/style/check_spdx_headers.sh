@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # check_spdx_headers.sh SOURCE: fails naming every tracked source file without an SPDX line at
 # its top; packaging/spdx-headers.sh decides what a source file is, and adds the missing lines.
 set -euo pipefail

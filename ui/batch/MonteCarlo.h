@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Robustness studies: many seeded side-by-side runs of one scenario, spread over every core
 // (one std::thread per core). The core stays single-threaded; each run owns its Simulator, so runs share nothing

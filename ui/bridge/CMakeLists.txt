@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # ui/bridge — hsmc_bridge: the simulation thread, its command queue, the sample ring and the
 # real-time pacer. QtCore only (no widgets), so it can be tested with QTEST_GUILESS_MAIN.
 find_package(Threads REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "RealtimePacer.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // RealtimePacer: when the next control sample is due on the wall clock (MuJoCo `simulate`'s
 // sync of simulation time to wall time). Qt-free and single-threaded: the simulation thread owns

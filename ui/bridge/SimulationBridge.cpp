@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "SimulationBridge.h"
 
 #include "RealtimePacer.h"

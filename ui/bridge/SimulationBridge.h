@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // SimulationBridge: the GUI thread's handle on the simulation thread.
 //

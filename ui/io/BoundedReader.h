@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // BoundedReader: reads an input file (a preset, the comment block of a trace CSV, an autosave)
 // with a bound on its size whatever the file is, so no input can grow memory without limit or

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "BuiltinPresets.h"
 
 #include "BoundedReader.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // BuiltinPresets: the presets compiled into hsmc_io (":/presets/<file>.json", listed in
 // ui/io/CMakeLists.txt and resources/presets/README.md), in menu order, and the default preset

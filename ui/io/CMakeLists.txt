@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # hsmc_io: presets (JSON), trace export (CSV), safe file writing and bounded reading.
 # QtCore only: the headless CLI links it.
 add_library(hsmc_io STATIC

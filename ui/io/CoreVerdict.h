@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // CoreVerdict: asks the core whether one field's value is allowed, so the preset reader states
 // no limit of its own and still blames the field. The field alone is set on a copy of a valid

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "JsonFieldReader.h"
 
 #include "model/Format.h"

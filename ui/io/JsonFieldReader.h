@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // JsonFieldReader: typed access to the fields of one JSON object, each refusal naming the field
 // by its key path (`simulation.ts`, `lanes[1].fuzzy.peaks[3]`) and saying what was found.

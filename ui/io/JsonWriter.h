@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A small JSON emitter with the key order the caller chooses. QJsonDocument sorts keys
 // alphabetically and puts every array element on its own line; a preset handed to a class

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "LaneReader.h"
 
 #include "CoreVerdict.h"

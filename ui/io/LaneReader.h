@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // LaneReader: one controller's object of a preset — a schema-2 lane
 // {"controller": "hrsmc", "c": […], …} or a schema-1 "hrsmc"/"hrfsmc" object (the same

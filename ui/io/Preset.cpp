@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "Preset.h"
 
 #include "BoundedReader.h"

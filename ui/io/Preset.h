@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Presets: a run's full description (core::Scenario, its event log, a name and a description)
 // as a JSON file (schema in resources/presets/README.md, owned by PresetSchema.h). Loading

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What a preset file holds, as values: the run (core::Scenario), the words for people, and the
 // event log (schema 2) — and what loading one gives back.

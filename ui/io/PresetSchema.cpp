@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "PresetSchema.h"
 
 #include "CoreVerdict.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // PresetSchema: the one owner of the preset schema (fields in resources/presets/README.md) —
 // the version written, the version plan, and the migrations that read older files.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "PresetWriter.h"
 
 #include "JsonWriter.h"

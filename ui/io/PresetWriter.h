@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // PresetWriter: a preset as JSON text of the current schema (PresetSchema.h), in schema order,
 // two-space indented, short arrays on one line, every field written (optional ones included),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "RunBudget.h"
 
 #include "model/Format.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // RunBudget: how much one run may produce — samples per controller and bytes written — for
 // each kind of output, stated in one place (the README's "Budgets" lists the same numbers).

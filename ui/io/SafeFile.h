@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // SafeFile: the one writer behind every output path of HSMC Lab (presets, the session, the
 // autosave, trace CSVs of the CLI and the lab, image exports, the reproduction's report files).

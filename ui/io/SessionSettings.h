@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // SessionSettings: the lab's session file (window layout, plot options, the scenario, the
 // clean-exit flag) as a QSettings with a format of its own.

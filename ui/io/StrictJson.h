@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // StrictJson: what QJsonDocument lets through although it is not valid JSON text (RFC 8259) or
 // not text at all, found in a second pass over a document Qt has already parsed:

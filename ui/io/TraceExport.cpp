@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "TraceExport.h"
 
 #include "BoundedReader.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A side-by-side run as one CSV file (format in resources/presets/README.md, "Trace CSV"):
 //

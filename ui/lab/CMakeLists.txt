@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # ui/lab — hsmc_ui: the lab window (plots, parameter panel, metrics) on top of the bridge and
 # the widgets and the presets (hsmc_io).
 add_library(hsmc_ui STATIC

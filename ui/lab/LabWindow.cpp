@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "LabWindow.h"
 
 #include "MetricsTable.h"

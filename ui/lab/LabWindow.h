@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // LabWindow: HSMC Lab's main window. HRSMC and HRFSMC run side by side on two copies of the same
 // plant (SimulationBridge); the window shows their plots (PlotPanel), animations (PlantView),

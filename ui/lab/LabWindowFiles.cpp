@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // LabWindow's files: presets, the session, the autosave, CSV and image export, the paper
 // reproduction. Every dialog goes through prompts_ (see LabPrompts in LabWindow.h).
 #include "LabWindow.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // MetricsTable: the live performance measures of both controllers side by side (settling time,
 // peak |u|, chattering index, RMS of u over the last second, IAE of each position). GUI thread

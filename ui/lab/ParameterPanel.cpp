@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "ParameterPanel.h"
 #include "sim/PaperCases.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // ParameterPanel: every tunable of HRSMC/HRFSMC and the run (help: method.md, conventions.md) as
 // labelled slider + spin box pairs with units and tooltips, a badge per c_i telling whether

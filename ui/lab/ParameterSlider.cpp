@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "ParameterSlider.h"
 
 #include <QDoubleSpinBox>

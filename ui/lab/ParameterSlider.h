@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // ParameterSlider: one tunable as a labelled slider + spin box pair (linear or logarithmic
 // slider, the spin box shows the unit). GUI thread only. setValue() never emits; a user edit of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "PlotExport.h"
 
 #include "io/SafeFile.h"

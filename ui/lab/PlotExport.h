@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // PlotExport: one Qwt plot, or a grid of them (the dashboard), to PNG, SVG or PDF through
 // QwtPlotRenderer, written through io::SafeFile (a failed export leaves an old file untouched;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // PlotPanel: the grid of live Qwt plots. Rows are the plant's positions (x1, x3 and, for the cart
 // double pendulum, x5), the control effort u and the sliding surfaces (s_i and S_n); columns are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "RunRecorder.h"
 
 #include "io/TraceExport.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // RunRecorder: the current run, recorded for "File ▸ Export run to CSV…" within a fixed budget.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // TraceBuffer: the GUI-owned plot memory of one controller (one lane). GUI thread only: it is
 // filled from SimulationBridge::drain() on the frame timer and read by the plot curves when

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # hsmc_report: `hsmc-cli reproduce` and the lab's "Reproduce the paper" — runs the paper's cases,
 # renders the figures (offscreen QwtPlot → PNG and SVG), writes the traces and a report that
 # judges each claim of the paper (help: figures.md) by stated numeric criteria.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "Claims.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The paper's claims (help: figures.md) and the numeric criteria by which one run is said to reproduce
 // them. Pure functions of the metrics, so the verdicts can be tested on hand-made tables.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "FigureRenderer.h"
 
 #include <qwt_legend_data.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One figure of the paper: a quantity against time as (a) the whole run and (b) a zoom window,
 // several controllers overlaid, rendered by an offscreen QwtPlot through QwtPlotRenderer.

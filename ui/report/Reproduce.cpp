@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "Reproduce.h"
 
 #include "Preset.h"

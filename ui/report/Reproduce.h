@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // "Reproduce the paper": runs the paper's cases (help: conventions.md) under the default settings (mismatch
 // sgn, S_scale 1) and the paper-like ones (mismatch none, S_scale 0.001) — the eight built-in

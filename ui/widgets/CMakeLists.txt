@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # ui/widgets — hsmc_widgets: the plant animation, the fuzzy editor, the help browser and the
 # resources they show (help pages, icons). Contract: WidgetsApi.md.
 add_library(hsmc_widgets STATIC

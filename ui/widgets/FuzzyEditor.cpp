@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "FuzzyEditor.h"
 
 #include "Palette.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // FuzzyEditor: HRFSMC's fuzzy block (help: method.md, section 6) as something a student can grab.
 //  - Left, top: the seven input memberships A..G over z = S_n / S_scale. Each peak has a

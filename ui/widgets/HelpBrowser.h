@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // HelpBrowser: the in-app manual. Markdown pages compiled into the resources (:/help/<page>.md,
 // from resources/help/) shown in a QTextBrowser, with a contents list, back/forward/home and a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The lab's colours in one place, so the animation, the fuzzy editor and the plots agree.
 // Chosen for a projector: dark ink on a light ground, saturated accents (matplotlib's tab10,

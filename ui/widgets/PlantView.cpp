@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "PlantView.h"
 
 #include "Palette.h"

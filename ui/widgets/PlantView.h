@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // PlantView: the live drawing of one plant — links, joints, the cart on its track, the control
 // effort (a force arrow on the cart, a torque arc at the Pendubot's driven joint) with its value,

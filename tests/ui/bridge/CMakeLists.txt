@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # tests/ui/bridge — headless (QTEST_GUILESS_MAIN). Label "bridge" runs them alone:
 #   ctest -L bridge      (the TSan build runs the same tests: -DHSMC_SANITIZE=thread)
 include(HsmcTesting)

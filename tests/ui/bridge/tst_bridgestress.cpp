@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SimulationBridge under load: 10 000 parameter edits fired at a run going as fast as possible,
 // interleaved with pause, run, reset, stepOnce, rate, Ts/fuzzy/mismatch edits and plant switches (a load
 // of the other plant's paper scenario), with the ring drained on a timer as the lab window does.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // RealtimePacer against a fake clock: every case runs instantly (timing belongs in benchmarks).
 #include "RealtimePacer.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SimulationBridge end to end: a real worker thread, a real core Simulator. No fixed sleeps —
 // every wait is QTRY_* or QSignalSpy::wait, bounded by a timeout, so the tests also hold under
 // TSan (ctest -L bridge in a -DHSMC_SANITIZE=thread build).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # tests/ui/lab
 hsmc_add_test(tracebuffer SOURCES tst_tracebuffer.cpp LIBS hsmc_ui LABELS ui lab)
 hsmc_add_test(labwindow SOURCES tst_labwindow.cpp LIBS hsmc_ui GUI LABELS ui lab gui)

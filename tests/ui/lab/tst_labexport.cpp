@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hsmc-lab --export: the headless dashboard export, through the real executable.
 #include <QFile>
 #include <QImage>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // LabWindow's files on the offscreen platform: presets (save → reopen, refusal), the modified
 // marker, the session and the autosave (with a private QSettings path and QStandardPaths test
 // mode, so the user's own settings are never touched), image export of a plot and of the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // LabWindow end to end on the offscreen platform: the real window, the real simulation thread,
 // driven through its real controls (keys, sliders, spin boxes, the fuzzy editor's signal).
 #include "LabWindow.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A soak test of the whole lab window (offscreen): one simulated hour of the paper's Pendubot at
 // "as fast as possible" with the plots, animations and metrics live, then a switch to 1×.
 //

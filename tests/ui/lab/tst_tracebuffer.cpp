@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // TraceBuffer: the recent window keeps exactly the last N seconds, the whole-run view stays
 // bounded however long the run, and its min/max buckets keep the envelope of a square wave.
 #include "TraceBuffer.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hsmc::report::reproduce on shortened runs: every file is there and readable; the verdicts on
 // hand-made metrics follow the stated criteria. No timing assertions.
 #include "Reproduce.h"

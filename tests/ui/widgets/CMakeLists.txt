@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # tests/ui/widgets — one QtTest per widget, on the offscreen platform.
 include(HsmcTesting)
 hsmc_add_test(plantview SOURCES tst_plantview.cpp LIBS hsmc_widgets GUI LABELS widgets)

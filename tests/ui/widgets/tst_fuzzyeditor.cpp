@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // FuzzyEditor: dragging a peak handle on the membership plot changes params() and the switching
 // curve (checked against core::FuzzyGain::eta for the new peaks and against hand-worked values),
 // peaks never pass a neighbour, editing an output centre changes the curve, and setParams and

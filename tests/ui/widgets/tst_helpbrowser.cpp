@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // HelpBrowser: every page loads from the resources with text and a title, the contents list and
 // showPage() navigate, back/forward work, every internal link resolves to a page that exists,
 // every image resolves to a legible picture, and the equations grow with the text (A+,

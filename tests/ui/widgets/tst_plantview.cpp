@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // PlantView: it renders both plants, the mapping from metres to pixels is one fixed scale, and
 // the link tip is drawn where Plant::pose() puts it (checked on the pixels of a grab()).
 #include "Palette.h"
