@@ -5,21 +5,6 @@
 
 namespace hsmc::core {
 
-std::optional<double> parseNumber(std::string_view text)
-{
-    if (text.empty() || text.size() > 64) return std::nullopt;
-    // from_chars rejects a leading '+', which people type: accept it explicitly.
-    if (text.front() == '+') {
-        text.remove_prefix(1);
-        // "+-1" is not one number: from_chars would take the '-' that follows.
-        if (!text.empty() && (text.front() == '-' || text.front() == '+')) return std::nullopt;
-    }
-    double v = 0.0;
-    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (ec != std::errc{} || ptr != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
-    return v;
-}
-
 namespace {
 std::vector<std::string_view> items(std::string_view text)
 {

@@ -1,6 +1,8 @@
 #pragma once
 // Strict parsers for the command line's list arguments (--x0 a,b,… and --gains name=value,…).
 // Every number must be a whole, finite decimal token; errors say which item and why.
+#include "model/Format.h"  // parseNumber: the strict number every list item is
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -8,9 +10,6 @@
 #include <vector>
 
 namespace hsmc::core {
-
-/// A strict finite double ("1e-3", "-0.5"); nullopt for "", "1.0x", "nan", "inf", " 1".
-[[nodiscard]] std::optional<double> parseNumber(std::string_view text);
 
 /// "0.1,0.1,-0.1" → {0.1, 0.1, −0.1}; on error nullopt and error set.
 [[nodiscard]] std::optional<std::vector<double>> parseNumberList(std::string_view text, std::string& error);
