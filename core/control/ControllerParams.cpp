@@ -44,7 +44,8 @@ std::optional<std::string> validate(const ControllerParams& p)
     if (!finite(p.fuzzy.k1) || p.fuzzy.k1 <= 0.0) return std::string("k1 must be a finite number > 0");
     for (int j = 0; j < kFuzzySets; ++j) {
         if (!finite(p.fuzzy.peaks[j])) return "fuzzy peak p" + num(j + 1) + " must be finite";
-        if (!finite(p.fuzzy.centres[j])) return "fuzzy centre y" + num(j + 1) + " must be finite";
+        if (!finite(p.fuzzy.centres[j]) || p.fuzzy.centres[j] < 0.0)
+            return "fuzzy centre y" + num(j + 1) + " must be a finite number ≥ 0 (eta(S_n) must not be negative)";
         if (j > 0 && !(p.fuzzy.peaks[j] > p.fuzzy.peaks[j - 1]))
             return "fuzzy peaks must increase: p" + num(j + 1) + " = " + num(p.fuzzy.peaks[j]) + " is not above p" +
                    num(j) + " = " + num(p.fuzzy.peaks[j - 1]);
@@ -111,10 +112,17 @@ std::optional<double> getParameter(const ControllerParams& p, std::string_view n
 
 std::optional<std::string> setParameter(ControllerParams& p, std::string_view name, double value)
 {
+    return setParameters(p, {{std::string(name), value}});
+}
+
+std::optional<std::string> setParameters(ControllerParams& p, const std::vector<std::pair<std::string, double>>& values)
+{
     ControllerParams candidate = p;
-    double* s = slot(candidate, name);
-    if (!s) return "unknown controller parameter '" + std::string(name) + "'";
-    *s = value;
+    for (const auto& [name, value] : values) {
+        double* s = slot(candidate, name);
+        if (!s) return "unknown controller parameter '" + name + "'";
+        *s = value;
+    }
     if (auto why = validate(candidate)) return why;
     p = candidate;
     return std::nullopt;

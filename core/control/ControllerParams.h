@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace hsmc::core {
@@ -26,7 +27,8 @@ struct FuzzyParams {
     /// Peaks p_j of the sets, strictly increasing; each triangle reaches its neighbours' peaks,
     /// the first and last are shoulders.
     std::array<double, kFuzzySets> peaks{-1.0, -0.667, -0.333, 0.0, 0.333, 0.667, 1.0};
-    /// Output centres y_j of the rules "if S_n is X then eta is X".
+    /// Output centres y_j ≥ 0 of the rules "if S_n is X then eta is X" (eta(S_n) ≥ 0 is what the
+    /// Lyapunov argument needs).
     std::array<double, kFuzzySets> centres{1.0, 0.667, 0.333, 0.0, 0.333, 0.667, 1.0};
     /// Post-processing gain k1 > 0: eta(S_n) = k1 · Σ β_j y_j / Σ β_j.
     double k1 = 0.01;
@@ -56,5 +58,9 @@ struct ControllerParams {
 [[nodiscard]] std::optional<double> getParameter(const ControllerParams& p, std::string_view name);
 /// Sets the named parameter when the result is valid; otherwise returns why and leaves p as it was.
 [[nodiscard]] std::optional<std::string> setParameter(ControllerParams& p, std::string_view name, double value);
+/// Sets several named parameters at once, validating only the result (two fuzzy peaks may move
+/// past each other in one edit); otherwise returns why and leaves p as it was.
+[[nodiscard]] std::optional<std::string> setParameters(ControllerParams& p,
+                                                       const std::vector<std::pair<std::string, double>>& values);
 
 }  // namespace hsmc::core

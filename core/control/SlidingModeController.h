@@ -5,7 +5,9 @@
 //
 // with D = Σ |alpha_i| dbar_i and m = sgn, sat(·/S_scale) or 0 (the mismatch-term choice).
 // HRSMC uses a constant eta; HRFSMC replaces it with the fuzzy eta(S_n) (SPEC §3).
-// A controller holds parameters only; compute() is const and re-entrant.
+// A controller holds parameters only; compute() and step() are const and re-entrant. What a law
+// carries between samples lives in the simulator's state (control/ControllerMemory.h).
+#include "control/ControllerMemory.h"
 #include "control/ControllerParams.h"
 #include "control/HierarchicalSurfaces.h"
 
@@ -38,10 +40,21 @@ public:
     [[nodiscard]] virtual std::string_view displayName() const = 0;  ///< "HRSMC" / "HRFSMC"
     /// The switching gain at S_n: eta (HRSMC) or eta(S_n) (HRFSMC).
     [[nodiscard]] virtual double switchingGain(double Sn) const = 0;
-    [[nodiscard]] virtual std::unique_ptr<SlidingModeController> clone() const = 0;
 
-    /// The law at state x, given f(x), b(x) of the plant.
+    /// The law at state x, given f(x), b(x) of the plant (no memory).
     [[nodiscard]] ControlOutput compute(const State& x, const Dynamics& fb) const;
+    /// One control sample as the simulator runs it: u(t_k) from x(t_k), f, b and this lane's
+    /// memory at t_k, which the law leaves as it must be at t_{k+1} = t_k + ts (s). HRSMC and
+    /// HRFSMC keep no memory: compute(x, fb), memory untouched.
+    [[nodiscard]] virtual ControlOutput step(const State& x, const Dynamics& fb, ControllerMemory& memory,
+                                             double ts) const
+    {
+        (void)memory;
+        (void)ts;
+        return compute(x, fb);
+    }
+    /// How many entries of ControllerMemory the law uses (at most kControllerMemory).
+    [[nodiscard]] virtual int memorySize() const { return 0; }
 
     [[nodiscard]] const ControllerParams& params() const { return p_; }
     /// Replaces the parameters; throws std::invalid_argument (leaving them unchanged) if invalid.
@@ -57,10 +70,6 @@ public:
     [[nodiscard]] std::string_view id() const override { return "hrsmc"; }
     [[nodiscard]] std::string_view displayName() const override { return "HRSMC"; }
     [[nodiscard]] double switchingGain(double) const override { return p_.eta; }
-    [[nodiscard]] std::unique_ptr<SlidingModeController> clone() const override
-    {
-        return std::make_unique<Hrsmc>(*this);
-    }
 };
 
 class Hrfsmc final : public SlidingModeController {
@@ -69,10 +78,6 @@ public:
     [[nodiscard]] std::string_view id() const override { return "hrfsmc"; }
     [[nodiscard]] std::string_view displayName() const override { return "HRFSMC"; }
     [[nodiscard]] double switchingGain(double Sn) const override;
-    [[nodiscard]] std::unique_ptr<SlidingModeController> clone() const override
-    {
-        return std::make_unique<Hrfsmc>(*this);
-    }
 };
 
 /// "hrsmc" or "hrfsmc"; throws std::invalid_argument for another id or invalid parameters.

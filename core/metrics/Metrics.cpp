@@ -10,7 +10,7 @@ double Metrics::settlingTimeAll() const
 {
     double worst = 0.0;
     for (int j = 0; j < states; j += 2) {
-        if (std::isnan(settlingTime[j])) continue;
+        if (std::isnan(settlingTime[j])) return std::numeric_limits<double>::quiet_NaN();
         worst = std::max(worst, settlingTime[j]);
     }
     return worst;
@@ -65,7 +65,12 @@ Metrics MetricsAccumulator::result() const
     m.states = states_;
     m.duration = tLast_ - tFirst_;
     for (int j = 0; j < states_; ++j) {
-        m.settlingTime[j] = peak_[j] > 0.0 ? lastOutside_[j] - tFirst_ : std::numeric_limits<double>::quiet_NaN();
+        // Outside the band at the last row (or stopped early): it has not settled, whatever the
+        // run's length says. Identically 0: settled from the first row.
+        const bool settled = !stopped_ && count_ > 0 && (peak_[j] == 0.0 || lastOutside_[j] < tLast_);
+        m.settlingTime[j] = !settled         ? std::numeric_limits<double>::quiet_NaN()
+                            : peak_[j] > 0.0 ? lastOutside_[j] - tFirst_
+                                             : 0.0;
         m.overshoot[j] = overshoot_[j];
         m.iae[j] = iae_[j];
     }

@@ -95,6 +95,16 @@ std::vector<PlantParameter> CartDoublePendulum::parameters() const
     };
 }
 
+std::span<const EnvelopeLimit> CartDoublePendulum::envelope() const
+{
+    static constexpr EnvelopeLimit kLimits[] = {
+        {"lower rod", EnvelopeKind::Angle, {0.0, 0.0, 1.0, 0.0, 0.0, 0.0}},
+        {"upper rod", EnvelopeKind::Angle, {1.0, 0.0, 1.0, 0.0, 0.0, 0.0}},
+        {"cart", EnvelopeKind::Track, {0.0, 0.0, 0.0, 0.0, 1.0, 0.0}},
+    };
+    return kLimits;
+}
+
 PlantPose CartDoublePendulum::pose(const State& x) const
 {
     const Physical q = toPhysical(x);

@@ -40,6 +40,8 @@ public:
     [[nodiscard]] std::string stateName(int j) const override;
     [[nodiscard]] std::string stateUnit(int j) const override;
     [[nodiscard]] std::string_view inputUnit() const override { return "N"; }
+    /// Lower rod at th1 = x3, upper rod at th2 = x1 + x3 (x1 is relative), cart at xc = x5.
+    [[nodiscard]] std::span<const EnvelopeLimit> envelope() const override;
 
     [[nodiscard]] const Parameters& params() const { return p_; }
     [[nodiscard]] static Physical toPhysical(const State& x);

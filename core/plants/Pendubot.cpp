@@ -71,6 +71,15 @@ std::vector<PlantParameter> Pendubot::parameters() const
     };
 }
 
+std::span<const EnvelopeLimit> Pendubot::envelope() const
+{
+    static constexpr EnvelopeLimit kLimits[] = {
+        {"link 1", EnvelopeKind::Angle, {1.0, 0.0, 0.0, 0.0, 0.0, 0.0}},
+        {"link 2", EnvelopeKind::Angle, {1.0, 0.0, 1.0, 0.0, 0.0, 0.0}},
+    };
+    return kLimits;
+}
+
 PlantPose Pendubot::pose(const State& x) const
 {
     const double q1 = x[0] + std::numbers::pi / 2.0;

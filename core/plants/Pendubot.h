@@ -33,6 +33,8 @@ public:
     [[nodiscard]] std::string stateName(int j) const override;
     [[nodiscard]] std::string stateUnit(int j) const override;
     [[nodiscard]] std::string_view inputUnit() const override { return "N·m"; }
+    /// Link 1 at x1 = q1 − π/2 from upright; link 2 at x1 + x3 = q1 + q2 − π/2 (x3 = q2 is relative).
+    [[nodiscard]] std::span<const EnvelopeLimit> envelope() const override;
 
     [[nodiscard]] const Parameters& params() const { return p_; }
     /// Drawing lengths (m). θ3/θ5 = l1 exactly; l2 = 1.5 θ2/θ5 assumes a uniform link 2.

@@ -6,6 +6,7 @@
 
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,6 +20,21 @@ struct PlantParameter {
     std::string unit;         ///< SI unit, e.g. "kg·m²"
     std::string description;  ///< one sentence for a tooltip
     double value = 0.0;
+};
+
+/// Which bound of the simulation settings a limit of the envelope is held to.
+enum class EnvelopeKind {
+    Angle,  ///< a link's absolute angle from upright, rad (SimulationConfig::angleLimit)
+    Track,  ///< the cart's position, m (SimulationConfig::trackLimit)
+};
+
+/// One quantity of a plant's envelope: a physical quantity linear in the controller's state,
+/// q = Σ_j weights[j]·x_j. The controller's coordinates are relative (the Pendubot's x3 is link 2
+/// relative to link 1), so the weights say how the physical angle is made of them.
+struct EnvelopeLimit {
+    std::string_view name;  ///< what leaves, for messages: "link 2", "upper rod", "cart"
+    EnvelopeKind kind;
+    State weights{};
 };
 
 /// What to draw: a chain of points from the pivot to the last tip, optionally on a cart.
@@ -73,6 +89,10 @@ public:
     [[nodiscard]] virtual std::string stateUnit(int j) const = 0;
     /// Unit of the input u: "N·m" (a torque) or "N" (a force).
     [[nodiscard]] virtual std::string_view inputUnit() const = 0;
+
+    /// Where the plant still stands: every link's absolute angle from upright and the cart's
+    /// position, as data (the simulator holds each to its bound; leaving one is a fall).
+    [[nodiscard]] virtual std::span<const EnvelopeLimit> envelope() const = 0;
 };
 
 /// The identifiers of the plants the lab knows, in menu order.

@@ -1,6 +1,7 @@
 #pragma once
-// How a run is sampled, integrated and disturbed (SPEC §6).
+// How a run is sampled, integrated and disturbed, and where its plant counts as fallen.
 #include <cstdint>
+#include <numbers>
 #include <optional>
 #include <string>
 
@@ -21,6 +22,11 @@ struct SimulationConfig {
     double amplitude = 0.1;
     std::uint64_t seed = 1;        ///< a run is reproducible from its seed
     double divergenceLimit = 1e3;  ///< stop when any |x_j| exceeds this or is not finite
+    /// The envelope of Plant::envelope(): a link whose absolute angle from upright leaves
+    /// ±angleLimit (rad), or a cart that leaves ±trackLimit (m, half the track), has fallen and
+    /// stops the run (RunStatus::Fell). Both finite and > 0.
+    double angleLimit = std::numbers::pi / 2;
+    double trackLimit = 1.0;
 };
 
 /// The first thing wrong with c, in words a user can act on; nullopt when usable.

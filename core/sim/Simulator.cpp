@@ -1,6 +1,7 @@
 #include "sim/Simulator.h"
 
 #include "model/Format.h"
+#include "sim/EventEdits.h"
 
 // GCC 12 warns of maybe-uninitialised members inside odeint's Cash–Karp stepper copy; they are
 // written before they are read (odeint's own resizer), so silence it for this header only.
@@ -15,6 +16,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <stdexcept>
 
 namespace hsmc::core {
@@ -24,6 +27,28 @@ namespace odeint = boost::numeric::odeint;
 namespace {
 // Step attempts the controlled stepper may make within one control sample (a few are normal).
 constexpr int kMaxStepAttempts = 20000;
+
+// Six significant digits: enough to tell a value from the bound it just passed.
+std::string short6(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
+// "1.62 rad (92.8°)": an angle for people.
+std::string angleText(double rad)
+{
+    return short6(rad) + " rad (" + num(std::round(rad * 1800.0 / std::numbers::pi) / 10.0) + "°)";
+}
+
+// A sample time without the round-off of t0 + j·Ts: "0.944", not "0.9440000000000001".
+std::string timeText(double t)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", t);
+    return buf;
+}
 }  // namespace
 
 std::optional<std::string> validate(const SimulationConfig& c)
@@ -37,6 +62,10 @@ std::optional<std::string> validate(const SimulationConfig& c)
         return std::string("integrator tolerances must be between 1e-15 (what a double can resolve) and 1");
     if (!std::isfinite(c.divergenceLimit) || c.divergenceLimit <= 0.0)
         return std::string("the divergence limit must be > 0");
+    if (!std::isfinite(c.angleLimit) || !(c.angleLimit > 0.0))
+        return std::string("the angle limit (angle_limit) must be a finite number > 0 rad");
+    if (!std::isfinite(c.trackLimit) || !(c.trackLimit > 0.0))
+        return std::string("the track limit (track_limit) must be a finite number > 0 m");
     return std::nullopt;
 }
 
@@ -46,11 +75,28 @@ Simulator::Simulator(std::shared_ptr<const Plant> plant, std::vector<std::unique
 {
     if (!plant_) throw std::invalid_argument("no plant");
     if (controllers_.empty()) throw std::invalid_argument("no controller");
-    for (const auto& c : controllers_)
+    for (const auto& c : controllers_) {
         if (!c || c->params().n != plant_->subsystems())
             throw std::invalid_argument("a controller's subsystem count does not match the " +
                                         std::string(plant_->displayName()));
+        if (c->memorySize() < 0 || c->memorySize() > kControllerMemory)
+            throw std::invalid_argument(std::string(c->displayName()) + " needs more memory than a lane holds");
+    }
     if (auto why = validate(config_)) throw std::invalid_argument(*why);
+    states_ = plant_->states();
+    envelope_ = plant_->envelope();
+    if (envelope_.size() > limits_.size()) throw std::invalid_argument("the plant's envelope has too many limits");
+    limitCount_ = static_cast<int>(envelope_.size());
+    for (int i = 0; i < limitCount_; ++i) {
+        Limit& l = limits_[i];
+        for (int j = 0; j < states_; ++j) {
+            if (envelope_[i].weights[j] == 0.0) continue;
+            l.index[l.terms] = j;
+            l.weight[l.terms] = envelope_[i].weights[j];
+            ++l.terms;
+        }
+    }
+    boundEnvelope();
     setInitialState(x0);
     scratch_.resize(controllers_.size());
     fb_.resize(controllers_.size());
@@ -60,8 +106,15 @@ Simulator::Simulator(std::shared_ptr<const Plant> plant, std::vector<std::unique
 void Simulator::reset()
 {
     state_ = SimulatorState{};
-    state_.x.assign(controllers_.size(), x0_);
+    state_.lanes.assign(controllers_.size(), LaneState{x0_, {}});
     state_.disturbance.reseed(config_.seed);
+}
+
+void Simulator::restore(const SimulatorState& s)
+{
+    if (s.lanes.size() != controllers_.size())
+        throw std::invalid_argument("the state is of a simulator with another number of lanes");
+    state_ = s;
 }
 
 void Simulator::setParams(std::size_t lane, const ControllerParams& p)
@@ -74,10 +127,14 @@ void Simulator::setParams(std::size_t lane, const ControllerParams& p)
 void Simulator::setConfig(const SimulationConfig& c)
 {
     if (auto why = validate(c)) throw std::invalid_argument(*why);
-    // Keep t_k continuous across a change of Ts: restart the count at the current time.
-    state_.t0 = time();
-    state_.steps = 0;
+    // Keep t_k continuous across a change of Ts: restart the count at the current time. (Only
+    // then: re-anchoring changes the last bits of later t_k, and a replay must match exactly.)
+    if (c.ts != config_.ts) {
+        state_.t0 = time();
+        state_.steps = 0;
+    }
     config_ = c;
+    boundEnvelope();
 }
 
 void Simulator::setInitialState(const State& x0)
@@ -89,11 +146,31 @@ void Simulator::setInitialState(const State& x0)
     x0_ = x0;
 }
 
-void Simulator::setPlant(std::shared_ptr<const Plant> plant)
+bool Simulator::apply(const Event& e)
 {
-    if (!plant || plant->subsystems() != plant_->subsystems())
-        throw std::invalid_argument("the new plant must have the same number of subsystems");
-    plant_ = std::move(plant);
+    if (state_.status != RunStatus::Running) return false;
+    std::vector<ControllerParams> params;
+    params.reserve(controllers_.size());
+    for (const auto& c : controllers_) params.push_back(c->params());
+    SimulationConfig config = config_;
+    if (auto why = applyEdit(e, params, config)) {
+        stop(RunStatus::Refused, *why);
+        return false;
+    }
+    // applyEdit validated everything, so none of these throws: the event applies whole.
+    if (e.lanes == 0) {
+        setConfig(config);
+    } else {
+        for (std::size_t lane = 0; lane < controllers_.size(); ++lane)
+            if (lane < 32 && (e.lanes & (1u << lane))) setParams(lane, params[lane]);
+    }
+    return true;
+}
+
+void Simulator::stop(RunStatus status, std::string message)
+{
+    state_.status = status;
+    state_.message = std::move(message);
 }
 
 void Simulator::integrate(State& x, double t, double u, const SubVec& d, const Dynamics& fbAtX) const
@@ -130,63 +207,99 @@ void Simulator::integrate(State& x, double t, double u, const SubVec& d, const D
     }
 }
 
+void Simulator::boundEnvelope()
+{
+    for (int i = 0; i < limitCount_; ++i)
+        limits_[i].bound = envelope_[i].kind == EnvelopeKind::Angle ? config_.angleLimit : config_.trackLimit;
+}
+
+// Inlined into step(): it runs for every lane at every sample.
+inline int Simulator::firstOutside(const State& x) const
+{
+    for (int j = 0; j < states_; ++j)
+        if (!(std::abs(x[j]) <= config_.divergenceLimit)) return j;  // NaN fails too
+    for (int i = 0; i < limitCount_; ++i) {
+        const Limit& l = limits_[i];
+        double q = 0.0;
+        for (int t = 0; t < l.terms; ++t) q += l.weight[t] * x[l.index[t]];
+        if (std::abs(q) > l.bound) return kEnvelope + i;
+    }
+    return kInside;
+}
+
+void Simulator::stopOutside(std::size_t lane, double t, int check)
+{
+    const State& x = state_.lanes[lane].x;
+    const std::string who = std::string(controllers_[lane]->displayName());
+    if (check < kEnvelope) {
+        stop(RunStatus::Diverged, who + " diverged at t = " + timeText(t) + " s: x" + num(check + 1) + " = " +
+                                      num(x[check]) + " (limit ±" + num(config_.divergenceLimit) + ")");
+        return;
+    }
+    const EnvelopeLimit& limit = envelope_[check - kEnvelope];
+    double q = 0.0;
+    for (int j = 0; j < states_; ++j) q += limit.weights[j] * x[j];
+    const std::string what = std::string(limit.name) + " at ";
+    const std::string fell = who + ": the plant fell at t = " + timeText(t) + " s: ";
+    if (limit.kind == EnvelopeKind::Angle)
+        stop(RunStatus::Fell,
+             fell + what + angleText(q) + " from upright, past ±" + angleText(config_.angleLimit) + " (angle_limit)");
+    else
+        stop(RunStatus::Fell,
+             fell + what + short6(q) + " m, past ±" + short6(config_.trackLimit) + " m of track (track_limit)");
+}
+
 bool Simulator::step(std::span<Sample> out)
 {
     if (state_.status != RunStatus::Running) return false;
     if (out.size() < controllers_.size()) throw std::invalid_argument("step() needs one sample slot per lane");
     const double t = time();
     const int n = plant_->subsystems();
-    const int ns = plant_->states();
 
     for (std::size_t lane = 0; lane < controllers_.size(); ++lane) {
-        const State& x = state_.x[lane];
-        for (int j = 0; j < ns; ++j) {
-            if (!std::isfinite(x[j]) || std::abs(x[j]) > config_.divergenceLimit) {
-                state_.status = RunStatus::Diverged;
-                state_.message = std::string(controllers_[lane]->displayName()) + " diverged at t = " + num(t) +
-                                 " s: x" + num(j + 1) + " = " + num(x[j]) + " (limit ±" + num(config_.divergenceLimit) +
-                                 ")";
-                return false;
-            }
+        if (const int check = firstOutside(state_.lanes[lane].x); check != kInside) {
+            stopOutside(lane, t, check);
+            return false;
         }
     }
 
     const SubVec d = state_.disturbance.next(n, config_.amplitude, config_.disturbance);
 
     for (std::size_t lane = 0; lane < controllers_.size(); ++lane) {
-        const State& x = state_.x[lane];
-        fb_[lane] = plant_->dynamics(x);
-        scratch_[lane] = controllers_[lane]->compute(x, fb_[lane]);
+        LaneState& ls = state_.lanes[lane];
+        fb_[lane] = plant_->dynamics(ls.x);
+        scratch_[lane] = controllers_[lane]->step(ls.x, fb_[lane], ls.memory, config_.ts);
         const ControlOutput& c = scratch_[lane];
         if (c.singular || !std::isfinite(c.u)) {
-            state_.status = c.singular ? RunStatus::Singular : RunStatus::Diverged;
-            state_.message =
-                std::string(controllers_[lane]->displayName()) +
-                (c.singular ? " law is singular at t = " + num(t) + " s: |Σ αᵢ bᵢ| = " + num(std::abs(c.denominator)) +
-                                  " is below " + num(controllers_[lane]->params().singularThreshold) +
-                                  " (change lambda or the plant)"
-                            : " produced a non-finite u at t = " + num(t) + " s");
+            stop(c.singular ? RunStatus::Singular : RunStatus::Diverged,
+                 std::string(controllers_[lane]->displayName()) +
+                     (c.singular
+                          ? " law is singular at t = " + timeText(t) +
+                                " s: |Σ αᵢ bᵢ| = " + num(std::abs(c.denominator)) + " is below " +
+                                num(controllers_[lane]->params().singularThreshold) + " (change lambda or the plant)"
+                          : " produced a non-finite u at t = " + timeText(t) + " s"));
             return false;
         }
     }
 
     for (std::size_t lane = 0; lane < controllers_.size(); ++lane) {
+        State& x = state_.lanes[lane].x;
         out[lane].t = t;
-        out[lane].x = state_.x[lane];
+        out[lane].x = x;
         out[lane].control = scratch_[lane];
         out[lane].d = d;
         try {
-            integrate(state_.x[lane], t, scratch_[lane].u, d, fb_[lane]);
+            integrate(x, t, scratch_[lane].u, d, fb_[lane]);
         } catch (const std::exception& e) {
             // odeint's controlled stepper gives up (throws) when it cannot meet its tolerance
             // with a step it can still take: that is a run that left the modelled region.
             // Sample k is valid; the run stops before the next one.
-            state_.status = RunStatus::Diverged;
-            state_.message = std::string(controllers_[lane]->displayName()) +
-                             ": the integrator failed after t = " + num(t) + " s (" + e.what() + ")";
+            stop(RunStatus::Diverged, std::string(controllers_[lane]->displayName()) +
+                                          ": the integrator failed after t = " + timeText(t) + " s (" + e.what() + ")");
         }
     }
     ++state_.steps;
+    ++state_.sample;
     return true;
 }
 

@@ -1,39 +1,63 @@
 #pragma once
-// Runs one plant under several controllers side by side (SPEC §6). Every lane is a copy of the
-// same plant, starts from the same x0 and sees the same disturbance sequence: the comparison is
-// fair by construction.
+// Runs one plant under several controllers side by side (Help ▸ Method, "Simulation"). Every lane
+// is a copy of the same plant, starts from the same x0 and sees the same disturbance sequence: the
+// comparison is fair by construction.
 //
 // The step order, the same for every sample k (t_k = t of the last reset or Ts change + j·Ts):
-//   1. the owner applies pending edits between calls to step() (setParams, setConfig, ...);
-//   2. check every lane's x(t_k): non-finite or |x_j| > limit stops the run (no sample);
+//   1. apply pending edits: the owner's calls between two step()s (setParams, setConfig, apply an
+//      event), or the events of the log that run() was given for sample k;
+//   2. check every lane's x(t_k): non-finite or |x_j| > divergence limit stops the run (Diverged);
+//      a link or the cart outside the plant's envelope stops it (Fell); no sample is published;
 //   3. draw the disturbance d(t_k) once, for all lanes;
-//   4. each controller computes u(t_k) from x(t_k) (zero-order hold); a singular law stops;
+//   4. each controller computes u(t_k) from x(t_k) and its memory (zero-order hold); a singular
+//      law stops the run;
 //   5. publish sample k of every lane;
 //   6. integrate every lane over [t_k, t_k + Ts) with u and d held (RK4 substeps or controlled).
 //
 // Thread use: a Simulator is a plain object with no internal locking. One thread owns it; other
-// threads talk to that thread (see ui/bridge/SimulationBridge.h). The plant is shared const.
+// threads talk to that thread (see sim/SimulationWorker.h). The plant is shared const.
+#include "control/ControllerMemory.h"
 #include "control/SlidingModeController.h"
 #include "plants/Plant.h"
 #include "sim/Disturbance.h"
+#include "sim/EventLog.h"
 #include "sim/Sample.h"
 #include "sim/SimulationConfig.h"
 
+#include <array>
 #include <cmath>
 #include <memory>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace hsmc::core {
 
-enum class RunStatus { Running, Diverged, Singular };
+enum class RunStatus {
+    Running,    ///< not stopped (a finished run that reached its duration is still Running)
+    Diverged,   ///< a state left the divergence box or became non-finite, or the integrator failed
+    Fell,       ///< a link or the cart left the plant's envelope (Plant::envelope)
+    Singular,   ///< |Σ alpha_i b_i| fell below the singularity threshold
+    Refused,    ///< an event could not be applied (or, for a batch item, the scenario is invalid)
+    Cancelled,  ///< a batch or a measured run was cancelled (never set by the Simulator itself)
+};
 
-/// Everything that changes during a run, in one copyable struct: reset is an assignment.
+/// One lane's share of the simulator state: its copy of the plant and its controller's memory.
+/// (Plant-side memory — an actuator lag's output, fixed-capacity delay lines — joins x here.)
+struct LaneState {
+    State x{};                  ///< x(t_k), controller coordinates
+    ControllerMemory memory{};  ///< the law's memory at t_k (zero at reset)
+    friend bool operator==(const LaneState&, const LaneState&) = default;
+};
+
+/// Everything that changes during a run, in one copyable struct: reset is an assignment, and a
+/// copy taken with state() and given back to restore() continues exactly as the original did.
 struct SimulatorState {
-    double t0 = 0.0;          ///< time at which the current Ts took effect
-    std::uint64_t steps = 0;  ///< samples since t0: t_k = t0 + steps·Ts
-    std::vector<State> x;     ///< one state per lane
+    double t0 = 0.0;           ///< time at which the current Ts took effect
+    std::uint64_t steps = 0;   ///< samples since t0: t_k = t0 + steps·Ts
+    std::uint64_t sample = 0;  ///< k of the next sample since reset (the event log's index)
+    std::vector<LaneState> lanes;
     Disturbance disturbance;
     RunStatus status = RunStatus::Running;
     std::string message;  ///< why the run stopped, for people
@@ -45,57 +69,104 @@ public:
     Simulator(std::shared_ptr<const Plant> plant, std::vector<std::unique_ptr<SlidingModeController>> lanes,
               const SimulationConfig& config, const State& x0);
 
-    /// Advances one control sample; writes sample k of each lane into out (size lanes()).
+    /// Advances one control sample; writes sample k of each lane into out (size ≥ lanes()).
     /// Returns false (writing nothing) once the run has stopped; see status() and message().
     bool step(std::span<Sample> out);
-    /// Runs until t ≥ duration (rows t = 0, Ts, …, duration) or a stop; each row goes to sink(k, lane samples).
+    /// Runs until the sample at t = duration has been published (rows t = 0, Ts, …, duration
+    /// from a reset; a Ts edit on the way changes the spacing, not the end) or a stop. Each row
+    /// goes to sink(k, lane samples); a sink that returns bool ends the run early with false.
+    /// events: applied before the samples they are stamped with (those before the current sample
+    /// are history and are skipped); a refused event stops the run with status Refused.
     template <typename Sink>
-    void run(double duration, Sink&& sink);
+    void run(double duration, Sink&& sink, const EventLog* events = nullptr);
 
-    /// Back to t = 0, x = x0, disturbance reseeded; the parameters stay as edited.
+    /// Back to t = 0, x = x0, memories zero, disturbance reseeded; the parameters stay as edited.
     void reset();
 
     // Edits, applied at the next step boundary by the owner thread. Each validates first and
     // throws std::invalid_argument, changing nothing, when the value is not usable.
     void setParams(std::size_t lane, const ControllerParams& p);
+    /// A change of Ts restarts the time count at the current time (t stays continuous); a new
+    /// seed takes effect at the next reset().
     void setConfig(const SimulationConfig& c);
     void setInitialState(const State& x0);
-    /// Replaces the plant (same subsystem count) keeping time, states and controllers.
-    void setPlant(std::shared_ptr<const Plant> plant);
+    /// Applies an edit event (sim/EventLog.h) now, all or nothing. When it cannot be applied the
+    /// run stops (status Refused, message() says why, naming the event) and false is returned.
+    bool apply(const Event& e);
+
+    /// The whole changing state, to copy; restore() puts a copy back (same lanes; the settings
+    /// and parameters are not part of it, so restore into a simulator configured alike).
+    [[nodiscard]] const SimulatorState& state() const { return state_; }
+    /// Throws std::invalid_argument (changing nothing) when s has another lane count.
+    void restore(const SimulatorState& s);
 
     [[nodiscard]] double time() const { return state_.t0 + static_cast<double>(state_.steps) * config_.ts; }
+    /// k of the next sample since the last reset (the index events are stamped with).
+    [[nodiscard]] std::uint64_t sampleIndex() const { return state_.sample; }
     [[nodiscard]] std::size_t lanes() const { return controllers_.size(); }
     [[nodiscard]] const SlidingModeController& controller(std::size_t lane) const { return *controllers_.at(lane); }
     [[nodiscard]] const Plant& plant() const { return *plant_; }
-    [[nodiscard]] std::shared_ptr<const Plant> plantPtr() const { return plant_; }
     [[nodiscard]] const SimulationConfig& config() const { return config_; }
-    [[nodiscard]] const State& initialState() const { return x0_; }
-    [[nodiscard]] const State& state(std::size_t lane) const { return state_.x.at(lane); }
+    [[nodiscard]] const State& state(std::size_t lane) const { return state_.lanes.at(lane).x; }
+    [[nodiscard]] const ControllerMemory& memory(std::size_t lane) const { return state_.lanes.at(lane).memory; }
     [[nodiscard]] RunStatus status() const { return state_.status; }
     [[nodiscard]] const std::string& message() const { return state_.message; }
 
 private:
     /// fbAtX: the plant's f, b at x (already computed for the controller), RK4's first stage.
     void integrate(State& x, double t, double u, const SubVec& d, const Dynamics& fbAtX) const;
+    /// Step 2 of the order: kInside, or which check x fails (a state index < 2n: divergence;
+    /// kEnvelope + i: limit i of the envelope). Kept small and branch-light: it runs every sample.
+    [[nodiscard]] int firstOutside(const State& x) const;
+    /// Stops the run for the check firstOutside() reported, with the message for people.
+    void stopOutside(std::size_t lane, double t, int check);
+    void stop(RunStatus status, std::string message);
+    /// The envelope's bounds from the settings (after construction and every setConfig).
+    void boundEnvelope();
+
+    static constexpr int kInside = -1;
+    static constexpr int kEnvelope = kMaxStates;
+    /// A limit of the envelope in the form the per-sample check wants: its non-zero weights only.
+    struct Limit {
+        double bound = 0.0;
+        int terms = 0;
+        std::array<int, kMaxStates> index{};
+        std::array<double, kMaxStates> weight{};
+    };
 
     std::shared_ptr<const Plant> plant_;
     std::vector<std::unique_ptr<SlidingModeController>> controllers_;
     SimulationConfig config_;
     State x0_{};
+    int states_ = 0;  // 2n of the plant
+    std::span<const EnvelopeLimit> envelope_;
+    std::array<Limit, 2 * kMaxSubsystems> limits_{};
+    int limitCount_ = 0;
     SimulatorState state_;
     std::vector<ControlOutput> scratch_;
     std::vector<Dynamics> fb_;  // f, b at each lane's x_k: for the law and RK4's first stage
 };
 
 template <typename Sink>
-void Simulator::run(double duration, Sink&& sink)
+void Simulator::run(double duration, Sink&& sink, const EventLog* events)
 {
-    std::vector<Sample> rows(lanes());
-    // Rows t_k for k = 0..K with K = round(duration / Ts): the last row is at t = duration.
-    const auto last = static_cast<std::uint64_t>(std::llround(duration / config_.ts));
-    for (std::uint64_t k = 0; k <= last; ++k) {
-        if (!step(rows)) break;
-        sink(k, std::span<const Sample>(rows));
+    std::vector<Sample> rows(lanes());  // once per run: step() itself allocates nothing
+    std::size_t next = events ? events->at(state_.sample).first : 0;
+    while (state_.status == RunStatus::Running) {
+        if (events) {
+            const auto& log = events->events();
+            for (; next < log.size() && log[next].sample <= state_.sample; ++next)
+                if (log[next].sample == state_.sample && !apply(log[next])) return;
+        }
+        // The same end as the live worker's: the last row is the one at t = duration.
+        if (time() > duration + 0.5 * config_.ts) return;
+        const std::uint64_t k = state_.sample;
+        if (!step(rows)) return;
+        if constexpr (std::is_same_v<std::invoke_result_t<Sink&, std::uint64_t, std::span<const Sample>>, bool>) {
+            if (!sink(k, std::span<const Sample>(rows))) return;
+        } else {
+            sink(k, std::span<const Sample>(rows));
+        }
     }
 }
 

@@ -7,6 +7,7 @@ function(hsmc_add_test name)
   qt_add_executable(${target} ${T_SOURCES})
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
   target_link_libraries(${target} PRIVATE Qt6::Test ${T_LIBS})
+  target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/tests/common")  # Near.h
   hsmc_warnings(${target})
   add_test(NAME ${name} COMMAND ${target})
   if(NOT T_TIMEOUT)

@@ -3,6 +3,7 @@
 // integrals are rectangle sums of the row values times Ts (the last row starts a new interval
 // that is not yet over, so it adds nothing).
 #include "CoreTestTypes.h"
+#include "Near.h"
 #include "metrics/Metrics.h"
 
 #include <QtTest>
@@ -33,10 +34,7 @@ double zero(int)
 {
     return 0.0;
 }
-bool near(double a, double b)
-{
-    return std::abs(a - b) < 1e-9;
-}
+constexpr double kTol = 1e-9;  // far below the 10 ms sample period and the values worked by hand
 }  // namespace
 
 class TestMetrics : public QObject {
@@ -44,6 +42,7 @@ class TestMetrics : public QObject {
 private slots:
     void settlingTime();
     void settlingWithGrowingPeak();
+    void notSettled();
     void overshoot_data();
     void overshoot();
     void integralOfAbsoluteError();
@@ -58,7 +57,7 @@ void TestMetrics::settlingTime()
 {
     // x1 = 1 until t = 0.5, 0.5 until t = 1.2, then 0.01 (inside 2 % of the peak 1):
     // the last row outside the band is t = 1.19. x2 (a rate) settles at 1.9, but
-    // settlingTimeAll looks at positions only. x3 is identically 0: no settling time.
+    // settlingTimeAll looks at positions only. x3 is identically 0: settled from the first row.
     const Metrics m = measure(
         4, 201,
         [](int k, int j) {
@@ -68,12 +67,12 @@ void TestMetrics::settlingTime()
             return 0.0;
         },
         zero, 3.0);
-    QVERIFY2(near(m.settlingTime[0], 1.19), qPrintable(QString::number(m.settlingTime[0], 'g', 17)));
-    QVERIFY(near(m.settlingTime[1], 1.90));
-    QVERIFY(std::isnan(m.settlingTime[2]));
-    QVERIFY(near(m.settlingTime[3], 0.29));
-    QVERIFY(near(m.settlingTimeAll(), 1.19));
-    QVERIFY(near(m.duration, 2.0));  // measured from the first row (t = 3), not from 0
+    HSMC_COMPARE_NEAR(m.settlingTime[0], 1.19, kTol);
+    HSMC_COMPARE_NEAR(m.settlingTime[1], 1.90, kTol);
+    QCOMPARE(m.settlingTime[2], 0.0);
+    HSMC_COMPARE_NEAR(m.settlingTime[3], 0.29, kTol);
+    HSMC_COMPARE_NEAR(m.settlingTimeAll(), 1.19, kTol);
+    HSMC_COMPARE_NEAR(m.duration, 2.0, kTol);  // measured from the first row (t = 3), not from 0
 }
 
 void TestMetrics::settlingWithGrowingPeak()
@@ -85,7 +84,49 @@ void TestMetrics::settlingWithGrowingPeak()
                                           : k < 30  ? 0.1
                                           : k == 30 ? 1.0
                                                     : 0.015; }, zero);
-    QVERIFY2(near(m.settlingTime[0], 0.30), qPrintable(QString::number(m.settlingTime[0], 'g', 17)));
+    HSMC_COMPARE_NEAR(m.settlingTime[0], 0.30, kTol);
+}
+
+void TestMetrics::notSettled()
+{
+    // x1 decays to 0.01 (inside 2 % of its peak 1) by t = 0.5; x3 is still at 0.5 (outside 2 % of 1)
+    // at the last row; the rate x2 ends outside its band too. A state outside its band at the end
+    // has not settled, whatever the trace's length: NaN, and so is the whole plant.
+    auto fx = [](int k, int j) {
+        if (j == 0) return k < 50 ? 1.0 : 0.01;
+        if (j == 1) return k < 50 ? 0.0 : 1.0;
+        if (j == 2) return k < 30 ? 1.0 : 0.5;
+        return 0.0;
+    };
+    Metrics m = measure(4, 100, fx, zero);
+    HSMC_COMPARE_NEAR(m.settlingTime[0], 0.49, kTol);
+    QVERIFY(std::isnan(m.settlingTime[1]));
+    QVERIFY(std::isnan(m.settlingTime[2]));
+    QVERIFY(std::isnan(m.settlingTimeAll()));
+    // Only positions count for the whole plant: with x3 settled, the unsettled rate x2 does not.
+    m = measure(
+        4, 100, [&](int k, int j) { return j == 2 ? (k < 30 ? 1.0 : 0.0) : fx(k, j); }, zero);
+    HSMC_COMPARE_NEAR(m.settlingTimeAll(), 0.49, kTol);
+    // A run that stopped early settled nothing, even where its trace looks quiet.
+    MetricsAccumulator acc(2, kTs);
+    for (int k = 0; k < 100; ++k) {
+        Sample s;
+        s.t = k * kTs;
+        s.x[0] = k < 10 ? 1.0 : 0.0;
+        acc.add(s);
+    }
+    HSMC_COMPARE_NEAR(acc.result().settlingTime[0], 0.09, kTol);
+    acc.markStopped();
+    QVERIFY(std::isnan(acc.result().settlingTime[0]));
+    QVERIFY(std::isnan(acc.result().settlingTimeAll()));
+    acc.reset();  // a new run: not stopped any more
+    for (int k = 0; k < 100; ++k) {
+        Sample s;
+        s.t = k * kTs;
+        s.x[0] = k < 10 ? 1.0 : 0.0;
+        acc.add(s);
+    }
+    HSMC_COMPARE_NEAR(acc.result().settlingTime[0], 0.09, kTol);
 }
 
 void TestMetrics::overshoot_data()
@@ -116,7 +157,7 @@ void TestMetrics::overshoot()
             return k < 60 ? opposite / 3 : 0.0;
         },
         zero);
-    QVERIFY2(near(m.overshoot[0], expected), qPrintable(QString::number(m.overshoot[0], 'g', 17)));
+    HSMC_COMPARE_NEAR(m.overshoot[0], expected, kTol);
 }
 
 void TestMetrics::integralOfAbsoluteError()
@@ -132,9 +173,9 @@ void TestMetrics::integralOfAbsoluteError()
             return 0.0;
         },
         zero);
-    QVERIFY2(near(m.iae[0], 0.5), qPrintable(QString("IAE x1 = %1").arg(m.iae[0], 0, 'g', 17)));
-    QVERIFY2(near(m.iae[1], 0.5), qPrintable(QString("IAE x2 = %1").arg(m.iae[1], 0, 'g', 17)));
-    QVERIFY2(near(m.iae[2], 0.3), qPrintable(QString("IAE x3 = %1").arg(m.iae[2], 0, 'g', 17)));
+    HSMC_COMPARE_NEAR(m.iae[0], 0.5, kTol);
+    HSMC_COMPARE_NEAR(m.iae[1], 0.5, kTol);
+    HSMC_COMPARE_NEAR(m.iae[2], 0.3, kTol);
     QCOMPARE(m.iae[3], 0.0);
 }
 
@@ -145,7 +186,7 @@ void TestMetrics::integralOfUSquared()
         2, 101, [](int, int) { return 0.0; }, [](int k) { return k < 50    ? 2.0
                                                                  : k == 80 ? -7.0
                                                                            : 0.0; });
-    QVERIFY2(near(m.integralU2, 2.49), qPrintable(QString::number(m.integralU2, 'g', 17)));
+    HSMC_COMPARE_NEAR(m.integralU2, 2.49, kTol);
     QCOMPARE(m.peakAbsU, 7.0);
 }
 
@@ -179,9 +220,9 @@ void TestMetrics::squareWaves()
     };
     const Metrics m = measure(
         2, 201, [](int, int) { return 0.0; }, u);
-    QVERIFY2(near(m.rmsULastSecond, rms), qPrintable(QString::number(m.rmsULastSecond, 'g', 17)));
+    HSMC_COMPARE_NEAR(m.rmsULastSecond, rms, kTol);
     QCOMPARE(m.signChangesLastSecond, signChanges);
-    QVERIFY2(near(m.chatteringIndex, variationPerSecond), qPrintable(QString::number(m.chatteringIndex, 'g', 17)));
+    HSMC_COMPARE_NEAR(m.chatteringIndex, variationPerSecond, kTol);
 }
 
 void TestMetrics::shortTrace()
@@ -190,12 +231,12 @@ void TestMetrics::shortTrace()
     // the "last second" is all there is.
     const Metrics m = measure(
         2, 31, [](int, int) { return 0.0; }, [](int k) { return k % 2 ? -3.0 : 3.0; });
-    QVERIFY(near(m.rmsULastSecond, 3.0));
+    HSMC_COMPARE_NEAR(m.rmsULastSecond, 3.0, kTol);
     QCOMPARE(m.signChangesLastSecond, 30);
     // The window keeps only the last second: 150 rows of 10 then 100 rows of 1 → RMS 1.
     const Metrics w = measure(
         2, 250, [](int, int) { return 0.0; }, [](int k) { return k < 150 ? 10.0 : 1.0; });
-    QVERIFY(near(w.rmsULastSecond, 1.0));
+    HSMC_COMPARE_NEAR(w.rmsULastSecond, 1.0, kTol);
     QCOMPARE(w.signChangesLastSecond, 0);
 }
 

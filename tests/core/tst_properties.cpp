@@ -4,12 +4,13 @@
 // where Σ alpha_i b_i(x0) = 0), random increasing fuzzy breakpoints and centres, Ts log-uniform in
 // [1e-5, 0.05] s, random substeps/integrators, and initial states up to large angles and rates,
 // over both plants and both controllers. Each run must either finish with every published sample
-// finite, or stop with status Diverged/Singular and a message; a step never throws and never
+// finite, or stop with status Diverged/Fell/Singular and a message; a step never throws and never
 // publishes a non-finite or singular sample. A singular law is reported (singular = true) and
 // not divided by (u and its parts are exactly 0).
 //
 // The generator is a std::mt19937_64 with a fixed seed: a failing case reproduces, and its seed,
 // index and every drawn value are printed with the failure.
+#include "Near.h"
 #include "control/ControllerParams.h"
 #include "control/SlidingModeController.h"
 #include "plants/Plant.h"
@@ -73,7 +74,8 @@ std::string describe(const Scenario& sc)
     s += "\n  ts=" + str(sc.sim.ts) + " substeps=" + std::to_string(sc.sim.substeps) +
          " integrator=" + (sc.sim.integrator == Integrator::Rk4 ? "rk4" : "controlled") + " tol=" + str(sc.sim.absTol) +
          " amplitude=" + str(sc.sim.amplitude) + " seed=" + std::to_string(sc.sim.seed) +
-         " limit=" + str(sc.sim.divergenceLimit);
+         " limit=" + str(sc.sim.divergenceLimit) + " angle_limit=" + str(sc.sim.angleLimit) +
+         " track_limit=" + str(sc.sim.trackLimit);
     s += "\n  hrsmc: " + describe(sc.lanes[0].params) + "\n  hrfsmc: " + describe(sc.lanes[1].params);
     return s;
 }
@@ -127,7 +129,8 @@ ControllerParams randomParams(Draw& r, const Plant& plant, const State& x0)
     for (int j = 1; j < kFuzzySets; ++j)
         if (!(peaks[j] > peaks[j - 1])) peaks[j] = std::nextafter(peaks[j - 1], 1e300);
     p.fuzzy.peaks = peaks;
-    for (double& y : p.fuzzy.centres) y = r.uniform(-0.5, 2.0);
+    // Output centres y_j ≥ 0 (eta(S_n) ≥ 0; validate refuses negative ones), now and then exactly 0.
+    for (double& y : p.fuzzy.centres) y = r.chance(0.1) ? 0.0 : r.uniform(0.0, 2.0);
     return p;
 }
 
@@ -158,6 +161,13 @@ Scenario randomScenario(Draw& r, double controlledShare)
     sc.sim.amplitude = r.chance(0.2) ? 0.0 : r.logUniform(1e-3, 2.0);
     sc.sim.seed = r.raw();
     sc.sim.divergenceLimit = r.chance(0.7) ? 1e3 : r.logUniform(5.0, 1e4);
+    // The envelope is a setting too: the default (±π/2, ±1 m: large initial states fall at once),
+    // a random one, or one so wide that the runs reach the large states the numerics must survive.
+    const double envelope = r.uniform(0.0, 1.0);
+    if (envelope > 0.4) {
+        sc.sim.angleLimit = envelope > 0.7 ? 1e9 : r.logUniform(0.05, 10.0);
+        sc.sim.trackLimit = envelope > 0.7 ? 1e9 : r.logUniform(0.05, 10.0);
+    }
     return sc;
 }
 
@@ -229,7 +239,7 @@ void TestProperties::singularLambdaIsReportedNotDivided()
     if (plant == "pendubot") {
         // The Pendubot's singular weight at the origin, lambda1 = −b2(0)/b1(0) ≈ 1.896 (next to the
         // paper's 1.826).
-        QVERIFY2(std::abs(cp.lambda[0] - 1.896) < 0.01, str(cp.lambda[0]).c_str());
+        HSMC_COMPARE_NEAR(cp.lambda[0], 1.896, 0.01);
     }
     s.x0 = State{};
     // x slightly off the origin: the state must be one where a component of the law is non-zero,
@@ -245,7 +255,7 @@ void TestProperties::singularLambdaIsReportedNotDivided()
     QCOMPARE(at0.uReaching, 0.0);
     QCOMPARE(at0.uSwitching, 0.0);
     QCOMPARE(at0.uMismatch, 0.0);
-    QVERIFY(std::abs(at0.denominator) < cp.singularThreshold);
+    HSMC_COMPARE_NEAR(at0.denominator, 0.0, cp.singularThreshold);
 
     // The same at a state where S_n ≠ 0, with b taken at the origin (the law's division is the only
     // thing that differs from a regular point).
@@ -311,7 +321,7 @@ void TestProperties::randomRunsStayFiniteOrStop()
     QFETCH(double, controlledShare);
     QFETCH(quint64, seed);
     Draw r(seed);
-    int finished = 0, diverged = 0, singular = 0;
+    int finished = 0, diverged = 0, singular = 0, fell = 0;
     std::vector<Sample> rows(2);
     QElapsedTimer clock;
     clock.start();
@@ -348,7 +358,7 @@ void TestProperties::randomRunsStayFiniteOrStop()
             ++finished;
         } else {
             const RunStatus st = sim.status();
-            QVERIFY2(st == RunStatus::Diverged || st == RunStatus::Singular, where.c_str());
+            QVERIFY2(st == RunStatus::Diverged || st == RunStatus::Singular || st == RunStatus::Fell, where.c_str());
             QVERIFY2(!sim.message().empty(), where.c_str());
             // Stopped stays stopped, and writes nothing.
             rows[0].t = -1.0;
@@ -366,17 +376,20 @@ void TestProperties::randomRunsStayFiniteOrStop()
                     }
                 }
                 QVERIFY2(someSingular, where.c_str());
+            } else if (st == RunStatus::Fell) {
+                ++fell;
             } else {
                 ++diverged;
             }
         }
     }
-    qInfo("%d runs in %lld ms: %d finished, %d diverged, %d singular", runs, static_cast<long long>(clock.elapsed()),
-          finished, diverged, singular);
+    qInfo("%d runs in %lld ms: %d finished, %d diverged, %d fell, %d singular", runs,
+          static_cast<long long>(clock.elapsed()), finished, diverged, fell, singular);
     // The generator covers every outcome (otherwise the property says little).
     QVERIFY(finished > 0);
     QVERIFY(diverged > 0);
     QVERIFY(singular > 0);
+    QVERIFY(fell > 0);
 }
 
 QTEST_APPLESS_MAIN(TestProperties)

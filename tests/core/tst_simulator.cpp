@@ -3,6 +3,7 @@
 // chaotic, so the rest is compared through stable quantities: bands, RMS, the chattering
 // amplitude predicted from the gains by SPEC §3.
 #include "CoreTestTypes.h"
+#include "Near.h"
 #include "io/Csv.h"
 #include "metrics/Metrics.h"
 #include "sim/Scenario.h"
@@ -214,14 +215,14 @@ void TestSimulator::chatteringAmplitude()
     const double fuzzyPrediction = pr.D / std::abs(pr.den0);
     if (mismatch == MismatchTerm::Sgn) {
         const double expected = (s.lanes[0].params.eta + pr.D) / std::abs(pr.den0);
-        QVERIFY2(std::abs(hrsmcRms / expected - 1) < 0.1,
-                 qPrintable(QString("HRSMC RMS %1, predicted %2").arg(hrsmcRms).arg(expected)));
-        QVERIFY2(std::abs(hrfsmcRms / fuzzyPrediction - 1) < 0.1,
-                 qPrintable(QString("HRFSMC RMS %1, predicted %2").arg(hrfsmcRms).arg(fuzzyPrediction)));
+        HSMC_COMPARE_NEAR(hrsmcRms / expected, 1, 0.1,
+                          QString("HRSMC RMS %1, predicted %2").arg(hrsmcRms).arg(expected));
+        HSMC_COMPARE_NEAR(hrfsmcRms / fuzzyPrediction, 1, 0.1,
+                          QString("HRFSMC RMS %1, predicted %2").arg(hrfsmcRms).arg(fuzzyPrediction));
     } else {
         const double expected = s.lanes[0].params.eta / std::abs(pr.den0);
-        QVERIFY2(std::abs(hrsmcRms / expected - 1) < 0.1,
-                 qPrintable(QString("HRSMC RMS %1, predicted %2").arg(hrsmcRms).arg(expected)));
+        HSMC_COMPARE_NEAR(hrsmcRms / expected, 1, 0.1,
+                          QString("HRSMC RMS %1, predicted %2").arg(hrsmcRms).arg(expected));
         // What remains is the smooth response to the disturbance: far below the square wave.
         QVERIFY2(hrfsmcRms < 0.25 * fuzzyPrediction,
                  qPrintable(QString("HRFSMC RMS %1 with no mismatch term, square wave would be %2")
@@ -296,13 +297,13 @@ void TestSimulator::zeroOrderHold()
             for (int j = 0; j < s.sim.substeps; ++j) rk4.do_step(rhs, x, r.t + j * h, h);
             const State& next = trace[l][k + 1].x;
             for (int j = 0; j < pl.states(); ++j)
-                QVERIFY2(std::abs(x[j] - next[j]) <= 1e-12 * (1 + std::abs(next[j])),
-                         qPrintable(QString("lane %1 row %2 x%3: %4 vs %5")
-                                        .arg(l)
-                                        .arg(k + 1)
-                                        .arg(j + 1)
-                                        .arg(x[j], 0, 'g', 17)
-                                        .arg(next[j], 0, 'g', 17)));
+                HSMC_COMPARE_NEAR(x[j], next[j], 1e-12 * (1 + std::abs(next[j])),
+                                  QString("lane %1 row %2 x%3: %4 vs %5")
+                                      .arg(l)
+                                      .arg(k + 1)
+                                      .arg(j + 1)
+                                      .arg(x[j], 0, 'g', 17)
+                                      .arg(next[j], 0, 'g', 17));
         }
     }
 }
@@ -316,11 +317,11 @@ void TestSimulator::sampleTimes()
     // Rows t = 0, Ts, …, duration: 1 / 2.5e-3 + 1 = 401 rows, t_k = k·Ts.
     QCOMPARE(trace[0].size(), std::size_t(401));
     for (std::size_t k = 0; k < trace[0].size(); ++k) {
-        QVERIFY(std::abs(trace[0][k].t - static_cast<double>(k) * 2.5e-3) < 1e-12);
+        HSMC_COMPARE_NEAR(trace[0][k].t, static_cast<double>(k) * 2.5e-3, 1e-12);
         QCOMPARE(trace[1][k].t, trace[0][k].t);
     }
-    QVERIFY(std::abs(trace[0].back().t - 1.0) < 1e-12);
-    QVERIFY(std::abs(sim.time() - 1.0025) < 1e-12);
+    HSMC_COMPARE_NEAR(trace[0].back().t, 1.0, 1e-12);
+    HSMC_COMPARE_NEAR(sim.time(), 1.0025, 1e-12);
 }
 
 void TestSimulator::disturbance_data()
@@ -366,8 +367,8 @@ void TestSimulator::disturbance()
         // Uniform on [−A, A): mean 0, RMS A/√3. With 3001·n ≥ 6000 draws the mean's standard error
         // is A/√3/√6000 ≈ 0.0075 A, so 0.02 A is about three of them (a fixed seed: deterministic).
         const double mean = sum / static_cast<double>(count), rms = std::sqrt(sumSq / static_cast<double>(count));
-        QVERIFY2(std::abs(mean) < 0.02 * amplitude, qPrintable(QString("mean %1").arg(mean)));
-        QVERIFY2(std::abs(rms / (amplitude / std::sqrt(3.0)) - 1) < 0.05, qPrintable(QString("rms %1").arg(rms)));
+        HSMC_COMPARE_NEAR(mean, 0.0, 0.02 * amplitude, QString("mean %1").arg(mean));
+        HSMC_COMPARE_NEAR(rms / (amplitude / std::sqrt(3.0)), 1, 0.05, QString("rms %1").arg(rms));
         QVERIFY(changes > count * 99 / 100);  // a new value every sample
     }
 }
@@ -382,7 +383,7 @@ void TestSimulator::disturbanceSequence()
     // Amplitude scales the same draws.
     Disturbance c(9), e(9);
     const SubVec small = c.next(2, 0.1, true), big = e.next(2, 1.0, true);
-    for (int i = 0; i < 2; ++i) QVERIFY(std::abs(big[i] - 10 * small[i]) < 1e-15);
+    for (int i = 0; i < 2; ++i) HSMC_COMPARE_NEAR(big[i], 10 * small[i], 1e-15);
 }
 
 void TestSimulator::divergenceStops_data()
@@ -409,9 +410,12 @@ void TestSimulator::divergenceStops()
     s.x0 = x0;
     s.lanes[0].params.k = s.lanes[1].params.k = k;
     s.sim.ts = ts;
+    // The divergence box itself: an envelope far outside it, so the links do not fall first
+    // (falls are tst_falls' subject).
+    s.sim.angleLimit = s.sim.trackLimit = 1e9;
     Simulator sim = makeSimulator(s);
     const Trace trace = record(sim, s.duration);
-    QVERIFY(sim.status() == RunStatus::Diverged);
+    QVERIFY2(sim.status() == RunStatus::Diverged, sim.message().c_str());
     QVERIFY2(QString::fromStdString(sim.message()).contains("diverged"), sim.message().c_str());
     QVERIFY(QString::fromStdString(sim.message()).contains("x"));
     QCOMPARE(!trace[0].empty(), rowsExpected);
@@ -454,15 +458,15 @@ void TestSimulator::controlledStepperAgrees()
         std::size_t k = 0;
         for (; k < a[l].size() && std::abs(a[l][k].control.surfaces.Sn) > 1e-3; ++k)
             for (int j = 0; j < 4; ++j)
-                QVERIFY2(std::abs(a[l][k].x[j] - b[l][k].x[j]) < 1e-9,
-                         qPrintable(QString("lane %1 t = %2 x%3 differs by %4")
-                                        .arg(l)
-                                        .arg(a[l][k].t)
-                                        .arg(j + 1)
-                                        .arg(a[l][k].x[j] - b[l][k].x[j])));
+                HSMC_COMPARE_NEAR(a[l][k].x[j], b[l][k].x[j], 1e-9,
+                                  QString("lane %1 t = %2 x%3 differs by %4")
+                                      .arg(l)
+                                      .arg(a[l][k].t)
+                                      .arg(j + 1)
+                                      .arg(a[l][k].x[j] - b[l][k].x[j]));
         QVERIFY2(k > 50, qPrintable(QString("transient of only %1 samples").arg(k)));
         for (int j = 0; j < 4; j += 2) QVERIFY(maxAbs(b[l], j, s.duration - 1) < 5e-3);
-        QVERIFY(std::abs(rmsLastSecond(a[l], s.sim.ts) / rmsLastSecond(b[l], s.sim.ts) - 1) < 0.1);
+        HSMC_COMPARE_NEAR(rmsLastSecond(a[l], s.sim.ts) / rmsLastSecond(b[l], s.sim.ts), 1, 0.1);
     }
 }
 
@@ -479,7 +483,7 @@ void TestSimulator::changingTsKeepsTimeContinuous()
     SimulationConfig c = sim.config();
     c.ts = 2e-3;
     sim.setConfig(c);
-    QVERIFY(std::abs(sim.time() - 0.25) < 1e-12);
+    HSMC_COMPARE_NEAR(sim.time(), 0.25, 1e-12);
     for (int k = 0; k < 100; ++k) {
         QVERIFY(sim.step(rows));
         t.push_back(rows[0].t);
@@ -493,8 +497,8 @@ void TestSimulator::changingTsKeepsTimeContinuous()
     // 0 … 0.249 every 1 ms, 0.25 … 0.448 every 2 ms, 0.45 … 0.4995 every 0.5 ms.
     for (int k = 0; k < static_cast<int>(t.size()); ++k) {
         const double expected = k < 250 ? k * 1e-3 : k < 350 ? 0.25 + (k - 250) * 2e-3 : 0.45 + (k - 350) * 5e-4;
-        QVERIFY2(std::abs(t[k] - expected) < 1e-12,
-                 qPrintable(QString("row %1: t = %2, expected %3").arg(k).arg(t[k], 0, 'g', 17).arg(expected)));
+        HSMC_COMPARE_NEAR(t[k], expected, 1e-12,
+                          QString("row %1: t = %2, expected %3").arg(k).arg(t[k], 0, 'g', 17).arg(expected));
     }
 }
 
@@ -529,7 +533,6 @@ void TestSimulator::invalidEditsRefused()
     QCOMPARE(sim.config().ts, 1e-3);
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, sim.setInitialState(State{std::nan(""), 0, 0, 0, 0, 0}));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, sim.setInitialState(State{0, 0, 0, 0, 1, 0}));  // past 2n
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, sim.setPlant(makePlant("cart-double-pendulum")));
     Scenario wrong = s;
     wrong.plant = "cart-double-pendulum";  // parameters for n = 2 on a 3-subsystem plant
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (void)makeSimulator(wrong));

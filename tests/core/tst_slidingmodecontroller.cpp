@@ -3,6 +3,7 @@
 //   S_n S_n' <= −k S_n² − eta |S_n|   at every sample instant (SPEC §2),
 // where S_n' is evaluated from the plant's own derivative at the sample.
 #include "CoreTestTypes.h"
+#include "Near.h"
 #include "control/FuzzyGain.h"
 #include "control/SlidingModeController.h"
 #include "plants/Plant.h"
@@ -66,7 +67,7 @@ private slots:
     void mismatchTerms_data();
     void mismatchTerms();
     void invalidParams();
-    void factoryAndClone();
+    void factoryAndMemory();
 };
 
 void TestSlidingModeController::lawMatchesSpec_data()
@@ -187,8 +188,8 @@ void TestSlidingModeController::reachingIdentity()
     }
     const double S = out.surfaces.Sn;
     const double expected = -p.k * S - (out.eta + out.lumpedBound) * sgn(S) + alphaD;
-    QVERIFY2(std::abs(Sdot - expected) <= 1e-12 * (1 + scale),
-             qPrintable(QString("S_n' = %1, theory %2").arg(Sdot, 0, 'g', 17).arg(expected, 0, 'g', 17)));
+    HSMC_COMPARE_NEAR(Sdot, expected, 1e-12 * (1 + scale),
+                      QString("S_n' = %1, theory %2").arg(Sdot, 0, 'g', 17).arg(expected, 0, 'g', 17));
 }
 
 void TestSlidingModeController::lyapunovAlongTrace_data()
@@ -254,13 +255,13 @@ void TestSlidingModeController::singularLawReported()
     const Dynamics fb0 = pl->dynamics(State{});
     ControllerParams p = paperParams(*pl);
     p.lambda[0] = -fb0.b[1] / fb0.b[0];
-    QVERIFY(std::abs(p.lambda[0] - 85.087 / 44.872) < 1e-4);
+    HSMC_COMPARE_NEAR(p.lambda[0], 85.087 / 44.872, 1e-4);
     for (const char* id : {"hrsmc", "hrfsmc"}) {
         const auto ctl = makeController(id, p);
         const State x{0.01, 0.02, -0.01, 0.0, 0, 0};  // S_n ≠ 0: a finite u would be huge
         const ControlOutput out = ctl->compute(x, pl->dynamics(State{}));
         QVERIFY(out.singular);
-        QVERIFY(std::abs(out.denominator) < p.singularThreshold);
+        HSMC_COMPARE_NEAR(out.denominator, 0.0, p.singularThreshold);
         QCOMPARE(out.u, 0.0);  // reported, not divided by
         QVERIFY(std::isfinite(out.uEquivalent) && std::isfinite(out.uSwitching));
         QVERIFY(out.surfaces.Sn != 0.0);
@@ -268,7 +269,7 @@ void TestSlidingModeController::singularLawReported()
     // The paper's lambda1 = 1.826 is close to it but regular: Σ alpha b(0) = 1.826·44.872 − 85.087 ≈ −3.15.
     const ControlOutput ok = Hrsmc(paperParams(*pl)).compute(State{}, fb0);
     QVERIFY(!ok.singular);
-    QVERIFY(std::abs(ok.denominator + 3.15) < 0.01);
+    HSMC_COMPARE_NEAR(ok.denominator, -3.15, 0.01);
 }
 
 void TestSlidingModeController::mismatchTerms_data()
@@ -298,10 +299,10 @@ void TestSlidingModeController::mismatchTerms()
         const ControlOutput out = Hrsmc(p).compute(x, pl->dynamics(x));
         QCOMPARE(out.surfaces.Sn, sign * 0.05);
         const double D = std::abs(p.lambda[0]) * p.dbar[0] + p.dbar[1];  // 1.826·0.2 + 0.2
-        QVERIFY(std::abs(out.lumpedBound - D) < 1e-15);
+        HSMC_COMPARE_NEAR(out.lumpedBound, D, 1e-15);
         const double expected = -D * sign * factor / out.denominator;
-        QVERIFY2(std::abs(out.uMismatch - expected) < 1e-12,
-                 qPrintable(QString("u_mismatch = %1, expected %2").arg(out.uMismatch).arg(expected)));
+        HSMC_COMPARE_NEAR(out.uMismatch, expected, 1e-12,
+                          QString("u_mismatch = %1, expected %2").arg(out.uMismatch).arg(expected));
     }
 }
 
@@ -328,7 +329,7 @@ void TestSlidingModeController::invalidParams()
     QCOMPARE(ctl.params().k, 10.0);
 }
 
-void TestSlidingModeController::factoryAndClone()
+void TestSlidingModeController::factoryAndMemory()
 {
     const auto pl = makePlant("cart-double-pendulum");
     const ControllerParams p = paperParams(*pl, 5.0);
@@ -342,10 +343,15 @@ void TestSlidingModeController::factoryAndClone()
     // HRSMC's gain is constant; HRFSMC's is the fuzzy eta(S_n).
     QCOMPARE(a->switchingGain(0.3), p.eta);
     QCOMPARE(b->switchingGain(0.3), FuzzyGain::eta(p.fuzzy, p.sScale, 0.3));
+    // A law without memory: the simulator's step() is compute(), and leaves the memory alone.
     const State x{-0.1, 0, 0.1, 0, 0.1, 0};
-    const auto copy = b->clone();
-    QCOMPARE(copy->id(), b->id());
-    QCOMPARE(copy->compute(x, pl->dynamics(x)).u, b->compute(x, pl->dynamics(x)).u);
+    ControllerMemory memory;
+    memory.v[0] = 0.5;
+    const ControllerMemory before = memory;
+    QCOMPARE(b->step(x, pl->dynamics(x), memory, 1e-3).u, b->compute(x, pl->dynamics(x)).u);
+    QVERIFY(memory == before);
+    QCOMPARE(a->memorySize(), 0);
+    QCOMPARE(b->memorySize(), 0);
 }
 
 QTEST_APPLESS_MAIN(TestSlidingModeController)

@@ -251,8 +251,8 @@ void TestPreset::roundTripIsExact_data()
     awkward.lanes[0].params.eta = 1.7976931348623157e308;
     awkward.lanes[0].params.dbar = {0.0, 4.9406564584124654e-324, 0};
     awkward.lanes[1].params.fuzzy.peaks = {-1e300, -0.5, -1e-17, 0.0, 1e-17, 0.5, 1e300};
-    awkward.lanes[1].params.fuzzy.centres = {-1e-300, 9007199254740993.0, 1e22, 123456789012345678.0, -2.5, 0.1,
-                                             1e-310};
+    // (Centres are ≥ 0: core::validate refuses negative ones.)
+    awkward.lanes[1].params.fuzzy.centres = {1e-300, 9007199254740993.0, 1e22, 123456789012345678.0, 2.5, 0.1, 1e-310};
     awkward.lanes[1].params.sScale = 0.001;
     awkward.lanes[1].params.mismatch = MismatchTerm::Sat;
     awkward.lanes[1].params.singularThreshold = 1e-9;
