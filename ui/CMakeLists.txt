@@ -1,10 +1,9 @@
 # The Qt layer (namespace hsmc::ui / hsmc::io).
-add_subdirectory(batch)       # hsmc_batch: Monte-Carlo runs on every core (std::thread)
 add_subdirectory(io)          # hsmc_io: presets (JSON), CSV export; QtCore only, used by the CLI too
 if(NOT HSMC_BUILD_GUI)
   return()
 endif()
 add_subdirectory(widgets)     # hsmc_widgets: plant animation, fuzzy editor, help browser, resources
-add_subdirectory(bridge)      # hsmc_bridge: simulation thread, command queue, sample ring, pacer
+add_subdirectory(bridge)      # hsmc_bridge: Qt signals around core's SimulationWorker
 add_subdirectory(lab)         # hsmc_ui: plots, parameter panel, main window
 add_subdirectory(report)      # hsmc_report: reproduce the paper (figures, traces, report with verdicts)

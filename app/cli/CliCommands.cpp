@@ -3,6 +3,8 @@
 #include "DeviceStreamBuf.h"
 #include "Reproduce.h"
 
+#include "batch/RunAndMeasure.h"
+#include "control/ControllerKind.h"
 #include "io/Csv.h"
 #include "io/ParseList.h"
 #include "metrics/Metrics.h"
@@ -50,7 +52,8 @@ const char* kOverview =
     "           judging each claim of the paper (--out DIR [--short | --duration-scale X])\n\n"
     "Run 'hsmc-cli <command> --help' for a command's options.\n"
     "Exit codes: 0 success, 1 a file could not be written, 2 bad input (nothing written),\n"
-    "3 the run diverged or its control law became singular (the trace up to then is written).";
+    "3 the run diverged, the plant fell (a link or the cart left its envelope) or the control law\n"
+    "became singular (the trace up to then is written).";
 
 // Options shared by every command that builds a scenario.
 struct ScenarioOptions {
@@ -116,17 +119,25 @@ QString fixed(double v, int decimals = 4)
     return QString::number(v, 'f', decimals);
 }
 
+// A settling time: NaN means the state never settled (still outside its band at the end, or the
+// run stopped), never the run's length.
+QString settling(double v)
+{
+    return std::isnan(v) ? QStringLiteral("not settled") : QString::number(v, 'f', 3);
+}
+
 void printMetrics(QTextStream& out, const core::Plant& plant, const core::Metrics& m)
 {
     out << "state                                          settling [s]   overshoot        IAE\n";
     for (int j = 0; j < plant.states(); ++j) {
         const QString name = QString::fromStdString(plant.stateName(j));
         const QString unit = QString::fromStdString(plant.stateUnit(j));
-        out << "  " << name.leftJustified(45, ' ', true) << fixed(m.settlingTime[j], 3).rightJustified(13) << "   "
+        out << "  " << name.leftJustified(45, ' ', true) << settling(m.settlingTime[j]).rightJustified(13) << "   "
             << (fixed(m.overshoot[j]) + " " + unit).leftJustified(14) << fixed(m.iae[j], 5).rightJustified(10) << '\n';
     }
     const QString u = QString::fromUtf8(plant.inputUnit().data(), static_cast<qsizetype>(plant.inputUnit().size()));
-    out << "settling time of the whole plant (positions)   " << fixed(m.settlingTimeAll(), 3) << " s\n"
+    const double all = m.settlingTimeAll();
+    out << "settling time of the whole plant (positions)   " << settling(all) << (std::isnan(all) ? "" : " s") << '\n'
         << "peak |u|                                       " << fixed(m.peakAbsU) << ' ' << u << '\n'
         << "integral of u^2                                " << fixed(m.integralU2, 6) << ' ' << u << "²·s\n"
         << "chattering index (total variation of u per s)  " << fixed(m.chatteringIndex, 2) << ' ' << u << "/s\n"
@@ -251,18 +262,18 @@ int cmdRun(const QStringList& args)
 
     const auto lane = core::findLane(s, ctl.toStdString());
     if (!lane) return usageError("--controller: the scenario has no " + ctl + " lane");
-    core::Simulator sim = core::makeSingle(s, *lane);
-    const core::Plant& plant = sim.plant();
-    core::MetricsAccumulator metrics(plant.states(), s.sim.ts);
+    const auto plantPtr = core::makePlant(s.plant, s.plantParams);
+    const core::Plant& plant = *plantPtr;
+    core::RunResult result;
     {
         DeviceStreamBuf buf(*device);
         std::ostream os(&buf);
         core::CsvWriter writer(os, plant.subsystems());
         writer.writeHeader();
-        sim.run(s.duration, [&](std::uint64_t, std::span<const core::Sample> rows) {
-            writer.writeRow(rows[0]);
-            metrics.add(rows[0]);
-        });
+        core::RunOptions run;
+        run.lanes = 1u << *lane;
+        run.sink = [&](std::uint64_t, std::span<const core::Sample> rows) { writer.writeRow(rows[0]); };
+        result = core::runAndMeasure(s, run);
         os.flush();
         if (!buf.good()) {
             err() << "hsmc-cli: writing the CSV failed: " << device->errorString() << '\n';
@@ -279,19 +290,19 @@ int cmdRun(const QStringList& args)
     QFile reportFile;
     (void)reportFile.open(toStdout ? stderr : stdout, QIODevice::WriteOnly);
     QTextStream report(&reportFile);
-    const auto& cp = sim.controller(0).params();
-    report << plant.displayName().data() << " under " << sim.controller(0).displayName().data() << ": "
-           << QString::number(sim.time() - s.sim.ts, 'g', 6) << " s, Ts = " << s.sim.ts << " s, " << s.sim.substeps
+    const auto& cp = s.lanes[*lane].params;
+    report << plant.displayName().data() << " under " << core::controllerKind(ctl.toStdString()).displayName.data()
+           << ": " << QString::number(result.tEnd, 'g', 6) << " s, Ts = " << s.sim.ts << " s, " << s.sim.substeps
            << (s.sim.integrator == core::Integrator::Rk4 ? " RK4 substeps" : " (controlled stepper)")
            << ", disturbance "
            << (s.sim.disturbance ? QString("±%1, seed %2").arg(s.sim.amplitude).arg(s.sim.seed) : QString("off"))
            << ", mismatch term " << core::toString(cp.mismatch).data();
     if (ctl == "hrfsmc") report << ", k1 = " << cp.fuzzy.k1 << ", S_scale = " << cp.sScale;
     report << '\n';
-    printMetrics(report, plant, metrics.result());
+    printMetrics(report, plant, result.lanes.at(0));
     report.flush();
-    if (sim.status() != core::RunStatus::Running) {
-        err() << "hsmc-cli: the run stopped: " << QString::fromStdString(sim.message()) << '\n';
+    if (!result.finished()) {
+        err() << "hsmc-cli: the run stopped: " << QString::fromStdString(result.message) << '\n';
         err().flush();
         return kExitDiverged;
     }

@@ -1,7 +1,7 @@
 #pragma once
 // hsmc-cli's commands, kept out of main() so the main stays a thin shell.
 // Exit codes: 0 success, 1 a file could not be written, 2 bad input (nothing written),
-// 3 the run diverged or the law became singular (the trace up to that point is written).
+// 3 the run diverged, fell or the law became singular (the trace up to that point is written).
 #include <QStringList>
 
 namespace hsmc::app {

@@ -1,1 +1,1 @@
-hsmc_add_test(montecarlo SOURCES tst_montecarlo.cpp LIBS hsmc_batch LABELS batch threads)
+hsmc_add_test(batch SOURCES tst_batch.cpp LIBS hsmc_core LABELS batch threads)

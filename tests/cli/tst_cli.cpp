@@ -1,12 +1,15 @@
 // hsmc-cli end to end: the real executable through QProcess.
+#include "Near.h"
 #include "io/Csv.h"
 
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 namespace {
@@ -47,7 +50,9 @@ private slots:
     void runWritesPaperCase();
     void badInputWritesNothing_data();
     void badInputWritesNothing();
-    void divergedRunKeepsTraceAndExits3();
+    void negativeCentreToStdout();
+    void stoppedRunKeepsTraceAndExits3_data();
+    void stoppedRunKeepsTraceAndExits3();
     void sameSeedSameCsv();
     void csvToStdout();
     void boundsReportsSpecValues();
@@ -94,10 +99,9 @@ void TestCli::runWritesPaperCase()
     // One row per 1 ms sample from 0 to the paper's duration inclusive.
     QCOMPARE(static_cast<double>(table.rows.size()), std::round(duration / 1e-3) + 1);
     QCOMPARE(table.rows.front()[0], 0.0);
-    QVERIFY(std::abs(table.rows.back()[0] - duration) < 1e-9);
+    HSMC_COMPARE_NEAR(table.rows.back()[0], duration, 1e-9);
     // The plant is balanced at the end: every position within 0.02 of upright/home.
-    for (int j = 1; j <= states; j += 2)
-        QVERIFY2(std::abs(table.rows.back()[j]) < 0.02, qPrintable(QString("x%1").arg(j)));
+    for (int j = 1; j <= states; j += 2) HSMC_COMPARE_NEAR(table.rows.back()[j], 0.0, 0.02, QString("x%1").arg(j));
 }
 
 void TestCli::badInputWritesNothing_data()
@@ -116,6 +120,8 @@ void TestCli::badInputWritesNothing_data()
     QTest::newRow("unknown flag") << base + QStringList{"--fast"} << "Unknown option";
     QTest::newRow("unknown gain") << base + QStringList{"--gains", "c9=1"} << "unknown controller parameter";
     QTest::newRow("negative c") << base + QStringList{"--gains", "c1=-1"} << "c1 must be";
+    // A negative fuzzy output centre would make eta(S_n) negative (the fuzzy editor refuses it too).
+    QTest::newRow("negative y1") << QStringList{"run", "--controller", "hrfsmc", "--gains", "y1=-1"} << "y1";
     QTest::newRow("bad mismatch") << base + QStringList{"--mismatch", "tanh"} << "sgn, sat or none";
     QTest::newRow("no controller") << QStringList{"run"} << "--controller is required";
     QTest::newRow("unknown command") << QStringList{"simulate"} << "unknown command";
@@ -135,19 +141,59 @@ void TestCli::badInputWritesNothing()
     QVERIFY(r.out.isEmpty());
 }
 
-void TestCli::divergedRunKeepsTraceAndExits3()
+void TestCli::negativeCentreToStdout()
 {
+    // The CSV to standard output: refused before a single row, exit 2, the field named.
+    const Result r = runCli({"run", "--controller", "hrfsmc", "--gains", "y1=-1", "--csv", "-"});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(QString::fromUtf8(r.err).contains("y1"), r.err.constData());
+    QVERIFY(r.out.isEmpty());
+}
+
+void TestCli::stoppedRunKeepsTraceAndExits3_data()
+{
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("message");
+    const QStringList base{"run", "--controller", "hrsmc"};
+    // Upright with link 1 turning at 999 rad/s: the rate leaves the ±1000 box after one sample,
+    // before the link has turned past 90°.
+    QTest::newRow("diverged") << base + QStringList{"--x0", "0,999,0,0"} << "diverged at t = 0.001 s";
+    // Next to the singular weight lambda1 ≈ 1.896 the Pendubot falls over (it used to end at
+    // x1 = −41.6 rad with exit 0 and "settling time 3.000 s").
+    QTest::newRow("fell, Pendubot") << base + QStringList{"--gains", "lambda1=1.92"} << "fell at t = ";
+    QTest::newRow("fell, cart double pendulum")
+        << QStringList{"run", "--plant", "cart-double-pendulum", "--controller", "hrsmc", "--gains", "lambda2=-0.317"}
+        << "lower rod";
+}
+
+void TestCli::stoppedRunKeepsTraceAndExits3()
+{
+    QFETCH(QStringList, args);
+    QFETCH(QString, message);
     QTemporaryDir dir;
-    const QString csv = dir.filePath("diverged.csv");
-    // Link 1 hanging far from upright with a large rate: the law saturates nothing and
-    // the state leaves the ±1000 box within a few samples.
-    const Result r = runCli({"run", "--controller", "hrsmc", "--x0", "100,0,0,0", "--csv", csv});
+    const QString csv = dir.filePath("stopped.csv");
+    const Result r = runCli(args + QStringList{"--csv", csv});
     QCOMPARE(r.exitCode, 3);
-    QVERIFY2(QString::fromUtf8(r.err).contains("diverged"), r.err.constData());
+    QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData());
+    // The trace up to the stop is written, every value finite; nothing settled.
     const auto table = readTable(csv);
     QVERIFY(!table.rows.empty());
     for (const auto& row : table.rows)
         for (double v : row) QVERIFY(std::isfinite(v));
+    QVERIFY2(r.out.contains("settling time of the whole plant (positions)   not settled"), r.out.constData());
+    QVERIFY2(!r.out.contains("3.000 s"), r.out.constData());
+    if (message != "diverged at t = 0.001 s") {
+        // Every row written stood inside the envelope: absolute angles within ±π/2 (Pendubot
+        // link 2 = x1 + x3; the cart's lower rod x3, upper rod x1 + x3), the cart within ±1 m.
+        const bool cart =
+            table.header.size() > 1 && std::find(table.header.begin(), table.header.end(), "x6") != table.header.end();
+        for (const auto& row : table.rows) {
+            const double x1 = row[1], x3 = row[3];
+            QVERIFY(std::abs(x1 + x3) <= std::numbers::pi / 2);
+            QVERIFY(std::abs(cart ? x3 : x1) <= std::numbers::pi / 2);
+            if (cart) QVERIFY(std::abs(row[5]) <= 1.0);
+        }
+    }
 }
 
 void TestCli::sameSeedSameCsv()
@@ -207,7 +253,7 @@ void TestCli::presetStartsTheRun()
         if (table.header[c] == "Sn") sn = c;
     }
     QVERIFY(eta >= 0 && sn >= 0);
-    for (const auto& row : table.rows) QVERIFY(std::abs(row[eta] - 5.0 * std::min(1.0, std::abs(row[sn]))) < 1e-9);
+    for (const auto& row : table.rows) HSMC_COMPARE_NEAR(row[eta], 5.0 * std::min(1.0, std::abs(row[sn])), 1e-9);
 }
 
 void TestCli::badPresetWritesNothing()

@@ -2,6 +2,7 @@
 
 #include "Preset.h"
 #include "TraceExport.h"
+#include "batch/RunAndMeasure.h"
 #include "metrics/Metrics.h"
 #include "sim/Scenario.h"
 
@@ -60,25 +61,20 @@ struct Run {
 
 void simulate(Run& r)
 {
-    try {
-        core::Simulator sim = core::makeSimulator(r.scenario);
-        const auto& plant = sim.plant();
-        core::MetricsAccumulator a(plant.states(), r.scenario.sim.ts), b(plant.states(), r.scenario.sim.ts);
-        const auto rows = static_cast<std::size_t>(std::llround(r.scenario.duration / r.scenario.sim.ts)) + 1;
-        r.hrsmc.reserve(rows);
-        r.hrfsmc.reserve(rows);
-        sim.run(r.scenario.duration, [&](std::uint64_t, std::span<const core::Sample> s) {
-            r.hrsmc.push_back(s[0]);
-            r.hrfsmc.push_back(s[1]);
-            a.add(s[0]);
-            b.add(s[1]);
-        });
-        r.mHrsmc = a.result();
-        r.mHrfsmc = b.result();
-        if (sim.status() != core::RunStatus::Running) r.stopped = QString::fromStdString(sim.message());
-    } catch (const std::exception& e) {
-        r.stopped = QString::fromUtf8(e.what());
+    const auto rows = static_cast<std::size_t>(std::llround(r.scenario.duration / r.scenario.sim.ts)) + 1;
+    r.hrsmc.reserve(rows);
+    r.hrfsmc.reserve(rows);
+    core::RunOptions options;
+    options.sink = [&](std::uint64_t, std::span<const core::Sample> s) {
+        r.hrsmc.push_back(s[0]);
+        r.hrfsmc.push_back(s[1]);
+    };
+    const core::RunResult result = core::runAndMeasure(r.scenario, options);
+    if (result.lanes.size() == 2) {
+        r.mHrsmc = result.lanes[0];
+        r.mHrfsmc = result.lanes[1];
     }
+    if (!result.finished()) r.stopped = QString::fromStdString(result.message);
 }
 
 // What a figure shows.

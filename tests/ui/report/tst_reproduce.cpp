@@ -23,7 +23,7 @@ namespace {
 core::Metrics metrics(double settleLink1, double settleLink2, double rmsU, double settleLast = NAN, int switches = 1000)
 {
     core::Metrics m;
-    m.states = 6;
+    m.states = std::isnan(settleLast) ? 4 : 6;  // the Pendubot's 4 states, or the cart's 6
     m.settlingTime.fill(std::numeric_limits<double>::quiet_NaN());
     m.settlingTime[0] = settleLink1;
     m.settlingTime[2] = settleLink2;
