@@ -1,10 +1,13 @@
-# hsmc_core: the Qt-free numerics (plants, controllers, fuzzy gain, simulator, metrics, CSV).
+# hsmc_core: the Qt-free numerics (plants, controllers, fuzzy gain, simulator, metrics, CSV), the
+# simulation worker thread and its pacer, and batch runs over many threads.
+find_package(Threads REQUIRED)
 add_library(hsmc_core STATIC
   model/Types.h model/Format.h
   plants/Plant.h plants/Plant.cpp
   plants/Pendubot.h plants/Pendubot.cpp
   plants/CartDoublePendulum.h plants/CartDoublePendulum.cpp
   control/ControllerKind.h control/ControllerKind.cpp
+  control/ControllerMemory.h
   control/ControllerParams.h control/ControllerParams.cpp
   control/FuzzyGain.h control/FuzzyGain.cpp
   control/HierarchicalSurfaces.h control/HierarchicalSurfaces.cpp
@@ -15,12 +18,17 @@ add_library(hsmc_core STATIC
   sim/PaperCases.h sim/PaperCases.cpp
   sim/Signals.h sim/Signals.cpp
   sim/EventLog.h sim/EventLog.cpp
+  sim/EventEdits.h sim/EventEdits.cpp
+  sim/RealtimePacer.h sim/RealtimePacer.cpp
+  sim/SimulationWorker.h sim/SimulationWorker.cpp sim/WorkerCommand.h
   metrics/Metrics.h metrics/Metrics.cpp
+  batch/RunAndMeasure.h batch/RunAndMeasure.cpp
+  batch/Batch.h batch/Batch.cpp
   io/Csv.h io/Csv.cpp
   io/ParseList.h io/ParseList.cpp
 )
 add_library(hsmc::core ALIAS hsmc_core)
 target_include_directories(hsmc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hsmc_core PUBLIC Eigen3::Eigen Boost::headers)
+target_link_libraries(hsmc_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)
 set_target_properties(hsmc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 hsmc_warnings(hsmc_core)

@@ -16,8 +16,17 @@ set(hsmc_core_tests
   parselist              # io/ParseList
   signals                # sim/Signals
   eventlog               # sim/EventLog
+  eventedits             # sim/EventEdits, Simulator::apply, Simulator::run with an event log
+  realtimepacer          # sim/RealtimePacer (a fake clock: no waiting)
+  controllermemory       # control/ControllerMemory in the simulator state (reset, copy, replay)
+  runandmeasure          # batch/RunAndMeasure
 )
 foreach(name IN LISTS hsmc_core_tests)
   hsmc_add_test(${name} SOURCES tst_${name}.cpp CoreTestTypes.h LIBS hsmc_core LABELS core TIMEOUT 120)
 endforeach()
 hsmc_add_test(properties SOURCES tst_properties.cpp CoreTestTypes.h LIBS hsmc_core LABELS core TIMEOUT 120)
+# A plant that falls (leaves its envelope) on both plants; also in the "faults" suite.
+hsmc_add_test(falls SOURCES tst_falls.cpp CoreTestTypes.h LIBS hsmc_core LABELS core faults TIMEOUT 120)
+# The simulation thread itself: commands, ring, mailbox, recorded edits replayed exactly.
+hsmc_add_test(simulationworker SOURCES tst_simulationworker.cpp CoreTestTypes.h LIBS hsmc_core
+              LABELS core threads TIMEOUT 300)

@@ -1,28 +1,29 @@
 #pragma once
-// SimulationBridge: the GUI thread's handle on the simulation thread.
+// SimulationBridge: the GUI thread's handle on the simulation thread — a thin QObject around
+// core::SimulationWorker (core/sim/SimulationWorker.h), which owns the thread, the command queue,
+// the sample ring and the mailbox and documents the thread model in full.
 //
 // Who calls what, from where:
 // - Every public member function is called from the GUI thread only (the thread that owns the
 //   bridge). None of them blocks on the simulation, except the destructor, which stops and joins
 //   the worker.
-// - Edits (load, run/pause/step/reset, setParameter, …) become Commands (a std::variant) appended
-//   to a pending list under a short mutex; the worker drains the list at a step boundary — before
-//   a sample, never inside one — and for repeated edits of the same value the latest wins. The
-//   GUI never writes memory the worker reads, and the worker never writes memory the GUI reads,
-//   except through that list and the sample ring.
-// - Samples travel back through a fixed-capacity lock-free single-producer/single-consumer ring
-//   (boost::lockfree::spsc_queue) of SamplePair, one per control sample; the GUI drains it on its
-//   frame timer with drain(). When the ring is full at a real-time rate, the worker drops the
-//   sample and counts it (status().dropped); at "as fast as possible" it waits for room instead,
-//   so no sample is lost.
-// - Everything else the worker reports (status, applied parameters, edit marks, stops) goes into a
-//   small mailbox under its own short mutex (latest status and parameters win; edit marks and stops
-//   are kept in order). A GUI-thread timer of the bridge empties it every ~20 ms and emits the
-//   signals from the GUI thread: at most one batch per frame, never one per sample, and no Qt call
-//   is ever made from the worker. Reports of a run the GUI has since replaced (load/reset) are
-//   dropped, so after cleared() no signal or sample of the old run arrives.
+// - Edits (load, run/pause/step/reset, setParameter, …) are validated here and become commands
+//   of the worker, drained by the simulation thread at a step boundary (latest value wins). The
+//   GUI never writes memory the simulation thread reads, and the other way round, except through
+//   the worker's command list, sample ring and mailbox.
+// - Samples: the GUI drains the worker's lock-free ring on its frame timer with drain() (full
+//   ring at a real-time rate: dropped and counted in status().dropped; as fast as possible: the
+//   worker waits, nothing is lost).
+// - Everything else the worker reports (status, applied parameters, applied edits as events,
+//   stops) waits in its mailbox; a GUI-thread timer of the bridge empties it every ~20 ms and
+//   emits the signals from the GUI thread: at most one batch per frame, never one per sample, and
+//   no Qt call is ever made from the simulation thread. Reports of a run the GUI has since
+//   replaced (load/reset) are dropped, so after cleared() no signal or sample of the old run
+//   arrives.
+#include "sim/EventLog.h"
 #include "sim/Sample.h"
 #include "sim/Scenario.h"
+#include "sim/SimulationWorker.h"
 
 #include <QObject>
 #include <QString>
@@ -33,28 +34,20 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <type_traits>
+#include <utility>
 
 class QTimer;
 
 namespace hsmc::ui {
 
-/// Sample k of both controllers: lane 0 HRSMC, lane 1 HRFSMC.
-struct SamplePair {
-    core::Sample lane[2];
-};
+/// Sample k of both lanes: lane 0 (by default HRSMC), lane 1 (HRFSMC).
+using SamplePair = core::SampleFrame;
 
-/// Which controller an edit applies to.
+/// Which lanes an edit applies to: both, lane 0 only, lane 1 only.
 enum class Target { Both, Hrsmc, Hrfsmc };
 
-struct BridgeStatus {
-    bool running = false;         ///< advancing (not paused, not stopped)
-    double simTime = 0.0;         ///< s
-    double realTimeFactor = 0.0;  ///< simulated seconds per wall second, measured over the last ~0.5 s
-    double rate = 1.0;            ///< requested rate; 0 = as fast as possible
-    std::uint64_t dropped = 0;    ///< samples dropped because the ring was full (since load/reset)
-    std::uint64_t produced = 0;   ///< samples produced since load/reset
-};
+/// running, simTime, realTimeFactor, rate, dropped, produced (core::WorkerStatus).
+using BridgeStatus = core::WorkerStatus;
 
 class SimulationBridge : public QObject {
     Q_OBJECT
@@ -93,50 +86,50 @@ public:
     /// Moves every sample waiting in the ring into sink(const SamplePair&); returns how many.
     /// Call it from the GUI thread (the ring's only consumer), typically once per frame.
     template <typename Sink>
-    std::size_t drain(Sink&& sink);
+    std::size_t drain(Sink&& sink)
+    {
+        return worker_->drain(std::forward<Sink>(sink));
+    }
 
     /// The scenario as the GUI last sent it (initial load plus every accepted edit).
     [[nodiscard]] const core::Scenario& scenario() const { return scenario_; }
-    /// The parameters the simulation last reported as applied, per lane (0 HRSMC, 1 HRFSMC).
+    /// The parameters the simulator holds, as it last reported them after a load or an edit, per
+    /// lane (0 HRSMC, 1 HRFSMC): what runs, which may differ from scenario() while an edit travels.
     [[nodiscard]] const core::ControllerParams& appliedParams(int lane) const { return applied_[lane]; }
     [[nodiscard]] const BridgeStatus& status() const { return status_; }
 
 signals:
     /// The worker applied edits; params are what the simulator now holds (one per lane per report batch).
     void paramsApplied(int lane, const hsmc::core::ControllerParams& params);
-    /// An edit took effect at simulated time t (for a mark on the time axis).
+    /// An edit took effect at simulated time t: in words (for a mark on the time axis), e.g.
+    /// "HRSMC: k = 7.25", or "… refused: why" when the simulator refused it.
     void editApplied(double t, const QString& what);
+    /// The same applied edit as an event of the event log (sample index, lane mask, only the names
+    /// that changed), for the recorder, the CSV header and replay; emitted before editApplied.
+    /// Not emitted for a refused edit.
+    void eventApplied(double t, const hsmc::core::Event& event);
     /// A few times a second while running, and on every run/pause/reset.
     void statusChanged(const hsmc::ui::BridgeStatus& status);
-    /// The run stopped by itself: diverged, singular law, or the duration was reached.
+    /// The run stopped by itself: diverged, fell, singular law, or the duration was reached.
     void stopped(const QString& message);
     /// load() or reset() took effect: the GUI should clear its plot buffers.
     void cleared();
 
 private:
-    struct Worker;
-    std::size_t drainInto(void (*fn)(void*, const SamplePair&), void* ctx);
     void takeReports();  // GUI thread: empties the worker's mailbox and emits the signals
-    bool editLanes(Target target, QString* error, const std::string& what,
+    bool editLanes(Target target, QString* error,
                    const std::function<std::optional<std::string>(core::ControllerParams&)>& edit);
 
-    std::unique_ptr<Worker> worker_;
+    std::unique_ptr<core::SimulationWorker> worker_;
     QTimer* reportTimer_ = nullptr;
     core::Scenario scenario_;
     core::ControllerParams applied_[2];
     BridgeStatus status_;
     bool loaded_ = false;
-    std::uint64_t epoch_ = 0;  // bumped by load()/reset(): samples and reports of older runs are dropped
 };
-
-template <typename Sink>
-std::size_t SimulationBridge::drain(Sink&& sink)
-{
-    return drainInto([](void* ctx, const SamplePair& p) { (*static_cast<std::remove_reference_t<Sink>*>(ctx))(p); },
-                     const_cast<void*>(static_cast<const void*>(&sink)));
-}
 
 }  // namespace hsmc::ui
 
 Q_DECLARE_METATYPE(hsmc::core::ControllerParams)
 Q_DECLARE_METATYPE(hsmc::ui::BridgeStatus)
+Q_DECLARE_METATYPE(hsmc::core::Event)

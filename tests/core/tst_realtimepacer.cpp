@@ -1,11 +1,11 @@
 // RealtimePacer against a fake clock: every case runs instantly (timing belongs in benchmarks).
-#include "RealtimePacer.h"
+#include "sim/RealtimePacer.h"
 
 #include <QtTest>
 
 #include <chrono>
 
-using hsmc::ui::RealtimePacer;
+using hsmc::core::RealtimePacer;
 using namespace std::chrono_literals;
 using Nanos = RealtimePacer::Nanos;
 
@@ -126,5 +126,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestRealtimePacer)
+QTEST_APPLESS_MAIN(TestRealtimePacer)
 #include "tst_realtimepacer.moc"

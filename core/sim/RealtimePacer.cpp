@@ -1,9 +1,9 @@
-#include "RealtimePacer.h"
+#include "sim/RealtimePacer.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace hsmc::ui {
+namespace hsmc::core {
 
 RealtimePacer::Nanos RealtimePacer::steadyNow()
 {
@@ -72,4 +72,4 @@ void RealtimePacer::resetMeter()
     factor_ = 0.0;
 }
 
-}  // namespace hsmc::ui
+}  // namespace hsmc::core

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <functional>
 
-namespace hsmc::ui {
+namespace hsmc::core {
 
 class RealtimePacer {
 public:
@@ -69,4 +69,4 @@ private:
     double factor_ = 0.0;
 };
 
-}  // namespace hsmc::ui
+}  // namespace hsmc::core
