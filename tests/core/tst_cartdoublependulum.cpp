@@ -3,6 +3,7 @@
 // the result to the controller coordinates x1 = th2 − th1, x3 = th1, x5 = x (SPEC §5.2).
 #include "CoreTestTypes.h"
 #include "EnergyDrift.h"
+#include "Near.h"
 #include "plants/CartDoublePendulum.h"
 #include "sim/PaperCases.h"
 
@@ -118,15 +119,14 @@ void TestCartDoublePendulum::referenceNumbers()
     const Dynamics fb = plant.dynamics(State{});
     const double expected[] = {13.333, -10.000, 0.778};
     for (int i = 0; i < 3; ++i)
-        QVERIFY2(std::abs(fb.b[i] - expected[i]) < 5e-4,
-                 qPrintable(QString("b%1 = %2").arg(i + 1).arg(fb.b[i], 0, 'g', 10)));
+        HSMC_COMPARE_NEAR(fb.b[i], expected[i], 5e-4, QString("b%1 = %2").arg(i + 1).arg(fb.b[i], 0, 'g', 10));
     // SPEC §4: c_i0 = (294.30, 98.10, 11.445).
     const SubVec c0 = plant.slopeBounds();
-    QVERIFY2(std::abs(c0[0] - 294.30) < 5e-3, qPrintable(QString::number(c0[0], 'g', 10)));
-    QVERIFY2(std::abs(c0[1] - 98.10) < 5e-3, qPrintable(QString::number(c0[1], 'g', 10)));
-    QVERIFY2(std::abs(c0[2] - 11.445) < 5e-4, qPrintable(QString::number(c0[2], 'g', 10)));
+    HSMC_COMPARE_NEAR(c0[0], 294.30, 5e-3);
+    HSMC_COMPARE_NEAR(c0[1], 98.10, 5e-3);
+    HSMC_COMPARE_NEAR(c0[2], 11.445, 5e-4);
     // SPEC's note: with c30's last "/2" read as "/4" the bound would be 13.08.
-    QVERIFY(std::abs(referenceBounds(plant.params(), 4.0)[2] - 13.08) < 5e-3);
+    HSMC_COMPARE_NEAR(referenceBounds(plant.params(), 4.0)[2], 13.08, 5e-3);
     for (int i = 0; i < 3; ++i) QVERIFY(hsmc::core::paperCase(plant.id()).c[i] < c0[i]);
 }
 
@@ -142,7 +142,7 @@ void TestCartDoublePendulum::slopeBoundsFollowSpec()
     QFETCH(Params, p);
     const SubVec c0 = CartDoublePendulum(p).slopeBounds();
     const SubVec ref = referenceBounds(p);
-    for (int i = 0; i < 3; ++i) QVERIFY(std::abs(c0[i] - ref[i]) <= 1e-12 * ref[i]);
+    for (int i = 0; i < 3; ++i) HSMC_COMPARE_NEAR(c0[i], ref[i], 1e-12 * ref[i]);
 }
 
 void TestCartDoublePendulum::paperCase()
@@ -180,12 +180,12 @@ void TestCartDoublePendulum::dynamicsMatchesSpec()
     const Dynamics fb = CartDoublePendulum(p).dynamics(x);
     const Dynamics ref = referenceDynamics(p, x);
     for (int i = 0; i < 3; ++i) {
-        QVERIFY2(std::abs(fb.f[i] - ref.f[i]) <= 1e-10 * (1 + std::abs(ref.f[i])),
-                 qPrintable(
-                     QString("f%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.f[i], 0, 'g', 17).arg(ref.f[i], 0, 'g', 17)));
-        QVERIFY2(std::abs(fb.b[i] - ref.b[i]) <= 1e-10 * (1 + std::abs(ref.b[i])),
-                 qPrintable(
-                     QString("b%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.b[i], 0, 'g', 17).arg(ref.b[i], 0, 'g', 17)));
+        HSMC_COMPARE_NEAR(
+            fb.f[i], ref.f[i], 1e-10 * (1 + std::abs(ref.f[i])),
+            QString("f%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.f[i], 0, 'g', 17).arg(ref.f[i], 0, 'g', 17));
+        HSMC_COMPARE_NEAR(
+            fb.b[i], ref.b[i], 1e-10 * (1 + std::abs(ref.b[i])),
+            QString("b%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.b[i], 0, 'g', 17).arg(ref.b[i], 0, 'g', 17));
     }
 }
 
@@ -203,17 +203,16 @@ void TestCartDoublePendulum::equilibria()
 {
     QFETCH(State, x);
     const Dynamics fb = CartDoublePendulum().dynamics(x);
-    for (int i = 0; i < 3; ++i)
-        QVERIFY2(std::abs(fb.f[i]) < 1e-10, qPrintable(QString("f%1 = %2").arg(i + 1).arg(fb.f[i])));
+    for (int i = 0; i < 3; ++i) HSMC_COMPARE_NEAR(fb.f[i], 0.0, 1e-10, QString("f%1 = %2").arg(i + 1).arg(fb.f[i]));
 }
 
 void TestCartDoublePendulum::energyMatchesSpec()
 {
     const CartDoublePendulum plant;
     const State x{0.3, -1.0, 0.4, 2.0, 0.1, -0.5};
-    QVERIFY(std::abs(plant.energy(x) - referenceEnergy(plant.params(), x)) < 1e-12);
+    HSMC_COMPARE_NEAR(plant.energy(x), referenceEnergy(plant.params(), x), 1e-12);
     // Upright at rest: (B + D2) g = (0.15 + 0.05)·9.81 J.
-    QVERIFY(std::abs(plant.energy(State{}) - 0.2 * 9.81) < 1e-12);
+    HSMC_COMPARE_NEAR(plant.energy(State{}), 0.2 * 9.81, 1e-12);
 }
 
 void TestCartDoublePendulum::energyConserved_data()
@@ -300,7 +299,7 @@ void TestCartDoublePendulum::poseGeometry()
     QVERIFY(std::abs(pose.chain[0].x - x[4]) < tol && std::abs(pose.chain[0].y) < tol);
     QVERIFY(std::abs(pose.chain[1].x - joint_x) < tol && std::abs(pose.chain[1].y - joint_y) < tol);
     QVERIFY(std::abs(pose.chain[2].x - tip_x) < tol && std::abs(pose.chain[2].y - tip_y) < tol);
-    QVERIFY(std::abs(plant.reach() - 0.2) < tol);
+    HSMC_COMPARE_NEAR(plant.reach(), 0.2, tol);
 }
 
 void TestCartDoublePendulum::namesAndUnits()

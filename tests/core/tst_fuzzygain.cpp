@@ -2,6 +2,7 @@
 // values: seven triangles reaching their neighbours' peaks, shoulders beyond the end peaks,
 // centre-average defuzzification eta = k1 Σ β_j y_j / Σ β_j.
 #include "CoreTestTypes.h"
+#include "Near.h"
 #include "control/FuzzyGain.h"
 #include "control/SlidingModeController.h"  // sgn, sat
 
@@ -74,7 +75,7 @@ void TestFuzzyGain::membershipsPartitionUnity()
                 lastActive = j;
             }
         }
-        QVERIFY2(std::abs(sum - 1.0) < 1e-12, qPrintable(QString("sum at z = %1 is %2").arg(z).arg(sum, 0, 'g', 17)));
+        HSMC_COMPARE_NEAR(sum, 1.0, 1e-12, QString("sum at z = %1 is %2").arg(z).arg(sum, 0, 'g', 17));
         QVERIFY(active >= 1 && active <= 2);
         QVERIFY(lastActive - first <= 1);  // only neighbours overlap
     }
@@ -130,9 +131,9 @@ void TestFuzzyGain::defaultsAreScaledSaturation()
         const double S = sScale * k / 1000.0;  // z from −3 to 3: inside and beyond the universe
         const double lhs = FuzzyGain::eta(f, sScale, S) * sgn(S);
         const double rhs = k1 * sat(S / sScale);
-        QVERIFY2(
-            std::abs(lhs - rhs) <= 1e-12 * k1,
-            qPrintable(QString("S = %1: eta·sgn = %2, k1·sat = %3").arg(S).arg(lhs, 0, 'g', 17).arg(rhs, 0, 'g', 17)));
+        HSMC_COMPARE_NEAR(
+            lhs, rhs, 1e-12 * k1,
+            QString("S = %1: eta·sgn = %2, k1·sat = %3").arg(S).arg(lhs, 0, 'g', 17).arg(rhs, 0, 'g', 17));
     }
 }
 
@@ -186,8 +187,8 @@ void TestFuzzyGain::handWorkedTable()
     QFETCH(double, Sn);
     QFETCH(double, expected);
     const double eta = FuzzyGain::eta(withPeaks(peaks, centres, k1), sScale, Sn);
-    QVERIFY2(std::abs(eta - expected) < 1e-12,
-             qPrintable(QString("eta = %1, worked by hand: %2").arg(eta, 0, 'g', 17).arg(expected, 0, 'g', 17)));
+    HSMC_COMPARE_NEAR(eta, expected, 1e-12,
+                      QString("eta = %1, worked by hand: %2").arg(eta, 0, 'g', 17).arg(expected, 0, 'g', 17));
 }
 
 void TestFuzzyGain::handWorkedMemberships()
@@ -195,7 +196,7 @@ void TestFuzzyGain::handWorkedMemberships()
     // P2 at z = 0: β = (0, 0, 2/7, 5/7, 0, 0, 0) (see the table above).
     const auto mu = FuzzyGain::memberships(withPeaks(kAsymmetric), 0.0);
     const double expected[] = {0, 0, 2.0 / 7.0, 5.0 / 7.0, 0, 0, 0};
-    for (int j = 0; j < kFuzzySets; ++j) QVERIFY(std::abs(mu[j] - expected[j]) < 1e-15);
+    for (int j = 0; j < kFuzzySets; ++j) HSMC_COMPARE_NEAR(mu[j], expected[j], 1e-15);
     // Default peaks at z = 0.5: halfway between 0.333 and 0.667 → β5 = β6 = 0.5.
     const auto mu2 = FuzzyGain::memberships(FuzzyParams{}, 0.5);
     QVERIFY(std::abs(mu2[4] - 0.5) < 1e-12 && std::abs(mu2[5] - 0.5) < 1e-12);

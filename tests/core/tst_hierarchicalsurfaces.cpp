@@ -1,6 +1,7 @@
 // The hierarchical surfaces (SPEC §2, eqs. 3 and 7): s_i, the layered recursion S_i, and the
 // closed form S_n = Σ alpha_i s_i with alpha_i = Π_{j=i}^{n−1} lambda_j.
 #include "CoreTestTypes.h"
+#include "Near.h"
 #include "control/HierarchicalSurfaces.h"
 
 #include <QtTest>
@@ -50,8 +51,7 @@ void TestHierarchicalSurfaces::alphaProducts()
     QFETCH(SubVec, alpha);
     const SubVec a = HierarchicalSurfaces::alpha(params(n, {1, 1, 1}, {lambda[0], lambda[1]}));
     for (int i = 0; i < kMaxSubsystems; ++i)
-        QVERIFY2(std::abs(a[i] - alpha[i]) < 1e-15,
-                 qPrintable(QString("alpha%1 = %2").arg(i + 1).arg(a[i], 0, 'g', 17)));
+        HSMC_COMPARE_NEAR(a[i], alpha[i], 1e-15, QString("alpha%1 = %2").arg(i + 1).arg(a[i], 0, 'g', 17));
 }
 
 void TestHierarchicalSurfaces::surfaces_data()
@@ -89,7 +89,7 @@ void TestHierarchicalSurfaces::surfaces()
     QCOMPARE(v.layers[0], S);
     for (int i = 1; i < n; ++i) {
         S = lambda[i - 1] * S + s[i];
-        QVERIFY(std::abs(v.layers[i] - S) <= 1e-14 * (1 + std::abs(S)));
+        HSMC_COMPARE_NEAR(v.layers[i], S, 1e-14 * (1 + std::abs(S)));
     }
     QCOMPARE(v.Sn, v.layers[n - 1]);
     // Closed form: S_n = Σ alpha_i s_i, alpha_i = Π_{j ≥ i} lambda_j.
@@ -97,11 +97,11 @@ void TestHierarchicalSurfaces::surfaces()
     for (int i = 0; i < n; ++i) {
         double alpha = 1.0;
         for (int j = i; j < n - 1; ++j) alpha *= lambda[j];
-        QVERIFY(std::abs(v.alpha[i] - alpha) <= 1e-15 * std::abs(alpha));
+        HSMC_COMPARE_NEAR(v.alpha[i], alpha, 1e-15 * std::abs(alpha));
         closed += alpha * s[i];
     }
-    QVERIFY2(std::abs(v.Sn - closed) <= 1e-13 * (1 + std::abs(closed)),
-             qPrintable(QString("S_n = %1, Σ alpha s = %2").arg(v.Sn, 0, 'g', 17).arg(closed, 0, 'g', 17)));
+    HSMC_COMPARE_NEAR(v.Sn, closed, 1e-13 * (1 + std::abs(closed)),
+                      QString("S_n = %1, Σ alpha s = %2").arg(v.Sn, 0, 'g', 17).arg(closed, 0, 'g', 17));
     if (x == State{}) QCOMPARE(v.Sn, 0.0);
 }
 

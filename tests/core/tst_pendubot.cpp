@@ -3,6 +3,7 @@
 // independent evaluation of the same equations, never against the plant's own output.
 #include "CoreTestTypes.h"
 #include "EnergyDrift.h"
+#include "Near.h"
 #include "plants/Pendubot.h"
 #include "sim/PaperCases.h"
 
@@ -79,13 +80,13 @@ void TestPendubot::referenceNumbers()
     const Pendubot plant;
     // SPEC §5.1: b(0) = (44.872, −85.087), printed to three decimals.
     const Dynamics fb = plant.dynamics(State{});
-    QVERIFY2(std::abs(fb.b[0] - 44.872) < 5e-4, qPrintable(QString::number(fb.b[0], 'g', 10)));
-    QVERIFY2(std::abs(fb.b[1] + 85.087) < 5e-4, qPrintable(QString::number(fb.b[1], 'g', 10)));
+    HSMC_COMPARE_NEAR(fb.b[0], 44.872, 5e-4);
+    HSMC_COMPARE_NEAR(fb.b[1], -85.087, 5e-4);
     QCOMPARE(fb.b[2], 0.0);
     // SPEC §4: c10 = 66.97, c20 = 68.68 (two decimals).
     const SubVec c0 = plant.slopeBounds();
-    QVERIFY2(std::abs(c0[0] - 66.97) < 5e-3, qPrintable(QString::number(c0[0], 'g', 10)));
-    QVERIFY2(std::abs(c0[1] - 68.68) < 5e-3, qPrintable(QString::number(c0[1], 'g', 10)));
+    HSMC_COMPARE_NEAR(c0[0], 66.97, 5e-3);
+    HSMC_COMPARE_NEAR(c0[1], 68.68, 5e-3);
     // The paper's slopes lie within their bounds.
     QVERIFY(hsmc::core::paperCase(plant.id()).c[0] < c0[0]);
     QVERIFY(hsmc::core::paperCase(plant.id()).c[1] < c0[1]);
@@ -130,12 +131,12 @@ void TestPendubot::dynamicsMatchesSpec()
     const Dynamics fb = plant.dynamics(x);
     const Reference ref = referenceDynamics(p, x);
     for (int i = 0; i < 2; ++i) {
-        QVERIFY2(std::abs(fb.f[i] - ref.f(i)) <= 1e-10 * (1.0 + std::abs(ref.f(i))),
-                 qPrintable(
-                     QString("f%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.f[i], 0, 'g', 17).arg(ref.f(i), 0, 'g', 17)));
-        QVERIFY2(std::abs(fb.b[i] - ref.b(i)) <= 1e-10 * (1.0 + std::abs(ref.b(i))),
-                 qPrintable(
-                     QString("b%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.b[i], 0, 'g', 17).arg(ref.b(i), 0, 'g', 17)));
+        HSMC_COMPARE_NEAR(
+            fb.f[i], ref.f(i), 1e-10 * (1.0 + std::abs(ref.f(i))),
+            QString("f%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.f[i], 0, 'g', 17).arg(ref.f(i), 0, 'g', 17));
+        HSMC_COMPARE_NEAR(
+            fb.b[i], ref.b(i), 1e-10 * (1.0 + std::abs(ref.b(i))),
+            QString("b%1 = %2, SPEC gives %3").arg(i + 1).arg(fb.b[i], 0, 'g', 17).arg(ref.b(i), 0, 'g', 17));
     }
     QCOMPARE(fb.f[2], 0.0);
 }
@@ -171,8 +172,8 @@ void TestPendubot::derivativeAssemblesEquation1()
     const Reference ref = referenceDynamics(plant.params(), x);
     QCOMPARE(dx[0], x[1]);
     QCOMPARE(dx[2], x[3]);
-    QVERIFY(std::abs(dx[1] - (ref.f(0) + ref.b(0) * u + d[0])) < 1e-10);
-    QVERIFY(std::abs(dx[3] - (ref.f(1) + ref.b(1) * u + d[1])) < 1e-10);
+    HSMC_COMPARE_NEAR(dx[1], (ref.f(0) + ref.b(0) * u + d[0]), 1e-10);
+    HSMC_COMPARE_NEAR(dx[3], (ref.f(1) + ref.b(1) * u + d[1]), 1e-10);
     QCOMPARE(dx[4], 0.0);
     QCOMPARE(dx[5], 0.0);
 }
@@ -181,9 +182,9 @@ void TestPendubot::energyMatchesSpec()
 {
     const Pendubot plant;
     for (const State& x : {state4(0, 0, 0, 0), state4(0.4, -2.0, 1.2, 3.0), state4(-2.5, 5.0, -0.3, -1.0)})
-        QVERIFY(std::abs(plant.energy(x) - referenceEnergy(plant.params(), x)) < 1e-12);
+        HSMC_COMPARE_NEAR(plant.energy(x), referenceEnergy(plant.params(), x), 1e-12);
     // Upright at rest: all potential, (θ4 + θ5) g.
-    QVERIFY(std::abs(plant.energy(State{}) - (0.2086 + 0.0630) * 9.81) < 1e-12);
+    HSMC_COMPARE_NEAR(plant.energy(State{}), (0.2086 + 0.0630) * 9.81, 1e-12);
 }
 
 void TestPendubot::energyConserved_data()
@@ -249,9 +250,9 @@ void TestPendubot::poseGeometry()
     QVERIFY(std::abs(pose.chain[0].x) < tol && std::abs(pose.chain[0].y) < tol);
     QVERIFY(std::abs(pose.chain[1].x - joint_x) < tol && std::abs(pose.chain[1].y - joint_y) < tol);
     QVERIFY(std::abs(pose.chain[2].x - tip_x) < tol && std::abs(pose.chain[2].y - tip_y) < tol);
-    QVERIFY(std::abs(plant.reach() - (plant.link1() + plant.link2())) < tol);
+    HSMC_COMPARE_NEAR(plant.reach(), (plant.link1() + plant.link2()), tol);
     // l1 = θ3/θ5 exactly (θ3 = m2 l1 lc2, θ5 = m2 lc2); l2 = 2 lc2 for a uniform link 2.
-    QVERIFY(std::abs(plant.link1() - 0.0095 / 0.0630) < tol);
+    HSMC_COMPARE_NEAR(plant.link1(), 0.0095 / 0.0630, tol);
 }
 
 void TestPendubot::parametersAndNames()
