@@ -1,12 +1,18 @@
 // Core benchmarks: one control-law evaluation, one plant derivative, a 10 s side-by-side run,
-// and a 1000-run Monte-Carlo study on every core. Names are fixed so results compare over time.
+// a 1000-run Monte-Carlo study on every core, and how closely the live simulation thread follows
+// the wall clock at 1× (its "real-time ×" column is the real-time factor, ideally 1). Names are
+// fixed so results compare over time.
 #include "BenchCommon.h"
 #include "sim/PaperCases.h"
 
-#include "MonteCarlo.h"
+#include "batch/Batch.h"
 #include "sim/Scenario.h"
+#include "sim/SimulationWorker.h"
 
 #include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <thread>
 
 namespace {
 
@@ -62,11 +68,44 @@ void BM_SideBySide(benchmark::State& st, const char* plantId)
 void BM_MonteCarlo(benchmark::State& st)
 {
     const core::Scenario s = core::Scenario::paper("pendubot", 0.01);
+    const auto items = core::seedSweep(s, 1000, 1);
     for (auto _ : st) {
-        auto summary = io::runMonteCarlo(s, 1000, 1);
-        benchmark::DoNotOptimize(summary);
+        auto results = core::runBatch(items);
+        benchmark::DoNotOptimize(results);
     }
     st.counters["sim_s"] = 1000 * s.duration;
+}
+
+// The simulation thread at 1× for ~2 s of wall time, drained every 16 ms like the lab's frame
+// timer: simulated seconds per wall second (sim_s over the wall time) should be 1. (This was the
+// last assertion of tests/ui/lab/tst_longrun; timing belongs here.)
+void BM_RealTimeFactor(benchmark::State& st)
+{
+    using namespace std::chrono_literals;
+    double simulated = 0.0;
+    for (auto _ : st) {
+        core::SimulationWorker worker;
+        (void)worker.load(core::Scenario::paper("pendubot"));
+        worker.setRate(1.0);
+        worker.setDuration(std::nullopt);
+        double first = -1.0, last = 0.0;
+        auto drain = [&] {
+            worker.drain([&](const core::SampleFrame& f) {
+                if (first < 0.0) first = f.lane[0].t;
+                last = f.lane[0].t;
+            });
+        };
+        worker.run();
+        const auto start = std::chrono::steady_clock::now();
+        while (std::chrono::steady_clock::now() - start < 2s) {
+            std::this_thread::sleep_for(16ms);
+            drain();
+        }
+        worker.pause();
+        drain();
+        simulated = last - (first < 0.0 ? 0.0 : first);
+    }
+    st.counters["sim_s"] = simulated;
 }
 
 }  // namespace
@@ -81,6 +120,11 @@ BENCHMARK_CAPTURE(BM_SideBySide, pendubot, "pendubot")->Unit(benchmark::kMillise
 BENCHMARK_CAPTURE(BM_SideBySide, cart - double - pendulum, "cart-double-pendulum")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MonteCarlo)
     ->Name("BM_MonteCarlo/pendubot/1000")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK(BM_RealTimeFactor)
+    ->Name("BM_RealTimeFactor/pendubot/1x")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->UseRealTime();

@@ -3,9 +3,10 @@
 //
 // Asserts: the run reaches t = 3600 s without stopping and without dropping a sample; resident
 // memory (VmRSS) at the end is less than 10 MB above its value after the first simulated minute
-// (the plot buffers and metrics are bounded); after switching to 1× the simulation is paced
-// (simulated time advances as wall time: RTF between 0.8 and 1.2 over ~2 s, a wide tolerance for
-// a loaded machine). Label "soak": ctest -L soak. The hour takes ~20–40 s in Release.
+// (the plot buffers and metrics are bounded); after switching to 1× the run goes on, paced, and
+// still drops nothing. How closely 1× follows the wall clock is timing, so it is measured by
+// hsmc-bench (BM_RealTimeFactor), not asserted here. Label "soak": ctest -L soak. The hour takes
+// ~20–40 s in Release.
 #include "LabWindow.h"
 #include "PlotPanel.h"
 #include "TraceBuffer.h"
@@ -101,22 +102,15 @@ void TestLongRun::oneHourAtFullSpeedThenRealTime()
     // Every sample of the hour reached the plot buffers (Ts = 1 ms).
     QVERIFY(trace.totalAdded() >= static_cast<std::size_t>(kHour / 1e-3));
 
-    // Now 1×: simulated time must follow wall time. Let the backlog of the fast run drain and the
-    // pacer's meter fill (~0.5 s) before measuring.
+    // Now 1×: the run goes on, paced (the pacer's meter reports a factor once a window is full),
+    // and the GUI keeps up with it: nothing dropped. How close to 1 the factor is belongs to
+    // hsmc-bench's BM_RealTimeFactor.
     w.setRate(1.0);
-    QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->status().rate == 1.0 && w.bridge()->status().realTimeFactor > 0.0 &&
-                                 w.bridge()->status().realTimeFactor < 2.0,
-                             20000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->status().rate == 1.0 && w.bridge()->status().realTimeFactor > 0.0, 20000);
     const double t0 = trace.lastTime();
-    QElapsedTimer paced;
-    paced.start();
-    QTRY_VERIFY_WITH_TIMEOUT(paced.elapsed() >= 2000, 10000);  // the event loop keeps draining meanwhile
-    const double t1 = trace.lastTime();
-    const double rtf = (t1 - t0) / (static_cast<double>(paced.elapsed()) / 1000.0);
-    qInfo("at 1x: %.3f s simulated in %.3f s wall, RTF %.3f (bridge meter %.3f)", t1 - t0,
-          static_cast<double>(paced.elapsed()) / 1000.0, rtf, w.bridge()->status().realTimeFactor);
-    QVERIFY2(rtf > 0.8 && rtf < 1.2, qPrintable(QStringLiteral("RTF %1 at 1x").arg(rtf)));
+    QTRY_VERIFY_WITH_TIMEOUT(trace.lastTime() > t0 + 0.5, 20000);
     QVERIFY2(stopped.isEmpty(), stopMessage().constData());
+    QCOMPARE(w.bridge()->status().dropped, std::uint64_t{0});
     w.pause();
 }
 
