@@ -10,6 +10,23 @@
 //   @<k> kick joint=<j> size=<value> duration=<seconds>
 // <mask> is a bit mask of lanes (1 = lane 0, 2 = lane 1, 3 = both; 0 = the simulation settings);
 // a value is a number in its shortest round-trip text, or a word (mismatch=sat).
+//
+// The names an edit sets (applied all or nothing by Simulator::apply, sim/EventEdits.h):
+//   lanes ≠ 0, each lane in the mask: every core::parameterNames() name of the controller
+//     (c1.., lambda1.., k, eta, dbar1.., k1, s_scale, p1..p7, y1..y7) and mismatch=sgn|sat|none;
+//   lanes = 0, the simulation settings (SimulationConfig):
+//     ts=<s>               the sample period; takes effect at this sample, t stays continuous
+//     substeps=<1..10000>  RK4 steps per sample
+//     integrator=rk4|controlled
+//     abs_tol=, rel_tol=   the controlled stepper's tolerances (1e-15 … 1)
+//     disturbance=on|off   the mismatched disturbance d_i
+//     amplitude=<≥ 0>      its amplitude A: d_i = A·(2r − 1)
+//     seed=<whole ≥ 0>     its seed; takes effect at the next reset (never within a run)
+//     divergence_limit=    |x_j| beyond it is a divergence
+//     angle_limit=<rad>    a link's absolute angle from upright beyond it is a fall (default π/2)
+//     track_limit=<m>      the cart beyond ±track_limit is a fall (default 1 m)
+// A value the simulator refuses (unknown name, not a number, out of range) stops a replay with
+// a message naming the event; nothing of that event is applied.
 #include <cstdint>
 #include <optional>
 #include <string>

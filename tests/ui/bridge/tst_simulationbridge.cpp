@@ -218,6 +218,51 @@ private slots:
         QCOMPARE(drainAll(b).size(), std::size_t{0});
     }
 
+    void fallStopsWithMessage()
+    {
+        // Next to the Pendubot's singular weight (lambda1 ≈ 1.896) the links fall over: the lab
+        // hears of it as of a divergence, through stopped(), with what left and the bound.
+        SimulationBridge b;
+        Scenario s = Scenario::paper("pendubot");
+        for (auto& lane : s.lanes) QVERIFY(!hsmc::core::setParameter(lane.params, "lambda1", 1.92));
+        QVERIFY(b.load(s));
+        QSignalSpy stopped(&b, &SimulationBridge::stopped);
+        b.setRate(0.0);
+        b.run();
+        QTRY_VERIFY_WITH_TIMEOUT((drainAll(b), stopped.count() == 1), kLongWaitMs);
+        const QString message = stopped.first().at(0).toString();
+        QVERIFY2(message.contains("fell") && message.contains("link 1") && message.contains("angle_limit"),
+                 qPrintable(message));
+        QTRY_VERIFY_WITH_TIMEOUT(!b.status().running, kLongWaitMs);
+    }
+
+    void editsArriveAsEvents()
+    {
+        // An edit of both lanes is one event of the event log, stamped with the sample it took
+        // effect before, and the same edit in words for the plot mark.
+        SimulationBridge b;
+        QVERIFY(b.load(Scenario::paper("pendubot")));
+        QSignalSpy events(&b, &SimulationBridge::eventApplied);
+        QSignalSpy edits(&b, &SimulationBridge::editApplied);
+        b.stepOnce();
+        b.stepOnce();
+        QTRY_VERIFY_WITH_TIMEOUT((drainAll(b), b.status().produced == 2), kLongWaitMs);
+        QVERIFY(b.setParameter(Target::Both, "eta", 2.5));
+        QTRY_COMPARE_WITH_TIMEOUT(events.count(), 1, kLongWaitMs);
+        const auto e = events.first().at(1).value<hsmc::core::Event>();
+        QCOMPARE(hsmc::core::toText(e), std::string("@2 edit lanes=3 eta=2.5"));
+        QCOMPARE(events.first().at(0).toDouble(), 2e-3);
+        QTRY_COMPARE_WITH_TIMEOUT(edits.count(), 1, kLongWaitMs);
+        QCOMPARE(edits.first().at(1).toString(), QString("HRSMC, HRFSMC: eta = 2.5"));
+        // The same value again changes nothing: no event, no mark.
+        QVERIFY(b.setParameter(Target::Both, "eta", 2.5));
+        b.stepOnce();
+        QTRY_VERIFY_WITH_TIMEOUT((drainAll(b), b.status().produced == 3), kLongWaitMs);
+        QCOMPARE(events.count(), 1);
+        QCOMPARE(b.appliedParams(0).eta, 2.5);
+        QCOMPARE(b.appliedParams(1).eta, 2.5);
+    }
+
     void singularLawStopsWithMessage()
     {
         // |Σ alpha_i b_i| ≈ 32 at the Pendubot's x0 (SPEC §5.1 b(0)); a threshold above it makes the
