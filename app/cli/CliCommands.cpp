@@ -6,6 +6,7 @@
 #include "OptionValues.h"
 #include "Reproduce.h"
 
+#include "batch/RunAndMeasure.h"
 #include "control/ControllerKind.h"
 #include "io/Csv.h"
 #include "io/ParseList.h"
@@ -56,8 +57,8 @@ const char* kOverview =
     "           judging each claim of the paper (--out DIR [--short | --duration-scale X])\n\n"
     "Run 'hsmc-cli <command> --help' for a command's options.\n"
     "Exit codes: 0 success, 1 a file (or standard output) could not be written, 2 bad input or a\n"
-    "run over its budget (nothing written), 3 the run diverged, fell or its control law became\n"
-    "singular (the trace up to then is written).";
+    "run over its budget (nothing written), 3 the run diverged, the plant fell (a link or the cart\n"
+    "left its envelope) or the control law became singular (the trace up to then is written).";
 
 // Options shared by every command that builds a scenario.
 struct ScenarioOptions {
@@ -116,8 +117,10 @@ bool applyGains(core::Scenario& s, const QString& text, QString& error)
     return true;
 }
 
-// The scenario options start from: a preset when given, else the paper's case for --plant.
-std::optional<core::Scenario> baseScenario(const QCommandLineParser& p, const ScenarioOptions& so, QString& error)
+// The scenario options start from: a preset when given (its events into *events when asked
+// for), else the paper's case for --plant.
+std::optional<core::Scenario> baseScenario(const QCommandLineParser& p, const ScenarioOptions& so, QString& error,
+                                           core::EventLog* events = nullptr)
 {
     if (p.isSet(so.preset)) {
         if (p.isSet(so.plant)) {
@@ -133,17 +136,9 @@ std::optional<core::Scenario> baseScenario(const QCommandLineParser& p, const Sc
             return std::nullopt;
         }
         if (!loaded.note.isEmpty()) Console::err("hsmc-cli: note: " + path + ": " + loaded.note + '\n');
-        // The preset side of the event log is ready (parsed, checked, round-tripped); until the
-        // simulator applies events, a run that would silently ignore them is refused.
-        if (!loaded.events.empty()) {
-            error = QString(
-                        "--preset %1: it holds %2 events (changes during the run, from @%3), and this hsmc-cli "
-                        "cannot apply events yet; remove \"events\" to run it without them")
-                        .arg(path)
-                        .arg(loaded.events.size())
-                        .arg(loaded.events.events().front().sample);
-            return std::nullopt;
-        }
+        // A preset's events (edits and kicks during the run) are applied by the run; a command
+        // that only reads the starting scenario (bounds) has no use for them.
+        if (events) *events = std::move(loaded.events);
         return loaded.scenario;
     }
     try {
@@ -160,17 +155,25 @@ QString fixed(double v, int decimals = 4)
     return QString::number(v, 'f', decimals);
 }
 
+// A settling time: NaN means the state never settled (still outside its band at the end, or the
+// run stopped), never the run's length.
+QString settling(double v)
+{
+    return std::isnan(v) ? QStringLiteral("not settled") : QString::number(v, 'f', 3);
+}
+
 void printMetrics(QTextStream& out, const core::Plant& plant, const core::Metrics& m)
 {
     out << "state                                          settling [s]   overshoot        IAE\n";
     for (int j = 0; j < plant.states(); ++j) {
         const QString name = QString::fromStdString(plant.stateName(j));
         const QString unit = QString::fromStdString(plant.stateUnit(j));
-        out << "  " << name.leftJustified(45, ' ', true) << fixed(m.settlingTime[j], 3).rightJustified(13) << "   "
+        out << "  " << name.leftJustified(45, ' ', true) << settling(m.settlingTime[j]).rightJustified(13) << "   "
             << (fixed(m.overshoot[j]) + " " + unit).leftJustified(14) << fixed(m.iae[j], 5).rightJustified(10) << '\n';
     }
     const QString u = qs(plant.inputUnit());
-    out << "settling time of the whole plant (positions)   " << fixed(m.settlingTimeAll(), 3) << " s\n"
+    const double all = m.settlingTimeAll();
+    out << "settling time of the whole plant (positions)   " << settling(all) << (std::isnan(all) ? "" : " s") << '\n'
         << "peak |u|                                       " << fixed(m.peakAbsU) << ' ' << u << '\n'
         << "integral of u^2                                " << fixed(m.integralU2, 6) << ' ' << u << "²·s\n"
         << "chattering index (total variation of u per s)  " << fixed(m.chatteringIndex, 2) << ' ' << u << "/s\n"
@@ -238,7 +241,8 @@ int cmdRun(const QStringList& args)
     }
 
     QString error;
-    auto scenario = baseScenario(p, so, error);
+    core::EventLog events;
+    auto scenario = baseScenario(p, so, error, &events);
     if (!scenario) return usageError(error);
     core::Scenario& s = *scenario;
     if (p.isSet(so.gains) && !applyGains(s, p.value(so.gains), error)) return usageError(error);
@@ -296,8 +300,8 @@ int cmdRun(const QStringList& args)
     if (auto why = core::validate(s)) return usageError(qs(*why));
     const auto lane = core::findLane(s, ctl.toStdString());
     if (!lane) return usageError("--controller: the scenario has no " + ctl + " lane");
-    core::Simulator sim = core::makeSingle(s, *lane);
-    const core::Plant& plant = sim.plant();
+    const auto plantPtr = core::makePlant(s.plant, s.plantParams);
+    const core::Plant& plant = *plantPtr;
     // The fewest bytes a row can take is "0," per column: a run that passes the byte budget even
     // then is refused before it starts; otherwise the budget is enforced while writing.
     const int columns = static_cast<int>(core::CsvWriter::columns(plant.subsystems()).size());
@@ -313,19 +317,22 @@ int cmdRun(const QStringList& args)
         return kExitIo;
     }
 
-    core::MetricsAccumulator metrics(plant.states(), s.sim.ts);
+    core::RunResult result;
     bool stopped = false;
     {
         DeviceStreamBuf buf(*out);
         std::ostream os(&buf);
         core::CsvWriter writer(os, plant.subsystems());
         writer.writeHeader();
+        core::RunOptions run;
+        run.lanes = 1u << *lane;
+        run.events = &events;
+        run.sink = [&](std::uint64_t, std::span<const core::Sample> rows) {
+            writer.writeRow(rows[0]);
+            if (!buf.good()) throw WriteStopped{};  // not a std::exception: runAndMeasure lets it through
+        };
         try {
-            sim.run(s.duration, [&](std::uint64_t, std::span<const core::Sample> rows) {
-                writer.writeRow(rows[0]);
-                metrics.add(rows[0]);
-                if (!buf.good()) throw WriteStopped{};
-            });
+            result = core::runAndMeasure(s, run);
         } catch (const WriteStopped&) {
             stopped = true;
         }
@@ -340,23 +347,23 @@ int cmdRun(const QStringList& args)
     // The metrics go to standard output unless the CSV does; a failed write of them is exit 1.
     QString report;
     QTextStream r(&report);
-    const auto& cp = sim.controller(0).params();
-    r << qs(plant.displayName()) << " under " << qs(sim.controller(0).displayName()) << ": "
-      << QString::number(sim.time() - s.sim.ts, 'g', 6) << " s, Ts = " << s.sim.ts << " s, " << s.sim.substeps
+    const auto& cp = s.lanes[*lane].params;
+    r << qs(plant.displayName()) << " under " << qs(core::controllerKind(ctl.toStdString()).displayName) << ": "
+      << QString::number(result.tEnd, 'g', 6) << " s, Ts = " << s.sim.ts << " s, " << s.sim.substeps
       << (s.sim.integrator == core::Integrator::Rk4 ? " RK4 substeps" : " (controlled stepper)") << ", disturbance "
       << (s.sim.disturbance ? QString("±%1, seed %2").arg(s.sim.amplitude).arg(s.sim.seed) : QString("off"))
       << ", mismatch term " << qs(core::toString(cp.mismatch));
     if (ctl == "hrfsmc") r << ", k1 = " << cp.fuzzy.k1 << ", S_scale = " << cp.sScale;
     r << '\n';
-    printMetrics(r, plant, metrics.result());
+    printMetrics(r, plant, result.lanes.at(0));
     r.flush();
     QString why;
     if (!Console::write(toStdout ? 2 : 1, report, &why)) {
         Console::err("hsmc-cli: the metrics were not printed: " + why + '\n');
         return kExitIo;
     }
-    if (sim.status() != core::RunStatus::Running) {
-        Console::err("hsmc-cli: the run stopped: " + qs(sim.message()) + '\n');
+    if (!result.finished()) {
+        Console::err("hsmc-cli: the run stopped: " + qs(result.message) + '\n');
         return kExitDiverged;
     }
     return kExitOk;

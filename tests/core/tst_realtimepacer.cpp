@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 // RealtimePacer against a fake clock: every case runs instantly (timing belongs in benchmarks).
-#include "RealtimePacer.h"
+#include "sim/RealtimePacer.h"
 
 #include <QtTest>
 
 #include <chrono>
 
-using hsmc::ui::RealtimePacer;
+using hsmc::core::RealtimePacer;
 using namespace std::chrono_literals;
 using Nanos = RealtimePacer::Nanos;
 
@@ -127,5 +127,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestRealtimePacer)
+QTEST_APPLESS_MAIN(TestRealtimePacer)
 #include "tst_realtimepacer.moc"

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
-#include "RealtimePacer.h"
+#include "sim/RealtimePacer.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace hsmc::ui {
+namespace hsmc::core {
 
 RealtimePacer::Nanos RealtimePacer::steadyNow()
 {
@@ -73,4 +73,4 @@ void RealtimePacer::resetMeter()
     factor_ = 0.0;
 }
 
-}  // namespace hsmc::ui
+}  // namespace hsmc::core

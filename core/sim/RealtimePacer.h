@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <functional>
 
-namespace hsmc::ui {
+namespace hsmc::core {
 
 class RealtimePacer {
 public:
@@ -70,4 +70,4 @@ private:
     double factor_ = 0.0;
 };
 
-}  // namespace hsmc::ui
+}  // namespace hsmc::core
