@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: MIT
 hsmc_add_test(cli SOURCES tst_cli.cpp LIBS hsmc_core Qt6::Core)
-target_compile_definitions(tst_cli PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>")
+target_compile_definitions(tst_cli PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>"
+                                            HSMC_PRESETS_DIR="${CMAKE_SOURCE_DIR}/resources/presets")
 add_dependencies(tst_cli hsmc-cli)

@@ -59,6 +59,7 @@ private slots:
     void boundsReportsSpecValues();
     void presetStartsTheRun();
     void badPresetWritesNothing();
+    void presetEventsApplyAtTheirSample();
     void userTextCitesOnlyTheLab_data();
     void userTextCitesOnlyTheLab();
 };
@@ -275,6 +276,36 @@ void TestCli::badPresetWritesNothing()
                 "--csv", csv});
     QCOMPARE(r.exitCode, 2);
     QVERIFY(!QFile::exists(csv));
+}
+
+void TestCli::presetEventsApplyAtTheirSample()
+{
+    // A preset's event log replays: an edit at sample 500 (t = 0.5 s at Ts = 1 ms) cannot change
+    // the past, so every row before it equals the run without the event, and the run after it
+    // differs (the switching gain k dropped from 3.7 to 0.5).
+    QTemporaryDir dir;
+    QFile builtin(HSMC_PRESETS_DIR "/pendubot-paper-k1-5.json");  // the file built into hsmc-cli
+    QVERIFY(builtin.open(QIODevice::ReadOnly));
+    const QByteArray text = builtin.readAll();
+    QVERIFY(text.contains("\"events\": []"));  // the built-in preset records no events
+    QByteArray withEvents = text;
+    withEvents.replace("\"events\": []", "\"events\": [\"@500 edit lanes=3 k=0.5\"]");
+    QFile f(dir.filePath("events.json"));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(withEvents);
+    f.close();
+    const QStringList common{"run", "--controller", "hrsmc", "--duration", "1", "--preset"};
+    QCOMPARE(runCli(common + QStringList{f.fileName(), "--csv", dir.filePath("e.csv")}).exitCode, 0);
+    QCOMPARE(runCli(common + QStringList{":/presets/pendubot-paper-k1-5.json", "--csv", dir.filePath("n.csv")}).exitCode,
+             0);
+    const auto edited = readTable(dir.filePath("e.csv"));
+    const auto plain = readTable(dir.filePath("n.csv"));
+    QCOMPARE(edited.rows.size(), std::size_t{1001});
+    QCOMPARE(plain.rows.size(), edited.rows.size());
+    for (std::size_t k = 0; k < 500; ++k) QVERIFY2(edited.rows[k] == plain.rows[k], qPrintable(QString::number(k)));
+    bool differs = false;
+    for (std::size_t k = 500; k < edited.rows.size(); ++k) differs = differs || edited.rows[k] != plain.rows[k];
+    QVERIFY(differs);
 }
 
 void TestCli::userTextCitesOnlyTheLab_data()
