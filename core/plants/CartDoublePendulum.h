@@ -40,6 +40,7 @@ public:
     [[nodiscard]] std::string stateName(int j) const override;
     [[nodiscard]] std::string stateUnit(int j) const override;
     [[nodiscard]] std::string_view inputUnit() const override { return "N"; }
+    [[nodiscard]] std::string_view inputName() const override { return "force on the cart"; }
 
     [[nodiscard]] const Parameters& params() const { return p_; }
     [[nodiscard]] static Physical toPhysical(const State& x);

@@ -33,6 +33,7 @@ public:
     [[nodiscard]] std::string stateName(int j) const override;
     [[nodiscard]] std::string stateUnit(int j) const override;
     [[nodiscard]] std::string_view inputUnit() const override { return "N·m"; }
+    [[nodiscard]] std::string_view inputName() const override { return "torque on joint 1"; }
 
     [[nodiscard]] const Parameters& params() const { return p_; }
     /// Drawing lengths (m). θ3/θ5 = l1 exactly; l2 = 1.5 θ2/θ5 assumes a uniform link 2.

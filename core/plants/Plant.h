@@ -73,6 +73,8 @@ public:
     [[nodiscard]] virtual std::string stateUnit(int j) const = 0;
     /// Unit of the input u: "N·m" (a torque) or "N" (a force).
     [[nodiscard]] virtual std::string_view inputUnit() const = 0;
+    /// What the input u is, for people: "torque on joint 1", "force on the cart".
+    [[nodiscard]] virtual std::string_view inputName() const = 0;
 };
 
 /// The identifiers of the plants the lab knows, in menu order.

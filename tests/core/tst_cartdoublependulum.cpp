@@ -312,6 +312,7 @@ void TestCartDoublePendulum::namesAndUnits()
     for (int j = 0; j < 6; ++j) QCOMPARE(plant.stateUnit(j), std::string(units[j]));
     QVERIFY_THROWS_EXCEPTION(std::out_of_range, (void)plant.stateName(6));
     QCOMPARE(plant.inputUnit(), std::string_view("N"));
+    QCOMPARE(plant.inputName(), std::string_view("force on the cart"));
     const auto params = plant.parameters();
     const char* names[] = {"M", "m1", "m2", "l1", "l2", "g"};
     QCOMPARE(params.size(), std::size_t(6));

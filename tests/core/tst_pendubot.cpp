@@ -275,6 +275,7 @@ void TestPendubot::parametersAndNames()
     QVERIFY_THROWS_EXCEPTION(std::out_of_range, (void)plant.stateName(4));
     QVERIFY_THROWS_EXCEPTION(std::out_of_range, (void)plant.stateUnit(-1));
     QCOMPARE(plant.inputUnit(), std::string_view("N·m"));
+    QCOMPARE(plant.inputName(), std::string_view("torque on joint 1"));
 }
 
 QTEST_APPLESS_MAIN(TestPendubot)
