@@ -2,6 +2,8 @@
 # resources they show (help pages, icons). Contract: WidgetsApi.md.
 add_library(hsmc_widgets STATIC
   Palette.h
+  LaneLabels.h
+  PlotStyle.h PlotStyle.cpp
   PlantView.h PlantView.cpp
   FuzzyEditor.h FuzzyEditor.cpp
   HelpBrowser.h HelpBrowser.cpp

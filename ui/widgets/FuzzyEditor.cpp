@@ -1,6 +1,7 @@
 #include "FuzzyEditor.h"
 
 #include "Palette.h"
+#include "PlotStyle.h"
 #include "control/FuzzyGain.h"
 #include "control/SlidingModeController.h"
 
@@ -8,7 +9,6 @@
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
-#include <qwt_plot_grid.h>
 #include <qwt_plot_marker.h>
 #include <qwt_scale_map.h>
 #include <qwt_symbol.h>
@@ -42,18 +42,10 @@ QString setName(int j)
     return QString(QChar('A' + j));
 }
 
-void stylePlot(QwtPlot* plot)
+// The fuzzy block is HRFSMC's: its curves take that controller's colour.
+QColor fuzzyColour()
 {
-    plot->setCanvasBackground(Qt::white);
-    if (auto* canvas = qobject_cast<QwtPlotCanvas*>(plot->canvas())) {
-        canvas->setFrameStyle(QFrame::Box | QFrame::Plain);
-        canvas->setLineWidth(1);
-        canvas->setPaintAttribute(QwtPlotCanvas::BackingStore, false);
-    }
-    auto* grid = new QwtPlotGrid;
-    grid->setMajorPen(palette::grid(), 1.0, Qt::SolidLine);
-    grid->attach(plot);
-    plot->setAutoReplot(false);
+    return palette::laneColour(core::controllerKind("hrfsmc"));
 }
 
 QwtText axisTitle(const QString& text)
@@ -133,7 +125,7 @@ FuzzyEditor::FuzzyEditor(QWidget* parent) : QWidget(parent)
 
 void FuzzyEditor::buildMembershipPlot()
 {
-    stylePlot(memberPlot_);
+    stylePlot(memberPlot_, PlotLook{});
     memberPlot_->setTitle(plotTitle(tr("Input memberships A…G")));
     memberPlot_->setAxisTitle(QwtPlot::xBottom, axisTitle(tr("z = Sₙ / S_scale")));
     memberPlot_->setAxisTitle(QwtPlot::yLeft, axisTitle(tr("membership μ")));
@@ -167,7 +159,7 @@ void FuzzyEditor::buildMembershipPlot()
 
     liveZ_ = new QwtPlotMarker;
     liveZ_->setLineStyle(QwtPlotMarker::VLine);
-    liveZ_->setLinePen(palette::hrfsmc(), 2.0, Qt::DashLine);
+    liveZ_->setLinePen(fuzzyColour(), 2.0, Qt::DashLine);
     liveZ_->setZ(15);
     liveZ_->attach(memberPlot_);
 
@@ -177,7 +169,7 @@ void FuzzyEditor::buildMembershipPlot()
 
 void FuzzyEditor::buildSwitchingPlot()
 {
-    stylePlot(switchPlot_);
+    stylePlot(switchPlot_, PlotLook{});
     switchPlot_->setTitle(plotTitle(tr("Switching term")));
     switchPlot_->setAxisTitle(QwtPlot::xBottom, axisTitle(tr("sliding surface Sₙ")));
     switchPlot_->setAxisTitle(QwtPlot::yLeft, axisTitle(tr("η(Sₙ)·sgn(Sₙ)")));
@@ -198,7 +190,7 @@ void FuzzyEditor::buildSwitchingPlot()
     switchCurve_ = new QwtPlotCurve(tr("η(Sₙ)·sgn(Sₙ) (these sets)"));
     // Round joins: the curve is a polyline of many short segments, and miter joins on a thick
     // antialiased pen leave a beaded edge.
-    switchCurve_->setPen(QPen(palette::hrfsmc(), 3.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    switchCurve_->setPen(QPen(fuzzyColour(), 3.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     switchCurve_->setRenderHint(QwtPlotItem::RenderAntialiased, true);
     switchCurve_->setZ(30);
     switchCurve_->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
@@ -206,7 +198,7 @@ void FuzzyEditor::buildSwitchingPlot()
 
     liveLine_ = new QwtPlotMarker;
     liveLine_->setLineStyle(QwtPlotMarker::VLine);
-    liveLine_->setLinePen(palette::hrfsmc(), 1.5, Qt::DashLine);
+    liveLine_->setLinePen(fuzzyColour(), 1.5, Qt::DashLine);
     liveLine_->setLabelAlignment(Qt::AlignTop | Qt::AlignRight);
     liveLine_->setLabelOrientation(Qt::Horizontal);
     liveLine_->setZ(15);
@@ -214,7 +206,7 @@ void FuzzyEditor::buildSwitchingPlot()
 
     livePoint_ = new QwtPlotMarker;
     livePoint_->setSymbol(
-        new QwtSymbol(QwtSymbol::Ellipse, QBrush(palette::hrfsmc()), QPen(palette::ink(), 1.5), QSize(13, 13)));
+        new QwtSymbol(QwtSymbol::Ellipse, QBrush(fuzzyColour()), QPen(palette::ink(), 1.5), QSize(13, 13)));
     livePoint_->setRenderHint(QwtPlotItem::RenderAntialiased, true);
     livePoint_->setZ(16);
     livePoint_->attach(switchPlot_);
@@ -476,6 +468,7 @@ bool FuzzyEditor::eventFilter(QObject* watched, QEvent* event)
                 setBlocked(false, -1);
                 refreshHandles();
                 memberPlot_->replot();
+                emit dragFinished();
                 return true;
             }
             break;

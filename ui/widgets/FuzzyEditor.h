@@ -50,12 +50,16 @@ public:
     [[nodiscard]] QPolygonF switchingSamples() const;
     /// Centre of peak j's handle in membership-plot canvas pixels.
     [[nodiscard]] QPointF peakHandlePosition(int j) const;
+    /// True while the user drags a peak (a caller showing new parameters should wait for the release).
+    [[nodiscard]] bool isDragging() const { return dragIndex_ >= 0; }
     /// True while a drag is held against a neighbour (the handle is drawn red).
     [[nodiscard]] bool isPeakBlocked() const { return blocked_; }
     [[nodiscard]] QString hintText() const;
 
 signals:
     void paramsEdited(const hsmc::core::FuzzyParams& fuzzy);  ///< a user edit; peaks always ordered
+    /// A drag of a peak ended (its last position was the last paramsEdited).
+    void dragFinished();
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;

@@ -2,18 +2,43 @@
 // The lab's colours in one place, so the animation, the fuzzy editor and the plots agree.
 // Chosen for a projector: dark ink on a light ground, saturated accents (matplotlib's tab10,
 // which students already know from papers), nothing that relies on subtle tints.
+// A controller's colour is core's (core/control/ControllerKind.h); laneColour() is the one place
+// it becomes a QColor.
+#include "control/ControllerKind.h"
+
 #include <QColor>
+#include <QString>
+
+#include <array>
+#include <utility>
 
 namespace hsmc::ui::palette {
 
-inline QColor hrsmc()
+/// The colour of a controller (a lane): its kind's rgb.
+inline QColor laneColour(const core::ControllerKind& kind)
 {
-    return QColor(0x1f, 0x77, 0xb4);
-}  ///< HRSMC blue
-inline QColor hrfsmc()
+    return QColor::fromRgb(static_cast<QRgb>(0xff000000u | kind.rgb));
+}
+
+/// A word for a colour in a caption ("blue", "orange"): the names of matplotlib's tab10, which the
+/// controllers' colours come from; any other colour is named by its hex code.
+inline QString colourName(const QColor& c)
 {
-    return QColor(0xff, 0x7f, 0x0e);
-}  ///< HRFSMC orange
+    static const std::array<std::pair<QRgb, const char*>, 10> kTab10{{{0x1f77b4, "blue"},
+                                                                      {0xff7f0e, "orange"},
+                                                                      {0x2ca02c, "green"},
+                                                                      {0xd62728, "red"},
+                                                                      {0x9467bd, "purple"},
+                                                                      {0x8c564b, "brown"},
+                                                                      {0xe377c2, "pink"},
+                                                                      {0x7f7f7f, "grey"},
+                                                                      {0xbcbd22, "olive"},
+                                                                      {0x17becf, "cyan"}}};
+    const QRgb rgb = c.rgb() & 0xffffffu;
+    for (const auto& [value, name] : kTab10)
+        if (value == rgb) return QString::fromLatin1(name);
+    return c.name();
+}
 inline QColor effort()
 {
     return QColor(0xd6, 0x27, 0x28);

@@ -42,7 +42,7 @@ void arrowHead(QPainter& p, QPointF tip, QPointF dir, double length, double half
 }
 }  // namespace
 
-PlantView::PlantView(QWidget* parent) : QWidget(parent), accent_(palette::hrsmc())
+PlantView::PlantView(QWidget* parent) : QWidget(parent), accent_(palette::laneColour(core::controllerKinds().front()))
 {
     // We paint every pixel ourselves; telling Qt saves it clearing the background each frame.
     setAttribute(Qt::WA_OpaquePaintEvent);

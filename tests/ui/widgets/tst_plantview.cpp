@@ -51,13 +51,16 @@ void TestPlantView::tipIsWherePoseSays_data()
     QTest::addColumn<QString>("plant");
     QTest::addColumn<State>("x");
     QTest::addColumn<QColor>("accent");
-    QTest::newRow("pendubot upright") << "pendubot" << State{} << hsmc::ui::palette::hrsmc();
-    QTest::newRow("pendubot tilted") << "pendubot" << State{0.6, 0, -1.1, 0, 0, 0} << hsmc::ui::palette::hrfsmc();
-    QTest::newRow("pendubot hanging") << "pendubot" << State{-3.0, 0, 0.4, 0, 0, 0} << hsmc::ui::palette::hrsmc();
+    QTest::newRow("pendubot upright") << "pendubot" << State{}
+                                      << hsmc::ui::palette::laneColour(hsmc::core::controllerKind("hrsmc"));
+    QTest::newRow("pendubot tilted") << "pendubot" << State{0.6, 0, -1.1, 0, 0, 0}
+                                     << hsmc::ui::palette::laneColour(hsmc::core::controllerKind("hrfsmc"));
+    QTest::newRow("pendubot hanging") << "pendubot" << State{-3.0, 0, 0.4, 0, 0, 0}
+                                      << hsmc::ui::palette::laneColour(hsmc::core::controllerKind("hrsmc"));
     QTest::newRow("cart paper x0") << "cart-double-pendulum" << State{-0.1, 0, 0.1, 0, 0.1, 0}
-                                   << hsmc::ui::palette::hrfsmc();
+                                   << hsmc::ui::palette::laneColour(hsmc::core::controllerKind("hrfsmc"));
     QTest::newRow("cart tilted") << "cart-double-pendulum" << State{0.5, 0, -0.7, 0, -0.05, 0}
-                                 << hsmc::ui::palette::hrsmc();
+                                 << hsmc::ui::palette::laneColour(hsmc::core::controllerKind("hrsmc"));
 }
 
 void TestPlantView::tipIsWherePoseSays()
@@ -114,7 +117,7 @@ void TestPlantView::cartStaysInView()
     PlantView v;
     v.resize(480, 300);
     v.setPlant(p);
-    v.setAccent(hsmc::ui::palette::hrsmc());
+    v.setAccent(hsmc::ui::palette::laneColour(hsmc::core::controllerKind("hrsmc")));
     for (double xc : {0.0, 0.3, 1.5, -2.0}) {
         State x{};
         x[4] = xc;
@@ -123,7 +126,8 @@ void TestPlantView::cartStaysInView()
         const QPointF cart = v.toWidget(pose.chain[0]);
         QVERIFY2(cart.x() > 0 && cart.x() < v.width(), qPrintable(QString::number(xc)));
         const QImage img = v.grab().toImage();
-        QVERIFY(near(pixel(img, v.toWidget(pose.chain[2])), hsmc::ui::palette::hrsmc()));
+        QVERIFY(near(pixel(img, v.toWidget(pose.chain[2])),
+                     hsmc::ui::palette::laneColour(hsmc::core::controllerKind("hrsmc"))));
     }
 }
 
@@ -155,11 +159,11 @@ void TestPlantView::smallSizeStillRenders()
     PlantView v;
     v.resize(120, 90);
     v.setPlant(p);
-    v.setAccent(hsmc::ui::palette::hrfsmc());
+    v.setAccent(hsmc::ui::palette::laneColour(hsmc::core::controllerKind("hrfsmc")));
     v.setState(State{}, 0.3, 0.0);
     const QImage img = v.grab().toImage();
     const QPointF tip = v.toWidget(p->pose(State{}).chain[2]);
-    QVERIFY(near(pixel(img, tip), hsmc::ui::palette::hrfsmc()));
+    QVERIFY(near(pixel(img, tip), hsmc::ui::palette::laneColour(hsmc::core::controllerKind("hrfsmc"))));
 }
 
 QTEST_MAIN(TestPlantView)
