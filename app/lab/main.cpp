@@ -8,9 +8,7 @@
 // or --fresh says otherwise; --rate and --presentation win over the restored options.
 #include "LabWindow.h"
 
-#ifdef HSMC_HAVE_PRESETS
 #include "io/Preset.h"
-#endif
 
 #include "PlotExport.h"
 #include "PlotPanel.h"
@@ -125,7 +123,6 @@ int main(int argc, char** argv)
     cli.process(app);
 
     hsmc::core::Scenario scenario = hsmc::core::Scenario::paper("pendubot");
-#ifdef HSMC_HAVE_PRESETS
     const QString presetPath = cli.isSet(presetOpt) ? cli.value(presetOpt) : hsmc::io::defaultPresetPath();
     const hsmc::io::PresetResult preset = hsmc::io::loadPreset(presetPath);
     if (preset.ok()) {
@@ -134,12 +131,6 @@ int main(int argc, char** argv)
         QTextStream(stderr) << "hsmc-lab: " << presetPath << ": " << preset.error << "\n";
         return 2;
     }
-#else
-    if (cli.isSet(presetOpt)) {
-        QTextStream(stderr) << "hsmc-lab: --preset needs a build with presets (hsmc_io)\n";
-        return 2;
-    }
-#endif
     bool rateOk = false;
     const double rate = cli.value(rateOpt).toDouble(&rateOk);
     if (!rateOk || rate < 0.0 || (rate > 0.0 && (rate < 0.1 || rate > 10.0))) {

@@ -2,18 +2,33 @@
 # the widgets and the presets (hsmc_io).
 add_library(hsmc_ui STATIC
   TraceBuffer.h TraceBuffer.cpp
+  TraceSeries.h TraceSeries.cpp
+  PlotRows.h PlotRows.cpp
+  ZoomLink.h ZoomLink.cpp
+  EditMarks.h EditMarks.cpp
   PlotPanel.h PlotPanel.cpp
+  ClampingSpinBox.h ClampingSpinBox.cpp
   ParameterSlider.h ParameterSlider.cpp
   ParameterPanel.h ParameterPanel.cpp
   MetricsTable.h MetricsTable.cpp
   RunRecorder.h RunRecorder.cpp
+  ImageExportOptions.h ImageExportOptions.cpp
+  ImageExportDialog.h ImageExportDialog.cpp
   PlotExport.h PlotExport.cpp
-  LabWindow.h LabWindow.cpp LabWindowFiles.cpp
+  LabPrompts.h LabPrompts.cpp
+  LabDocument.h LabDocument.cpp
+  EditRouter.h EditRouter.cpp
+  LabActions.h LabActions.cpp
+  LabToolBar.h LabToolBar.cpp
+  LabStatusBar.h LabStatusBar.cpp
+  LabExporter.h LabExporter.cpp
+  PlotContextMenu.h PlotContextMenu.cpp
+  PaperReproduction.h PaperReproduction.cpp
+  LabWindow.h LabWindow.cpp
 )
 set_target_properties(hsmc_ui PROPERTIES AUTOMOC ON)
 target_include_directories(hsmc_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/..")
 # Presets, the run's CSV and the session need hsmc_io (always built: ui/io comes before the GUI).
 target_link_libraries(hsmc_ui PUBLIC hsmc_core hsmc_bridge hsmc_widgets hsmc_io Qt6::Widgets Qwt::Qwt
                               PRIVATE Qt6::Svg)
-target_compile_definitions(hsmc_ui PUBLIC HSMC_HAVE_PRESETS=1)
 hsmc_warnings(hsmc_ui)

@@ -1,5 +1,10 @@
 #include "MetricsTable.h"
 
+#include "widgets/LaneLabels.h"
+#include "widgets/Palette.h"
+
+#include "sim/Scenario.h"
+
 #include <QHeaderView>
 
 #include <cmath>
@@ -14,9 +19,8 @@ MetricsTable::MetricsTable(QWidget* parent) : QTableWidget(parent)
 {
     setObjectName(QStringLiteral("metricsTable"));
     setColumnCount(2);
-    setHorizontalHeaderLabels({QStringLiteral("HRSMC"), QStringLiteral("HRFSMC")});
-    horizontalHeaderItem(0)->setForeground(QColor(0x1f, 0x77, 0xb4));
-    horizontalHeaderItem(1)->setForeground(QColor(0xff, 0x7f, 0x0e));
+    const core::Scenario defaults;  // core's default pair until setLanes
+    setLanes(laneKind(defaults, 0), laneKind(defaults, 1));
     horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -55,6 +59,13 @@ void MetricsTable::setPlant(std::shared_ptr<const core::Plant> plant, double ts)
     }
     dirty_ = true;
     refresh();
+}
+
+void MetricsTable::setLanes(const core::ControllerKind& left, const core::ControllerKind& right)
+{
+    setHorizontalHeaderLabels({laneName(left), laneName(right)});
+    horizontalHeaderItem(0)->setForeground(palette::laneColour(left));
+    horizontalHeaderItem(1)->setForeground(palette::laneColour(right));
 }
 
 void MetricsTable::clear()

@@ -3,6 +3,7 @@
 // peak |u|, chattering index, RMS of u over the last second, IAE of each position). GUI thread
 // only: fed with the samples the lab window drains (add()), redrawn by refresh() a few times a
 // second. The better value of each row is shown in bold.
+#include "control/ControllerKind.h"
 #include "metrics/Metrics.h"
 #include "plants/Plant.h"
 
@@ -20,6 +21,8 @@ public:
 
     /// Sets the rows for a plant and sample period ts (s); clears the measures.
     void setPlant(std::shared_ptr<const core::Plant> plant, double ts);
+    /// The controllers of the two columns: their names and colours head the columns.
+    void setLanes(const core::ControllerKind& left, const core::ControllerKind& right);
     void clear();
     void add(int lane, const core::Sample& s);
     void refresh();

@@ -1,7 +1,11 @@
 #include "ParameterPanel.h"
-#include "sim/PaperCases.h"
 
 #include "ParameterSlider.h"
+
+#include "widgets/LaneLabels.h"
+
+#include "io/TextFormat.h"
+#include "sim/PaperCases.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -21,10 +25,12 @@
 namespace hsmc::ui {
 
 namespace {
+// After the user lets go of a slider: by then the simulation has reported the last value applied.
+constexpr int kResyncAfterReleaseMs = 100;
+
 QString sub(int i)
 {
-    static const QString digits = QStringLiteral("₀₁₂₃₄₅₆₇₈₉");
-    return QString(digits[i % 10]);
+    return io::subscript(i);
 }
 QGroupBox* group(const QString& title, QWidget* parent)
 {
@@ -55,7 +61,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
            "the two controllers differ only in their switching gain."));
     top->addRow(tr("Apply to"), targetBox_);
     layout_->addLayout(top);
-    connect(targetBox_, &QComboBox::currentIndexChanged, this, [this] { showScenario(scenario_); });
+    connect(targetBox_, &QComboBox::currentIndexChanged, this, [this] { showControls(); });
 
     error_ = new QLabel(this);
     error_->setObjectName(QStringLiteral("parameterError"));
@@ -106,7 +112,7 @@ Target ParameterPanel::target() const
 
 const core::ControllerParams& ParameterPanel::shown() const
 {
-    return target() == Target::Hrfsmc ? scenario_.lanes[1].params : scenario_.lanes[0].params;
+    return target() == Target::Hrfsmc ? applied_[1] : applied_[0];
 }
 
 ParameterSlider* ParameterPanel::addSlider(QWidget* box, const QString& name, const QString& label, const QString& unit,
@@ -131,9 +137,12 @@ ParameterSlider* ParameterPanel::addSlider(QWidget* box, const QString& name, co
                                .arg(u)
                                .arg(clamped, 0, 'g', 6));
             });
+    connect(s, &ParameterSlider::released, this,
+            [this] { QTimer::singleShot(kResyncAfterReleaseMs, this, [this] { showControls(); }); });
     connect(s, &ParameterSlider::edited, this, [this](const QString& key, double v) {
+        updateBadges();  // the badge follows the control at once; the report confirms it
         if (key == QStringLiteral("amplitude") || key == QStringLiteral("ts")) {
-            core::SimulationConfig c = scenario_.sim;
+            core::SimulationConfig c = sim_;
             if (key == QStringLiteral("amplitude"))
                 c.amplitude = v;
             else
@@ -149,7 +158,15 @@ ParameterSlider* ParameterPanel::addSlider(QWidget* box, const QString& name, co
 void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const core::Plant> plant)
 {
     plant_ = std::move(plant);
-    scenario_ = s;
+    applied_[0] = s.lanes[0].params;
+    applied_[1] = s.lanes[1].params;
+    sim_ = s.sim;
+    const QString lane[2] = {laneName(laneKind(s, 0)), laneName(laneKind(s, 1))};
+    {
+        const QSignalBlocker b(targetBox_);
+        targetBox_->setItemText(1, tr("%1 only").arg(lane[0]));
+        targetBox_->setItemText(2, tr("%1 only").arg(lane[1]));
+    }
     controls_.clear();
     badges_.clear();
     delete body_;
@@ -168,14 +185,14 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
     for (int i = 0; i < n; ++i) {
         const QString key = QStringLiteral("c%1").arg(i + 1);
         const double hi = std::max({1.5 * bounds[i], 3.0 * paperC[i], 10.0});
-        auto* c = addSlider(surfaces, key, QStringLiteral("c") + sub(i + 1), tr("1/s"), 0.1, hi, 3, true,
-                            tr("Slope of the subsystem surface s%1 = c%1·x%2 + x%3. On the surface x%2 decays "
-                               "like exp(−c%1·t): a larger c%1 is faster but asks for more control. The stability "
-                               "condition of SPEC §4 needs 0 < c%1 < c%10 = %4.")
-                                .arg(i + 1)
-                                .arg(2 * i + 1)
-                                .arg(2 * i + 2)
-                                .arg(bounds[i], 0, 'f', 2));
+        // The symbols are built apart: QString::arg would read "c%10" as placeholder 10.
+        const QString ci = QStringLiteral("c") + sub(i + 1), ci0 = ci + sub(0);
+        const QString xa = QStringLiteral("x") + sub(2 * i + 1), xb = QStringLiteral("x") + sub(2 * i + 2);
+        addSlider(surfaces, key, ci, tr("1/s"), 0.1, hi, 3, true,
+                  tr("Slope of the subsystem surface %1 = %2·%3 + %4. On the surface %3 decays like exp(−%2·t): "
+                     "a larger %2 is faster but asks for more control. The stability condition (Help ▸ The "
+                     "method) needs 0 < %2 < %5 = %6.")
+                      .arg(QStringLiteral("s") + sub(i + 1), ci, xa, xb, ci0, io::decimals(bounds[i], 2)));
         auto* badge = new QLabel(surfaces);
         badge->setObjectName(QStringLiteral("badge_") + key);
         badge->setMinimumWidth(64);
@@ -183,7 +200,6 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
         static_cast<QGridLayout*>(surfaces->layout())
             ->addWidget(badge, static_cast<QGridLayout*>(surfaces->layout())->rowCount() - 1, 2);
         badges_.insert(key, badge);
-        Q_UNUSED(c);
     }
     for (int i = 0; i + 1 < n; ++i) {
         const QString key = QStringLiteral("lambda%1").arg(i + 1);
@@ -200,8 +216,9 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
               tr("Reaching gain: the −k·Sₙ term pulls Sₙ to zero exponentially at rate k. Larger k reaches the "
                  "surface sooner, with a larger control effort."));
     addSlider(law, QStringLiteral("eta"), QStringLiteral("η"), QString(), 0.0, 30.0, 3, false,
-              tr("HRSMC switching gain: −η·sgn(Sₙ) gives finite-time reaching and robustness. Larger η: more "
-                 "robust, more chattering. HRFSMC replaces it with the fuzzy η(Sₙ)."));
+              tr("%1 switching gain: −η·sgn(Sₙ) gives finite-time reaching and robustness. Larger η: more "
+                 "robust, more chattering. %2 replaces it with the fuzzy η(Sₙ).")
+                  .arg(lane[0], lane[1]));
     for (int i = 0; i < n; ++i) {
         addSlider(law, QStringLiteral("dbar%1").arg(i + 1), QStringLiteral("d̄") + sub(i + 1), QString(), 0.0, 1.0, 3,
                   false,
@@ -219,11 +236,12 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
         mismatchBox_->addItem(tr("sat (smoothed)"));
         mismatchBox_->addItem(tr("none (paper's figures)"));
         const QString tip =
-            tr("How the lumped bound D enters the law (SPEC §3). With sgn both controllers keep a "
+            tr("How the lumped bound D enters the law (Help ▸ The method). With sgn both controllers keep a "
                "residual square wave in u of about D/|Σαᵢbᵢ|; sat or none remove it, which is what "
-               "the paper's HRFSMC figures show.\n"
+               "the paper's %1 figures show.\n"
                "sgn: −D·sgn(Sₙ), Lyapunov-consistent (default). sat: −D·sat(Sₙ/S_scale). "
-               "none: dropped, as in the paper's figures.");
+               "none: dropped, as in the paper's figures.")
+                .arg(lane[1]);
         l->setToolTip(tip);
         mismatchBox_->setToolTip(tip);
         grid->addWidget(l, row, 0);
@@ -236,7 +254,7 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
     }
     v->addWidget(law);
 
-    auto* fuzzy = group(tr("Fuzzy switching gain (HRFSMC)"), body_);
+    auto* fuzzy = group(tr("Fuzzy switching gain (%1)").arg(lane[1]), body_);
     addSlider(fuzzy, QStringLiteral("k1"), QStringLiteral("k₁"), QString(), 0.001, 20.0, 3, true,
               tr("Post-processing gain of the fuzzy block: η(Sₙ) = k₁·Σβⱼyⱼ/Σβⱼ. The paper compares k₁ = 0.01 "
                  "(little chattering, slower) with k₁ = 5 (faster, more chattering)."));
@@ -256,7 +274,7 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
                "see the same sequence (same seed): the comparison is fair."));
         grid->addWidget(disturbanceBox_, 0, 0, 1, 3);
         connect(disturbanceBox_, &QCheckBox::toggled, this, [this](bool on) {
-            core::SimulationConfig c = scenario_.sim;
+            core::SimulationConfig c = sim_;
             c.disturbance = on;
             emit simulationEdited(c);
         });
@@ -276,7 +294,7 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
         grid->addWidget(l, row, 0);
         grid->addWidget(seedBox_, row, 1, 1, 2);
         connect(seedBox_, &QSpinBox::valueChanged, this, [this](int seed) {
-            core::SimulationConfig c = scenario_.sim;
+            core::SimulationConfig c = sim_;
             c.seed = static_cast<std::uint64_t>(seed);
             emit simulationEdited(c);
         });
@@ -291,18 +309,45 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
 
 void ParameterPanel::showScenario(const core::Scenario& s)
 {
-    scenario_ = s;
+    applied_[0] = s.lanes[0].params;
+    applied_[1] = s.lanes[1].params;
+    sim_ = s.sim;
+    showControls();
+}
+
+void ParameterPanel::showApplied(int lane, const core::ControllerParams& params)
+{
+    if (lane < 0 || lane > 1) return;
+    // A report of a plant replaced since (another n) does not fit these controls.
+    if (params.n != applied_[lane].n) return;
+    applied_[lane] = params;
+    showControls();
+}
+
+void ParameterPanel::showHeld(const core::SimulationConfig& sim)
+{
+    sim_ = sim;
+    showControls();
+}
+
+void ParameterPanel::showSimulation(const core::SimulationConfig& sim)
+{
+    sim_ = sim;
+}
+
+void ParameterPanel::showControls()
+{
     const core::ControllerParams& p = shown();
     for (auto it = controls_.begin(); it != controls_.end(); ++it) {
         const QString& key = it.key();
         if (key == QStringLiteral("amplitude"))
-            it.value()->setValue(s.sim.amplitude);
+            it.value()->setValue(sim_.amplitude);
         else if (key == QStringLiteral("ts"))
-            it.value()->setValue(s.sim.ts * 1e3);
+            it.value()->setValue(sim_.ts * 1e3);
         else {
-            // Both: HRFSMC's own gains come from HRFSMC, the rest from HRSMC.
+            // Both: the fuzzy lane's own gains come from that lane, the rest from the first.
             const bool fuzzyKey = key == QStringLiteral("k1") || key == QStringLiteral("s_scale");
-            const core::ControllerParams& from = (fuzzyKey && target() == Target::Both) ? s.lanes[1].params : p;
+            const core::ControllerParams& from = (fuzzyKey && target() == Target::Both) ? applied_[1] : p;
             if (auto v = core::getParameter(from, key.toStdString())) it.value()->setValue(*v);
         }
     }
@@ -314,30 +359,43 @@ void ParameterPanel::showScenario(const core::Scenario& s)
     }
     if (disturbanceBox_) {
         const QSignalBlocker b(disturbanceBox_);
-        disturbanceBox_->setChecked(s.sim.disturbance);
+        disturbanceBox_->setChecked(sim_.disturbance);
     }
     if (seedBox_) {
         const QSignalBlocker b(seedBox_);
-        seedBox_->setValue(static_cast<int>(std::min<std::uint64_t>(s.sim.seed, 999999999)));
+        seedBox_->setValue(static_cast<int>(std::min<std::uint64_t>(sim_.seed, 999999999)));
     }
     updateBadges();
+}
+
+QString ParameterPanel::badgeText(int i, double c, double bound)
+{
+    // Built from parts: QString::arg would read "c%10" as placeholder 10. Two decimals, as the
+    // bounds are quoted (66.97, 294.30); a symbol besides the colour, for colour-blind viewers.
+    const QString ci = QStringLiteral("c") + io::subscript(i), ci0 = ci + io::subscript(0);
+    if (!(c > 0.0)) return QStringLiteral("%1 ≤ 0 ✗").arg(ci);
+    const bool ok = c < bound;
+    return QStringLiteral("%1 %2 %3 = %4 %5")
+        .arg(ci, ok ? QStringLiteral("<") : QStringLiteral("≥"), ci0, io::decimals(bound, 2),
+             ok ? QStringLiteral("✓") : QStringLiteral("✗"));
 }
 
 void ParameterPanel::updateBadges()
 {
     if (!plant_) return;
     const core::SubVec bounds = plant_->slopeBounds();
-    const core::ControllerParams& p = shown();
     for (auto it = badges_.begin(); it != badges_.end(); ++it) {
         const int i = it.key().mid(1).toInt() - 1;
-        const bool ok = p.c[i] > 0.0 && p.c[i] < bounds[i];
+        // What the slope's control shows: the user's value at once, the applied one after the report.
+        const ParameterSlider* control = controls_.value(it.key(), nullptr);
+        const double c = control ? control->value() : shown().c[i];
+        const bool ok = c > 0.0 && c < bounds[i];
+        const QString ci = QStringLiteral("c") + sub(i + 1);
         QLabel* b = it.value();
-        b->setText(ok ? QStringLiteral("< c%10 ✓").arg(i + 1) : QStringLiteral("≥ c%10 ✗").arg(i + 1));
-        b->setToolTip(tr("c%1 = %2, bound c%10 = %3 (SPEC §4, eq. 4): %4")
-                          .arg(i + 1)
-                          .arg(p.c[i], 0, 'g', 4)
-                          .arg(bounds[i], 0, 'f', 2)
-                          .arg(ok ? tr("within the bound") : tr("outside the bound — stability is not guaranteed")));
+        b->setText(badgeText(i + 1, c, bounds[i]));
+        b->setToolTip(tr("%1 = %2, bound %3 = %4 (the stability condition, Help ▸ The method): %5")
+                          .arg(ci, QString::number(c, 'g', 4), ci + sub(0), io::decimals(bounds[i], 2),
+                               ok ? tr("within the bound") : tr("outside the bound — stability is not guaranteed")));
         b->setProperty("within", ok);
         b->setStyleSheet(ok ? QStringLiteral("QLabel { color: #1b5e20; background: #e3f2e5; border-radius: 3px;"
                                              " padding: 1px 4px; }")

@@ -1,11 +1,15 @@
 #pragma once
-// ParameterPanel: every tunable of HRSMC/HRFSMC and the run (SPEC §2–3, §6) as labelled slider +
-// spin box pairs with units and tooltips, a badge per c_i telling whether c_i < c_i0 (SPEC §4),
-// and a selector for which controller an edit applies to (Both by default).
+// ParameterPanel: every tunable of both controllers and of the run (Help ▸ The method, The
+// parameters) as labelled slider + spin box pairs with units and tooltips, a badge per c_i
+// telling whether c_i < c_i0 (the stability condition) with the bound's value and a symbol, and a
+// selector for which controller an edit applies to (Both by default).
 //
 // GUI thread only. The panel does not talk to the simulation: it emits what the user edited and
-// the lab window forwards it to the SimulationBridge; a refused edit comes back as showError()
-// and showScenario() puts the accepted values back.
+// the lab window forwards it to the SimulationBridge. The controller parameters it shows are the
+// ones the simulation reports as applied (showApplied, from SimulationBridge::paramsApplied), so
+// what the sliders show is what runs: after an edit a control shows the user's value until the
+// report arrives, then the simulation's. A refused edit comes back as showError() and showHeld(),
+// which puts the held values back.
 #include "bridge/SimulationBridge.h"
 #include "plants/Plant.h"
 #include "sim/Scenario.h"
@@ -32,10 +36,20 @@ class ParameterPanel : public QWidget {
 public:
     explicit ParameterPanel(QWidget* parent = nullptr);
 
-    /// Rebuilds the controls for the plant's n and shows s's values.
+    /// Rebuilds the controls for the plant's n and the scenario's lanes, and shows s's values.
     void setScenario(const core::Scenario& s, std::shared_ptr<const core::Plant> plant);
-    /// Shows s's values for the selected target (no signals).
+    /// Shows s's values for the selected target (no signals): its lanes' parameters as the held
+    /// ones and its simulation settings.
     void showScenario(const core::Scenario& s);
+    /// The parameters lane `lane` (0 or 1) holds now, as the simulation reported them; shown for
+    /// the selected target (a control the user is dragging is left alone until released).
+    void showApplied(int lane, const core::ControllerParams& params);
+    /// Every control back to the held values: the applied parameters and these settings.
+    void showHeld(const core::SimulationConfig& sim);
+    /// The simulation settings as the bridge holds them (after an accepted edit).
+    void showSimulation(const core::SimulationConfig& sim);
+    /// The text of c_i's bound badge, e.g. "c₁ < c₁₀ = 66.97 ✓" (i from 1).
+    [[nodiscard]] static QString badgeText(int i, double c, double bound);
     /// A visible message under the controls; empty clears it.
     void showError(const QString& message);
     /// A visible note (amber) that stays a few seconds, e.g. a typed value that was clamped.
@@ -56,9 +70,11 @@ private:
     ParameterSlider* addSlider(QWidget* box, const QString& name, const QString& label, const QString& unit, double min,
                                double max, int decimals, bool log, const QString& tooltip);
     void updateBadges();
+    void showControls();
     [[nodiscard]] const core::ControllerParams& shown() const;
 
-    core::Scenario scenario_;
+    core::ControllerParams applied_[2];  // what each lane's controller holds
+    core::SimulationConfig sim_;         // the run's settings as the bridge holds them
     std::shared_ptr<const core::Plant> plant_;
     QVBoxLayout* layout_ = nullptr;
     QWidget* body_ = nullptr;

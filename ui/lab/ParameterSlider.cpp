@@ -1,5 +1,7 @@
 #include "ParameterSlider.h"
 
+#include "ClampingSpinBox.h"
+
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QSignalBlocker>
@@ -7,51 +9,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <optional>
 
 namespace hsmc::ui {
 
 namespace {
 constexpr int kSteps = 1000;
-
-/// A QDoubleSpinBox that lets an out-of-range number be typed (the stock one refuses the
-/// keystroke silently) and, on Enter or focus out, clamps it and reports the clamp.
-class ClampingSpinBox : public QDoubleSpinBox {
-public:
-    using QDoubleSpinBox::QDoubleSpinBox;
-    std::function<void(double typed, double clamped)> onClamp;
-
-    QValidator::State validate(QString& input, int& pos) const override
-    {
-        const QValidator::State st = QDoubleSpinBox::validate(input, pos);
-        if (st == QValidator::Invalid && number(input)) return QValidator::Intermediate;
-        return st;
-    }
-    void fixup(QString& input) const override
-    {
-        if (const auto v = number(input); v && (*v < minimum() || *v > maximum())) {
-            const double c = std::clamp(*v, minimum(), maximum());
-            input = textFromValue(c);
-            if (onClamp) onClamp(*v, c);
-            return;
-        }
-        QDoubleSpinBox::fixup(input);
-    }
-
-private:
-    [[nodiscard]] std::optional<double> number(QString text) const
-    {
-        if (!prefix().isEmpty() && text.startsWith(prefix())) text.remove(0, prefix().size());
-        if (!suffix().isEmpty() && text.endsWith(suffix())) text.chop(suffix().size());
-        text = text.trimmed();
-        bool ok = false;
-        double v = locale().toDouble(text, &ok);
-        if (!ok) v = text.toDouble(&ok);
-        if (!ok || !std::isfinite(v)) return std::nullopt;
-        return v;
-    }
-};
 }  // namespace
 
 ParameterSlider::ParameterSlider(const QString& name, const Range& range, const QString& unit, const QString& tooltip,
@@ -96,6 +58,7 @@ ParameterSlider::ParameterSlider(const QString& name, const Range& range, const 
         }
         emit edited(name_, spin_->value());
     });
+    connect(slider_, &QSlider::sliderReleased, this, [this] { emit released(name_); });
     connect(spin_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
         {
             const QSignalBlocker block(slider_);
@@ -127,8 +90,15 @@ double ParameterSlider::fromSlider(int pos) const
     return range_.min + f * (range_.max - range_.min);
 }
 
+bool ParameterSlider::isHeld() const
+{
+    return slider_->isSliderDown();
+}
+
 void ParameterSlider::setValue(double v)
 {
+    if (isHeld()) return;
+    if (v == spin_->value() && toSlider(v) == slider_->value()) return;
     const QSignalBlocker b1(slider_);
     const QSignalBlocker b2(spin_);
     // A preset may hold a value outside the slider's span: widen the spin box rather than clamp.

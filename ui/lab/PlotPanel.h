@@ -1,18 +1,24 @@
 #pragma once
-// PlotPanel: the grid of live Qwt plots. Rows are the plant's positions (x1, x3 and, for the cart
-// double pendulum, x5), the control effort u and the sliding surfaces (s_i and S_n); columns are
-// HRSMC | HRFSMC, or one column with both controllers overlaid.
+// PlotPanel: the grid of live Qwt plots. Each row shows a list of the plant's signals (PlotRow,
+// PlotRows.h; by default the positions x1, x3 and, for the cart double pendulum, x5, the control
+// effort u and the sliding surfaces s_i and S_n); columns are the two lanes (HRSMC | HRFSMC by
+// default), or one column with both overlaid.
 //
-// GUI thread only. The panel owns one TraceBuffer per controller; the lab window appends the
-// samples it drains from the bridge and calls refresh() once per frame, which sets the shared
-// time window, gives both columns of a row the same y-range and replots each plot once. No
-// signal is emitted per sample.
+// GUI thread only. The panel owns one TraceBuffer per lane, holding every signal of the plant's
+// catalogue; the lab window appends the samples it drains from the bridge and calls refresh()
+// once per frame, which sets the shared time window, gives both columns of a row the same
+// y-range and replots each plot once. No signal is emitted per sample.
 //
 // Mouse: drag a rectangle to zoom (right click: back), middle-drag to pan, wheel to magnify. A
-// zoom or pan in one plot moves the time axis of every plot and the y-axis of its row partner;
-// resetZoom() returns to following the run.
+// zoom or pan in one plot moves the time axis of every plot and the y-axis of its row partner
+// (ZoomLink); resetZoom() returns to following the run.
+#include "EditMarks.h"
+#include "PlotExport.h"
+#include "PlotRows.h"
 #include "TraceBuffer.h"
+#include "ZoomLink.h"
 
+#include "control/ControllerKind.h"
 #include "plants/Plant.h"
 
 #include <QColor>
@@ -27,13 +33,9 @@ class QGridLayout;
 class QLabel;
 class QwtPlot;
 class QwtPlotCurve;
-class QwtPlotMarker;
 class QwtPlotZoomer;
 
 namespace hsmc::ui {
-
-inline const QColor kHrsmcColour{0x1f, 0x77, 0xb4};
-inline const QColor kHrfsmcColour{0xff, 0x7f, 0x0e};
 
 class PlotPanel : public QWidget {
     Q_OBJECT
@@ -41,8 +43,16 @@ public:
     explicit PlotPanel(QWidget* parent = nullptr);
     ~PlotPanel() override;
 
-    /// Builds the rows for a plant; ts (s) sizes the recent-window rings. Clears the data.
+    /// Builds the default rows for a plant; ts (s) sizes the recent-window rings. Clears the data.
     void setPlant(std::shared_ptr<const core::Plant> plant, double ts);
+    /// Replaces the rows (ids of the plant's signal catalogue; an unknown id is left out of its
+    /// row). Keeps the data: every signal is recorded whichever rows show it.
+    void setRows(std::vector<PlotRow> rows);
+    [[nodiscard]] const std::vector<PlotRow>& rows() const { return specs_; }
+    /// The controllers of the two columns (names and colours); default: core's default pair.
+    void setLanes(const core::ControllerKind& left, const core::ControllerKind& right);
+    [[nodiscard]] QString laneName(int lane) const;
+    [[nodiscard]] QColor laneColour(int lane) const;
     /// The sample period changed (the rings are resized, the data kept).
     void setSamplePeriod(double ts);
     /// Time window: the last `seconds` (> 0) or the whole run (0).
@@ -54,8 +64,8 @@ public:
     /// Larger fonts and thicker lines for a projector.
     void setPresentation(bool on);
 
-    /// Appends one sample of a lane (0 HRSMC, 1 HRFSMC). If time went backwards (a reset that
-    /// overtook the frame), that lane's data is cleared first.
+    /// Appends one sample of a lane (0 or 1). If time went backwards (a reset that overtook the
+    /// frame), that lane's data is cleared first.
     void append(int lane, const core::Sample& s);
     /// Drops all samples and parameter marks.
     void clear();
@@ -67,50 +77,51 @@ public:
     /// Applies the window, the y-ranges and replots (once per frame). Returns true if it replotted.
     bool refresh();
 
+    /// The visible plots in their grid positions (for the dashboard export).
+    [[nodiscard]] QList<DashboardCell> dashboardCells() const;
+    /// A plot's name for people: "x₁ (rad) (HRSMC)", "u (N·m) (both)".
+    [[nodiscard]] QString plotName(QwtPlot* plot) const;
+
     // For the tests and the status bar.
     [[nodiscard]] int rowCount() const { return static_cast<int>(rows_.size()); }
     [[nodiscard]] int positionRows() const { return positionRows_; }
     [[nodiscard]] std::size_t curvePoints(int row, int lane) const;
     [[nodiscard]] const TraceBuffer& buffer(int lane) const { return buffers_[lane]; }
     [[nodiscard]] QwtPlot* plot(int row, int column) const;
-    [[nodiscard]] int markCount() const { return static_cast<int>(marks_.size()); }
-    [[nodiscard]] bool followingRun() const { return !frozenX_; }
+    [[nodiscard]] int markCount() const { return marks_.count(); }
+    [[nodiscard]] bool followingRun() const { return zoom_.following(); }
+
+signals:
+    /// The plots were rebuilt (new plant or rows): a context menu must be installed again.
+    void plotsRebuilt();
 
 private:
     struct Row {
-        std::vector<Channel> channels;  // curves in this row, per lane
+        std::vector<int> indices;  // signals: indices into the buffers' catalogue, one curve each per lane
         QwtPlot* plot[2] = {nullptr, nullptr};
         QwtPlotZoomer* zoomer[2] = {nullptr, nullptr};
         std::vector<QwtPlotCurve*> curves[2];  // per lane
-        double lastY0 = 0.0, lastY1 = 1.0;     // the y-range the panel set last
-        bool userY = false;                    // zoomed or panned by the user
-        double userY0 = 0.0, userY1 = 1.0;
-    };
-    struct Mark {
-        double t;
-        QString what;
-        std::vector<QwtPlotMarker*> markers;
     };
     QwtPlot* makePlot(int row, int column, const QString& yTitle, const QString& caption);
     void attachCurves();
     void applyStyle();
     void detectUserZoom();
     void updateHeaders();
+    [[nodiscard]] bool rowRange(const Row& row, double x0, double x1, bool whole, double& lo, double& hi) const;
 
     std::shared_ptr<const core::Plant> plant_;
+    const core::ControllerKind* lanes_[2];
     TraceBuffer buffers_[2];
+    std::vector<PlotRow> specs_;
     std::vector<Row> rows_;
-    std::vector<Mark> marks_;
+    EditMarks marks_;
+    ZoomLink zoom_;
     int positionRows_ = 0;
     double ts_ = 1e-3;
     double windowSeconds_ = 10.0;
     bool overlay_ = false;
     bool presentation_ = false;
     bool dirty_ = true;
-    bool frozenX_ = false;
-    bool scalesSet_ = false;  // refresh() has set every plot's scales at least once
-    double frozenX0_ = 0.0, frozenX1_ = 1.0;
-    double lastX0_ = 0.0, lastX1_ = 1.0;
     QGridLayout* grid_ = nullptr;
     QLabel* header_[2] = {nullptr, nullptr};
 };

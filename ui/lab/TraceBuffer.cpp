@@ -10,26 +10,51 @@ namespace {
 constexpr double kInitialBucketWidth = 0.004;
 }  // namespace
 
-TraceBuffer::TraceBuffer(double windowSeconds, double ts, std::size_t maxBuckets)
+TraceBuffer::TraceBuffer(std::vector<core::SignalInfo> list, double windowSeconds, double ts, std::size_t maxBuckets)
     : maxBuckets_(std::max<std::size_t>(maxBuckets, 16)),
       bucketWidth_(kInitialBucketWidth),
       initialBucketWidth_(kInitialBucketWidth)
 {
-    configure(windowSeconds, ts);
-    buckets_.reserve(maxBuckets_);
+    windowSeconds_ = windowSeconds;
+    ts_ = ts;
+    setSignals(std::move(list));
+}
+
+void TraceBuffer::setSignals(std::vector<core::SignalInfo> list)
+{
+    signals_ = std::move(list);
+    n_ = signals_.size();
+    scratch_.assign(n_, 0.0f);
+    capacity_ = 0;  // forces configure() to reallocate for the new signal count
+    times_.clear();
+    values_.clear();
+    clear();
+    bucketT_.reserve(maxBuckets_);
+    bucketLo_.reserve(maxBuckets_ * n_);
+    bucketHi_.reserve(maxBuckets_ * n_);
+    configure(windowSeconds_, ts_);
 }
 
 void TraceBuffer::configure(double windowSeconds, double ts)
 {
+    windowSeconds_ = windowSeconds;
+    ts_ = ts;
     const double w = std::clamp(windowSeconds, 0.1, 600.0);
     const double dt = std::clamp(ts, 1e-5, 1.0);
     // A few samples of slack so the window's left edge is always covered; hard cap at 2M rows.
     const auto want = static_cast<std::size_t>(std::min(std::ceil(w / dt) + 8.0, 2.0e6));
-    if (want == ring_.size()) return;
-    std::vector<Row> next(want);
+    if (want == capacity_) return;
+    std::vector<double> times(want);
+    std::vector<float> values(want * n_);
     const std::size_t keep = std::min(count_, want);
-    for (std::size_t i = 0; i < keep; ++i) next[i] = rowAt(count_ - keep + i);
-    ring_ = std::move(next);
+    for (std::size_t i = 0; i < keep; ++i) {
+        const std::size_t from = slot(count_ - keep + i);
+        times[i] = times_[from];
+        for (std::size_t c = 0; c < n_; ++c) values[c * want + i] = values_[c * capacity_ + from];
+    }
+    times_ = std::move(times);
+    values_ = std::move(values);
+    capacity_ = want;
     head_ = 0;
     count_ = keep;
 }
@@ -38,66 +63,49 @@ void TraceBuffer::clear()
 {
     head_ = 0;
     count_ = 0;
-    buckets_.clear();
+    bucketT_.clear();
+    bucketLo_.clear();
+    bucketHi_.clear();
     bucketWidth_ = initialBucketWidth_;
     lastT_ = 0.0;
     total_ = 0;
 }
 
-double TraceBuffer::value(const core::Sample& s, Channel c)
-{
-    switch (c) {
-        case Channel::X1:
-            return s.x[0];
-        case Channel::X3:
-            return s.x[2];
-        case Channel::X5:
-            return s.x[4];
-        case Channel::U:
-            return s.control.u;
-        case Channel::S1:
-            return s.control.surfaces.s[0];
-        case Channel::S2:
-            return s.control.surfaces.s[1];
-        case Channel::S3:
-            return s.control.surfaces.s[2];
-        case Channel::Sn:
-            return s.control.surfaces.Sn;
-        case Channel::Count:
-            break;
-    }
-    return 0.0;
-}
-
 void TraceBuffer::add(const core::Sample& s)
 {
-    Row r{s.t, {}};
-    for (int c = 0; c < kChannels; ++c) r.v[c] = static_cast<float>(value(s, static_cast<Channel>(c)));
+    float* v = scratch_.data();
+    for (std::size_t c = 0; c < n_; ++c) v[c] = static_cast<float>(core::signalValue(s, signals_[c]));
 
     // Recent window: overwrite the oldest row when full.
-    if (count_ < ring_.size()) {
-        std::size_t k = head_ + count_;
-        if (k >= ring_.size()) k -= ring_.size();
-        ring_[k] = r;
-        ++count_;
-    } else {
-        ring_[head_] = r;
-        if (++head_ == ring_.size()) head_ = 0;
+    if (capacity_ > 0) {
+        std::size_t k;
+        if (count_ < capacity_) {
+            k = slot(count_);
+            ++count_;
+        } else {
+            k = head_;
+            if (++head_ == capacity_) head_ = 0;
+        }
+        times_[k] = s.t;
+        for (std::size_t c = 0; c < n_; ++c) values_[c * capacity_ + k] = v[c];
     }
 
     // Whole run: extend the last bucket or open a new one (merging pairs first when full).
     double start = std::floor(s.t / bucketWidth_) * bucketWidth_;
-    if (!buckets_.empty() && buckets_.size() >= maxBuckets_ && start > buckets_.back().t + 0.5 * bucketWidth_) {
+    if (!bucketT_.empty() && bucketT_.size() >= maxBuckets_ && start > bucketT_.back() + 0.5 * bucketWidth_) {
         compact();
         start = std::floor(s.t / bucketWidth_) * bucketWidth_;
     }
-    if (buckets_.empty() || start > buckets_.back().t + 0.5 * bucketWidth_) {
-        buckets_.push_back(Bucket{start, r.v, r.v});
+    if (bucketT_.empty() || start > bucketT_.back() + 0.5 * bucketWidth_) {
+        bucketT_.push_back(start);
+        bucketLo_.insert(bucketLo_.end(), v, v + n_);
+        bucketHi_.insert(bucketHi_.end(), v, v + n_);
     } else {
-        Bucket& b = buckets_.back();
-        for (int c = 0; c < kChannels; ++c) {
-            b.lo[c] = std::min(b.lo[c], r.v[c]);
-            b.hi[c] = std::max(b.hi[c], r.v[c]);
+        float* lo = bucketLo_.data() + (bucketT_.size() - 1) * n_;
+        float* hi = bucketHi_.data() + (bucketT_.size() - 1) * n_;
+        for (std::size_t c = 0; c < n_; ++c) {
+            lo[c] = std::min(lo[c], v[c]);
+            hi[c] = std::max(hi[c], v[c]);
         }
     }
     lastT_ = s.t;
@@ -108,36 +116,46 @@ void TraceBuffer::compact()
 {
     bucketWidth_ *= 2.0;
     std::size_t out = 0;
-    for (std::size_t i = 0; i < buckets_.size();) {
-        Bucket merged = buckets_[i];
-        merged.t = std::floor(merged.t / bucketWidth_ + 1e-9) * bucketWidth_;
+    for (std::size_t i = 0; i < bucketT_.size();) {
+        const double t = std::floor(bucketT_[i] / bucketWidth_ + 1e-9) * bucketWidth_;
+        // Bucket `out` (≤ i) takes bucket i and every later one that falls in the same width.
+        std::copy_n(bucketLo_.begin() + static_cast<std::ptrdiff_t>(i * n_), n_,
+                    bucketLo_.begin() + static_cast<std::ptrdiff_t>(out * n_));
+        std::copy_n(bucketHi_.begin() + static_cast<std::ptrdiff_t>(i * n_), n_,
+                    bucketHi_.begin() + static_cast<std::ptrdiff_t>(out * n_));
+        float* lo = bucketLo_.data() + out * n_;
+        float* hi = bucketHi_.data() + out * n_;
         std::size_t j = i + 1;
-        while (j < buckets_.size() && buckets_[j].t < merged.t + bucketWidth_ - 1e-12) {
-            for (int c = 0; c < kChannels; ++c) {
-                merged.lo[c] = std::min(merged.lo[c], buckets_[j].lo[c]);
-                merged.hi[c] = std::max(merged.hi[c], buckets_[j].hi[c]);
+        while (j < bucketT_.size() && bucketT_[j] < t + bucketWidth_ - 1e-12) {
+            const float* jlo = bucketLo_.data() + j * n_;
+            const float* jhi = bucketHi_.data() + j * n_;
+            for (std::size_t c = 0; c < n_; ++c) {
+                lo[c] = std::min(lo[c], jlo[c]);
+                hi[c] = std::max(hi[c], jhi[c]);
             }
             ++j;
         }
-        buckets_[out++] = merged;
+        bucketT_[out++] = t;
         i = j;
     }
-    buckets_.resize(out);
+    bucketT_.resize(out);
+    bucketLo_.resize(out * n_);
+    bucketHi_.resize(out * n_);
 }
 
-QPointF TraceBuffer::recentPoint(Channel c, std::size_t i) const
+QPointF TraceBuffer::recentPoint(int signal, std::size_t i) const
 {
-    const Row& r = rowAt(i);
-    return {r.t, static_cast<double>(r.v[static_cast<int>(c)])};
+    const std::size_t k = slot(i);
+    return {times_[k], static_cast<double>(column(signal)[k])};
 }
 
-QPointF TraceBuffer::wholePoint(Channel c, std::size_t i) const
+QPointF TraceBuffer::wholePoint(int signal, std::size_t i) const
 {
-    const Bucket& b = buckets_[i / 2];
-    const int k = static_cast<int>(c);
+    const std::size_t b = i / 2;
+    const std::size_t k = b * n_ + static_cast<std::size_t>(signal);
     // min at the bucket's start, max half-way: the curve zig-zags through the bucket's envelope.
-    if (i % 2 == 0) return {b.t, static_cast<double>(b.lo[k])};
-    return {b.t + 0.5 * bucketWidth_, static_cast<double>(b.hi[k])};
+    if (i % 2 == 0) return {bucketT_[b], static_cast<double>(bucketLo_[k])};
+    return {bucketT_[b] + 0.5 * bucketWidth_, static_cast<double>(bucketHi_[k])};
 }
 
 std::size_t TraceBuffer::lowerBound(double t) const
@@ -146,7 +164,7 @@ std::size_t TraceBuffer::lowerBound(double t) const
     std::size_t a = 0, z = count_;
     while (a < z) {
         const std::size_t m = (a + z) / 2;
-        if (rowAt(m).t < t)
+        if (times_[slot(m)] < t)
             a = m + 1;
         else
             z = m;
@@ -154,46 +172,49 @@ std::size_t TraceBuffer::lowerBound(double t) const
     return a;
 }
 
-void TraceBuffer::decimate(Channel c, double t0, double t1, int columns, std::vector<QPointF>& out) const
+void TraceBuffer::decimate(int signal, double t0, double t1, int columns, std::vector<QPointF>& out) const
 {
     out.clear();
     if (count_ == 0 || !(t1 > t0) || columns < 1) return;
-    const int k = static_cast<int>(c);
+    const float* v = column(signal);
     const double width = (t1 - t0) / columns;  // s per column
     auto push = [&](std::size_t lo, std::size_t hi) {
-        const Row& a = rowAt(std::min(lo, hi));
-        out.emplace_back(a.t, static_cast<double>(a.v[k]));
+        const std::size_t a = slot(std::min(lo, hi));
+        out.emplace_back(times_[a], static_cast<double>(v[a]));
         if (lo != hi) {
-            const Row& b = rowAt(std::max(lo, hi));
-            out.emplace_back(b.t, static_cast<double>(b.v[k]));
+            const std::size_t b = slot(std::max(lo, hi));
+            out.emplace_back(times_[b], static_cast<double>(v[b]));
         }
     };
     std::size_t i = lowerBound(t0);
     if (i > 0) push(i - 1, i - 1);  // the sample before the left edge
     while (i < count_) {
-        const Row& first = rowAt(i);
-        if (first.t > t1) {
+        const std::size_t first = slot(i);
+        const double tFirst = times_[first];
+        if (tFirst > t1) {
             push(i, i);  // the sample after the right edge ends the line
             break;
         }
         // Rows up to the column's right boundary; the bound is a time, so the scan is one compare.
-        double column = std::clamp(std::floor((first.t - t0) / width), 0.0, columns - 1.0);
+        double column = std::clamp(std::floor((tFirst - t0) / width), 0.0, columns - 1.0);
         auto columnEnd = [&](double col) { return col + 1.0 >= columns ? t1 : t0 + (col + 1.0) * width; };
         double end = columnEnd(column);
         // The division and the boundary can round apart by one ulp: the boundary decides.
-        while (first.t >= end && column + 1.0 < columns) end = columnEnd(++column);
+        while (tFirst >= end && column + 1.0 < columns) end = columnEnd(++column);
+        const bool lastColumn = column + 1.0 >= columns;
         std::size_t lo = i, hi = i;
-        float vlo = first.v[k], vhi = vlo;
+        float vlo = v[first], vhi = vlo;
         std::size_t j = i + 1;
         for (; j < count_; ++j) {
-            const Row& r = rowAt(j);
-            if (r.t >= end && !(column + 1.0 >= columns && r.t <= t1)) break;
-            const float v = r.v[k];
-            if (v < vlo) {
-                vlo = v;
+            const std::size_t k = slot(j);
+            const double t = times_[k];
+            if (t >= end && !(lastColumn && t <= t1)) break;
+            const float x = v[k];
+            if (x < vlo) {
+                vlo = x;
                 lo = j;
-            } else if (v > vhi) {
-                vhi = v;
+            } else if (x > vhi) {
+                vhi = x;
                 hi = j;
             }
         }
@@ -201,36 +222,38 @@ void TraceBuffer::decimate(Channel c, double t0, double t1, int columns, std::ve
         i = j;
     }
     // A live window ends at the newest sample, not at its last column's extreme.
-    if (i == count_ && !out.empty() && out.back().x() < rowAt(count_ - 1).t) push(count_ - 1, count_ - 1);
+    if (i == count_ && !out.empty() && out.back().x() < times_[slot(count_ - 1)]) push(count_ - 1, count_ - 1);
 }
 
-bool TraceBuffer::range(Channel c, double t0, double t1, bool whole, double& lo, double& hi) const
+bool TraceBuffer::range(int signal, double t0, double t1, bool whole, double& lo, double& hi) const
 {
-    const int k = static_cast<int>(c);
     bool any = false;
     float l = 0.0f, h = 0.0f;
     if (whole) {
-        for (const Bucket& b : buckets_) {
-            if (b.t + bucketWidth_ < t0 || b.t > t1) continue;
+        const auto c = static_cast<std::size_t>(signal);
+        for (std::size_t b = 0; b < bucketT_.size(); ++b) {
+            if (bucketT_[b] + bucketWidth_ < t0 || bucketT_[b] > t1) continue;
+            const float blo = bucketLo_[b * n_ + c], bhi = bucketHi_[b * n_ + c];
             if (!any) {
-                l = b.lo[k];
-                h = b.hi[k];
+                l = blo;
+                h = bhi;
                 any = true;
             } else {
-                l = std::min(l, b.lo[k]);
-                h = std::max(h, b.hi[k]);
+                l = std::min(l, blo);
+                h = std::max(h, bhi);
             }
         }
     } else {
+        const float* v = column(signal);
         for (std::size_t i = lowerBound(t0); i < count_; ++i) {
-            const Row& r = rowAt(i);
-            if (r.t > t1) break;
+            const std::size_t k = slot(i);
+            if (times_[k] > t1) break;
             if (!any) {
-                l = h = r.v[k];
+                l = h = v[k];
                 any = true;
             } else {
-                l = std::min(l, r.v[k]);
-                h = std::max(h, r.v[k]);
+                l = std::min(l, v[k]);
+                h = std::max(h, v[k]);
             }
         }
     }

@@ -3,32 +3,44 @@
 // filled from SimulationBridge::drain() on the frame timer and read by the plot curves when
 // they repaint on that same thread, so it needs no locking.
 //
+// It stores every signal of the plant's catalogue (core/sim/Signals.h: states, u and its parts,
+// the surfaces, eta, the disturbances), addressed by the signal's index in that catalogue, as
+// floats. A plot row names the signals it shows; nothing here knows which ones those are, so a
+// new signal or plant needs no change in this class.
+//
 // It keeps two views of the same samples, both bounded in memory:
 // - the recent window: a ring of the last `windowSeconds` of raw samples (every Ts), for the
-//   scrolling "last N seconds" plots;
+//   scrolling "last N seconds" plots; stored one signal after the other (each signal's ring is
+//   contiguous, so a curve's scan reads consecutive floats);
 // - the whole run: min/max buckets of a fixed time width. When the bucket count reaches its
 //   limit, neighbouring buckets are merged and the width doubles, so an hour-long run costs the
 //   same memory as a ten-second one and a chattering u still shows its envelope (min and max of
 //   each bucket are both drawn).
+// Memory: (8 + 4·signals) bytes per ring row and (8 + 8·signals) per bucket; for the cart double
+// pendulum (21 signals) a 10 s window at 1 kHz is 0.9 MB and the 4096 buckets 0.7 MB.
 #include "sim/Sample.h"
+#include "sim/Signals.h"
 
 #include <QPointF>
-#include <QRectF>
 
-#include <array>
 #include <cstddef>
 #include <vector>
 
 namespace hsmc::ui {
 
-/// What a curve can show of a sample. Positions are x1, x3, x5 (state entries 0, 2, 4).
-enum class Channel : int { X1 = 0, X3, X5, U, S1, S2, S3, Sn, Count };
-inline constexpr int kChannels = static_cast<int>(Channel::Count);
-
 class TraceBuffer {
 public:
-    /// windowSeconds: the length of the recent window, s; ts: the sample period, s.
-    explicit TraceBuffer(double windowSeconds = 10.0, double ts = 1e-3, std::size_t maxBuckets = 4096);
+    /// signals: what a sample carries (the plant's catalogue); windowSeconds: the length of the
+    /// recent window, s; ts: the sample period, s; maxBuckets: the whole-run view's bound.
+    explicit TraceBuffer(std::vector<core::SignalInfo> list = {}, double windowSeconds = 10.0, double ts = 1e-3,
+                         std::size_t maxBuckets = 4096);
+
+    /// Replaces the signals (a new plant); drops every sample.
+    void setSignals(std::vector<core::SignalInfo> list);
+    [[nodiscard]] const std::vector<core::SignalInfo>& catalog() const { return signals_; }
+    [[nodiscard]] int signalCount() const { return static_cast<int>(signals_.size()); }
+    /// The index of a signal id ("x1", "u", "Sn", …) in catalog(), or −1.
+    [[nodiscard]] int signalIndex(std::string_view id) const { return core::findSignal(signals_, id); }
 
     /// Resizes the recent window (keeps the newest samples that fit).
     void configure(double windowSeconds, double ts);
@@ -39,52 +51,52 @@ public:
     [[nodiscard]] double lastTime() const { return lastT_; }
     [[nodiscard]] std::size_t totalAdded() const { return total_; }
 
-    /// Recent window: number of raw points and point i (oldest first) of a channel.
+    /// Recent window: number of raw points and point i (oldest first) of signal `signal`.
     [[nodiscard]] std::size_t recentSize() const { return count_; }
-    [[nodiscard]] QPointF recentPoint(Channel c, std::size_t i) const;
+    [[nodiscard]] QPointF recentPoint(int signal, std::size_t i) const;
 
     /// Whole run: 2 points per bucket (min then max, at the bucket's time).
-    [[nodiscard]] std::size_t wholeSize() const { return 2 * buckets_.size(); }
-    [[nodiscard]] QPointF wholePoint(Channel c, std::size_t i) const;
+    [[nodiscard]] std::size_t wholeSize() const { return 2 * bucketT_.size(); }
+    [[nodiscard]] QPointF wholePoint(int signal, std::size_t i) const;
     [[nodiscard]] double bucketWidth() const { return bucketWidth_; }
 
-    /// The recent window of a channel over t in [t0, t1] reduced to what `columns` pixel columns
+    /// The recent window of a signal over t in [t0, t1] reduced to what `columns` pixel columns
     /// can show: per column its min and max sample, in time order (one point if they coincide),
     /// plus the nearest sample outside each edge so the line enters and leaves the window. The
     /// extremes are kept exactly, so the drawn envelope is the raw one. Replaces `out`'s content.
-    void decimate(Channel c, double t0, double t1, int columns, std::vector<QPointF>& out) const;
+    void decimate(int signal, double t0, double t1, int columns, std::vector<QPointF>& out) const;
 
-    /// min/max of a channel over t in [t0, t1], from the recent window (whole = false) or the
+    /// min/max of a signal over t in [t0, t1], from the recent window (whole = false) or the
     /// buckets; returns false when no point lies there.
-    bool range(Channel c, double t0, double t1, bool whole, double& lo, double& hi) const;
-
-    [[nodiscard]] static double value(const core::Sample& s, Channel c);
+    bool range(int signal, double t0, double t1, bool whole, double& lo, double& hi) const;
 
 private:
-    struct Row {
-        double t;
-        std::array<float, kChannels> v;
-    };
-    struct Bucket {
-        double t;
-        std::array<float, kChannels> lo, hi;
-    };
-    // No modulo: the index is at most 2·size − 1, and a division per point showed in the profile.
-    [[nodiscard]] const Row& rowAt(std::size_t i) const
+    // No modulo: the index is at most 2·capacity − 1, and a division per point showed in the profile.
+    [[nodiscard]] std::size_t slot(std::size_t i) const
     {
         std::size_t k = head_ + i;
-        if (k >= ring_.size()) k -= ring_.size();
-        return ring_[k];
+        if (k >= capacity_) k -= capacity_;
+        return k;
     }
+    [[nodiscard]] const float* column(int signal) const { return values_.data() + signal * capacity_; }
     [[nodiscard]] std::size_t lowerBound(double t) const;  // first recent row with time ≥ t
     void compact();
 
-    std::vector<Row> ring_;
+    std::vector<core::SignalInfo> signals_;
+    std::size_t n_ = 0;  // signals_.size()
+    // Recent window: times_[k] and, for signal c, values_[c·capacity_ + k].
+    std::vector<double> times_;
+    std::vector<float> values_;
+    std::size_t capacity_ = 0;
     std::size_t head_ = 0, count_ = 0;
-    std::vector<Bucket> buckets_;
+    std::vector<float> scratch_;  // one sample's values, reused by add()
+    // Whole run: bucket b starts at bucketT_[b]; its signal c spans bucketLo_/Hi_[b·n_ + c].
+    std::vector<double> bucketT_;
+    std::vector<float> bucketLo_, bucketHi_;
     std::size_t maxBuckets_;
     double bucketWidth_;
     double initialBucketWidth_;
+    double windowSeconds_ = 10.0, ts_ = 1e-3;
     double lastT_ = 0.0;
     std::size_t total_ = 0;
 };

@@ -2,16 +2,26 @@
 // bounded however long the run, and its min/max buckets keep the envelope of a square wave.
 #include "TraceBuffer.h"
 
+#include "plants/Plant.h"
+#include "sim/Signals.h"
+
 #include <QtTest>
 
 #include <cmath>
 #include <vector>
 
 using hsmc::core::Sample;
-using hsmc::ui::Channel;
 using hsmc::ui::TraceBuffer;
 
 namespace {
+// The buffer stores the Pendubot's signal catalogue; the tests read x1 and u from it.
+std::vector<hsmc::core::SignalInfo> catalog()
+{
+    return hsmc::core::signalCatalog(*hsmc::core::makePlant("pendubot"));
+}
+const int kX1 = hsmc::core::findSignal(catalog(), "x1");
+const int kU = hsmc::core::findSignal(catalog(), "u");
+
 Sample sampleAt(double t, double u)
 {
     Sample s;
@@ -39,22 +49,22 @@ private slots:
         QFETCH(double, window);
         QFETCH(double, ts);
         QFETCH(double, runSeconds);
-        TraceBuffer b(window, ts);
+        TraceBuffer b(catalog(), window, ts);
         const auto n = static_cast<int>(std::lround(runSeconds / ts));
         for (int k = 0; k <= n; ++k) b.add(sampleAt(k * ts, 0.0));
         QVERIFY(b.recentSize() > 0);
         // Oldest first, newest last, time increasing.
-        const QPointF last = b.recentPoint(Channel::X1, b.recentSize() - 1);
+        const QPointF last = b.recentPoint(kX1, b.recentSize() - 1);
         QCOMPARE(last.x(), n * ts);
         QCOMPARE(last.y(), static_cast<double>(static_cast<float>(std::sin(n * ts))));
-        const QPointF first = b.recentPoint(Channel::X1, 0);
+        const QPointF first = b.recentPoint(kX1, 0);
         if (runSeconds > window)
             QVERIFY(first.x() <= runSeconds - window + 1e-9);
         else
             QCOMPARE(first.x(), 0.0);
         QVERIFY(first.x() >= runSeconds - window - 10 * ts);  // at most a few samples of slack
         for (std::size_t i = 1; i < b.recentSize(); ++i)
-            QVERIFY(b.recentPoint(Channel::X1, i).x() > b.recentPoint(Channel::X1, i - 1).x());
+            QVERIFY(b.recentPoint(kX1, i).x() > b.recentPoint(kX1, i - 1).x());
     }
 
     void decimateKeepsEachColumnsExtremes_data()
@@ -70,17 +80,17 @@ private slots:
         // u = ±1 alternating every sample (chattering): every column of the window holds a +1 and a
         // −1, so the reduced curve must touch both in each column.
         const double ts = 1e-3;
-        TraceBuffer b(10.0, ts);
+        TraceBuffer b(catalog(), 10.0, ts);
         for (int k = 0; k <= 12000; ++k) b.add(sampleAt(k * ts, k % 2 ? 1.0 : -1.0));
         const double t0 = 2.0, t1 = 12.0;
         std::vector<QPointF> pts;
-        b.decimate(Channel::U, t0, t1, columns, pts);
+        b.decimate(kU, t0, t1, columns, pts);
         QVERIFY(!pts.empty());
         QVERIFY(pts.size() <= 2 * static_cast<std::size_t>(columns) + 3);
         for (std::size_t i = 1; i < pts.size(); ++i) QVERIFY(pts[i].x() > pts[i - 1].x());  // time order
         // The extremes over [t0, t1] are exactly those of the raw samples (what range() finds).
         double lo = 0.0, hi = 0.0, rlo = 1e9, rhi = -1e9;
-        QVERIFY(b.range(Channel::U, t0, t1, false, lo, hi));
+        QVERIFY(b.range(kU, t0, t1, false, lo, hi));
         for (const QPointF& p : pts) {
             if (p.x() < t0 || p.x() > t1) continue;
             rlo = std::min(rlo, p.y());
@@ -100,41 +110,41 @@ private slots:
     {
         // One hour at 1 kHz of a ±1 square wave switching every sample (chattering).
         const std::size_t maxBuckets = 1024;
-        TraceBuffer b(10.0, 1e-3, maxBuckets);
+        TraceBuffer b(catalog(), 10.0, 1e-3, maxBuckets);
         const int n = 3600 * 1000;
         for (int k = 0; k < n; ++k) b.add(sampleAt(k * 1e-3, (k % 2) ? 1.0 : -1.0));
         QVERIFY(b.wholeSize() <= 2 * maxBuckets);
         QVERIFY(b.wholeSize() >= maxBuckets / 2);  // merging halves at most
         double lo = 0.0, hi = 0.0;
-        QVERIFY(b.range(Channel::U, 0.0, 3600.0, true, lo, hi));
+        QVERIFY(b.range(kU, 0.0, 3600.0, true, lo, hi));
         QCOMPARE(lo, -1.0);
         QCOMPARE(hi, 1.0);
         // Every bucket spans the square wave: min -1 and max +1.
-        for (std::size_t i = 0; i < b.wholeSize(); ++i) QCOMPARE(std::abs(b.wholePoint(Channel::U, i).y()), 1.0);
+        for (std::size_t i = 0; i < b.wholeSize(); ++i) QCOMPARE(std::abs(b.wholePoint(kU, i).y()), 1.0);
         // Times increase and cover the run.
-        QVERIFY(b.wholePoint(Channel::U, b.wholeSize() - 1).x() > 3590.0);
+        QVERIFY(b.wholePoint(kU, b.wholeSize() - 1).x() > 3590.0);
         for (std::size_t i = 2; i < b.wholeSize(); i += 2)
-            QVERIFY(b.wholePoint(Channel::U, i).x() > b.wholePoint(Channel::U, i - 2).x());
+            QVERIFY(b.wholePoint(kU, i).x() > b.wholePoint(kU, i - 2).x());
     }
 
     void rangeOfTheRecentWindow()
     {
-        TraceBuffer b(10.0, 1e-3);
+        TraceBuffer b(catalog(), 10.0, 1e-3);
         for (int k = 0; k <= 1000; ++k) b.add(sampleAt(k * 1e-3, k * 1e-3));  // u = t
         double lo = 0.0, hi = 0.0;
-        QVERIFY(b.range(Channel::U, 0.25, 0.5, false, lo, hi));
+        QVERIFY(b.range(kU, 0.25, 0.5, false, lo, hi));
         QCOMPARE(lo, static_cast<double>(0.25f));
         QCOMPARE(hi, static_cast<double>(0.5f));
-        QVERIFY(!b.range(Channel::U, 2.0, 3.0, false, lo, hi));
+        QVERIFY(!b.range(kU, 2.0, 3.0, false, lo, hi));
     }
 
     void clearAndResize()
     {
-        TraceBuffer b(10.0, 1e-3);
+        TraceBuffer b(catalog(), 10.0, 1e-3);
         for (int k = 0; k < 5000; ++k) b.add(sampleAt(k * 1e-3, 0.0));
         b.configure(2.0, 1e-3);  // keeps the newest 2 s
         QVERIFY(b.recentSize() <= 2008);
-        QCOMPARE(b.recentPoint(Channel::U, b.recentSize() - 1).x(), 4999e-3);
+        QCOMPARE(b.recentPoint(kU, b.recentSize() - 1).x(), 4999e-3);
         b.clear();
         QVERIFY(b.empty());
         QCOMPARE(b.recentSize(), std::size_t{0});

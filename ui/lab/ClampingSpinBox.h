@@ -1,0 +1,28 @@
+#pragma once
+// ClampingSpinBox: a QDoubleSpinBox that lets an out-of-range number be typed (the stock one
+// refuses the keystroke silently) and, on Enter or focus out, clamps it to the nearest end and
+// reports the clamp through onClamp, so the user is told rather than ignored. GUI thread only.
+#include <QDoubleSpinBox>
+
+#include <functional>
+#include <optional>
+
+namespace hsmc::ui {
+
+class ClampingSpinBox : public QDoubleSpinBox {
+    Q_OBJECT
+public:
+    using QDoubleSpinBox::QDoubleSpinBox;
+
+    /// Called with the typed number and the value the box took instead.
+    std::function<void(double typed, double clamped)> onClamp;
+
+    QValidator::State validate(QString& input, int& pos) const override;
+    void fixup(QString& input) const override;
+
+private:
+    /// The number in text (prefix and suffix stripped; the locale's or C's decimal point).
+    [[nodiscard]] std::optional<double> number(QString text) const;
+};
+
+}  // namespace hsmc::ui

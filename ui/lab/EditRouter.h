@@ -1,0 +1,44 @@
+#pragma once
+// EditRouter: where the lab's edits go. The parameter panel and the fuzzy editor say what the
+// user changed; the router hands it to the SimulationBridge (which validates it and sends it to
+// the simulation thread) and says how it went: accepted(), or refused() with the reason — the
+// panel then shows the values the simulation holds again.
+//
+// It holds no widget, so a test drives it with a bridge alone. GUI thread only.
+#include "bridge/SimulationBridge.h"
+
+#include <QObject>
+#include <QString>
+
+namespace hsmc::ui {
+
+class EditRouter : public QObject {
+    Q_OBJECT
+public:
+    explicit EditRouter(SimulationBridge* bridge, QObject* parent = nullptr);
+
+    /// The lane whose controller the fuzzy block belongs to (HRFSMC's: lane 1).
+    static constexpr int kFuzzyLane = 1;
+
+public slots:
+    /// A named controller parameter ("c1", "k", "k1", …) of one or both controllers.
+    void editParameter(hsmc::ui::Target target, const QString& name, double value);
+    void editMismatch(hsmc::ui::Target target, hsmc::core::MismatchTerm term);
+    /// Ts, the disturbance and its seed (the other settings of config as they are).
+    void editSimulation(const hsmc::core::SimulationConfig& config);
+    /// The fuzzy block of HRFSMC (HRSMC's constant eta does not read it).
+    void editFuzzy(const hsmc::core::FuzzyParams& fuzzy);
+
+signals:
+    /// The bridge took the edit; the simulation applies it at its next step boundary.
+    void accepted();
+    /// The bridge refused the edit (message names the field); nothing was sent.
+    void refused(const QString& message);
+    /// The sample period changed (s): the plots resize their rings.
+    void samplePeriodChanged(double ts);
+
+private:
+    SimulationBridge* bridge_;
+};
+
+}  // namespace hsmc::ui

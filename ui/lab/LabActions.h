@@ -1,0 +1,70 @@
+#pragma once
+// LabActions: every action of the lab window (each with its object name, shortcut, tooltip and
+// status tip) and the menu bar built from them. The actions are added to the host widget, so
+// their shortcuts work with the menus closed; what they do is wired by the window (the actions
+// themselves know nothing of the simulation or the files). GUI thread only.
+#include <QList>
+#include <QObject>
+
+#include <qwt_plot.h>  // complete: QwtPlot* travels in a signal (moc needs the type)
+#include <QString>
+
+class QAction;
+class QActionGroup;
+class QKeySequence;
+class QMenuBar;
+class QWidget;
+
+namespace hsmc::ui {
+
+class PlotPanel;
+
+class LabActions : public QObject {
+    Q_OBJECT
+public:
+    explicit LabActions(QWidget* host);
+
+    // Simulation
+    QAction* run = nullptr;       ///< checkable: Space runs or pauses
+    QAction* step = nullptr;      ///< one control sample
+    QAction* reset = nullptr;     ///< back to t = 0
+    QAction* duration = nullptr;  ///< checkable: stop at the fixed duration
+    QAction* faster = nullptr;
+    QAction* slower = nullptr;
+    QAction* fastest = nullptr;
+    QAction* reproduce = nullptr;    ///< the paper's figures in the background
+    QActionGroup* plants = nullptr;  ///< one checkable action per plant, data() = its id
+    // View
+    QAction* overlay = nullptr;  ///< checkable: both controllers in one plot per row
+    QAction* resetZoom = nullptr;
+    QAction* presentation = nullptr;  ///< checkable: projector fonts and lines
+    // File
+    QAction* open = nullptr;
+    QAction* openFromCsv = nullptr;
+    QAction* save = nullptr;
+    QAction* saveAs = nullptr;
+    QAction* exportCsv = nullptr;
+    QAction* exportDashboard = nullptr;
+    QAction* quit = nullptr;
+
+    /// Shows the run action as running (Pause) or paused (Run), without triggering it.
+    void showRunning(bool running);
+    /// Checks the action of a plant id.
+    void checkPlant(const QString& plantId);
+
+    /// The menus: File (with the built-in presets and the image export of each visible plot of
+    /// plots), Simulation, View (with viewToggles, e.g. the docks'), Help.
+    void buildMenus(QMenuBar* bar, const PlotPanel* plots, const QList<QAction*>& viewToggles);
+
+signals:
+    void presetRequested(const QString& path);  ///< a built-in preset (a ":/presets/…" path)
+    void helpRequested(const QString& page);    ///< "method", "parameters", …
+    void exportPlotRequested(QwtPlot* plot);    ///< File ▸ Export image ▸ Plot: …
+
+private:
+    QAction* make(const QString& name, const QString& text, const QKeySequence& key, const QString& tip);
+
+    QWidget* host_;
+};
+
+}  // namespace hsmc::ui

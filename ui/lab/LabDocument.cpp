@@ -1,0 +1,312 @@
+#include "LabDocument.h"
+
+#include "io/TraceExport.h"
+#include "plants/Plant.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTimer>
+
+#include <exception>
+
+namespace hsmc::ui {
+
+namespace {
+constexpr int kAutosaveMs = 5000;
+
+QString withSuffix(QString path, const QString& suffix)
+{
+    if (!path.isEmpty() && QFileInfo(path).suffix().isEmpty()) path += QLatin1Char('.') + suffix;
+    return path;
+}
+
+QString plantDisplayName(const std::string& id)
+{
+    try {
+        const auto plant = core::makePlant(id);
+        const std::string_view n = plant->displayName();
+        return QString::fromUtf8(n.data(), static_cast<qsizetype>(n.size()));
+    } catch (const std::exception&) {
+        return QString::fromStdString(id);
+    }
+}
+}  // namespace
+
+LabDocument::LabDocument(QObject* parent) : QObject(parent)
+{
+    autosaveTimer_ = new QTimer(this);
+    autosaveTimer_->setInterval(kAutosaveMs);
+    connect(autosaveTimer_, &QTimer::timeout, this, [this] { autosave(); });
+}
+
+void LabDocument::setScenario(const core::Scenario& s)
+{
+    if (s.plant != scenario_.plant || plantName_.isEmpty()) plantName_ = plantDisplayName(s.plant);
+    scenario_ = s;
+    json_ = io::presetToJson(s);
+    update();
+}
+
+void LabDocument::loaded(const core::Scenario& s)
+{
+    savedJson_ = io::presetToJson(s);
+    setScenario(s);
+}
+
+void LabDocument::setSource(const QString& path, const QString& name, const QString& description)
+{
+    file_ = path;
+    name_ = name;
+    description_ = description;
+    savedJson_ = json_;
+    update();
+}
+
+void LabDocument::markUnsaved()
+{
+    savedJson_.clear();
+    update();
+}
+
+QString LabDocument::displayName() const
+{
+    if (!name_.isEmpty()) return name_;
+    if (!file_.isEmpty()) return QFileInfo(file_).completeBaseName();
+    return tr("%1, paper case").arg(plantName_);
+}
+
+QString LabDocument::title() const
+{
+    return tr("%1[*] — HSMC Lab").arg(displayName());
+}
+
+void LabDocument::update()
+{
+    const bool modified = json_ != savedJson_;
+    const QString title = this->title();
+    if (modified != modified_) {
+        modified_ = modified;
+        emit modifiedChanged(modified_);
+    }
+    if (title != title_) {
+        title_ = title;
+        emit titleChanged(title_);
+    }
+}
+
+// ---- opening ------------------------------------------------------------------------------
+
+bool LabDocument::load(const core::Scenario& s, QString* error)
+{
+    if (!loader_) {
+        if (error) *error = tr("nothing can load a scenario here");
+        return false;
+    }
+    return loader_(s, error);
+}
+
+bool LabDocument::openFile(const QString& path, const LabPrompts& prompts)
+{
+    const io::PresetResult r = io::loadPreset(path);
+    QString error = r.error;
+    if (!r.ok() || !load(*r.scenario, &error)) {
+        prompts.warn(tr("Open preset"),
+                     tr("%1 was not loaded; nothing changed.\n\n%2").arg(QDir::toNativeSeparators(path), error));
+        return false;
+    }
+    const io::PresetInfo info = io::presetInfoFromFile(path);
+    setSource(path.startsWith(QLatin1Char(':')) ? QString() : path, info.name, info.description);
+    emit message(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
+    return true;
+}
+
+void LabDocument::openDialog(const LabPrompts& prompts)
+{
+    if (!maybeSave(prompts)) return;
+    const QString path = prompts.file(tr("Open preset"), presetFilter(), false, QFileInfo(file_).absolutePath());
+    if (!path.isEmpty()) openFile(path, prompts);
+}
+
+void LabDocument::openFromCsvDialog(const LabPrompts& prompts)
+{
+    if (!maybeSave(prompts)) return;
+    const QString path = prompts.file(tr("Open preset from CSV"), tr("Trace CSV (*.csv);;All files (*)"), false, {});
+    if (path.isEmpty()) return;
+    const io::PresetResult r = io::presetFromCsvComments(path);
+    QString error = r.error;
+    if (!r.ok() || !load(*r.scenario, &error)) {
+        prompts.warn(
+            tr("Open preset from CSV"),
+            tr("No preset was loaded from %1; nothing changed.\n\n%2").arg(QDir::toNativeSeparators(path), error));
+        return;
+    }
+    // Not the CSV as the file Save writes to: a preset is JSON.
+    setSource({}, tr("%1 (from CSV)").arg(QFileInfo(path).completeBaseName()), {});
+}
+
+core::Scenario LabDocument::defaultScenario(const QString& plantId)
+{
+    core::Scenario s = core::Scenario::paper(plantId.toStdString());
+    // Found by the plant id each preset declares, not by its file name.
+    for (const QString& path : io::builtInPresets()) {
+        const io::PresetResult r = io::loadPreset(path);
+        if (r.ok() && r.scenario->plant == s.plant) return *r.scenario;
+    }
+    return s;
+}
+
+// ---- saving -------------------------------------------------------------------------------
+
+QString LabDocument::presetFilter()
+{
+    return tr("HSMC Lab presets (*.json);;All files (*)");
+}
+
+bool LabDocument::writeTo(const QString& path, QString* error)
+{
+    io::PresetInfo info{name_, description_};
+    if (QFileInfo(path) != QFileInfo(file_)) {
+        // A new file is a new preset: its name is the file's, and it says where it came from.
+        const QString from = name_.isEmpty() ? QString(title()).remove(QStringLiteral("[*]")) : name_;
+        info.name = QFileInfo(path).completeBaseName();
+        info.description = tr("Saved from HSMC Lab, starting from: %1").arg(from);
+    }
+    if (!io::savePreset(path, scenario_, info, error)) return false;
+    file_ = path;
+    name_ = info.name;
+    description_ = info.description;
+    savedJson_ = json_;
+    QFile::remove(autosavePath());  // saved: nothing to recover any more
+    autosavedJson_.clear();
+    update();
+    emit message(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
+    return true;
+}
+
+bool LabDocument::saveAs(const QString& path, const LabPrompts& prompts)
+{
+    QString error;
+    if (!writeTo(path, &error)) {
+        prompts.warn(tr("Save preset"), tr("The preset was not saved.\n\n%1").arg(error));
+        return false;
+    }
+    return true;
+}
+
+bool LabDocument::save(const LabPrompts& prompts)
+{
+    if (!file_.isEmpty()) return saveAs(file_, prompts);
+    const QString path = withSuffix(
+        prompts.file(tr("Save preset"), presetFilter(), true, QStringLiteral("preset.json")), QStringLiteral("json"));
+    return !path.isEmpty() && saveAs(path, prompts);
+}
+
+bool LabDocument::saveAsDialog(const LabPrompts& prompts)
+{
+    const QString path = withSuffix(prompts.file(tr("Save preset as"), presetFilter(), true,
+                                                 file_.isEmpty() ? QStringLiteral("preset.json") : file_),
+                                    QStringLiteral("json"));
+    return !path.isEmpty() && saveAs(path, prompts);
+}
+
+bool LabDocument::maybeSave(const LabPrompts& prompts)
+{
+    if (!modified_) return true;
+    const auto b =
+        prompts.ask(tr("Unsaved changes"), tr("The scenario has edits that are not saved in a preset. Save them?"),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (b == QMessageBox::Save) return save(prompts);
+    return b == QMessageBox::Discard;
+}
+
+// ---- session and autosave -----------------------------------------------------------------
+
+void LabDocument::startSession(QSettings& s, bool restoreScenario, const LabPrompts& prompts)
+{
+    if (restoreScenario && s.contains(QStringLiteral("session/scenario"))) {
+        const io::PresetResult r = io::presetFromJson(s.value(QStringLiteral("session/scenario")).toByteArray());
+        QString error = r.error;
+        if (r.ok() && load(*r.scenario, &error)) {
+            file_ = s.value(QStringLiteral("session/file")).toString();
+            name_ = s.value(QStringLiteral("session/name")).toString();
+            description_ = s.value(QStringLiteral("session/description")).toString();
+            savedJson_ = s.value(QStringLiteral("session/saved"), json_).toByteArray();
+            update();
+        } else {
+            emit message(tr("The last session's scenario could not be restored: %1").arg(error), 10000);
+        }
+    }
+
+    const QString autosaved = autosavePath();
+    const bool clean = s.value(QStringLiteral("session/cleanExit"), true).toBool();
+    if (!clean && QFile::exists(autosaved)) {
+        const QString when = QFileInfo(autosaved).lastModified().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"));
+        const auto b = prompts.ask(tr("Restore unsaved work?"),
+                                   tr("HSMC Lab did not exit cleanly last time. An autosave of the scenario you "
+                                      "were editing is there (%1).\n\nRestore it?")
+                                       .arg(when),
+                                   QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+        if (b == QMessageBox::Yes) {
+            const io::PresetResult r = io::loadPreset(autosaved);
+            QString error = r.error;
+            if (r.ok() && load(*r.scenario, &error)) {
+                markUnsaved();  // restored edits are unsaved edits
+                emit message(tr("Restored the autosaved scenario."), 8000);
+            } else {
+                prompts.warn(tr("Restore unsaved work"), tr("The autosave could not be restored.\n\n%1").arg(error));
+            }
+        } else {
+            QFile::remove(autosaved);
+        }
+    }
+    s.setValue(QStringLiteral("session/cleanExit"), false);
+    s.sync();
+    sessionStarted_ = true;
+    autosaveTimer_->start();
+}
+
+void LabDocument::endSession(QSettings& s)
+{
+    if (!sessionStarted_) return;
+    // Closing after "Discard": the next start opens what was saved, not the discarded edits.
+    const bool discard = modified_ && !savedJson_.isEmpty();
+    s.setValue(QStringLiteral("session/scenario"), discard ? savedJson_ : json_);
+    s.setValue(QStringLiteral("session/saved"), savedJson_);
+    s.setValue(QStringLiteral("session/file"), file_);
+    s.setValue(QStringLiteral("session/name"), name_);
+    s.setValue(QStringLiteral("session/description"), description_);
+    s.setValue(QStringLiteral("session/cleanExit"), true);
+    s.sync();
+    QFile::remove(autosavePath());
+    autosaveTimer_->stop();
+}
+
+QString LabDocument::autosavePath()
+{
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+        .filePath(QStringLiteral("autosave.json"));
+}
+
+void LabDocument::setAutosaveInterval(int ms)
+{
+    autosaveTimer_->setInterval(ms);
+}
+
+bool LabDocument::autosave()
+{
+    if (!modified_ || json_ == autosavedJson_) return true;
+    QDir().mkpath(QFileInfo(autosavePath()).absolutePath());
+    QString error;
+    if (!io::writeFileAtomically(autosavePath(), json_, &error)) {
+        emit autosaveFailed(error);
+        return false;
+    }
+    autosavedJson_ = json_;
+    return true;
+}
+
+}  // namespace hsmc::ui

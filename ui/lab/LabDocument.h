@@ -1,0 +1,138 @@
+#pragma once
+// LabDocument: the lab's document — the scenario being edited, the preset file it came from or
+// was saved to, its name and description, whether it has unsaved edits, the session kept in
+// QSettings between runs and the autosave of unsaved edits.
+//
+// It holds no widget and never talks to the simulation: the window tells it the scenario after
+// every load and accepted edit (setScenario, loaded), gives it a loader (how a scenario read from
+// a file reaches the simulation), and it says what changed (modifiedChanged, titleChanged). Files
+// go through ui/io (presets, QSaveFile); questions and failures through LabPrompts. GUI thread only.
+//
+// Unsaved = the scenario's preset JSON differs from the JSON last loaded or saved. The autosave
+// (AppDataLocation/autosave.json) is written every few seconds while there are unsaved edits and
+// removed when they are saved or the session ends cleanly; a session that did not end cleanly
+// leaves it behind, and the next start offers it back.
+#include "LabPrompts.h"
+
+#include "io/Preset.h"
+#include "sim/Scenario.h"
+
+#include <QByteArray>
+#include <QObject>
+#include <QString>
+
+#include <functional>
+
+class QSettings;
+class QTimer;
+
+namespace hsmc::ui {
+
+class LabDocument : public QObject {
+    Q_OBJECT
+public:
+    explicit LabDocument(QObject* parent = nullptr);
+
+    // ---- the scenario ------------------------------------------------------------------------
+    /// The scenario as it is now (after an accepted edit); recomputes the unsaved state.
+    void setScenario(const core::Scenario& s);
+    /// A scenario replaced the old one (a load, a plant switch): it is the saved state. The file
+    /// and the words stay until setSource() says where it came from.
+    void loaded(const core::Scenario& s);
+    /// Where the current scenario came from: a preset file (empty: none, Save asks) and its words.
+    /// The current scenario becomes the saved state.
+    void setSource(const QString& path, const QString& name, const QString& description);
+    /// The current scenario is saved nowhere (a restored autosave): it counts as unsaved.
+    void markUnsaved();
+
+    [[nodiscard]] const core::Scenario& scenario() const { return scenario_; }
+    [[nodiscard]] bool isModified() const { return modified_; }
+    [[nodiscard]] QString file() const { return file_; }
+    [[nodiscard]] QString name() const { return name_; }
+    [[nodiscard]] QString description() const { return description_; }
+    [[nodiscard]] io::PresetInfo info() const { return {name_, description_}; }
+    /// For people: the preset's name, else the file's base name, else "<plant>, paper case".
+    [[nodiscard]] QString displayName() const;
+    /// The window title: "<displayName>[*] — HSMC Lab" ([*] is Qt's unsaved-edits marker).
+    [[nodiscard]] QString title() const;
+
+    // ---- opening -----------------------------------------------------------------------------
+    /// Loads a scenario into the lab (the window's loadScenario): false with *error when refused.
+    using Loader = std::function<bool(const core::Scenario& s, QString* error)>;
+    void setLoader(Loader loader) { loader_ = std::move(loader); }
+    /// Opens a preset file (a path or a ":/presets/…" resource; a resource is not a file Save
+    /// writes to). On failure warns, naming the field, and nothing changes.
+    bool openFile(const QString& path, const LabPrompts& prompts);
+    /// File ▸ Open: asks to save unsaved edits, then for the file.
+    void openDialog(const LabPrompts& prompts);
+    /// File ▸ Open preset from CSV: the preset in a trace CSV's comments (not a file to save to).
+    void openFromCsvDialog(const LabPrompts& prompts);
+    /// A plant's default scenario: the first built-in preset that declares this plant id (its
+    /// paper case with the preset's words), else the paper case itself. Throws
+    /// std::invalid_argument for an unknown plant.
+    [[nodiscard]] static core::Scenario defaultScenario(const QString& plantId);
+
+    // ---- saving ------------------------------------------------------------------------------
+    /// Writes the scenario as a preset to path (QSaveFile). A path other than the current file is
+    /// a new preset: its name is the file's and its description says where it started from. On
+    /// success the document is saved (not modified) and the autosave is removed; on failure false
+    /// with *error and nothing changes.
+    bool writeTo(const QString& path, QString* error = nullptr);
+    /// writeTo, with a failure shown to the user.
+    bool saveAs(const QString& path, const LabPrompts& prompts);
+    /// Save: to the current file, or to one the user chooses; failures are shown. False when
+    /// cancelled or failed.
+    bool save(const LabPrompts& prompts);
+    /// File ▸ Save as: asks for the file (".json" added when it has no suffix).
+    bool saveAsDialog(const LabPrompts& prompts);
+    /// Asks to save unsaved edits before they would be lost: false when the user cancelled.
+    bool maybeSave(const LabPrompts& prompts);
+    /// "HSMC Lab presets (*.json);;All files (*)".
+    [[nodiscard]] static QString presetFilter();
+
+    // ---- session and autosave ----------------------------------------------------------------
+    /// Starts the session: loads the scenario the last session left in settings (when
+    /// restoreScenario) with its file, words and saved state; if that session did not end cleanly
+    /// and left an autosave, offers it back (restored edits count as unsaved); then marks the
+    /// session unclean until endSession() and starts the autosave.
+    void startSession(QSettings& settings, bool restoreScenario, const LabPrompts& prompts);
+    /// Writes the document's part of the session (after "Discard", what was saved rather than the
+    /// discarded edits), marks it clean, removes the autosave and stops it. No-op before
+    /// startSession().
+    void endSession(QSettings& settings);
+    [[nodiscard]] bool sessionStarted() const { return sessionStarted_; }
+
+    /// AppDataLocation/autosave.json.
+    [[nodiscard]] static QString autosavePath();
+    void setAutosaveInterval(int ms);
+    /// Writes the autosave now if there are unsaved edits not written yet; false (with
+    /// autosaveFailed) when the write failed.
+    bool autosave();
+
+signals:
+    void modifiedChanged(bool modified);
+    void titleChanged(const QString& title);
+    /// A line for the status bar ("Saved …").
+    void message(const QString& text, int timeoutMs);
+    void autosaveFailed(const QString& error);
+
+private:
+    void update();
+    bool load(const core::Scenario& s, QString* error);
+
+    Loader loader_;
+    core::Scenario scenario_;
+    QByteArray json_;       // presetToJson(scenario_)
+    QByteArray savedJson_;  // the JSON last loaded or saved; empty: saved nowhere
+    QByteArray autosavedJson_;
+    QString plantName_;  // the plant's name for people, for the title
+    QString file_;       // the preset file Save writes to; empty: none yet
+    QString name_;       // the preset's name, for the title
+    QString description_;
+    bool modified_ = false;
+    QString title_;
+    bool sessionStarted_ = false;
+    QTimer* autosaveTimer_ = nullptr;
+};
+
+}  // namespace hsmc::ui

@@ -1,0 +1,60 @@
+#include "LabStatusBar.h"
+
+#include "RunRecorder.h"
+
+#include <QLabel>
+
+namespace hsmc::ui {
+
+LabStatusBar::LabStatusBar(QWidget* parent) : QStatusBar(parent)
+{
+    auto mk = [this](const QString& name, const QString& tip) {
+        auto* l = new QLabel(this);
+        l->setObjectName(name);
+        l->setToolTip(tip);
+        l->setMinimumWidth(90);
+        l->setAlignment(Qt::AlignCenter);
+        addPermanentWidget(l);
+        return l;
+    };
+    time_ = mk(QStringLiteral("simTimeLabel"), tr("Simulated time"));
+    rtf_ = mk(QStringLiteral("rtfLabel"), tr("Measured real-time factor (simulated s per wall s) / requested rate"));
+    dropped_ = mk(QStringLiteral("droppedLabel"), tr("Samples dropped because the GUI fell behind"));
+    frame_ = mk(QStringLiteral("frameLabel"), tr("Mean time to drain and replot one frame"));
+    record_ = mk(QStringLiteral("recordLabel"),
+                 tr("The run is recorded for File ▸ Export run to CSV: the first %1 min of simulated time")
+                     .arg(RunRecorder::kMaxSeconds / 60.0, 0, 'g', 3));
+}
+
+QString LabStatusBar::rateText(double r)
+{
+    if (r <= 0.0) return tr("As fast as possible");
+    return QStringLiteral("%1×").arg(r, 0, 'g', 3);
+}
+
+void LabStatusBar::showStatus(const BridgeStatus& s, double frameMs)
+{
+    time_->setText(tr("t = %1 s").arg(s.simTime, 0, 'f', 3));
+    rtf_->setText(s.running ? tr("RTF %1× / %2").arg(s.realTimeFactor, 0, 'f', 2).arg(rateText(s.rate))
+                            : tr("paused · %1").arg(rateText(s.rate)));
+    dropped_->setText(tr("dropped %1").arg(s.dropped));
+    dropped_->setStyleSheet(s.dropped > 0 ? QStringLiteral("color: #b00020;") : QString());
+    frame_->setText(tr("frame %1 ms").arg(frameMs, 0, 'f', 1));
+}
+
+void LabStatusBar::showRecording(const RunRecorder& recorder)
+{
+    if (!recorder.error().isEmpty()) {
+        record_->setText(tr("recording stopped"));
+        record_->setToolTip(recorder.error());
+        record_->setStyleSheet(QStringLiteral("color: #b00020;"));
+    } else if (recorder.capped()) {
+        record_->setText(tr("CSV: first %1 s only").arg(recorder.lastTime(), 0, 'f', 0));
+        record_->setStyleSheet(QStringLiteral("color: #b06000; font-weight: bold;"));
+    } else {
+        record_->setText(tr("rec %1 s").arg(recorder.lastTime(), 0, 'f', 1));
+        record_->setStyleSheet(QString());
+    }
+}
+
+}  // namespace hsmc::ui
