@@ -2,12 +2,39 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <type_traits>
 
 namespace hsmc::ui {
 
 namespace {
 // The first whole-run bucket is 4 ms wide: 10 s of run fit in 2500 buckets before the first merge.
 constexpr double kInitialBucketWidth = 0.004;
+
+static_assert(std::is_trivially_copyable_v<core::Sample>, "a sample is probed as bytes");
+
+// The byte offset of each signal's value in a Sample, found by asking core::signalValue of a
+// sample whose every double-sized slot holds its own number; −1 for a value not stored as a
+// double (signalValue computes it). The mapping stays core's: nothing here restates it.
+std::vector<std::ptrdiff_t> probeOffsets(const std::vector<core::SignalInfo>& list)
+{
+    constexpr std::size_t kSlots = sizeof(core::Sample) / sizeof(double);
+    core::Sample probe{};
+    auto* bytes = reinterpret_cast<unsigned char*>(&probe);
+    for (std::size_t i = 0; i < kSlots; ++i) {
+        const double marker = 1.0e6 + static_cast<double>(i);
+        std::memcpy(bytes + i * sizeof(double), &marker, sizeof marker);
+    }
+    std::vector<std::ptrdiff_t> offsets;
+    for (const core::SignalInfo& info : list) {
+        const double v = core::signalValue(probe, info);
+        const double slot = v - 1.0e6;
+        const bool stored = slot >= 0.0 && slot < static_cast<double>(kSlots) && slot == std::floor(slot);
+        offsets.push_back(stored ? static_cast<std::ptrdiff_t>(slot) * static_cast<std::ptrdiff_t>(sizeof(double))
+                                 : -1);
+    }
+    return offsets;
+}
 }  // namespace
 
 TraceBuffer::TraceBuffer(std::vector<core::SignalInfo> list, double windowSeconds, double ts, std::size_t maxBuckets)
@@ -25,6 +52,7 @@ void TraceBuffer::setSignals(std::vector<core::SignalInfo> list)
     signals_ = std::move(list);
     n_ = signals_.size();
     scratch_.assign(n_, 0.0f);
+    offsets_ = probeOffsets(signals_);
     capacity_ = 0;  // forces configure() to reallocate for the new signal count
     times_.clear();
     values_.clear();
@@ -45,12 +73,13 @@ void TraceBuffer::configure(double windowSeconds, double ts)
     const auto want = static_cast<std::size_t>(std::min(std::ceil(w / dt) + 8.0, 2.0e6));
     if (want == capacity_) return;
     std::vector<double> times(want);
-    std::vector<float> values(want * n_);
+    std::vector<float> values((want + kBlock - 1) / kBlock * kBlock * n_);  // whole blocks
     const std::size_t keep = std::min(count_, want);
     for (std::size_t i = 0; i < keep; ++i) {
         const std::size_t from = slot(count_ - keep + i);
         times[i] = times_[from];
-        for (std::size_t c = 0; c < n_; ++c) values[c * want + i] = values_[c * capacity_ + from];
+        for (std::size_t c = 0; c < n_; ++c)
+            values[((i / kBlock) * n_ + c) * kBlock + i % kBlock] = values_[at(c, from)];
     }
     times_ = std::move(times);
     values_ = std::move(values);
@@ -74,7 +103,15 @@ void TraceBuffer::clear()
 void TraceBuffer::add(const core::Sample& s)
 {
     float* v = scratch_.data();
-    for (std::size_t c = 0; c < n_; ++c) v[c] = static_cast<float>(core::signalValue(s, signals_[c]));
+    const auto* bytes = reinterpret_cast<const unsigned char*>(&s);
+    for (std::size_t c = 0; c < n_; ++c) {
+        double x;
+        if (offsets_[c] >= 0)
+            std::memcpy(&x, bytes + offsets_[c], sizeof x);
+        else
+            x = core::signalValue(s, signals_[c]);
+        v[c] = static_cast<float>(x);
+    }
 
     // Recent window: overwrite the oldest row when full.
     if (capacity_ > 0) {
@@ -87,7 +124,8 @@ void TraceBuffer::add(const core::Sample& s)
             if (++head_ == capacity_) head_ = 0;
         }
         times_[k] = s.t;
-        for (std::size_t c = 0; c < n_; ++c) values_[c * capacity_ + k] = v[c];
+        float* row = values_.data() + at(0, k);
+        for (std::size_t c = 0; c < n_; ++c) row[c * kBlock] = v[c];
     }
 
     // Whole run: extend the last bucket or open a new one (merging pairs first when full).
@@ -146,7 +184,7 @@ void TraceBuffer::compact()
 QPointF TraceBuffer::recentPoint(int signal, std::size_t i) const
 {
     const std::size_t k = slot(i);
-    return {times_[k], static_cast<double>(column(signal)[k])};
+    return {times_[k], static_cast<double>(values_[at(static_cast<std::size_t>(signal), k)])};
 }
 
 QPointF TraceBuffer::wholePoint(int signal, std::size_t i) const
@@ -176,14 +214,15 @@ void TraceBuffer::decimate(int signal, double t0, double t1, int columns, std::v
 {
     out.clear();
     if (count_ == 0 || !(t1 > t0) || columns < 1) return;
-    const float* v = column(signal);
+    const auto sig = static_cast<std::size_t>(signal);
+    const auto v = [&](std::size_t k) { return values_[at(sig, k)]; };
     const double width = (t1 - t0) / columns;  // s per column
     auto push = [&](std::size_t lo, std::size_t hi) {
         const std::size_t a = slot(std::min(lo, hi));
-        out.emplace_back(times_[a], static_cast<double>(v[a]));
+        out.emplace_back(times_[a], static_cast<double>(v(a)));
         if (lo != hi) {
             const std::size_t b = slot(std::max(lo, hi));
-            out.emplace_back(times_[b], static_cast<double>(v[b]));
+            out.emplace_back(times_[b], static_cast<double>(v(b)));
         }
     };
     std::size_t i = lowerBound(t0);
@@ -203,13 +242,21 @@ void TraceBuffer::decimate(int signal, double t0, double t1, int columns, std::v
         while (tFirst >= end && column + 1.0 < columns) end = columnEnd(++column);
         const bool lastColumn = column + 1.0 >= columns;
         std::size_t lo = i, hi = i;
-        float vlo = v[first], vhi = vlo;
+        float vlo = v(first), vhi = vlo;
         std::size_t j = i + 1;
+        // The hot loop: the slot k and the value's address advance by one; both are recomputed
+        // only where the ring wraps or a block ends.
+        std::size_t k = first;
+        const float* p = &values_[at(sig, k)];
         for (; j < count_; ++j) {
-            const std::size_t k = slot(j);
+            if (++k == capacity_) k = 0;
+            if (k % kBlock == 0)
+                p = &values_[at(sig, k)];
+            else
+                ++p;
             const double t = times_[k];
             if (t >= end && !(lastColumn && t <= t1)) break;
-            const float x = v[k];
+            const float x = *p;
             if (x < vlo) {
                 vlo = x;
                 lo = j;
@@ -244,16 +291,17 @@ bool TraceBuffer::range(int signal, double t0, double t1, bool whole, double& lo
             }
         }
     } else {
-        const float* v = column(signal);
+        const auto sig = static_cast<std::size_t>(signal);
         for (std::size_t i = lowerBound(t0); i < count_; ++i) {
             const std::size_t k = slot(i);
             if (times_[k] > t1) break;
+            const float x = values_[at(sig, k)];
             if (!any) {
-                l = h = v[k];
+                l = h = x;
                 any = true;
             } else {
-                l = std::min(l, v[k]);
-                h = std::max(h, v[k]);
+                l = std::min(l, x);
+                h = std::max(h, x);
             }
         }
     }

@@ -10,8 +10,10 @@
 //
 // It keeps two views of the same samples, both bounded in memory:
 // - the recent window: a ring of the last `windowSeconds` of raw samples (every Ts), for the
-//   scrolling "last N seconds" plots; stored one signal after the other (each signal's ring is
-//   contiguous, so a curve's scan reads consecutive floats);
+//   scrolling "last N seconds" plots; stored in blocks of 64 rows, signal after signal within a
+//   block, so a curve's scan reads runs of 64 consecutive floats and a new sample writes into one
+//   block (a layout by rows made every scan step a cache line; one by signals made every sample
+//   touch a page per signal);
 // - the whole run: min/max buckets of a fixed time width. When the bucket count reaches its
 //   limit, neighbouring buckets are merged and the width doubles, so an hour-long run costs the
 //   same memory as a ten-second one and a chattering u still shows its envelope (min and max of
@@ -78,18 +80,26 @@ private:
         if (k >= capacity_) k -= capacity_;
         return k;
     }
-    [[nodiscard]] const float* column(int signal) const { return values_.data() + signal * capacity_; }
+    static constexpr std::size_t kBlock = 64;  // rows per block of the recent window
+    /// Where signal `signal` of ring slot k is in values_.
+    [[nodiscard]] std::size_t at(std::size_t signal, std::size_t k) const
+    {
+        return ((k / kBlock) * n_ + signal) * kBlock + k % kBlock;
+    }
     [[nodiscard]] std::size_t lowerBound(double t) const;  // first recent row with time ≥ t
     void compact();
 
     std::vector<core::SignalInfo> signals_;
     std::size_t n_ = 0;  // signals_.size()
-    // Recent window: times_[k] and, for signal c, values_[c·capacity_ + k].
+    // Recent window: times_[k] and, for signal c, values_[at(c, k)] (the last block may be partly unused).
     std::vector<double> times_;
     std::vector<float> values_;
     std::size_t capacity_ = 0;
     std::size_t head_ = 0, count_ = 0;
     std::vector<float> scratch_;  // one sample's values, reused by add()
+    // Where each signal's double is in a core::Sample (from core::signalValue itself, probed once
+    // per catalogue), or −1 to ask signalValue each time: add() then copies instead of calling.
+    std::vector<std::ptrdiff_t> offsets_;
     // Whole run: bucket b starts at bucketT_[b]; its signal c spans bucketLo_/Hi_[b·n_ + c].
     std::vector<double> bucketT_;
     std::vector<float> bucketLo_, bucketHi_;
