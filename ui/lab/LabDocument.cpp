@@ -171,7 +171,7 @@ bool LabDocument::writeTo(const QString& path, QString* error)
     io::PresetInfo info{name_, description_};
     if (QFileInfo(path) != QFileInfo(file_)) {
         // A new file is a new preset: its name is the file's, and it says where it came from.
-        const QString from = name_.isEmpty() ? QString(title()).remove(QStringLiteral("[*]")) : name_;
+        const QString from = displayName();
         info.name = QFileInfo(path).completeBaseName();
         info.description = tr("Saved from HSMC Lab, starting from: %1").arg(from);
     }

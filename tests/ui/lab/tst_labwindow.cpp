@@ -17,6 +17,8 @@
 #include <QSlider>
 #include <QtTest>
 
+#include <cmath>
+
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
 #include <qwt_text.h>
@@ -125,6 +127,52 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(w.bridge()->appliedParams(1).fuzzy.k1, 2.5, 5000);
         QVERIFY(w.bridge()->appliedParams(0).fuzzy.k1 != 2.5);
         QCOMPARE(w.fuzzyEditor()->params().k1, 2.5);  // the editor's curve follows
+    }
+
+    void thePanelShowsWhatTheSimulationHolds()
+    {
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        w.run();
+        waitForSamples(w, 10);
+        ui::ParameterPanel* panel = w.parameters();
+        ui::ParameterSlider* k = panel->control(QStringLiteral("k"));
+        ui::ParameterSlider* eta = panel->control(QStringLiteral("eta"));
+        // A burst of edits through the real controls while the run goes on.
+        k->slider()->setFocus();
+        for (int i = 0; i < 3; ++i) QTest::keyClick(k->slider(), Qt::Key_PageUp);
+        eta->spinBox()->setFocus();
+        eta->spinBox()->selectAll();
+        QTest::keyClicks(eta->spinBox(), QStringLiteral("2.5"));
+        QTest::keyClick(eta->spinBox(), Qt::Key_Enter);
+        // Once the worker has applied them all, every control shows what each lane holds.
+        QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->appliedParams(0).eta == 2.5 && w.bridge()->appliedParams(1).eta == 2.5,
+                                 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(w.bridge()->appliedParams(0).k, w.bridge()->scenario().lanes[0].params.k, 5000);
+        for (const std::string& name : core::parameterNames(2)) {
+            ui::ParameterSlider* c = panel->control(QString::fromStdString(name));
+            if (!c) continue;  // the fuzzy peaks and centres are the fuzzy editor's
+            const bool fuzzyKey = name == "k1" || name == "s_scale";
+            const double held = *core::getParameter(w.bridge()->appliedParams(fuzzyKey ? 1 : 0), name);
+            const double step = std::pow(10.0, -c->spinBox()->decimals());
+            QVERIFY2(std::abs(c->value() - held) <= 0.5 * step, qPrintable(QStringLiteral("%1: shows %2, holds %3")
+                                                                               .arg(QString::fromStdString(name))
+                                                                               .arg(c->value())
+                                                                               .arg(held)));
+        }
+        // The simulation reports a value other than the one sent: the panel shows the report.
+        core::ControllerParams held = w.bridge()->appliedParams(0);
+        held.k = 1.5;
+        emit w.bridge()->paramsApplied(0, held);
+        QCOMPARE(k->value(), 1.5);
+        core::ControllerParams fuzzy = w.bridge()->appliedParams(1);
+        fuzzy.fuzzy.centres[0] = 0.9;
+        emit w.bridge()->paramsApplied(1, fuzzy);
+        QCOMPARE(w.fuzzyEditor()->params().centres[0], 0.9);
+        // A refused edit puts back what the simulation holds, not what was typed.
+        emit w.parameters()->parameterEdited(ui::Target::Both, QStringLiteral("lambda1"), 0.0);
+        QCOMPARE(panel->control(QStringLiteral("lambda1"))->value(), held.lambda[0]);
+        QCOMPARE(k->value(), 1.5);
     }
 
     void cBadgeFollowsTheBound()

@@ -138,6 +138,46 @@ private slots:
         QVERIFY(!b.range(kU, 2.0, 3.0, false, lo, hi));
     }
 
+    void everySignalOfTheCatalogueIsKept_data()
+    {
+        QTest::addColumn<QString>("plant");
+        QTest::newRow("pendubot") << "pendubot";
+        QTest::newRow("cart") << "cart-double-pendulum";
+    }
+    void everySignalOfTheCatalogueIsKept()
+    {
+        // A sample whose every field holds its own value: each signal must come back as the one
+        // core::signalValue reads (to float precision), in the ring and in the buckets — u's parts,
+        // eta and the d_i as well as what the default rows show.
+        QFETCH(QString, plant);
+        const auto list = hsmc::core::signalCatalog(*hsmc::core::makePlant(plant.toStdString()));
+        Sample s;
+        double next = 1.0;
+        s.t = 0.5;
+        for (double& x : s.x) x = next++;
+        s.control.u = next++;
+        s.control.uEquivalent = next++;
+        s.control.uReaching = next++;
+        s.control.uSwitching = next++;
+        s.control.uMismatch = next++;
+        for (double& v : s.control.surfaces.s) v = next++;
+        for (double& v : s.control.surfaces.layers) v = next++;
+        s.control.surfaces.Sn = next++;
+        s.control.eta = next++;
+        for (double& v : s.d) v = -(next++);
+        TraceBuffer b(list, 10.0, 1e-3);
+        b.add(s);
+        QCOMPARE(b.signalCount(), static_cast<int>(list.size()));
+        for (int c = 0; c < b.signalCount(); ++c) {
+            const auto want = static_cast<double>(static_cast<float>(hsmc::core::signalValue(s, list[c])));
+            QCOMPARE(b.recentPoint(c, 0).y(), want);
+            QCOMPARE(b.wholePoint(c, 0).y(), want);  // the bucket's min
+            QCOMPARE(b.wholePoint(c, 1).y(), want);  // and max
+        }
+        QCOMPARE(b.recentPoint(b.signalIndex("eta"), 0).y(), s.control.eta);
+        QCOMPARE(b.recentPoint(b.signalIndex("d1"), 0).y(), s.d[0]);
+    }
+
     void clearAndResize()
     {
         TraceBuffer b(catalog(), 10.0, 1e-3);

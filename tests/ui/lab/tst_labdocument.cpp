@@ -1,0 +1,321 @@
+// LabDocument without a window: the unsaved state, the title, saving (a new file is a new preset),
+// opening through a loader, the session kept in QSettings, the autosave and its offer after a run
+// that did not end cleanly, and a plant's default scenario. A private QSettings path and
+// QStandardPaths' test mode keep the user's own settings and autosave untouched; every question
+// is answered through LabPrompts.
+#include "LabDocument.h"
+
+#include "io/Preset.h"
+#include "sim/PaperCases.h"
+#include "sim/Scenario.h"
+
+#include <QFile>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <stdexcept>
+
+using namespace hsmc;
+using hsmc::ui::LabDocument;
+using hsmc::ui::LabPrompts;
+
+namespace {
+core::Scenario edited(double c1)
+{
+    core::Scenario s = core::Scenario::paper("pendubot");
+    s.lanes[0].params.c[0] = c1;
+    s.lanes[1].params.c[0] = c1;
+    return s;
+}
+QByteArray json(const core::Scenario& s)
+{
+    return io::presetToJson(s);
+}
+}  // namespace
+
+class TestLabDocument : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir settingsDir_;
+    QTemporaryDir dir_;
+    LabPrompts prompts_;
+    QString nextFile_;
+    QStringList questions_, warnings_;
+    QMessageBox::StandardButton answer_ = QMessageBox::Cancel;
+    std::vector<core::Scenario> loads_;  // what the loader was given
+
+    /// A document whose loader accepts every scenario (as the window's would) and records it.
+    std::unique_ptr<LabDocument> makeDocument()
+    {
+        auto d = std::make_unique<LabDocument>();
+        d->setLoader([this, doc = d.get()](const core::Scenario& s, QString*) {
+            loads_.push_back(s);
+            doc->loaded(s);
+            return true;
+        });
+        d->loaded(core::Scenario::paper("pendubot"));
+        return d;
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName(QStringLiteral("hsmc-lab-tests"));
+        QCoreApplication::setApplicationName(QStringLiteral("tst_labdocument"));
+        QSettings::setDefaultFormat(QSettings::IniFormat);
+        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
+        QVERIFY(settingsDir_.isValid() && dir_.isValid());
+        QVERIFY(QSettings().fileName().startsWith(settingsDir_.path()));
+        prompts_.file = [this](const QString&, const QString&, bool, const QString&) { return nextFile_; };
+        prompts_.ask = [this](const QString&, const QString& text, QMessageBox::StandardButtons,
+                              QMessageBox::StandardButton) {
+            questions_ << text;
+            return answer_;
+        };
+        prompts_.warn = [this](const QString&, const QString& text) { warnings_ << text; };
+    }
+    void init()
+    {
+        QSettings().clear();
+        QFile::remove(LabDocument::autosavePath());
+        questions_.clear();
+        warnings_.clear();
+        loads_.clear();
+        answer_ = QMessageBox::Cancel;
+        nextFile_.clear();
+    }
+
+    void anEditIsUnsavedUntilItIsUndone()
+    {
+        auto d = makeDocument();
+        QVERIFY(!d->isModified());
+        QCOMPARE(d->title(), QStringLiteral("Pendubot, paper case[*] — HSMC Lab"));
+        QSignalSpy modified(d.get(), &LabDocument::modifiedChanged);
+        d->setScenario(edited(4.5));
+        QVERIFY(d->isModified());
+        QCOMPARE(modified.count(), 1);
+        QCOMPARE(modified.last().first().toBool(), true);
+        d->setScenario(edited(4.5));  // the same again: no new signal
+        QCOMPARE(modified.count(), 1);
+        // Back to the loaded numbers: nothing to save.
+        d->setScenario(core::Scenario::paper("pendubot"));
+        QVERIFY(!d->isModified());
+        QCOMPARE(modified.count(), 2);
+    }
+
+    void aNewFileIsANewPreset()
+    {
+        auto d = makeDocument();
+        d->setScenario(edited(4.5));
+        const QString path = dir_.filePath(QStringLiteral("mine.json"));
+        QString error;
+        QVERIFY2(d->writeTo(path, &error), qPrintable(error));
+        QVERIFY(!d->isModified());
+        QCOMPARE(d->file(), path);
+        QCOMPARE(d->name(), QStringLiteral("mine"));
+        QCOMPARE(d->description(), QStringLiteral("Saved from HSMC Lab, starting from: Pendubot, paper case"));
+        QCOMPARE(d->title(), QStringLiteral("mine[*] — HSMC Lab"));
+        const io::PresetResult back = io::loadPreset(path);
+        QVERIFY2(back.ok(), qPrintable(back.error));
+        QCOMPARE(back.scenario->lanes[0].params.c[0], 4.5);
+        QCOMPARE(io::presetInfoFromFile(path).name, QStringLiteral("mine"));
+        // Saving to the same file again keeps its words.
+        d->setScenario(edited(3.25));
+        QVERIFY(d->writeTo(path, &error));
+        QCOMPARE(d->name(), QStringLiteral("mine"));
+        QCOMPARE(io::loadPreset(path).scenario->lanes[0].params.c[0], 3.25);
+    }
+
+    void aFailedSaveChangesNothing()
+    {
+        auto d = makeDocument();
+        d->setScenario(edited(4.5));
+        const QString blocker = dir_.filePath(QStringLiteral("a-file"));
+        QFile f(blocker);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.close();
+        QString error;
+        QVERIFY(!d->writeTo(blocker + QStringLiteral("/p.json"), &error));
+        QVERIFY2(error.contains(QStringLiteral("a-file")), qPrintable(error));
+        QVERIFY(d->isModified());
+        QVERIFY(d->file().isEmpty());
+        // Through save(): asks for a file, shows the failure.
+        nextFile_ = blocker + QStringLiteral("/p");
+        QVERIFY(!d->save(prompts_));
+        QCOMPARE(warnings_.size(), 1);
+        QVERIFY(d->isModified());
+    }
+
+    void maybeSaveAsksOnlyWhenThereIsSomethingToLose()
+    {
+        auto d = makeDocument();
+        QVERIFY(d->maybeSave(prompts_));
+        QVERIFY(questions_.isEmpty());
+        d->setScenario(edited(4.5));
+        answer_ = QMessageBox::Cancel;
+        QVERIFY(!d->maybeSave(prompts_));
+        answer_ = QMessageBox::Discard;
+        QVERIFY(d->maybeSave(prompts_));
+        QVERIFY(d->isModified());  // discarding is the caller's business
+        answer_ = QMessageBox::Save;
+        nextFile_ = dir_.filePath(QStringLiteral("asked"));  // ".json" is added
+        QVERIFY(d->maybeSave(prompts_));
+        QCOMPARE(d->file(), dir_.filePath(QStringLiteral("asked.json")));
+        QVERIFY(!d->isModified());
+        QCOMPARE(questions_.size(), 3);
+    }
+
+    void openingGoesThroughTheLoader()
+    {
+        auto d = makeDocument();
+        const QString path = dir_.filePath(QStringLiteral("cart.json"));
+        QVERIFY(io::savePreset(path, core::Scenario::paper("cart-double-pendulum"), {QStringLiteral("Cart"), {}}));
+        QVERIFY(d->openFile(path, prompts_));
+        QCOMPARE(loads_.size(), std::size_t{1});
+        QCOMPARE(loads_[0].plant, std::string("cart-double-pendulum"));
+        QCOMPARE(d->file(), path);
+        QCOMPARE(d->name(), QStringLiteral("Cart"));
+        QVERIFY(!d->isModified());
+        // A refused file: a warning naming the field, no load, nothing changes.
+        QByteArray bad = io::presetToJson(core::Scenario::paper("pendubot"));
+        bad.replace("\"duration\": 5", "\"duration\": -3");
+        QFile f(dir_.filePath(QStringLiteral("bad.json")));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(bad);
+        f.close();
+        QVERIFY(!d->openFile(f.fileName(), prompts_));
+        QCOMPARE(warnings_.size(), 1);
+        QVERIFY(warnings_[0].contains(QStringLiteral("duration")));
+        QCOMPARE(loads_.size(), std::size_t{1});
+        QCOMPARE(d->file(), path);
+        // A built-in resource is opened but is not a file Save writes to.
+        QVERIFY(d->openFile(io::builtInPresets().front(), prompts_));
+        QVERIFY(d->file().isEmpty());
+        QVERIFY(!d->name().isEmpty());
+    }
+
+    void theSessionComesBack()
+    {
+        const QString path = dir_.filePath(QStringLiteral("session.json"));
+        {
+            auto d = makeDocument();
+            QSettings s;
+            d->startSession(s, true, prompts_);
+            QVERIFY(!LabDocument::autosavePath().isEmpty());
+            d->setScenario(edited(4.5));
+            QVERIFY(d->writeTo(path));
+            d->endSession(s);
+        }
+        QSettings s;
+        QVERIFY(s.value(QStringLiteral("session/cleanExit")).toBool());
+        auto d = makeDocument();
+        loads_.clear();
+        d->startSession(s, true, prompts_);
+        QVERIFY(questions_.isEmpty());  // a clean exit: nothing to offer
+        QCOMPARE(loads_.size(), std::size_t{1});
+        QCOMPARE(loads_[0].lanes[0].params.c[0], 4.5);
+        QCOMPARE(d->file(), path);
+        QCOMPARE(d->name(), QStringLiteral("session"));
+        QVERIFY(!d->isModified());
+        // Without restoring the scenario (a preset on the command line wins).
+        auto d2 = makeDocument();
+        loads_.clear();
+        d2->startSession(s, false, prompts_);
+        QVERIFY(loads_.empty());
+    }
+
+    void discardedEditsDoNotComeBack()
+    {
+        {
+            auto d = makeDocument();
+            QSettings s;
+            d->startSession(s, true, prompts_);
+            d->setScenario(edited(4.5));  // never saved; the user chose Discard on closing
+            d->endSession(s);
+        }
+        QSettings s;
+        auto d = makeDocument();
+        loads_.clear();
+        d->startSession(s, true, prompts_);
+        QCOMPARE(loads_.size(), std::size_t{1});
+        QCOMPARE(json(loads_[0]), json(core::Scenario::paper("pendubot")));
+        QVERIFY(!d->isModified());
+    }
+
+    void anAutosaveIsWrittenAndOfferedAfterACrash()
+    {
+        const core::Scenario unsaved = edited(4.75);
+        {
+            auto d = makeDocument();
+            QSettings s;
+            d->startSession(s, true, prompts_);
+            QVERIFY(d->autosave());
+            QVERIFY(!QFile::exists(LabDocument::autosavePath()));  // nothing unsaved: nothing written
+            d->setScenario(unsaved);
+            QVERIFY(d->autosave());
+            QFile f(LabDocument::autosavePath());
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            QCOMPARE(f.readAll(), json(unsaved));
+            // A crash: no endSession, the session stays unclean.
+        }
+        QSettings s;
+        QVERIFY(!s.value(QStringLiteral("session/cleanExit")).toBool());
+        auto d = makeDocument();
+        loads_.clear();
+        answer_ = QMessageBox::Yes;
+        d->startSession(s, false, prompts_);
+        QCOMPARE(questions_.size(), 1);
+        QVERIFY(questions_[0].contains(QStringLiteral("did not exit cleanly")));
+        QCOMPARE(loads_.size(), std::size_t{1});
+        QCOMPARE(json(loads_[0]), json(unsaved));
+        QVERIFY(d->isModified());  // restored edits are unsaved edits
+        // Saving them removes the autosave.
+        QVERIFY(d->writeTo(dir_.filePath(QStringLiteral("rescued.json"))));
+        QVERIFY(!QFile::exists(LabDocument::autosavePath()));
+    }
+
+    void aDeclinedAutosaveIsRemoved()
+    {
+        {
+            auto d = makeDocument();
+            QSettings s;
+            d->startSession(s, true, prompts_);
+            d->setScenario(edited(4.75));
+            QVERIFY(d->autosave());
+        }
+        QSettings s;
+        auto d = makeDocument();
+        loads_.clear();
+        answer_ = QMessageBox::No;
+        d->startSession(s, false, prompts_);
+        QCOMPARE(questions_.size(), 1);
+        QVERIFY(loads_.empty());
+        QVERIFY(!QFile::exists(LabDocument::autosavePath()));
+        QVERIFY(!d->isModified());
+    }
+
+    void aPlantsDefaultIsFoundByTheIdItsPresetDeclares_data()
+    {
+        QTest::addColumn<QString>("plant");
+        QTest::newRow("pendubot") << "pendubot";
+        QTest::newRow("cart") << "cart-double-pendulum";
+    }
+    void aPlantsDefaultIsFoundByTheIdItsPresetDeclares()
+    {
+        QFETCH(QString, plant);
+        const core::Scenario s = LabDocument::defaultScenario(plant);
+        QCOMPARE(QString::fromStdString(s.plant), plant);
+        // The paper's case with k1 = 0.01 (the default of the paper's comparisons).
+        const core::PaperCase& paper = core::paperCase(plant.toStdString());
+        for (int i = 0; i < s.lanes[0].params.n; ++i) QCOMPARE(s.lanes[0].params.c[i], paper.c[i]);
+        QCOMPARE(s.lanes[1].params.fuzzy.k1, 0.01);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (void)LabDocument::defaultScenario(QStringLiteral("crane")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestLabDocument)
+#include "tst_labdocument.moc"
