@@ -11,6 +11,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QEvent>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QLabel>
@@ -169,6 +170,8 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
     }
     controls_.clear();
     badges_.clear();
+    badgeRows_.clear();
+    badgesBeside_ = true;
     delete body_;
     body_ = new QWidget(this);
     auto* v = new QVBoxLayout(body_);
@@ -193,14 +196,21 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
                      "a larger %2 is faster but asks for more control. The stability condition (Help ▸ The "
                      "method) needs 0 < %2 < %5 = %6.")
                       .arg(QStringLiteral("s") + sub(i + 1), ci, xa, xb, ci0, io::decimals(bounds[i], 2)));
+        // The badge beside its slider, or under it when the dock is too narrow for the whole text
+        // ("c₁ < c₁₀ = 66.97 ✓") in the same row (placeBadges): the row below is kept for it.
         auto* badge = new QLabel(surfaces);
         badge->setObjectName(QStringLiteral("badge_") + key);
-        badge->setMinimumWidth(64);
         badge->setAlignment(Qt::AlignCenter);
-        static_cast<QGridLayout*>(surfaces->layout())
-            ->addWidget(badge, static_cast<QGridLayout*>(surfaces->layout())->rowCount() - 1, 2);
+        badge->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Fixed);
+        auto* grid = static_cast<QGridLayout*>(surfaces->layout());
+        const int row = grid->rowCount() - 1;
+        badgeRows_.insert(key, row);
+        grid->addWidget(badge, row, 2);
+        grid->addItem(new QSpacerItem(0, 0), row + 1, 0);  // keeps the row below free (empty: no height)
         badges_.insert(key, badge);
     }
+    surfaces_ = surfaces;
+    surfaces->installEventFilter(this);
     for (int i = 0; i + 1 < n; ++i) {
         const QString key = QStringLiteral("lambda%1").arg(i + 1);
         addSlider(surfaces, key, QStringLiteral("λ") + sub(i + 1), QString(), 0.01, 10.0, 3, true,
@@ -368,6 +378,41 @@ void ParameterPanel::showControls()
     updateBadges();
 }
 
+bool ParameterPanel::eventFilter(QObject* watched, QEvent* event)
+{
+    // The group's own resize: its width is final then (the panel's comes before its layout's).
+    if (watched == surfaces_ && event->type() == QEvent::Resize) placeBadges();
+    return QWidget::eventFilter(watched, event);
+}
+
+void ParameterPanel::placeBadges()
+{
+    if (!surfaces_ || badges_.isEmpty()) return;
+    auto* grid = static_cast<QGridLayout*>(surfaces_->layout());
+    // Beside the slider when label, slider, spin box and the badge's whole text fit the group.
+    int need = 0;
+    for (auto it = badges_.begin(); it != badges_.end(); ++it) {
+        const int row = badgeRows_.value(it.key());
+        const QLayoutItem* label = grid->itemAtPosition(row, 0);
+        const ParameterSlider* control = controls_.value(it.key(), nullptr);
+        if (!label || !control) continue;
+        need = std::max(need, label->sizeHint().width() + control->minimumSizeHint().width() +
+                                  it.value()->sizeHint().width() + 2 * grid->horizontalSpacing());
+    }
+    const QMargins m = grid->contentsMargins();
+    const bool beside = surfaces_->contentsRect().width() - m.left() - m.right() >= need;
+    if (beside == badgesBeside_) return;
+    badgesBeside_ = beside;
+    for (auto it = badges_.begin(); it != badges_.end(); ++it) {
+        const int row = badgeRows_.value(it.key());
+        grid->removeWidget(it.value());
+        if (beside)
+            grid->addWidget(it.value(), row, 2);
+        else
+            grid->addWidget(it.value(), row + 1, 1, 1, 2, Qt::AlignLeft | Qt::AlignTop);
+    }
+}
+
 QString ParameterPanel::badgeText(int i, double c, double bound)
 {
     // Built from parts: QString::arg would read "c%10" as placeholder 10. Two decimals, as the
@@ -402,6 +447,7 @@ void ParameterPanel::updateBadges()
                             : QStringLiteral("QLabel { color: #b00020; background: #fde7ea; border-radius: 3px;"
                                              " padding: 1px 4px; font-weight: bold; }"));
     }
+    placeBadges();  // a longer text may no longer fit beside its slider
 }
 
 void ParameterPanel::showError(const QString& message)

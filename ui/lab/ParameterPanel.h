@@ -66,7 +66,11 @@ signals:
     void mismatchEdited(hsmc::ui::Target target, hsmc::core::MismatchTerm term);
     void simulationEdited(const hsmc::core::SimulationConfig& config);
 
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
+    void placeBadges();
     ParameterSlider* addSlider(QWidget* box, const QString& name, const QString& label, const QString& unit, double min,
                                double max, int decimals, bool log, const QString& tooltip);
     void updateBadges();
@@ -87,6 +91,9 @@ private:
     QTimer* noticeTimer_ = nullptr;
     QMap<QString, ParameterSlider*> controls_;
     QMap<QString, QLabel*> badges_;
+    QMap<QString, int> badgeRows_;  // the grid row of each badge's slider (the next row is kept free)
+    bool badgesBeside_ = true;
+    QWidget* surfaces_ = nullptr;  // the group with the slopes and their badges
 };
 
 }  // namespace hsmc::ui

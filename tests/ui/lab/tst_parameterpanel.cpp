@@ -58,6 +58,39 @@ private slots:
         QVERIFY(!badge(p, static_cast<int>(texts.size()) + 1));
     }
 
+    void theBadgeIsNeverCut_data()
+    {
+        QTest::addColumn<int>("width");
+        QTest::addColumn<bool>("beside");
+        QTest::newRow("a laptop's dock, 290 px: under the slider") << 290 << false;
+        QTest::newRow("a wide dock, 420 px: beside it") << 420 << true;
+    }
+    void theBadgeIsNeverCut()
+    {
+        QFETCH(int, width);
+        QFETCH(bool, beside);
+        ParameterPanel p;
+        const core::Scenario s = core::Scenario::paper("cart-double-pendulum");
+        p.setScenario(s, core::makePlant(s.plant));
+        p.resize(width, 900);
+        p.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&p));
+        for (int i = 1; i <= 3; ++i) {
+            QLabel* b = badge(p, i);
+            const QWidget* slider = p.control(QStringLiteral("c%1").arg(i));
+            QTRY_VERIFY(b->width() >= b->sizeHint().width());  // the whole text, "c₁ < c₁₀ = 294.30 ✓"
+            const QRect r(b->mapTo(&p, QPoint(0, 0)), b->size());
+            QVERIFY2(p.rect().contains(r), qPrintable(QStringLiteral("badge %1 at %2,%3 %4x%5")
+                                                          .arg(i)
+                                                          .arg(r.x())
+                                                          .arg(r.y())
+                                                          .arg(r.width())
+                                                          .arg(r.height())));
+            const int sliderBottom = slider->mapTo(&p, QPoint(0, slider->height())).y();
+            QCOMPARE(r.top() < sliderBottom, beside);
+        }
+    }
+
     void aSlopePastTheBoundIsMarkedWithASymbol()
     {
         ParameterPanel p;

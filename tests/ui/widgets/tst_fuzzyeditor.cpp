@@ -130,8 +130,14 @@ void TestFuzzyEditor::setParamsEmitsNothing()
 void TestFuzzyEditor::dragPeakChangesParamsAndCurve()
 {
     QSignalSpy spy(editor, &FuzzyEditor::paramsEdited);
+    QSignalSpy finished(editor, &FuzzyEditor::dragFinished);
     const QPolygonF before = editor->switchingSamples();
-    drag(1, -0.5);  // peak B from -0.667 to about -0.5
+    drag(1, -0.5, false);  // peak B from -0.667 to about -0.5, still held
+    QVERIFY(editor->isDragging());
+    QCOMPARE(finished.count(), 0);
+    QTest::mouseRelease(canvas(), Qt::LeftButton, {}, zPixel(-0.5));
+    QVERIFY(!editor->isDragging());
+    QCOMPARE(finished.count(), 1);  // once, at the release
 
     const FuzzyParams f = editor->params();
     QVERIFY2(std::abs(f.peaks[1] + 0.5) < 0.01, qPrintable(QString::number(f.peaks[1])));
@@ -198,11 +204,13 @@ void TestFuzzyEditor::shoulderDragStopsAtPlotEdge()
 void TestFuzzyEditor::pressAwayFromHandleDoesNothing()
 {
     QSignalSpy spy(editor, &FuzzyEditor::paramsEdited);
+    QSignalSpy finished(editor, &FuzzyEditor::dragFinished);
     const QPoint empty = zPixel(-0.5) + QPoint(0, 120);  // mid-plot, between handles and far below
     QTest::mousePress(canvas(), Qt::LeftButton, {}, empty);
     QTest::mouseMove(canvas(), empty + QPoint(60, 0));
     QTest::mouseRelease(canvas(), Qt::LeftButton, {}, empty + QPoint(60, 0));
     QCOMPARE(spy.count(), 0);
+    QCOMPARE(finished.count(), 0);  // no drag, no end of one
     QCOMPARE(editor->params().peaks, FuzzyParams{}.peaks);
 }
 
