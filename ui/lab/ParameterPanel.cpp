@@ -10,8 +10,8 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QFormLayout>
 #include <QEvent>
+#include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QLabel>
@@ -55,8 +55,9 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     targetBox_ = new QComboBox(this);
     targetBox_->setObjectName(QStringLiteral("targetBox"));
     targetBox_->addItem(tr("Both controllers"));
-    targetBox_->addItem(tr("HRSMC only"));
-    targetBox_->addItem(tr("HRFSMC only"));
+    const core::Scenario lanes;  // core's default pair until setScenario names the lanes
+    targetBox_->addItem(tr("%1 only").arg(laneName(laneKind(lanes, 0))));
+    targetBox_->addItem(tr("%1 only").arg(laneName(laneKind(lanes, 1))));
     targetBox_->setToolTip(
         tr("Which controller an edit applies to. Both (default) keeps the comparison fair: "
            "the two controllers differ only in their switching gain."));

@@ -111,7 +111,8 @@ private slots:
     void cancelIsReportedOnlyWhenPressed()
     {
         PaperReproduction r(prompts_, &parent_);
-        r.setProgram(fakeCli(QStringLiteral("long.sh"), QStringLiteral("echo '[  1/ 40] pendubot' >&2\nexec sleep 60")));
+        r.setProgram(
+            fakeCli(QStringLiteral("long.sh"), QStringLiteral("echo '[  1/ 40] pendubot' >&2\nexec sleep 60")));
         QSignalSpy finished(&r, &PaperReproduction::finished);
         QSignalSpy message(&r, &PaperReproduction::message);
         r.start();
