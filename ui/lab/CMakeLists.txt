@@ -18,6 +18,7 @@ add_library(hsmc_ui STATIC
   LabPrompts.h LabPrompts.cpp
   LabDocument.h LabDocument.cpp
   EditRouter.h EditRouter.cpp
+  AppliedParamsFilter.h AppliedParamsFilter.cpp
   LabActions.h LabActions.cpp
   LabToolBar.h LabToolBar.cpp
   LabStatusBar.h LabStatusBar.cpp

@@ -1,5 +1,6 @@
 #include "LabWindow.h"
 
+#include "AppliedParamsFilter.h"
 #include "EditRouter.h"
 #include "LabActions.h"
 #include "LabDocument.h"
@@ -88,7 +89,9 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     connect(bridge_, &SimulationBridge::editApplied, plots_, &PlotPanel::addMark);
     connect(bridge_, &SimulationBridge::editApplied, this,
             [this](double t, const QString& what) { recorder_.addEdit(t, what); });
-    connect(bridge_, &SimulationBridge::paramsApplied, this, &LabWindow::onParamsApplied);
+    applied_ = new AppliedParamsFilter(bridge_, this);
+    connect(bridge_, &SimulationBridge::paramsApplied, applied_, &AppliedParamsFilter::report);
+    connect(applied_, &AppliedParamsFilter::show, this, &LabWindow::onParamsApplied);
     connect(bridge_, &SimulationBridge::statusChanged, this,
             [this](const BridgeStatus& s) { actions_->showRunning(s.running); });
     connect(bridge_, &SimulationBridge::stopped, this, [this](const QString& message) {

@@ -10,7 +10,8 @@
 // which the window builds and wires:
 // - LabActions (actions and menus), LabToolBar, LabStatusBar;
 // - EditRouter (the panels' edits to the bridge; refusals back to the panel), and the
-//   parameters the simulation reports as applied (paramsApplied) shown in the panels;
+//   parameters the simulation reports as applied (paramsApplied, AppliedParamsFilter) shown in
+//   the panels;
 // - LabDocument (the file, unsaved edits, the session, the autosave);
 // - LabExporter (CSV and images), PlotContextMenu (the plots' menu), PaperReproduction.
 // Every dialog goes through prompts(), so a test can answer it. GUI thread only.
@@ -38,6 +39,7 @@ class QwtPlot;
 
 namespace hsmc::ui {
 
+class AppliedParamsFilter;
 class EditRouter;
 class FuzzyEditor;
 class HelpBrowser;
@@ -137,6 +139,7 @@ private:
     LabToolBar* toolBar_ = nullptr;
     LabStatusBar* status_ = nullptr;
     EditRouter* edits_ = nullptr;
+    AppliedParamsFilter* applied_ = nullptr;
     LabDocument* document_ = nullptr;
     LabExporter* exporter_ = nullptr;
     PlotContextMenu* plotMenus_ = nullptr;

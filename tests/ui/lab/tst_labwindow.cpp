@@ -164,11 +164,11 @@ private slots:
         core::ControllerParams held = w.bridge()->appliedParams(0);
         held.k = 1.5;
         emit w.bridge()->paramsApplied(0, held);
-        QCOMPARE(k->value(), 1.5);
+        QTRY_COMPARE(k->value(), 1.5);
         core::ControllerParams fuzzy = w.bridge()->appliedParams(1);
         fuzzy.fuzzy.centres[0] = 0.9;
         emit w.bridge()->paramsApplied(1, fuzzy);
-        QCOMPARE(w.fuzzyEditor()->params().centres[0], 0.9);
+        QTRY_COMPARE(w.fuzzyEditor()->params().centres[0], 0.9);
         // A refused edit puts back what the simulation holds, not what was typed.
         emit w.parameters()->parameterEdited(ui::Target::Both, QStringLiteral("lambda1"), 0.0);
         QCOMPARE(panel->control(QStringLiteral("lambda1"))->value(), held.lambda[0]);
