@@ -43,6 +43,7 @@ public:
     [[nodiscard]] std::string_view inputUnit() const override { return "N"; }
     /// Lower rod at th1 = x3, upper rod at th2 = x1 + x3 (x1 is relative), cart at xc = x5.
     [[nodiscard]] std::span<const EnvelopeLimit> envelope() const override;
+    [[nodiscard]] std::string_view inputName() const override { return "force on the cart"; }
 
     [[nodiscard]] const Parameters& params() const { return p_; }
     [[nodiscard]] static Physical toPhysical(const State& x);

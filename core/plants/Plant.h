@@ -94,6 +94,8 @@ public:
     /// Where the plant still stands: every link's absolute angle from upright and the cart's
     /// position, as data (the simulator holds each to its bound; leaving one is a fall).
     [[nodiscard]] virtual std::span<const EnvelopeLimit> envelope() const = 0;
+    /// What the input u is, for people: "torque on joint 1", "force on the cart".
+    [[nodiscard]] virtual std::string_view inputName() const = 0;
 };
 
 /// The identifiers of the plants the lab knows, in menu order.

@@ -296,8 +296,8 @@ void TestCli::presetEventsApplyAtTheirSample()
     f.close();
     const QStringList common{"run", "--controller", "hrsmc", "--duration", "1", "--preset"};
     QCOMPARE(runCli(common + QStringList{f.fileName(), "--csv", dir.filePath("e.csv")}).exitCode, 0);
-    QCOMPARE(runCli(common + QStringList{":/presets/pendubot-paper-k1-5.json", "--csv", dir.filePath("n.csv")}).exitCode,
-             0);
+    QCOMPARE(
+        runCli(common + QStringList{":/presets/pendubot-paper-k1-5.json", "--csv", dir.filePath("n.csv")}).exitCode, 0);
     const auto edited = readTable(dir.filePath("e.csv"));
     const auto plain = readTable(dir.filePath("n.csv"));
     QCOMPARE(edited.rows.size(), std::size_t{1001});
