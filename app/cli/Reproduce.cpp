@@ -5,10 +5,14 @@
 #include "OptionValues.h"
 
 #include <QCommandLineParser>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTextStream>
 
 #ifdef HSMC_CLI_HAVE_REPORT
-#include "report/Reproduce.h"
+#include "report/ReproductionRunner.h"
+
+#include <QEventLoop>
 #endif
 
 #include <cmath>
@@ -29,7 +33,10 @@ int cmdReproduce(const QStringList& args)
         "k1 = 0.01 and k1 = 5, default settings and paper-like settings), and write into DIR the figures\n"
         "equivalent to the paper's Figures 7–13 and 15–23 (PNG and SVG), the CSV trace of every run and\n"
         "report.md / report.html: metrics per case and, for every claim of the paper, whether this run\n"
-        "reproduces it by a stated numeric criterion.");
+        "reproduces it by a stated numeric criterion.\n\n"
+        "Progress goes to standard error, one line per step: '[done/total] what' (text), or one JSON\n"
+        "object per line {\"done\", \"total\", \"what\"} ending with {\"status\", \"out\", \"report\",\n"
+        "\"message\"} (json).");
     p.addHelpOption();
     QCommandLineOption outOpt{"out", "Output directory (required; created if missing).", "DIR"};
     QCommandLineOption scaleOpt{"duration-scale", "Run each case for its paper duration × X (0 < X ≤ 100, default 1).",
@@ -39,8 +46,10 @@ int cmdReproduce(const QStringList& args)
     QCommandLineOption widthOpt{"width", "Figure width in pixels (default 1800).", "PX"};
     QCommandLineOption heightOpt{"height", "Figure height in pixels (default 700).", "PX"};
     QCommandLineOption noSvgOpt{"no-svg", "Write PNG figures only."};
-    QCommandLineOption quietOpt{"quiet", "No progress on standard error."};
-    p.addOptions({outOpt, scaleOpt, shortOpt, widthOpt, heightOpt, noSvgOpt, quietOpt});
+    QCommandLineOption progressOpt{"progress", "Progress on standard error: text (default), json or none.", "FORM",
+                                   "text"};
+    QCommandLineOption quietOpt{"quiet", "No progress on standard error (the same as --progress none)."};
+    p.addOptions({outOpt, scaleOpt, shortOpt, widthOpt, heightOpt, noSvgOpt, progressOpt, quietOpt});
     auto usage = [&](const QString& m) {
         Console::err("hsmc-cli: " + m + "\nTry 'hsmc-cli reproduce --help'.\n");
         return kExitUsage;
@@ -51,6 +60,11 @@ int cmdReproduce(const QStringList& args)
         return usage("unexpected argument '" + p.positionalArguments().first() + "'");
     if (!p.isSet(outOpt) || p.value(outOpt).isEmpty()) return usage("--out DIR is required");
     if (p.isSet(scaleOpt) && p.isSet(shortOpt)) return usage("--short and --duration-scale together: give one");
+    const QString form = p.isSet(quietOpt) ? QStringLiteral("none") : p.value(progressOpt);
+    if (form != "text" && form != "json" && form != "none")
+        return usage("--progress: '" + form + "' is not text, json or none");
+    if (p.isSet(quietOpt) && p.isSet(progressOpt) && p.value(progressOpt) != "none")
+        return usage("--quiet and --progress " + p.value(progressOpt) + " together: give one");
 
 #ifndef HSMC_CLI_HAVE_REPORT
     err << "hsmc-cli: reproduce needs the GUI build (configure with -DHSMC_BUILD_GUI=ON): its figures are Qwt plots\n";
@@ -83,15 +97,39 @@ int cmdReproduce(const QStringList& args)
         if (a.contains(' ')) a = '"' + a + '"';
     o.command = cmd.join(' ');
 
-    const bool quiet = p.isSet(quietOpt);
-    const auto result = report::reproduce(o, [&](int done, int total, const QString& what) {
-        if (quiet) return;
-        err << QString("[%1/%2] %3\n").arg(done, 3).arg(total).arg(what);
+    auto json = [&](const QJsonObject& obj) {
+        err << QString::fromUtf8(QJsonDocument(obj).toJson(QJsonDocument::Compact)) << '\n';
         err.flush();
+    };
+    report::ReproductionRunner runner;
+    QEventLoop loop;
+    report::ReproductionResult result;
+    QObject::connect(&runner, &report::ReproductionRunner::progress, &runner,
+                     [&](int done, int total, const QString& what) {
+                         if (form == "text") {
+                             err << QString("[%1/%2] %3\n").arg(done, 3).arg(total).arg(what);
+                             err.flush();
+                         } else if (form == "json") {
+                             json({{"done", done}, {"total", total}, {"what", what}});
+                         }
+                     });
+    QObject::connect(&runner, &report::ReproductionRunner::finished, &loop, [&](const report::ReproductionResult& r) {
+        result = r;
+        loop.quit();
     });
-    if (!result.ok()) {
+    runner.start(o);
+    loop.exec();
+
+    using Status = report::ReproductionResult::Status;
+    if (form == "json") {
+        const char* status = result.status == Status::Succeeded   ? "succeeded"
+                             : result.status == Status::Cancelled ? "cancelled"
+                                                                  : "failed";
+        json({{"status", status}, {"out", result.outDir}, {"report", result.reportPath}, {"message", result.message}});
+    }
+    if (!result.succeeded()) {
         err << "hsmc-cli: " << result.message << '\n';
-        return result.error == report::ReproduceResult::Error::BadOptions ? kExitUsage : kExitIo;
+        return result.failure == report::ReproductionResult::Failure::BadOptions ? kExitUsage : kExitIo;
     }
     QString text;
     QTextStream out(&text);

@@ -1,9 +1,10 @@
 #pragma once
-// The paper's claims (help: figures.md) and the numeric criteria by which one run is said to reproduce
-// them. Pure functions of the metrics, so the verdicts can be tested on hand-made tables.
+// The paper's claims (its Section 5 and conclusion) and the numeric criteria by which one run is
+// said to reproduce them. Pure functions of the metrics, so the verdicts can be tested on
+// hand-made tables.
 //
-// State indices are controller coordinates (help: conventions.md): Pendubot x1 = q1 − π/2 (link 1), x3 = q2
-// (link 2); cart double pendulum x1 = θ2 − θ1, x3 = θ1, x5 = cart position.
+// State indices are controller coordinates (Help ▸ Method): Pendubot x1 = q1 − π/2 (link 1),
+// x3 = q2 (link 2); cart double pendulum x1 = θ2 − θ1, x3 = θ1, x5 = cart position.
 #include "metrics/Metrics.h"
 
 #include <QString>
@@ -43,7 +44,7 @@ inline constexpr double kDoublePendulumTime = 3.5;    ///< s
 inline constexpr double kChatteringGoneRatio = 0.05;  ///< RMS(u, last s) of HRFSMC < 5 % of HRSMC's
 inline constexpr double kSwitchingGoneRatio = 0.25;   ///< and its sign changes (last s) < 25 % of HRSMC's
 
-/// One verdict per claim of the paper (help: figures.md), in the order C1..C5.
+/// One verdict per claim, in the order C1..C5.
 [[nodiscard]] std::vector<Verdict> judgeClaims(const SettingMetrics& m);
 
 }  // namespace hsmc::report

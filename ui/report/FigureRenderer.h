@@ -32,11 +32,6 @@ struct FigureSize {
     double dpi = 150.0;  ///< sets the physical size, hence how big fonts and lines are
 };
 
-/// The colours of the paper's figures (matplotlib's first three).
-inline const QColor kHrsmcColor{0x1f, 0x77, 0xb4};
-inline const QColor kHrfsmcSmallK1Color{0xff, 0x7f, 0x0e};
-inline const QColor kHrfsmcLargeK1Color{0x2c, 0xa0, 0x2c};
-
 [[nodiscard]] QImage renderFigureImage(const FigureSpec& spec, const FigureSize& size);
 [[nodiscard]] QByteArray renderFigurePng(const FigureSpec& spec, const FigureSize& size);
 [[nodiscard]] QByteArray renderFigureSvg(const FigureSpec& spec, const FigureSize& size);

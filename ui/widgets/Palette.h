@@ -2,9 +2,17 @@
 // The lab's colours in one place, so the animation, the fuzzy editor and the plots agree.
 // Chosen for a projector: dark ink on a light ground, saturated accents (matplotlib's tab10,
 // which students already know from papers), nothing that relies on subtle tints.
+#include "control/ControllerKind.h"
+
 #include <QColor>
 
 namespace hsmc::ui::palette {
+
+/// A controller's colour (its one home is core's ControllerKind, as 0xRRGGBB).
+inline QColor laneColour(const core::ControllerKind& kind)
+{
+    return QColor(QRgb{kind.rgb});  // QColor(QRgb) ignores the alpha byte: opaque
+}
 
 inline QColor hrsmc()
 {

@@ -1,19 +1,12 @@
-// hsmc::report::reproduce on shortened runs: every file is there and readable; the verdicts on
-// hand-made metrics follow the stated criteria. No timing assertions.
-#include "Reproduce.h"
+// The reproduction's verdicts on hand-made metric tables follow the stated criteria; options
+// out of range are refused naming the option. (The runs themselves: tst_reproductionrunner.)
+#include "Claims.h"
+#include "ReproduceOptions.h"
 
-#include "io/Csv.h"
-
-#include <QDir>
-#include <QFile>
-#include <QImage>
-#include <QTemporaryDir>
-#include <QXmlStreamReader>
 #include <QtTest>
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 using namespace hsmc;
 using report::Outcome;
@@ -126,111 +119,6 @@ private slots:
         QCOMPARE(int(v[static_cast<std::size_t>(claim)].outcome), expected);
     }
 
-    void writesEveryFile()
-    {
-        QTemporaryDir tmp;
-        QVERIFY(tmp.isValid());
-        report::ReproduceOptions o;
-        o.outDir = tmp.filePath("out/nested");  // created on the way
-        o.durationScale = 0.2;                  // Pendubot 1 s, double pendulum 1.2 s
-        o.figureSize = {640, 300, 96.0};
-        int calls = 0, lastDone = 0, lastTotal = 0;
-        const auto r = report::reproduce(o, [&](int done, int total, const QString&) {
-            ++calls;
-            QVERIFY(done > lastDone);
-            lastDone = done;
-            lastTotal = total;
-        });
-        QVERIFY2(r.ok(), qPrintable(r.message));
-        QVERIFY(calls > 0);
-        QCOMPARE(lastDone, lastTotal);
-
-        const QStringList expected = report::expectedFiles(o);
-        QCOMPARE(expected.size(), 2 * (4 + 16 * 2) + 2);
-        QCOMPARE(r.files, expected);
-        const QDir out(o.outDir);
-        for (const QString& f : expected) QVERIFY2(QFile::exists(out.filePath(f)), qPrintable(f));
-
-        int pngs = 0, svgs = 0, csvs = 0;
-        for (const QString& f : expected) {
-            const QString path = out.filePath(f);
-            if (f.endsWith(".png")) {
-                ++pngs;
-                QImage img(path);
-                QVERIFY2(!img.isNull(), qPrintable(f));
-                QCOMPARE(img.size(), QSize(640, 300));
-                // Non-trivial: many colours, and the HRSMC blue is there.
-                QSet<QRgb> colours;
-                bool blue = false;
-                for (int y = 0; y < img.height(); y += 2)
-                    for (int x = 0; x < img.width(); x += 2) {
-                        const QRgb c = img.pixel(x, y);
-                        colours.insert(c);
-                        blue = blue ||
-                               (qAbs(qRed(c) - 0x1f) < 12 && qAbs(qGreen(c) - 0x77) < 12 && qAbs(qBlue(c) - 0xb4) < 12);
-                    }
-                QVERIFY2(colours.size() > 20, qPrintable(f));
-                if (!f.contains("hrfsmc-k1")) QVERIFY2(blue, qPrintable(f + " has no HRSMC blue"));
-            } else if (f.endsWith(".svg")) {
-                ++svgs;
-                QFile file(path);
-                QVERIFY(file.open(QIODevice::ReadOnly));
-                const QByteArray bytes = file.readAll();
-                QVERIFY(bytes.contains("<svg"));
-                QXmlStreamReader xml(bytes);
-                while (!xml.atEnd()) xml.readNext();
-                QVERIFY2(!xml.hasError(), qPrintable(f + ": " + xml.errorString()));
-            } else if (f.endsWith(".csv")) {
-                ++csvs;
-                QFile file(path);
-                QVERIFY(file.open(QIODevice::ReadOnly));
-                std::istringstream in(file.readAll().toStdString());
-                std::string error;
-                const auto table = core::readCsv(in, error, {"controller"});
-                QVERIFY2(table, error.c_str());
-                // Rows t = 0, Ts, …, duration for both lanes (Ts = 1 ms).
-                const double duration = f.contains("pendubot") ? 1.0 : 1.2;
-                const auto perLane = static_cast<std::size_t>(std::llround(duration / 1e-3)) + 1;
-                QCOMPARE(table->rows.size(), 2 * perLane);
-            }
-        }
-        QCOMPARE(pngs, 32);
-        QCOMPARE(svgs, 32);
-        QCOMPARE(csvs, 8);
-
-        QFile md(out.filePath("report.md"));
-        QVERIFY(md.open(QIODevice::ReadOnly));
-        const QString text = QString::fromUtf8(md.readAll());
-        for (const char* setting : {"default", "paper-like"})
-            for (int c = 1; c <= 5; ++c) {
-                const QString tag = QString("- Verdict C%1 (%2): ").arg(c).arg(setting);
-                QCOMPARE(text.count(tag), 1);
-            }
-        QCOMPARE(text.count("- Verdict C"), 10);
-        QVERIFY(text.contains("hsmc-cli reproduce"));
-        QVERIFY(text.contains("seed 1"));
-        QCOMPARE(r.settings.size(), std::size_t{2});
-        QFile html(out.filePath("report.html"));
-        QVERIFY(html.open(QIODevice::ReadOnly));
-        QVERIFY(html.readAll().contains("Verdict C5"));
-    }
-
-    void unwritableOutDirFailsCleanly()
-    {
-        QTemporaryDir tmp;
-        QFile blocker(tmp.filePath("a-file"));
-        QVERIFY(blocker.open(QIODevice::WriteOnly));
-        blocker.close();
-        report::ReproduceOptions o;
-        o.outDir = tmp.filePath("a-file/out");  // a parent is a file: cannot be created, even as root
-        o.durationScale = 0.01;
-        const auto r = report::reproduce(o);
-        QVERIFY(!r.ok());
-        QVERIFY(r.error == report::ReproduceResult::Error::Io);
-        QVERIFY2(r.message.contains("a-file"), qPrintable(r.message));
-        QVERIFY(r.files.isEmpty());
-    }
-
     void badOptionsAreRefused_data()
     {
         QTest::addColumn<double>("scale");
@@ -247,11 +135,11 @@ private slots:
         report::ReproduceOptions o;
         o.outDir = out;
         o.durationScale = scale;
-        const auto r = report::reproduce(o);
-        QVERIFY(r.error == report::ReproduceResult::Error::BadOptions);
-        QVERIFY(!r.message.isEmpty());
+        const auto why = report::checkOptions(o);
+        QVERIFY(why.has_value());
+        QVERIFY2(why->contains(out.isEmpty() ? "--out" : "--duration-scale"), qPrintable(*why));
     }
 };
 
-QTEST_MAIN(TestReproduce)
+QTEST_APPLESS_MAIN(TestReproduce)
 #include "tst_reproduce.moc"

@@ -1,0 +1,34 @@
+#pragma once
+// What a reproduction is asked to do (ReproductionRunner::start). checkOptions() states the
+// limits and names the option that breaks one.
+#include "FigureRenderer.h"
+#include "ReproductionPlan.h"
+
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace hsmc::report {
+
+/// The paper's durations scaled by `hsmc-cli reproduce --short` and the lab's "quick look".
+inline constexpr double kShortDurationScale = 0.2;
+
+struct ReproduceOptions {
+    QString outDir;              ///< created if missing
+    double durationScale = 1.0;  ///< each case runs for its paper duration × this (0 < x ≤ 100)
+    FigureSize figureSize;       ///< PNG size in pixels and the DPI that sizes fonts and lines
+    bool svg = true;             ///< also write each figure as SVG
+    int threads = 0;             ///< simulation threads; 0: one per core (the results do not depend on it)
+    QString command;             ///< how to rerun, quoted in the report; empty: built from the options
+    std::vector<ReproductionSetting> settings = ReproductionPlan::standardSettings();
+};
+
+/// Why these options cannot run (naming the option), or nullopt.
+[[nodiscard]] std::optional<QString> checkOptions(const ReproduceOptions& o);
+
+/// The files a successful reproduction writes (relative to outDir), in writing order: the
+/// traces, the figures (PNG, then SVG if asked) of each setting with outputs, report.md, report.html.
+[[nodiscard]] QStringList expectedFiles(const ReproduceOptions& o);
+
+}  // namespace hsmc::report
