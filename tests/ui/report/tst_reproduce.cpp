@@ -139,6 +139,41 @@ private slots:
         QVERIFY(why.has_value());
         QVERIFY2(why->contains(out.isEmpty() ? "--out" : "--duration-scale"), qPrintable(*why));
     }
+
+    void badSettingsAreRefused_data()
+    {
+        QTest::addColumn<int>("change");
+        QTest::addColumn<QString>("named");
+        QTest::newRow("two settings with one id") << 0 << "appears twice";
+        QTest::newRow("an id that is a path") << 1 << "../x";
+        QTest::newRow("S_scale 0") << 2 << "S_scale";
+        QTest::newRow("no settings") << 3 << "no settings";
+    }
+    void badSettingsAreRefused()
+    {
+        QFETCH(int, change);
+        QFETCH(QString, named);
+        report::ReproduceOptions o;
+        o.outDir = "x";
+        QVERIFY(!report::checkOptions(o));  // the standard plan is fine
+        switch (change) {
+            case 0:
+                o.settings.push_back(o.settings.front());
+                break;
+            case 1:
+                o.settings.front().id = "../x";
+                break;
+            case 2:
+                o.settings.front().sScale = 0.0;
+                break;
+            case 3:
+                o.settings.clear();
+                break;
+        }
+        const auto why = report::checkOptions(o);
+        QVERIFY(why.has_value());
+        QVERIFY2(why->contains(named), qPrintable(*why));
+    }
 };
 
 QTEST_APPLESS_MAIN(TestReproduce)

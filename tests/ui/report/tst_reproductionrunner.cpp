@@ -180,6 +180,52 @@ private slots:
             }
     }
 
+    // The shape a seed sweep and a settings grid use: more settings, metrics only.
+    void metricsOnlySettingsAddVerdictsNotFiles()
+    {
+        QTemporaryDir tmp;
+        auto o = quick(tmp.filePath("out"), 0.2);
+        report::ReproductionSetting seed2 = o.settings[0];  // default, seed 2
+        seed2.id = "default-seed-2";
+        seed2.seed = 2;
+        seed2.outputs = false;
+        report::ReproductionSetting grid = o.settings[0];  // the default presets turned paper-like
+        grid.id = "none-0.001";
+        grid.mismatch = core::MismatchTerm::None;
+        grid.sScale = 0.001;
+        grid.outputs = false;
+        const QStringList standardFiles = report::expectedFiles(o);
+        o.settings.push_back(seed2);
+        o.settings.push_back(grid);
+        QCOMPARE(report::expectedFiles(o), standardFiles);
+
+        ReproductionRunner runner;
+        QSignalSpy finished(&runner, &ReproductionRunner::finished);
+        QVERIFY(runner.start(o));
+        QVERIFY(finished.wait(kWaitMs));
+        const ReproductionResult r = resultOf(finished);
+        QVERIFY2(r.succeeded(), qPrintable(r.message));
+        QCOMPARE(r.files, standardFiles);
+        QVERIFY(!QFileInfo::exists(QDir(o.outDir).filePath(seed2.id)));
+        QCOMPARE(r.settings.size(), std::size_t{4});
+        QCOMPARE(r.settings[2].id, seed2.id);
+        QCOMPARE(r.settings[3].id, grid.id);
+        // The paper-like presets differ from the default ones only in the mismatch term and
+        // S_scale, so the grid point (none, 0.001) on the default presets is the paper-like run.
+        const auto& like = r.settings[1].metrics;
+        const auto& gridded = r.settings[3].metrics;
+        QCOMPARE(gridded.pendubot.hrfsmcK1Small.rmsULastSecond, like.pendubot.hrfsmcK1Small.rmsULastSecond);
+        QCOMPARE(gridded.pendubot.hrfsmcK1Large.settlingTime[0], like.pendubot.hrfsmcK1Large.settlingTime[0]);
+        QCOMPARE(gridded.cartDoublePendulum.hrsmc.peakAbsU, like.cartDoublePendulum.hrsmc.peakAbsU);
+        // Another seed, another disturbance sequence: other numbers.
+        QVERIFY(r.settings[2].metrics.pendubot.hrsmc.rmsULastSecond !=
+                r.settings[0].metrics.pendubot.hrsmc.rmsULastSecond);
+        const QString md = readText(r.reportPath);
+        QCOMPARE(md.count("- Verdict C1 ("), 4);
+        QVERIFY(md.contains("- Verdict C3 (default-seed-2): "));
+        QVERIFY(md.contains("with the seed of each setting"));
+    }
+
     void oneFigurePerEventLoopTurn()
     {
         QTemporaryDir tmp;
