@@ -92,16 +92,20 @@ void ReproductionDialog::run(const ReproduceOptions& options)
     progress_ = dlg;
     // Cancel (the button, Escape or closing the dialog) asks the runner to stop; the dialog stays
     // until the runner says it has, so "cancelled" is only said when the run really ended so.
-    connect(dlg, &QProgressDialog::canceled, this, [this] {
-        if (!runner_.isRunning()) return;
-        runner_.cancel();
-        if (progress_) {
-            progress_->show();
-            progress_->setLabelText(tr("Cancelling…"));
-        }
-    });
+    // QProgressDialog emits canceled() for all three.
+    connect(dlg, &QProgressDialog::canceled, this, &ReproductionDialog::requestCancel);
     runner_.start(options);
     dlg->show();
+}
+
+void ReproductionDialog::requestCancel()
+{
+    if (!runner_.isRunning()) return;
+    runner_.cancel();
+    if (progress_) {
+        progress_->show();
+        progress_->setLabelText(tr("Cancelling…"));
+    }
 }
 
 void ReproductionDialog::onProgress(int done, int total, const QString& what)

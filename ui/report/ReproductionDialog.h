@@ -65,6 +65,7 @@ signals:
 private:
     ReproductionDialog(QWidget* parent, const ReproductionPrompts& prompts);
     void run(const ReproduceOptions& options);
+    void requestCancel();
     void onProgress(int done, int total, const QString& what);
     void onFinished(const ReproductionResult& result);
 

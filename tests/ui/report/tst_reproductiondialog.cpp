@@ -106,8 +106,16 @@ private slots:
         QVERIFY(s.opened.isEmpty());
     }
 
+    void cancelSaysCancelled_data()
+    {
+        QTest::addColumn<QString>("how");
+        QTest::newRow("Cancel button") << "button";
+        QTest::newRow("Escape") << "escape";
+        QTest::newRow("closing the dialog") << "close";
+    }
     void cancelSaysCancelled()
     {
+        QFETCH(QString, how);
         QTemporaryDir tmp;
         QWidget window;
         window.show();
@@ -118,13 +126,19 @@ private slots:
         QSignalSpy finished(d, &ReproductionDialog::finished);
         QPointer<QProgressDialog> progress = d->progressDialog();
         bool clicked = false;
-        // The user presses Cancel once the first figure is drawn.
+        // The user cancels once the first figure is drawn.
         connect(&d->runner(), &report::ReproductionRunner::progress, this, [&](int, int, const QString& what) {
             if (clicked || !what.startsWith("drew ") || !progress) return;
             clicked = true;
-            auto* button = progress->findChild<QPushButton*>();
-            QVERIFY(button);
-            QTest::mouseClick(button, Qt::LeftButton);
+            if (how == "button") {
+                auto* button = progress->findChild<QPushButton*>();
+                QVERIFY(button);
+                QTest::mouseClick(button, Qt::LeftButton);
+            } else if (how == "escape") {
+                QTest::keyClick(progress, Qt::Key_Escape);
+            } else {
+                progress->close();
+            }
         });
         QVERIFY(finished.wait(kWaitMs));
         QVERIFY(clicked);
