@@ -14,6 +14,10 @@ namespace hsmc::report {
 ReproductionRunner::ReproductionRunner(QObject* parent) : QObject(parent)
 {
     qRegisterMetaType<ReproductionResult>();
+    // The worker's steps are collected on a timer, as the lab drains its sample ring: the hand-over
+    // is a std::mutex and an atomic (which ThreadSanitizer sees), not a queued call per step.
+    drainTimer_.setInterval(kDrainIntervalMs);
+    connect(&drainTimer_, &QTimer::timeout, this, &ReproductionRunner::drainWorker);
 }
 
 ReproductionRunner::~ReproductionRunner()
@@ -86,17 +90,18 @@ void ReproductionRunner::prepare()
     for (const auto& s : plan_->settings())
         if (s.outputs) figures += static_cast<int>(PaperFigures::all().size());
     total_ = static_cast<int>(runs_.size()) + traces + figures + 1;
+    workerFinished_ = false;
     worker_ = std::thread([this] { work(); });
+    drainTimer_.start();
 }
 
 void ReproductionRunner::work()
 {
-    // Worker thread: touches only runs_, workerFiles_, workerError_ and the atomic cancel_ until
-    // simulationsDone() joins it; progress reaches the GUI thread as queued calls.
-    const int total = total_;
-    auto post = [this, total](int done, const QString& what) {
-        QMetaObject::invokeMethod(
-            this, [this, done, total, what] { emit progress(done, total, what); }, Qt::QueuedConnection);
+    // Worker thread: touches only runs_, workerFiles_, workerError_, the step queue (under its
+    // mutex) and the atomics until drainWorker() has seen workerFinished_ and joined it.
+    auto post = [this](int done, const QString& what) {
+        const std::lock_guard lock(stepsMutex_);
+        steps_.push_back({done, what});
     };
     CaseRunOptions o;
     o.threads = options_.threads;
@@ -115,12 +120,27 @@ void ReproductionRunner::work()
         workerFiles_ << rel;
         post(++done, "wrote " + rel);
     }
-    QMetaObject::invokeMethod(this, &ReproductionRunner::simulationsDone, Qt::QueuedConnection);
+    workerFinished_.store(true, std::memory_order_release);
+}
+
+void ReproductionRunner::drainWorker()
+{
+    // Read the flag before taking the steps: every step posted before it was set is then taken.
+    const bool finished = workerFinished_.load(std::memory_order_acquire);
+    std::vector<Step> steps;
+    {
+        const std::lock_guard lock(stepsMutex_);
+        steps.swap(steps_);
+    }
+    for (const Step& s : steps) emit progress(s.done, total_, s.what);
+    if (!finished) return;
+    drainTimer_.stop();
+    worker_.join();
+    simulationsDone();
 }
 
 void ReproductionRunner::simulationsDone()
 {
-    worker_.join();
     result_.files = workerFiles_;
     done_ = static_cast<int>(runs_.size()) + static_cast<int>(workerFiles_.size());
     if (!workerError_.isEmpty()) return fail(ReproductionResult::Failure::Io, workerError_);
@@ -129,7 +149,7 @@ void ReproductionRunner::simulationsDone()
         if (!runs_[i].stopped.empty())
             result_.warnings << QString("%1: the run stopped early: %2")
                                     .arg(plan_->caseTitle(plan_->caseAt(i)), QString::fromStdString(runs_[i].stopped));
-    nextFigure();
+    QTimer::singleShot(0, this, &ReproductionRunner::nextFigure);  // each figure in a turn of its own
 }
 
 void ReproductionRunner::nextFigure()
@@ -217,6 +237,7 @@ void ReproductionRunner::fail(ReproductionResult::Failure failure, const QString
 
 void ReproductionRunner::finish(ReproductionResult::Status status, const QString& message)
 {
+    drainTimer_.stop();
     if (worker_.joinable()) worker_.join();  // a refusal before the worker started has none
     result_.status = status;
     result_.message = message;

@@ -13,7 +13,8 @@
 //
 // Threads: create, start, cancel and destroy on the GUI thread (a QApplication must exist; the
 // offscreen platform will do). The simulations (Qt-free, CaseRun) and the trace files run on
-// worker std::threads; their results do not depend on the thread count. The figures are QwtPlot
+// worker std::threads; their results do not depend on the thread count, and their steps reach
+// the GUI thread through a mutex-guarded queue drained every 20 ms. The figures are QwtPlot
 // widgets, so they are rendered on the GUI thread, one figure per event-loop turn: the GUI stays
 // responsive and a cancel takes effect within one figure. Signals are emitted on the GUI thread.
 // The destructor cancels and waits for the workers.
@@ -25,9 +26,11 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <QTimer>
 
 #include <atomic>
 #include <memory>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -55,7 +58,8 @@ signals:
 private:
     void prepare();          // GUI thread: folders, presets, then the worker
     void work();             // worker thread: simulations, traces
-    void simulationsDone();  // GUI thread, after work()
+    void drainWorker();      // GUI thread, on a timer: the worker's steps, then its end
+    void simulationsDone();  // GUI thread, after work() has been joined
     void nextFigure();       // GUI thread, one figure per call
     void writeReport();
     bool writeFile(const QString& relPath, const QByteArray& bytes);
@@ -73,6 +77,16 @@ private:
     // Set by the worker, read after join().
     QStringList workerFiles_;
     QString workerError_;
+    // The worker's finished steps, taken by drainWorker(); then the flag that it has ended.
+    struct Step {
+        int done;
+        QString what;
+    };
+    std::mutex stepsMutex_;
+    std::vector<Step> steps_;
+    std::atomic<bool> workerFinished_{false};
+    QTimer drainTimer_;
+    static constexpr int kDrainIntervalMs = 20;
     // The figure loop's position: the next setting and figure to draw.
     std::size_t figureSetting_ = 0, figureIndex_ = 0;
     ReproductionResult result_;
