@@ -3,8 +3,8 @@
 // said to reproduce them. Pure functions of the metrics, so the verdicts can be tested on
 // hand-made tables.
 //
-// State indices are controller coordinates (Help ▸ Method): Pendubot x1 = q1 − π/2 (link 1),
-// x3 = q2 (link 2); cart double pendulum x1 = θ2 − θ1, x3 = θ1, x5 = cart position.
+// State indices are controller coordinates (the help's conventions page): Pendubot x1 = q1 − π/2,
+// link 1, x3 = q2, link 2; cart double pendulum x1 = θ2 − θ1, x3 = θ1, x5 = cart position.
 #include "metrics/Metrics.h"
 
 #include <QString>

@@ -71,13 +71,13 @@ void howItRan(ReportDocument& doc, const ReproduceOptions& options, const Reprod
 void verdicts(ReportDocument& doc, const ReproductionPlan& plan, const std::vector<SettingOutcome>& outcomes)
 {
     doc.heading(2, QStringLiteral("Verdicts"));
-    doc.paragraph(
-        {plain(QStringLiteral("What a faithful simulation of the method is expected to show (the lab's help, Help ▸ "
-                              "Method and \"Reproducing the paper's figures\"): convergence and the ordering of speeds "
-                              "are reproduced; chattering is reduced, not removed, unless the mismatch term is ")),
-         code(QStringLiteral("none")), plain(QStringLiteral(" or ")), code(QStringLiteral("sat")),
-         plain(QStringLiteral("; \"k1 = 5 chatters more\" only when the fuzzy input saturates early "
-                              "(S_scale ≈ 0.001)."))});
+    doc.paragraph({plain(QStringLiteral(
+                       "What a faithful simulation of the method is expected to show (Help ▸ Method, section 7, "
+                       "and the help page \"Reproducing the paper's figures\"): convergence and the ordering of speeds "
+                       "are reproduced; chattering is reduced, not removed, unless the mismatch term is ")),
+                   code(QStringLiteral("none")), plain(QStringLiteral(" or ")), code(QStringLiteral("sat")),
+                   plain(QStringLiteral("; \"k1 = 5 chatters more\" only when the fuzzy input saturates early "
+                                        "(S_scale ≈ 0.001)."))});
     doc.paragraph(QStringLiteral(
         "Settling time = the last time |x_j| is outside 2 % of its peak |x_j|; whole-plant settling = the "
         "largest over the position states."));
