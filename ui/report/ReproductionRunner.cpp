@@ -37,6 +37,7 @@ bool ReproductionRunner::start(const ReproduceOptions& options)
     runs_.clear();
     workerFiles_.clear();
     workerError_.clear();
+    steps_.clear();  // no worker runs now: the queue is ours
     done_ = total_ = 0;
     figureSetting_ = figureIndex_ = 0;
     // Even a refusal is reported from the event loop, never from inside start().
