@@ -29,7 +29,7 @@ void runCase(CaseRun& run, const std::atomic<bool>* cancel)
         const double ts = run.scenario.sim.ts;
         const auto last = static_cast<std::uint64_t>(std::llround(run.scenario.duration / ts));
         std::vector<core::MetricsAccumulator> acc(lanes, core::MetricsAccumulator(sim.plant().states(), ts));
-        run.lanes.assign(lanes, {});
+        run.lanes.assign(run.keepTrace ? lanes : 0, {});
         for (auto& l : run.lanes) l.reserve(static_cast<std::size_t>(last) + 1);
         // The same rows as Simulator::run (t = 0, Ts, …, duration), stepped here so that a cancel
         // is seen during a long run.
@@ -38,7 +38,7 @@ void runCase(CaseRun& run, const std::atomic<bool>* cancel)
             if (k % kCancelCheckEvery == 0 && cancelled(cancel)) return;
             if (!sim.step(rows)) break;
             for (std::size_t i = 0; i < lanes; ++i) {
-                run.lanes[i].push_back(rows[i]);
+                if (run.keepTrace) run.lanes[i].push_back(rows[i]);
                 acc[i].add(rows[i]);
             }
         }

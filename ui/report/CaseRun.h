@@ -25,6 +25,7 @@ namespace hsmc::report {
 /// One run: the scenario in, every lane's trace and metrics out.
 struct CaseRun {
     core::Scenario scenario;                       ///< in: run for scenario.duration
+    bool keepTrace = true;                         ///< in: keep every sample; false: metrics only (lanes stay empty)
     std::vector<std::vector<core::Sample>> lanes;  ///< out: per lane, rows t = 0, Ts, … (fewer if it stopped)
     std::vector<core::Metrics> metrics;            ///< out: per lane
     std::string stopped;    ///< out: why the run stopped before its end (diverged, singular, refused), or empty

@@ -3,6 +3,7 @@
 #include "PaperFigures.h"
 #include "Preset.h"
 #include "ReproductionReport.h"
+#include "SafeFile.h"
 #include "TraceWriter.h"
 
 #include <QDir>
@@ -82,6 +83,7 @@ void ReproductionRunner::prepare()
             return fail(ReproductionResult::Failure::Io,
                         QString("the built-in preset %1 cannot be read: %2").arg(path, loaded.error));
         runs_[i].scenario = plan_->scenario(c, *loaded.scenario, options_.durationScale);
+        runs_[i].keepTrace = plan_->settings()[c.setting].outputs;  // a metrics-only setting keeps no samples
         if (const auto why = core::validate(runs_[i].scenario))
             return fail(ReproductionResult::Failure::BadOptions,
                         QString("setting '%1': %2").arg(plan_->settings()[c.setting].id, QString::fromStdString(*why)));

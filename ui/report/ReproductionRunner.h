@@ -4,7 +4,7 @@
 //   <setting>/<plant>-<preset infix>-k1-<k1>.csv        every run's trace (ui/io trace CSV)
 //   <setting>/figNN_<plant>_<quantity>_<series>.png/.svg the paper's Figures 7–13 and 15–23
 //   report.md, report.html                              how it ran, a verdict per claim, metrics, figures
-// with <setting> = "default" or "paper-like". Every file goes through QSaveFile.
+// with <setting> = "default" or "paper-like". Every file goes through SafeFile (ui/io).
 //
 // Progress: progress(done, total, what) after each step (a case simulated, a trace written, a
 // figure drawn, the report written); then exactly one finished(result) per start(): succeeded,

@@ -1,6 +1,5 @@
 #include "TraceWriter.h"
 
-#include "Preset.h"
 #include "TraceExport.h"
 
 #include <QDir>
@@ -12,22 +11,16 @@ TraceWriter::TraceWriter(const QString& outDir) : outDir_(outDir) {}
 bool TraceWriter::write(const CaseRun& run, const QString& relPath, const QString& title, QString* error) const
 {
     const QString path = QDir(outDir_).filePath(relPath);
-    // The trace CSV holds the lab's pair, HRSMC then HRFSMC, whichever lanes they run in.
-    const auto hrsmc = core::findLane(run.scenario, "hrsmc");
-    const auto hrfsmc = core::findLane(run.scenario, "hrfsmc");
-    if (!hrsmc || !hrfsmc || *hrsmc >= run.lanes.size() || *hrfsmc >= run.lanes.size()) {
-        if (error) *error = QString("cannot make the trace %1: the run has no HRSMC and HRFSMC lanes").arg(path);
+    // The trace CSV holds the lab's pair: lanes 0 and 1, each row named by its lane's controller.
+    if (run.lanes.size() < 2) {
+        if (error) *error = QString("cannot make the trace %1: the run has fewer than two lanes").arg(path);
         return false;
     }
     io::PresetInfo info;
     info.name = QString("hsmc-cli reproduce: %1").arg(title);
+    // Streamed to the file (through SafeFile), not built in memory first.
     QString why;
-    const QByteArray csv = io::traceCsv(run.scenario, run.lanes[*hrsmc], run.lanes[*hrfsmc], &why, info);
-    if (csv.isEmpty()) {
-        if (error) *error = QString("cannot make the trace %1: %2").arg(path, why);
-        return false;
-    }
-    if (!io::writeFileAtomically(path, csv, &why)) {
+    if (!io::exportTraceCsv(path, run.scenario, run.lanes[0], run.lanes[1], &why, info)) {
         if (error) *error = why.isEmpty() ? "cannot write " + path : why;
         return false;
     }

@@ -1,6 +1,6 @@
 #pragma once
 // Writes a case's trace as the lab's trace CSV (ui/io TraceExport: the preset that replays it in
-// the comments, then one row per control sample and lane), through QSaveFile.
+// the comments, then one row per control sample and lane), through SafeFile.
 //
 // Threads: QtCore only and no shared state, so a reproduction calls it from its worker thread.
 #include "CaseRun.h"

@@ -79,6 +79,23 @@ private slots:
         QVERIFY(sameSamples(run.lanes[1], b));
     }
 
+    void metricsOnlyKeepsNoSamples()
+    {
+        CaseRun traced, measured;
+        traced.scenario = measured.scenario = pendubot(0.6, 2);
+        measured.keepTrace = false;
+        report::runCase(traced);
+        report::runCase(measured);
+        QVERIFY(measured.finished);
+        QVERIFY(measured.lanes.empty());
+        QCOMPARE(measured.metrics.size(), std::size_t{2});
+        for (std::size_t l = 0; l < 2; ++l) {
+            QCOMPARE(measured.metrics[l].rmsULastSecond, traced.metrics[l].rmsULastSecond);
+            QCOMPARE(measured.metrics[l].settlingTime[0], traced.metrics[l].settlingTime[0]);
+            QCOMPARE(measured.metrics[l].signChangesLastSecond, traced.metrics[l].signChangesLastSecond);
+        }
+    }
+
     void resultsDoNotDependOnTheThreadCount()
     {
         auto serial = cases(6, 0.4);
