@@ -61,6 +61,12 @@ RunResult runAndMeasure(const Scenario& s, const RunOptions& options)
     }
 
     RunResult r;
+    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
+        // Cancelled before it began: not a sample run.
+        r.status = RunStatus::Cancelled;
+        r.message = "cancelled before it started";
+        return r;
+    }
     try {
         Simulator sim = makeSimulator(run);
         const int states = sim.plant().states();

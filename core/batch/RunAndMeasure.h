@@ -45,7 +45,8 @@ struct RunOptions {
     const EventLog* events = nullptr;
     /// Called with sample k of every selected lane (in scenario lane order) as it is published.
     std::function<void(std::uint64_t k, std::span<const Sample> rows)> sink;
-    /// Polled every 1024 samples; when it reads true the run stops with status Cancelled.
+    /// Read before the run and every 1024 samples; when it reads true the run stops with status
+    /// Cancelled.
     const std::atomic<bool>* cancel = nullptr;
 };
 

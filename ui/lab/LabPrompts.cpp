@@ -22,6 +22,7 @@ LabPrompts LabPrompts::defaults(QWidget* parent)
         return QMessageBox::question(parent, title, text, buttons, def);
     };
     p.warn = [parent](const QString& title, const QString& text) { QMessageBox::warning(parent, title, text); };
+    p.inform = [parent](const QString& title, const QString& text) { QMessageBox::information(parent, title, text); };
     p.imageOptions = [parent](ImageExportOptions& o, const QString& what) {
         ImageExportDialog d(o, what, parent);
         if (d.exec() != QDialog::Accepted) return false;

@@ -27,6 +27,8 @@ struct LabPrompts {
         ask;
     /// A failure the user must see.
     std::function<void(const QString& title, const QString& text)> warn;
+    /// A notice that needs no answer (e.g. the reproduction was cancelled).
+    std::function<void(const QString& title, const QString& text)> inform;
     /// The image export size and resolution; false when cancelled.
     std::function<bool(ImageExportOptions& options, const QString& what)> imageOptions;
     /// Opens a file or folder in the desktop's viewer.

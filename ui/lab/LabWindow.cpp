@@ -9,7 +9,6 @@
 #include "LabStatusBar.h"
 #include "LabToolBar.h"
 #include "MetricsTable.h"
-#include "PaperReproduction.h"
 #include "ParameterPanel.h"
 #include "PlotContextMenu.h"
 #include "PlotPanel.h"
@@ -23,6 +22,7 @@
 #include "io/Preset.h"
 #include "io/SessionSettings.h"
 #include "io/TraceExport.h"
+#include "report/ReproductionDialog.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -79,7 +79,6 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     edits_ = new EditRouter(bridge_, this);
     exporter_ = new LabExporter(prompts_, recorder_, *plots_, *document_, this);
     plotMenus_ = new PlotContextMenu(plots_, actions_->resetZoom, this);
-    reproduction_ = new PaperReproduction(prompts_, this);
     wireActions();
     wireFiles();
 
@@ -145,7 +144,7 @@ void LabWindow::wireActions()
     connect(actions_->presentation, &QAction::toggled, this, &LabWindow::setPresentation);
     for (QAction* a : actions_->plants->actions())
         connect(a, &QAction::triggered, this, [this, id = a->data().toString()] { switchPlant(id); });
-    connect(actions_->reproduce, &QAction::triggered, reproduction_, &PaperReproduction::start);
+    connect(actions_->reproduce, &QAction::triggered, this, &LabWindow::startReproduction);
     connect(actions_, &LabActions::helpRequested, this, &LabWindow::showHelp);
     connect(actions_, &LabActions::exportPlotRequested, exporter_, &LabExporter::exportPlotDialog);
 
@@ -189,7 +188,6 @@ void LabWindow::wireFiles()
     connect(document_, &LabDocument::titleChanged, this, &QWidget::setWindowTitle);
     connect(document_, &LabDocument::message, status_, &QStatusBar::showMessage);
     connect(exporter_, &LabExporter::message, status_, &QStatusBar::showMessage);
-    connect(reproduction_, &PaperReproduction::message, status_, &QStatusBar::showMessage);
     connect(document_, &LabDocument::autosaveFailed, this,
             [this](const QString& error) { status_->showMessage(tr("Autosave failed: %1").arg(error), 10000); });
 }
@@ -432,6 +430,27 @@ void LabWindow::showHelp(const QString& page)
     help_->show();
     help_->raise();
     help_->activateWindow();
+}
+
+// ---- the paper's reproduction -------------------------------------------------------------
+
+void LabWindow::startReproduction()
+{
+    // In-process (ui/report's ReproductionRunner on its own threads) behind a non-modal progress
+    // dialog; the lab's prompts answer its questions, so the tests can too.
+    report::ReproductionPrompts p;
+    p.directory = prompts_.directory;
+    p.ask = prompts_.ask;
+    p.warn = prompts_.warn;
+    p.inform = prompts_.inform;
+    p.openUrl = prompts_.openUrl;
+    if (auto* d = report::ReproductionDialog::start(this, p))
+        connect(d, &report::ReproductionDialog::finished, this, [this](const report::ReproductionResult& r) {
+            status_->showMessage(
+                r.succeeded() ? tr("The paper's reproduction is done: %1").arg(QDir::toNativeSeparators(r.outDir))
+                              : tr("The paper's reproduction did not finish: %1").arg(r.message),
+                10000);
+        });
 }
 
 // ---- files --------------------------------------------------------------------------------

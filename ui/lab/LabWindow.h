@@ -14,8 +14,8 @@
 //   parameters the simulation reports as applied (paramsApplied, AppliedParamsFilter) shown in
 //   the panels;
 // - LabDocument (the file, unsaved edits, the session, the autosave);
-// - LabExporter (CSV and images), PlotContextMenu (the plots' menu), PaperReproduction.
-// Every dialog goes through prompts(), so a test can answer it. GUI thread only.
+// - LabExporter (CSV and images), PlotContextMenu (the plots' menu); the paper's reproduction is ui/report's
+// ReproductionDialog. Every dialog goes through prompts(), so a test can answer it. GUI thread only.
 #include "LabDocument.h"
 #include "LabExporter.h"
 #include "LabPrompts.h"
@@ -48,7 +48,6 @@ class LabActions;
 class LabStatusBar;
 class LabToolBar;
 class MetricsTable;
-class PaperReproduction;
 class ParameterPanel;
 class PlantView;
 
@@ -105,7 +104,6 @@ public:
     [[nodiscard]] FuzzyEditor* fuzzyEditor() const { return fuzzy_; }
     [[nodiscard]] MetricsTable* metrics() const { return metrics_; }
     [[nodiscard]] LabDocument* document() const { return document_; }
-    [[nodiscard]] PaperReproduction* reproduction() const { return reproduction_; }
     [[nodiscard]] QAction* action(const QString& name) const;
     /// Mean time of the last frames' drain + replot, ms.
     [[nodiscard]] double meanFrameMs() const { return frameMsMean_; }
@@ -117,6 +115,7 @@ private:
     void buildDocks();
     void wireActions();
     void wireFiles();
+    void startReproduction();
     void onFrame();
     void onParamsApplied(int lane, const core::ControllerParams& params);
     void refuse(const QString& message);
@@ -144,7 +143,6 @@ private:
     LabDocument* document_ = nullptr;
     LabExporter* exporter_ = nullptr;
     PlotContextMenu* plotMenus_ = nullptr;
-    PaperReproduction* reproduction_ = nullptr;
     RunRecorder recorder_;
 
     bool haveLatest_ = false;

@@ -14,8 +14,13 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPointer>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QSlider>
+#include <QStatusBar>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <cmath>
@@ -323,6 +328,42 @@ private slots:
         QVERIFY(w->close());
         delete w;  // joins the simulation thread
         QVERIFY(bridge.isNull());
+    }
+
+    void reproductionRunsInProcessAndCancels()
+    {
+        // Simulation ▸ Reproduce: the lab's prompts answer (a folder, the short runs); the work runs
+        // in this process behind a non-modal progress dialog, the window keeps answering, and a
+        // cancel ends it with "did not finish" (and never a report).
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        QTemporaryDir dir;
+        int asked = 0;
+        w.prompts().directory = [&](const QString&) { return dir.path(); };
+        w.prompts().ask = [&](const QString&, const QString&, QMessageBox::StandardButtons,
+                              QMessageBox::StandardButton) {
+            ++asked;
+            return QMessageBox::No;  // the quick look
+        };
+        QString warned;
+        w.prompts().warn = [&](const QString&, const QString& text) { warned = text; };
+        QString informed;
+        w.prompts().inform = [&](const QString&, const QString& text) { informed = text; };
+        w.action(QStringLiteral("actionReproduce"))->trigger();
+        QCOMPARE(asked, 1);
+        QProgressDialog* progress = nullptr;
+        QTRY_VERIFY((progress = w.findChild<QProgressDialog*>(QStringLiteral("reproduceProgress"))) != nullptr);
+        QVERIFY(progress->isVisible());
+        QVERIFY(progress->windowModality() == Qt::NonModal);
+        w.run();  // the lab still simulates meanwhile
+        waitForSamples(w, 50);
+        auto* cancel = progress->findChild<QPushButton*>();
+        QVERIFY(cancel);
+        QTest::mouseClick(cancel, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(w.statusBar()->currentMessage().contains(QStringLiteral("did not finish")), 60000);
+        QVERIFY2(warned.isEmpty(), qPrintable(warned));
+        QVERIFY2(informed.contains(QStringLiteral("cancel"), Qt::CaseInsensitive), qPrintable(informed));
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("report.md"))));
     }
 };
 
