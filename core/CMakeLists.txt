@@ -18,6 +18,12 @@ add_library(hsmc_core STATIC
   metrics/Metrics.h metrics/Metrics.cpp
   io/Csv.h io/Csv.cpp
   io/ParseList.h io/ParseList.cpp
+  io/FuzzySystemModel.h
+  io/FuzzyText.h io/FuzzyText.cpp
+  io/FuzzyGainExchange.h io/FuzzyGainExchange.cpp
+  io/FisFormat.h io/FisFormat.cpp
+  io/FllFormat.h io/FllFormat.cpp
+  io/FuzzyGainFile.h io/FuzzyGainFile.cpp
 )
 add_library(hsmc::core ALIAS hsmc_core)
 target_include_directories(hsmc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

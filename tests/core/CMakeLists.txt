@@ -16,6 +16,7 @@ set(hsmc_core_tests
   parselist              # io/ParseList
   signals                # sim/Signals
   eventlog               # sim/EventLog
+  fuzzygainfile          # io/FuzzyGainFile (.fis / .fll export and import)
 )
 foreach(name IN LISTS hsmc_core_tests)
   hsmc_add_test(${name} SOURCES tst_${name}.cpp CoreTestTypes.h LIBS hsmc_core LABELS core TIMEOUT 120)
