@@ -164,6 +164,8 @@ run_tests() {
       *) extra+=("$1"); shift ;;
     esac
   done
+  # fuzzylite's command line evaluates the exported .fis/.fll files (tests/io: fuzzy_fuzzylite).
+  packages+=(fuzzylite)
   case "$sanitize" in
     "") configure_and_build ;;
     address|thread)

@@ -1,3 +1,6 @@
 # tests/io: presets and trace export (headless, QtCore only).
 hsmc_add_test(preset SOURCES tst_preset.cpp ScenarioCompare.h TestFiles.h LIBS hsmc_io LABELS io)
 hsmc_add_test(trace_export SOURCES tst_trace_export.cpp ScenarioCompare.h TestFiles.h LIBS hsmc_io LABELS io)
+hsmc_add_test(fuzzygainfiles SOURCES tst_fuzzygainfiles.cpp LIBS hsmc_io LABELS io)
+# The exports checked by Debian's fuzzylite command line (skipped where it is not installed).
+hsmc_add_test(fuzzylite SOURCES tst_fuzzylite.cpp LIBS hsmc_core Qt6::Core LABELS io)

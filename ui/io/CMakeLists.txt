@@ -3,6 +3,7 @@ add_library(hsmc_io STATIC
   Preset.h Preset.cpp
   JsonWriter.h JsonWriter.cpp
   TraceExport.h TraceExport.cpp
+  FuzzyGainFiles.h FuzzyGainFiles.cpp
 )
 add_library(hsmc::io ALIAS hsmc_io)
 # Both spellings work: #include "io/Preset.h" (from ui/) and #include "Preset.h".
