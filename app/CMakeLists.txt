@@ -1,6 +1,6 @@
 # Thin mains: hsmc-cli (headless runs) and hsmc-lab (the GUI).
 qt_add_executable(hsmc-cli cli/main.cpp cli/CliCommands.h cli/CliCommands.cpp cli/DeviceStreamBuf.h
-                          cli/Reproduce.h cli/Reproduce.cpp)
+                          cli/Reproduce.h cli/Reproduce.cpp cli/FuzzyCommand.h cli/FuzzyCommand.cpp)
 target_link_libraries(hsmc-cli PRIVATE hsmc_core hsmc_io Qt6::Core)
 if(HSMC_BUILD_GUI)
   # reproduce draws its figures with offscreen Qwt plots; without the GUI it says it needs it.

@@ -48,7 +48,8 @@ const char* kOverview =
     "           gains respect it\n"
     "  presets  list the built-in presets (use them with --preset :/presets/NAME.json)\n"
     "  reproduce  run the paper's cases; write its figures (PNG, SVG), the traces and a report\n"
-    "           judging each claim of the paper (--out DIR [--short | --duration-scale X])\n\n"
+    "           judging each claim of the paper (--out DIR [--short | --duration-scale X])\n"
+    "  fuzzy    export HRFSMC's fuzzy gain as a MATLAB .fis or fuzzylite .fll file, or import one\n\n"
     "Run 'hsmc-cli <command> --help' for a command's options.\n"
     "Exit codes: 0 success, 1 a file could not be written, 2 bad input (nothing written),\n"
     "3 the run diverged or its control law became singular (the trace up to then is written).";
@@ -367,7 +368,7 @@ int runCli(const QStringList& args)
         }
         return kExitOk;
     }
-    return usageError("unknown command '" + command + "' (known: run, bounds, presets, reproduce)");
+    return usageError("unknown command '" + command + "' (known: run, bounds, presets, reproduce, fuzzy)");
 }
 
 }  // namespace hsmc::app

@@ -1,5 +1,6 @@
 // hsmc-cli: HSMC Lab's headless tool. All the work is in CliCommands.
 #include "CliCommands.h"
+#include "FuzzyCommand.h"
 #include "Reproduce.h"
 
 #include <QCoreApplication>
@@ -30,5 +31,7 @@ int main(int argc, char* argv[])
     QCoreApplication::setApplicationName("hsmc-cli");
     QCoreApplication::setOrganizationName("HSMC Lab");
     QCoreApplication::setApplicationVersion(HSMC_VERSION);
-    return hsmc::app::runCli(QCoreApplication::arguments().mid(1));
+    const QStringList args = QCoreApplication::arguments().mid(1);
+    if (!args.isEmpty() && args.first() == "fuzzy") return hsmc::app::cmdFuzzy(args.mid(1));
+    return hsmc::app::runCli(args);
 }

@@ -1,3 +1,6 @@
 hsmc_add_test(cli SOURCES tst_cli.cpp LIBS hsmc_core Qt6::Core)
 target_compile_definitions(tst_cli PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>")
 add_dependencies(tst_cli hsmc-cli)
+hsmc_add_test(cli_fuzzy SOURCES tst_cli_fuzzy.cpp LIBS Qt6::Core)
+target_compile_definitions(tst_cli_fuzzy PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>")
+add_dependencies(tst_cli_fuzzy hsmc-cli)
