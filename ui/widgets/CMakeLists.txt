@@ -4,11 +4,12 @@ add_library(hsmc_widgets STATIC
   Palette.h
   PlantView.h PlantView.cpp
   FuzzyEditor.h FuzzyEditor.cpp
+  FuzzyFileActions.h FuzzyFileActions.cpp
   HelpBrowser.h HelpBrowser.cpp
 )
 # Both spellings work for users: #include "PlantView.h" and #include "widgets/PlantView.h".
 target_include_directories(hsmc_widgets PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/..")
-target_link_libraries(hsmc_widgets PUBLIC hsmc_core Qt6::Widgets Qwt::Qwt)
+target_link_libraries(hsmc_widgets PUBLIC hsmc_core Qt6::Widgets Qwt::Qwt PRIVATE hsmc_io)
 set_target_properties(hsmc_widgets PROPERTIES AUTOMOC ON)
 hsmc_warnings(hsmc_widgets)
 

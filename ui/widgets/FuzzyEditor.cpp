@@ -1,5 +1,6 @@
 #include "FuzzyEditor.h"
 
+#include "FuzzyFileActions.h"
 #include "Palette.h"
 #include "control/FuzzyGain.h"
 #include "control/SlidingModeController.h"
@@ -126,7 +127,10 @@ FuzzyEditor::FuzzyEditor(QWidget* parent) : QWidget(parent)
     left->addLayout(centres);
     auto* layout = new QHBoxLayout(this);
     layout->addLayout(left, 1);
-    layout->addWidget(switchPlot_, 1);
+    auto* right = new QVBoxLayout;  // the curve, and Export… / Import… (.fis, .fll) under it
+    right->addWidget(switchPlot_, 1);
+    right->addWidget(files_ = new FuzzyFileActions(this));
+    layout->addLayout(right, 1);
 
     setParams(core::FuzzyParams{}, 1.0);
 }
@@ -237,6 +241,16 @@ void FuzzyEditor::setParams(const core::FuzzyParams& fuzzy, double sScale)
     refreshLiveMarker();
     memberPlot_->replot();
     switchPlot_->replot();
+}
+
+bool FuzzyEditor::importParams(const core::FuzzyParams& fuzzy, double sScale)
+{
+    const bool routed = sScale == sScale_ || receivers(SIGNAL(scaleEdited(double))) > 0;
+    const bool rescaled = routed && sScale != sScale_;
+    setParams(fuzzy, routed ? sScale : sScale_);
+    emit paramsEdited(f_);  // what a drag emits: the window routes it to the simulation
+    if (rescaled) emit scaleEdited(sScale_);
+    return routed;
 }
 
 void FuzzyEditor::setLiveSurface(double Sn)
@@ -380,11 +394,6 @@ QPointF FuzzyEditor::peakHandlePosition(int j) const
     const QwtScaleMap xm = memberPlot_->canvasMap(QwtPlot::xBottom);
     const QwtScaleMap ym = memberPlot_->canvasMap(QwtPlot::yLeft);
     return {xm.transform(f_.peaks.at(j)), ym.transform(1.0)};
-}
-
-QString FuzzyEditor::hintText() const
-{
-    return hint_->text();
 }
 
 int FuzzyEditor::handleAt(QPointF pos) const

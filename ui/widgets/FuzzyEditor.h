@@ -8,9 +8,11 @@
 //  - Right: what the controller really applies, eta(S_n)·sgn(S_n) over S_n, computed with
 //    core::FuzzyGain::eta (k1 included), the default k1·sat(S_n/S_scale) dashed for comparison,
 //    and a marker at the running controller's S_n.
+//  - Below the centres: Export… / Import… of the gain as a .fis or .fll file (FuzzyFileActions).
 // Every change redraws the curve at once; paramsEdited is emitted for user edits only.
 #include "control/ControllerParams.h"
 
+#include <QLabel>
 #include <QPoint>
 #include <QPointF>
 #include <QPolygonF>
@@ -22,9 +24,10 @@ class QwtPlot;
 class QwtPlotCurve;
 class QwtPlotMarker;
 class QDoubleSpinBox;
-class QLabel;
 
 namespace hsmc::ui {
+
+class FuzzyFileActions;
 
 class FuzzyEditor : public QWidget {
     Q_OBJECT
@@ -38,6 +41,10 @@ public:
     /// Marker at the running HRFSMC's S_n (same units as S_n; clamped to the plot's range).
     void setLiveSurface(double Sn);
     [[nodiscard]] double liveSurface() const { return liveSn_; }
+    /// Loads a gain read from a file as a user edit: paramsEdited (as after a drag), then
+    /// scaleEdited if S_scale changed. With nobody connected to scaleEdited a new S_scale is not
+    /// taken (the simulation would not run with it): returns false and keeps sScale().
+    bool importParams(const core::FuzzyParams& fuzzy, double sScale);
 
     /// Smallest gap a dragged peak keeps to its neighbour, in z.
     static constexpr double kMinPeakGap = 0.02;
@@ -46,16 +53,18 @@ public:
     [[nodiscard]] QwtPlot* membershipPlot() const { return memberPlot_; }
     [[nodiscard]] QwtPlot* switchingPlot() const { return switchPlot_; }
     [[nodiscard]] QDoubleSpinBox* centreSpinBox(int j) const { return centreBoxes_.at(j); }
+    [[nodiscard]] FuzzyFileActions* fileActions() const { return files_; }
     /// The switching curve's samples (S_n, eta(S_n)·sgn(S_n)) as drawn.
     [[nodiscard]] QPolygonF switchingSamples() const;
     /// Centre of peak j's handle in membership-plot canvas pixels.
     [[nodiscard]] QPointF peakHandlePosition(int j) const;
     /// True while a drag is held against a neighbour (the handle is drawn red).
     [[nodiscard]] bool isPeakBlocked() const { return blocked_; }
-    [[nodiscard]] QString hintText() const;
+    [[nodiscard]] QString hintText() const { return hint_->text(); }
 
 signals:
     void paramsEdited(const hsmc::core::FuzzyParams& fuzzy);  ///< a user edit; peaks always ordered
+    void scaleEdited(double sScale);                          ///< an imported S_scale (> 0)
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
@@ -100,6 +109,7 @@ private:
     QwtPlotMarker* livePoint_ = nullptr;
     std::array<QDoubleSpinBox*, core::kFuzzySets> centreBoxes_{};
     QLabel* hint_ = nullptr;
+    FuzzyFileActions* files_ = nullptr;
 };
 
 }  // namespace hsmc::ui
