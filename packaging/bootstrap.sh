@@ -187,11 +187,11 @@ run_fuzz() {
   packages+=(clang libclang-rt-14-dev)
   install_missing
   build_dir="$root/build-fuzz"
-  build_targets=(fuzz_parselist fuzz_csv fuzz_preset)
+  build_targets=(fuzz_parselist fuzz_csv fuzz_preset fuzz_fuzzygain)
   CC=clang CXX=clang++ build_type=RelWithDebInfo configure_and_build -DHSMC_SANITIZE=address -DHSMC_BUILD_FUZZ=ON \
     -DHSMC_BUILD_GUI=OFF -DHSMC_BUILD_BENCH=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
   local t status=0 findings="$build_dir/fuzz-findings"
-  for t in parselist csv preset; do
+  for t in parselist csv preset fuzzygain; do
     mkdir -p "$findings/$t" "$build_dir/fuzz-corpus/$t"
     say "fuzzing $t for ${seconds}s (new crashes go to $findings/$t; copy them into tests/fuzz/regressions/$t)"
     ASAN_OPTIONS=detect_leaks=0 "$build_dir/fuzz/fuzz_$t" -max_total_time="$seconds" -print_final_stats=1 \

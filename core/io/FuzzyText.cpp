@@ -22,9 +22,12 @@ std::optional<long double> FuzzyText::parse(std::string_view t)
 {
     if (!t.empty() && t.front() == '+') t.remove_prefix(1);  // from_chars takes no '+'
     if (t.empty()) return std::nullopt;
+    // libstdc++ 12 reads a long double through strtold, which runs strlen over the text: past the
+    // end of a view into a bigger buffer. A terminated copy keeps it inside (found by fuzzing).
+    const std::string own(t);
     long double v = 0.0L;
-    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (ec != std::errc{} || ptr != t.data() + t.size() || std::isnan(v)) return std::nullopt;
+    const auto [ptr, ec] = std::from_chars(own.data(), own.data() + own.size(), v);
+    if (ec != std::errc{} || ptr != own.data() + own.size() || std::isnan(v)) return std::nullopt;
     // Rounding the text to long double and that to double can land on the other side of a
     // midpoint between two doubles (double rounding). A nudge by a long double ulp or two
     // towards the double nearest the text makes both readings agree: (double)v is exactly what

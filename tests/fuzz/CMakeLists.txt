@@ -1,10 +1,11 @@
 # Fuzz targets. In an ordinary build each is linked with replay_main.cpp and run by ctest over
 # its seed corpus and regressions (corpus/<target>/, regressions/<target>/). With
 # HSMC_BUILD_FUZZ=ON and clang, each is also built as a libFuzzer binary (bootstrap.sh fuzz).
-set(fuzz_targets parselist csv preset)
+set(fuzz_targets parselist csv preset fuzzygain)
 set(fuzz_libs_parselist hsmc_core)
 set(fuzz_libs_csv hsmc_core)
 set(fuzz_libs_preset hsmc_io)
+set(fuzz_libs_fuzzygain hsmc_core)
 foreach(t IN LISTS fuzz_targets)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
   add_executable(replay_${t} fuzz_${t}.cpp replay_main.cpp)
