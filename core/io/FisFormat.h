@@ -22,6 +22,8 @@ namespace hsmc::core {
 
 class FisFormat {
 public:
+    /// The model's variables, terms and rules in a Sugeno system with DefuzzMethod='wtaver'
+    /// (the only kind the lab writes).
     [[nodiscard]] static std::string write(const FuzzySystemModel& model);
     /// The model, or the problem (with its line).
     [[nodiscard]] static std::variant<FuzzySystemModel, FuzzyFileProblem> read(std::string_view text);

@@ -24,6 +24,8 @@ namespace hsmc::core {
 
 class FllFormat {
 public:
+    /// The model's variables, terms and rules with WeightedAverage TakagiSugeno, activation
+    /// General and lock-range false (the only kind the lab writes).
     [[nodiscard]] static std::string write(const FuzzySystemModel& model);
     /// The model, or the problem (with its line).
     [[nodiscard]] static std::variant<FuzzySystemModel, FuzzyFileProblem> read(std::string_view text);

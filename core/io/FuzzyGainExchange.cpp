@@ -46,8 +46,8 @@ std::optional<long double> product(double v, double factor)
     const double d = v * factor;
     if (!std::isfinite(d)) return std::nullopt;
     long double wide = static_cast<long double>(v) * static_cast<long double>(factor);
-    // FuzzyText writes a long double that is a double by its shortest text, which is what failed
-    // in the first place: one long double ulp off makes it write 21 digits.
+    // A long double that happens to be a double would be written by its shortest text again, the
+    // candidate that may just have failed; one long double ulp off, it is written with 21 digits.
     if (static_cast<long double>(static_cast<double>(wide)) == wide) wide = std::nextafter(wide, 2.0L * wide);
     for (long double candidate : {static_cast<long double>(d), wide}) {
         const auto read = FuzzyText::parse(FuzzyText::number(candidate));
