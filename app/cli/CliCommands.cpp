@@ -3,6 +3,7 @@
 
 #include "Console.h"
 #include "DeviceStreamBuf.h"
+#include "FuzzyCommand.h"
 #include "OptionValues.h"
 #include "Reproduce.h"
 
@@ -54,7 +55,8 @@ const char* kOverview =
     "           gains respect it\n"
     "  presets  list the built-in presets (use them with --preset :/presets/NAME.json)\n"
     "  reproduce  run the paper's cases; write its figures (PNG, SVG), the traces and a report\n"
-    "           judging each claim of the paper (--out DIR [--short | --duration-scale X])\n\n"
+    "           judging each claim of the paper (--out DIR [--short | --duration-scale X])\n"
+    "  fuzzy    export HRFSMC's fuzzy gain as a MATLAB .fis or fuzzylite .fll file, or import one\n\n"
     "Run 'hsmc-cli <command> --help' for a command's options.\n"
     "Exit codes: 0 success, 1 a file (or standard output) could not be written, 2 bad input or a\n"
     "run over its budget (nothing written), 3 the run diverged, the plant fell (a link or the cart\n"
@@ -441,7 +443,8 @@ int runCli(const QStringList& args)
     if (command == "bounds") return cmdBounds(rest);
     if (command == "reproduce") return cmdReproduce(rest);
     if (command == "presets") return cmdPresets(rest);
-    return usageError("unknown command '" + command + "' (known: run, bounds, presets, reproduce)");
+    if (command == "fuzzy") return cmdFuzzy(rest);
+    return usageError("unknown command '" + command + "' (known: run, bounds, presets, reproduce, fuzzy)");
 }
 
 }  // namespace hsmc::app

@@ -21,6 +21,7 @@ set(hsmc_core_tests
   realtimepacer          # sim/RealtimePacer (a fake clock: no waiting)
   controllermemory       # control/ControllerMemory in the simulator state (reset, copy, replay)
   runandmeasure          # batch/RunAndMeasure
+  fuzzygainfile          # io/FuzzyGainFile (.fis / .fll export and import)
 )
 foreach(name IN LISTS hsmc_core_tests)
   hsmc_add_test(${name} SOURCES tst_${name}.cpp CoreTestTypes.h LIBS hsmc_core LABELS core TIMEOUT 120)

@@ -17,6 +17,7 @@ add_library(hsmc_io STATIC
   RunBudget.h RunBudget.cpp
   SessionSettings.h SessionSettings.cpp
   TraceExport.h TraceExport.cpp
+  FuzzyGainFiles.h FuzzyGainFiles.cpp
 )
 add_library(hsmc::io ALIAS hsmc_io)
 # Both spellings work: #include "io/Preset.h" (from ui/) and #include "Preset.h".
