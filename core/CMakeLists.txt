@@ -12,7 +12,7 @@ add_library(hsmc_core STATIC
   control/ControllerParams.h control/ControllerParams.cpp
   control/FuzzyGain.h control/FuzzyGain.cpp
   control/HierarchicalSurfaces.h control/HierarchicalSurfaces.cpp
-  control/SlidingModeController.h control/SlidingModeController.cpp
+  control/SlidingModeController.h control/SlidingModeController.cpp control/Hrsmc.h control/Hrfsmc.h
   sim/SimulationConfig.h sim/Disturbance.h sim/Sample.h
   sim/Simulator.h sim/Simulator.cpp
   sim/Scenario.h sim/Scenario.cpp
@@ -22,10 +22,10 @@ add_library(hsmc_core STATIC
   sim/EventEdits.h sim/EventEdits.cpp
   sim/RealtimePacer.h sim/RealtimePacer.cpp
   sim/SimulationWorker.h sim/SimulationWorker.cpp sim/WorkerCommand.h
-  metrics/Metrics.h metrics/Metrics.cpp
+  metrics/Metrics.h metrics/Metrics.cpp metrics/MetricsAccumulator.h metrics/MetricsAccumulator.cpp
   batch/RunAndMeasure.h batch/RunAndMeasure.cpp
   batch/Batch.h batch/Batch.cpp
-  io/Csv.h io/Csv.cpp
+  io/Csv.h io/Csv.cpp io/CsvWriter.h io/CsvWriter.cpp
   io/ParseList.h io/ParseList.cpp
   io/FuzzySystemModel.h
   io/FuzzyText.h io/FuzzyText.cpp

@@ -7,7 +7,7 @@
 //
 // Thread use: a plain function with no shared state; any number may run at once on different
 // threads (the batch runner does), each on its own scenario.
-#include "metrics/Metrics.h"
+#include "metrics/MetricsAccumulator.h"
 #include "sim/EventLog.h"
 #include "sim/Sample.h"
 #include "sim/Scenario.h"

@@ -3,6 +3,8 @@
 
 #include "control/ControllerKind.h"
 #include "control/FuzzyGain.h"
+#include "control/Hrfsmc.h"
+#include "control/Hrsmc.h"
 
 #include <cmath>
 #include <stdexcept>

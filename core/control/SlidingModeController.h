@@ -65,22 +65,6 @@ protected:
     ControllerParams p_;
 };
 
-class Hrsmc final : public SlidingModeController {
-public:
-    using SlidingModeController::SlidingModeController;
-    [[nodiscard]] std::string_view id() const override { return "hrsmc"; }
-    [[nodiscard]] std::string_view displayName() const override { return "HRSMC"; }
-    [[nodiscard]] double switchingGain(double) const override { return p_.eta; }
-};
-
-class Hrfsmc final : public SlidingModeController {
-public:
-    using SlidingModeController::SlidingModeController;
-    [[nodiscard]] std::string_view id() const override { return "hrfsmc"; }
-    [[nodiscard]] std::string_view displayName() const override { return "HRFSMC"; }
-    [[nodiscard]] double switchingGain(double Sn) const override;
-};
-
 /// "hrsmc" or "hrfsmc"; throws std::invalid_argument for another id or invalid parameters.
 [[nodiscard]] std::unique_ptr<SlidingModeController> makeController(std::string_view id, const ControllerParams& p);
 

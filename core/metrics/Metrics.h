@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// Performance measures of one controller's trace, computed incrementally so the same code serves
-// a finished CLI run and the GUI's live table. Memory is bounded: only the last second of u is
-// kept (a ring of ceil(1 s / Ts) values).
+// Performance measures of one controller's trace (MetricsAccumulator computes them).
 #include "sim/Sample.h"
 
 #include <cstdint>
@@ -29,34 +27,6 @@ struct Metrics {
     /// The largest of the position settling times (x1, x3, …): when the whole plant has settled;
     /// NaN when one of them never settled.
     [[nodiscard]] double settlingTimeAll() const;
-};
-
-class MetricsAccumulator {
-public:
-    /// states = 2n; ts = sample period (s), which sets the last-second window.
-    MetricsAccumulator(int states, double ts);
-    void add(const Sample& s);
-    /// The run stopped before its end (diverged, fell, …): nothing it measured has settled.
-    void markStopped() { stopped_ = true; }
-    void reset();
-    [[nodiscard]] Metrics result() const;
-    [[nodiscard]] std::uint64_t count() const { return count_; }
-
-private:
-    int states_;
-    double ts_;
-    std::uint64_t count_ = 0;
-    bool stopped_ = false;
-    double tFirst_ = 0.0, tLast_ = 0.0;
-    State x0_{};
-    State peak_{};
-    State lastOutside_{};
-    State overshoot_{};
-    State iae_{};
-    State lastX_{};  // the previous row's x: it holds over [t_last, t) like u
-    double peakU_ = 0.0, integralU2_ = 0.0, variation_ = 0.0, lastU_ = 0.0;
-    std::vector<double> window_;  // ring of the last second of u
-    std::size_t head_ = 0, filled_ = 0;
 };
 
 }  // namespace hsmc::core

@@ -4,7 +4,7 @@
 // invalid items.
 #include "Near.h"
 #include "batch/Batch.h"
-#include "metrics/Metrics.h"
+#include "metrics/MetricsAccumulator.h"
 #include "sim/Scenario.h"
 
 #include <QTest>

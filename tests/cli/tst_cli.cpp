@@ -193,7 +193,7 @@ void TestCli::stoppedRunKeepsTraceAndExits3()
             table.header.size() > 1 && std::find(table.header.begin(), table.header.end(), "x6") != table.header.end();
         for (const auto& row : table.rows) {
             const double x1 = row[1], x3 = row[3];
-            QVERIFY(std::abs(x1 + x3) <= std::numbers::pi / 2);
+            HSMC_COMPARE_NEAR(x1, -(x3), std::numbers::pi / 2);
             QVERIFY(std::abs(cart ? x3 : x1) <= std::numbers::pi / 2);
             if (cart) QVERIFY(std::abs(row[5]) <= 1.0);
         }

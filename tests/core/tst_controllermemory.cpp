@@ -4,6 +4,7 @@
 // from a copy is bit for bit the original run.
 #include "CoreTestTypes.h"
 #include "Near.h"
+#include "control/Hrsmc.h"
 #include "sim/Scenario.h"
 #include "sim/Simulator.h"
 

@@ -5,7 +5,7 @@
 // that is not yet over, so it adds nothing).
 #include "CoreTestTypes.h"
 #include "Near.h"
-#include "metrics/Metrics.h"
+#include "metrics/MetricsAccumulator.h"
 
 #include <QtTest>
 

@@ -6,7 +6,7 @@
 #include "CoreTestTypes.h"
 #include "Near.h"
 #include "io/Csv.h"
-#include "metrics/Metrics.h"
+#include "metrics/MetricsAccumulator.h"
 #include "sim/Scenario.h"
 
 #include <boost/numeric/odeint.hpp>

@@ -6,6 +6,8 @@
 #include "CoreTestTypes.h"
 #include "Near.h"
 #include "control/FuzzyGain.h"
+#include "control/Hrfsmc.h"
+#include "control/Hrsmc.h"
 #include "control/SlidingModeController.h"
 #include "plants/Plant.h"
 #include "sim/Scenario.h"

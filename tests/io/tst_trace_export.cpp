@@ -4,6 +4,7 @@
 #include "ScenarioCompare.h"
 #include "TestFiles.h"
 #include "TraceExport.h"
+#include "io/Csv.h"
 
 #include <QDir>
 #include <QFile>

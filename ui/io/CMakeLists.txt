@@ -16,7 +16,7 @@ add_library(hsmc_io STATIC
   BoundedReader.h BoundedReader.cpp
   RunBudget.h RunBudget.cpp
   SessionSettings.h SessionSettings.cpp
-  TraceExport.h TraceExport.cpp
+  TraceExport.h TraceExport.cpp TraceCsvWriter.h TraceCsvWriter.cpp
   FuzzyGainFiles.h FuzzyGainFiles.cpp
 )
 add_library(hsmc::io ALIAS hsmc_io)

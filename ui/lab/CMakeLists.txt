@@ -17,6 +17,7 @@ add_library(hsmc_ui STATIC
   ImageExportDialog.h ImageExportDialog.cpp
   PlotExport.h PlotExport.cpp
   LabPrompts.h LabPrompts.cpp
+  PaperReproduction.h PaperReproduction.cpp
   LabDocument.h LabDocument.cpp
   EditRouter.h EditRouter.cpp
   AppliedParamsFilter.h AppliedParamsFilter.cpp

@@ -9,6 +9,7 @@
 #include "LabStatusBar.h"
 #include "LabToolBar.h"
 #include "MetricsTable.h"
+#include "PaperReproduction.h"
 #include "ParameterPanel.h"
 #include "PlotContextMenu.h"
 #include "PlotPanel.h"
@@ -22,7 +23,6 @@
 #include "io/Preset.h"
 #include "io/SessionSettings.h"
 #include "io/TraceExport.h"
-#include "report/ReproductionDialog.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -144,7 +144,8 @@ void LabWindow::wireActions()
     connect(actions_->presentation, &QAction::toggled, this, &LabWindow::setPresentation);
     for (QAction* a : actions_->plants->actions())
         connect(a, &QAction::triggered, this, [this, id = a->data().toString()] { switchPlant(id); });
-    connect(actions_->reproduce, &QAction::triggered, this, &LabWindow::startReproduction);
+    connect(actions_->reproduce, &QAction::triggered, this,
+            [this] { startPaperReproduction(this, prompts_, status_); });
     connect(actions_, &LabActions::helpRequested, this, &LabWindow::showHelp);
     connect(actions_, &LabActions::exportPlotRequested, exporter_, &LabExporter::exportPlotDialog);
 
@@ -430,27 +431,6 @@ void LabWindow::showHelp(const QString& page)
     help_->show();
     help_->raise();
     help_->activateWindow();
-}
-
-// ---- the paper's reproduction -------------------------------------------------------------
-
-void LabWindow::startReproduction()
-{
-    // In-process (ui/report's ReproductionRunner on its own threads) behind a non-modal progress
-    // dialog; the lab's prompts answer its questions, so the tests can too.
-    report::ReproductionPrompts p;
-    p.directory = prompts_.directory;
-    p.ask = prompts_.ask;
-    p.warn = prompts_.warn;
-    p.inform = prompts_.inform;
-    p.openUrl = prompts_.openUrl;
-    if (auto* d = report::ReproductionDialog::start(this, p))
-        connect(d, &report::ReproductionDialog::finished, this, [this](const report::ReproductionResult& r) {
-            status_->showMessage(
-                r.succeeded() ? tr("The paper's reproduction is done: %1").arg(QDir::toNativeSeparators(r.outDir))
-                              : tr("The paper's reproduction did not finish: %1").arg(r.message),
-                10000);
-        });
 }
 
 // ---- files --------------------------------------------------------------------------------

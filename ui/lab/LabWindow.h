@@ -115,7 +115,6 @@ private:
     void buildDocks();
     void wireActions();
     void wireFiles();
-    void startReproduction();
     void onFrame();
     void onParamsApplied(int lane, const core::ControllerParams& params);
     void refuse(const QString& message);

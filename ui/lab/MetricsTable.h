@@ -5,7 +5,7 @@
 // only: fed with the samples the lab window drains (add()), redrawn by refresh() a few times a
 // second. The better value of each row is shown in bold.
 #include "control/ControllerKind.h"
-#include "metrics/Metrics.h"
+#include "metrics/MetricsAccumulator.h"
 #include "plants/Plant.h"
 
 #include <QTableWidget>

@@ -10,6 +10,7 @@
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QtTest>
+#include "Near.h"
 
 #include <cmath>
 #include <memory>
@@ -117,14 +118,14 @@ private slots:
         QCOMPARE(static_cast<std::size_t>(b.status().produced), got.size());
         // Consecutive rows, Ts apart, nothing dropped at 10x with a 16k ring drained here.
         for (std::size_t k = 1; k < got.size(); ++k)
-            QVERIFY(std::abs(got[k].lane[0].t - got[k - 1].lane[0].t - 1e-3) < 1e-12);
+            HSMC_COMPARE_NEAR(got[k].lane[0].t - got[k - 1].lane[0].t, 1e-3, 1e-12);
         // Paused: a step adds exactly the next row, proving nothing ran in between.
         const double last = got.back().lane[0].t;
         b.stepOnce();
         std::vector<SamplePair> more;
         QTRY_COMPARE_WITH_TIMEOUT((b.drain([&](const SamplePair& p) { more.push_back(p); }), more.size()),
                                   std::size_t{1}, kLongWaitMs);
-        QVERIFY(std::abs(more[0].lane[0].t - (last + 1e-3)) < 1e-12);
+        HSMC_COMPARE_NEAR(more[0].lane[0].t, (last + 1e-3), 1e-12);
     }
 
     void setParameterReachesSimulator()
@@ -151,7 +152,7 @@ private slots:
                                   kLongWaitMs);
         for (const auto& lane : got[0].lane) {
             QVERIFY(lane.control.surfaces.Sn != 0.0);
-            QVERIFY(std::abs(reachingGainOf(lane) - k) < 1e-9 * k);
+            HSMC_COMPARE_NEAR(reachingGainOf(lane), k, 1e-9 * k);
         }
 
         // One lane only: the other keeps its value.
@@ -182,7 +183,7 @@ private slots:
         std::vector<SamplePair> got;
         QTRY_COMPARE_WITH_TIMEOUT((b.drain([&](const SamplePair& p) { got.push_back(p); }), got.size()), std::size_t{1},
                                   kLongWaitMs);
-        QVERIFY(std::abs(reachingGainOf(got[0].lane[0]) - last) < 1e-9);
+        HSMC_COMPARE_NEAR(reachingGainOf(got[0].lane[0]), last, 1e-9);
     }
 
     void fixedDurationStops()
@@ -201,7 +202,7 @@ private slots:
         QVERIFY(!stopped.first().at(0).toString().isEmpty());
         // Rows t = 0, Ts, …, 0.05: like core::Simulator::run(0.05).
         QCOMPARE(got.size(), std::size_t{51});
-        QVERIFY(std::abs(got.back().lane[0].t - 0.05) < 1e-12);
+        HSMC_COMPARE_NEAR(got.back().lane[0].t, 0.05, 1e-12);
         QTRY_VERIFY_WITH_TIMEOUT(!b.status().running && b.status().produced == 51, kLongWaitMs);
     }
 
@@ -427,7 +428,7 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT((b.drain([&](const SamplePair& p) { got.push_back(p); }), got.size()), std::size_t{4},
                                   kLongWaitMs);
         QCOMPARE(got[2].lane[0].t, 2e-3);
-        QVERIFY(std::abs(got[3].lane[0].t - 4e-3) < 1e-15);
+        HSMC_COMPARE_NEAR(got[3].lane[0].t, 4e-3, 1e-15);
         QTRY_VERIFY_WITH_TIMEOUT(edits.count() == 1, kLongWaitMs);
         cfg.ts = -1.0;
         QString error;

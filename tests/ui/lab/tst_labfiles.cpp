@@ -26,6 +26,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
+#include "Near.h"
 
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
@@ -327,8 +328,8 @@ private slots:
         if (suffix == QLatin1String("png")) {
             QImage img;
             QVERIFY(img.loadFromData(bytes, "PNG"));
-            QVERIFY(std::abs(img.width() - px.width()) <= 1);
-            QVERIFY(std::abs(img.height() - px.height()) <= 1);
+            HSMC_COMPARE_NEAR(img.width(), px.width(), 1);
+            HSMC_COMPARE_NEAR(img.height(), px.height(), 1);
             // Something was drawn: not a blank page.
             std::set<QRgb> colours;
             for (int y = 0; y < img.height(); y += 7)

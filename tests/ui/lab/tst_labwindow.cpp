@@ -22,6 +22,7 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
+#include "Near.h"
 
 #include <cmath>
 
@@ -161,10 +162,9 @@ private slots:
             const bool fuzzyKey = name == "k1" || name == "s_scale";
             const double held = *core::getParameter(w.bridge()->appliedParams(fuzzyKey ? 1 : 0), name);
             const double step = std::pow(10.0, -c->spinBox()->decimals());
-            QVERIFY2(std::abs(c->value() - held) <= 0.5 * step, qPrintable(QStringLiteral("%1: shows %2, holds %3")
-                                                                               .arg(QString::fromStdString(name))
-                                                                               .arg(c->value())
-                                                                               .arg(held)));
+            HSMC_COMPARE_NEAR(
+                c->value(), held, 0.5 * step,
+                QStringLiteral("%1: shows %2, holds %3").arg(QString::fromStdString(name)).arg(c->value()).arg(held));
         }
         // The simulation reports a value other than the one sent: the panel shows the report.
         core::ControllerParams held = w.bridge()->appliedParams(0);

@@ -97,6 +97,10 @@ private slots:
         ParameterPanel p;
         const core::Scenario s = core::Scenario::paper("pendubot");
         p.setScenario(s, core::makePlant(s.plant));
+        // The paper's c₁ = 5.8 is inside the Pendubot's bound c₁₀ = 66.97 (eq. 4): the value is
+        // in the badge's text, not only in its tooltip.
+        QCOMPARE(badge(p, 1)->text(), QStringLiteral("c₁ < c₁₀ = 66.97 ✓"));
+        QVERIFY(badge(p, 1)->property("within").toBool());
         QDoubleSpinBox* spin = p.control(QStringLiteral("c1"))->spinBox();
         spin->setValue(80.0);  // a user edit: past c₁₀ = 66.97
         QCOMPARE(badge(p, 1)->text(), QStringLiteral("c₁ ≥ c₁₀ = 66.97 ✗"));

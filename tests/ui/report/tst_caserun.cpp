@@ -4,6 +4,7 @@
 #include "CaseRun.h"
 
 #include <QtTest>
+#include "Near.h"
 
 #include <atomic>
 #include <cmath>
@@ -55,7 +56,7 @@ private slots:
         for (const auto& lane : run.lanes) {
             QCOMPARE(lane.size(), std::size_t{501});
             QCOMPARE(lane.front().t, 0.0);
-            QVERIFY(std::abs(lane.back().t - 0.5) < 1e-12);
+            HSMC_COMPARE_NEAR(lane.back().t, 0.5, 1e-12);
         }
         // Both lanes start from the paper's x0 (Help ▸ Method: 0.1, 0.1, −0.1, −0.2).
         for (const auto& lane : run.lanes) {

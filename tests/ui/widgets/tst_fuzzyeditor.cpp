@@ -13,6 +13,7 @@
 #include <QDoubleSpinBox>
 #include <QSignalSpy>
 #include <QtTest>
+#include "Near.h"
 
 #include <cmath>
 
@@ -48,7 +49,7 @@ void verifyCurveMatchesCore(const FuzzyEditor& e)
     QVERIFY(c.size() > 100);
     for (const QPointF& pt : c) {
         const double want = FuzzyGain::eta(e.params(), e.sScale(), pt.x()) * hsmc::core::sgn(pt.x());
-        QVERIFY2(std::abs(pt.y() - want) < 1e-12, qPrintable(QStringLiteral("S = %1").arg(pt.x())));
+        HSMC_COMPARE_NEAR(pt.y(), want, 1e-12, QStringLiteral("S = %1").arg(pt.x()));
     }
 }
 }  // namespace
@@ -109,7 +110,7 @@ void TestFuzzyEditor::defaultCurveIsK1Sat()
     // SPEC §3: with the default sets the fuzzy term equals k1·sat(S_n / S_scale).
     const QPolygonF c = editor->switchingSamples();
     for (double S : {-1.25, -1.0, -0.5, -0.1, 0.2, 0.6667, 1.0, 1.2})
-        QVERIFY(std::abs(curveAt(c, S) - 0.01 * hsmc::core::sat(S)) < 1e-4);
+        HSMC_COMPARE_NEAR(curveAt(c, S), 0.01 * hsmc::core::sat(S), 1e-4);
     verifyCurveMatchesCore(*editor);
 }
 
@@ -141,7 +142,7 @@ void TestFuzzyEditor::dragPeakChangesParamsAndCurve()
     QCOMPARE(finished.count(), 1);  // once, at the release
 
     const FuzzyParams f = editor->params();
-    QVERIFY2(std::abs(f.peaks[1] + 0.5) < 0.01, qPrintable(QString::number(f.peaks[1])));
+    HSMC_COMPARE_NEAR(f.peaks[1], -(0.5), 0.01, QString::number(f.peaks[1]));
     QVERIFY(spy.count() >= 1);  // emitted as the drag proceeds
     QCOMPARE(spy.last().at(0).value<FuzzyParams>().peaks, f.peaks);
     for (const auto& args : spy) QVERIFY(ordered(args.at(0).value<FuzzyParams>()));
@@ -156,10 +157,10 @@ void TestFuzzyEditor::dragPeakChangesParamsAndCurve()
     const double p = f.peaks[1], z = -0.75;
     const double muA = (p - z) / (p + 1.0), muB = (z + 1.0) / (p + 1.0);
     const QPolygonF after = editor->switchingSamples();
-    QVERIFY(std::abs(curveAt(after, z) + 0.01 * (muA + 0.667 * muB)) < 1e-12);
-    QVERIFY(std::abs(curveAt(after, z) + 0.008335) < 1e-4);
+    HSMC_COMPARE_NEAR(curveAt(after, z), -(0.01 * (muA + 0.667 * muB)), 1e-12);
+    HSMC_COMPARE_NEAR(curveAt(after, z), -(0.008335), 1e-4);
     // Before the drag the same point was on the straight line: -0.0075.
-    QVERIFY(std::abs(curveAt(before, z) + 0.0075) < 1e-6);
+    HSMC_COMPARE_NEAR(curveAt(before, z), -(0.0075), 1e-6);
 }
 
 void TestFuzzyEditor::dragPastNeighbourStopsShort_data()
@@ -182,7 +183,7 @@ void TestFuzzyEditor::dragPastNeighbourStopsShort()
     drag(set, target, false);
     const FuzzyParams f = editor->params();
     const double gap = neighbour > set ? f.peaks[neighbour] - f.peaks[set] : f.peaks[set] - f.peaks[neighbour];
-    QVERIFY2(std::abs(gap - FuzzyEditor::kMinPeakGap) < 1e-9, qPrintable(QString::number(gap)));
+    HSMC_COMPARE_NEAR(gap, FuzzyEditor::kMinPeakGap, 1e-9, QString::number(gap));
     QCOMPARE(f.peaks[neighbour], FuzzyParams{}.peaks[neighbour]);  // the neighbour is not pushed
     QVERIFY(ordered(f));
     QVERIFY(editor->isPeakBlocked());  // shown: the handle turns red and the hint says why
@@ -231,13 +232,13 @@ void TestFuzzyEditor::editCentreChangesCurve()
     // eta = 0.01·((1 - w)·0.5 + w·0.333) = 0.004499; and sgn makes the curve jump at S = 0.
     const QPolygonF c = editor->switchingSamples();
     const double w = 0.1 / 0.333;
-    QVERIFY(std::abs(curveAt(c, 0.1) - 0.01 * ((1 - w) * 0.5 + w * 0.333)) < 1e-9);
-    QVERIFY(std::abs(curveAt(c, -0.1) + 0.01 * ((1 - w) * 0.5 + w * 0.333)) < 1e-9);
-    QVERIFY(std::abs(curveAt(c, 1e-6) - 0.005) < 1e-5);
+    HSMC_COMPARE_NEAR(curveAt(c, 0.1), 0.01 * ((1 - w) * 0.5 + w * 0.333), 1e-9);
+    HSMC_COMPARE_NEAR(curveAt(c, -0.1), -(0.01 * ((1 - w) * 0.5 + w * 0.333)), 1e-9);
+    HSMC_COMPARE_NEAR(curveAt(c, 1e-6), 0.005, 1e-5);
 
     QTest::keyClick(d, Qt::Key_Up);  // one step of 0.05
     QCOMPARE(spy.count(), 2);
-    QVERIFY(std::abs(editor->params().centres[3] - 0.55) < 1e-12);
+    HSMC_COMPARE_NEAR(editor->params().centres[3], 0.55, 1e-12);
     verifyCurveMatchesCore(*editor);
 }
 
@@ -245,8 +246,8 @@ void TestFuzzyEditor::sScaleStretchesCurve()
 {
     editor->setParams(FuzzyParams{}, 0.001);  // the paper-like early saturation (SPEC §7)
     const QPolygonF c = editor->switchingSamples();
-    QVERIFY(std::abs(curveAt(c, 0.0005) - 0.005) < 1e-6);  // k1·sat(0.5)
-    QVERIFY(std::abs(curveAt(c, 0.0012) - 0.01) < 1e-9);   // saturated
+    HSMC_COMPARE_NEAR(curveAt(c, 0.0005), 0.005, 1e-6);  // k1·sat(0.5)
+    HSMC_COMPARE_NEAR(curveAt(c, 0.0012), 0.01, 1e-9);   // saturated
     verifyCurveMatchesCore(*editor);
 }
 

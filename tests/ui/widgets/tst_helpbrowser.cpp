@@ -17,6 +17,7 @@
 #include <QTextFragment>
 #include <QToolButton>
 #include <QtTest>
+#include "Near.h"
 
 #include <cmath>
 
@@ -299,19 +300,19 @@ void TestHelpBrowser::equationsFollowTheTextSize()
     const double em1 = emPx(h.browser()), w1 = width(doc, law);
     QVERIFY2(em1 > em0 * 1.2, qPrintable(QString("text em %1 → %2 px").arg(em0).arg(em1)));
     // The equation grows in proportion with the text (within a pixel's rounding).
-    QVERIFY2(std::abs(w1 / w0 - em1 / em0) < 0.02,
-             qPrintable(QString("law %1 → %2 px while the text went %3 → %4 px").arg(w0).arg(w1).arg(em0).arg(em1)));
+    HSMC_COMPARE_NEAR(w1 / w0, em1 / em0, 0.02,
+                      QString("law %1 → %2 px while the text went %3 → %4 px").arg(w0).arg(w1).arg(em0).arg(em1));
     // The laid-out size follows too, and A− goes back.
     for (const QTextImageFormat& f : images(doc))
-        if (f.name() == law) QVERIFY(std::abs(f.width() - w1) <= 1.0);
+        if (f.name() == law) HSMC_COMPARE_NEAR(f.width(), w1, 1.0);
     for (int i = 0; i < 4; ++i) QTest::mouseClick(smaller, Qt::LeftButton);
-    QVERIFY(std::abs(emPx(h.browser()) - em0) < 0.01);
-    QVERIFY(std::abs(width(doc, law) - w0) <= 1.0);
+    HSMC_COMPARE_NEAR(emPx(h.browser()), em0, 0.01);
+    HSMC_COMPARE_NEAR(width(doc, law), w0, 1.0);
     // Another page after zooming is drawn at the new size straight away.
     for (int i = 0; i < 4; ++i) QTest::mouseClick(larger, Qt::LeftButton);
     h.showPage(QStringLiteral("plants"));
     h.showPage(QStringLiteral("method"));
-    QVERIFY(std::abs(width(h.browser()->document(), law) - w1) <= 1.0);
+    HSMC_COMPARE_NEAR(width(h.browser()->document(), law), w1, 1.0);
 }
 
 void TestHelpBrowser::equationsFollowPresentationMode()
@@ -330,9 +331,9 @@ void TestHelpBrowser::equationsFollowPresentationMode()
                  qPrintable(QString("text em %1 → %2 px").arg(em0).arg(emPx(h.browser()))));
     const double em1 = emPx(h.browser()), w1 = width(h.browser()->document(), law);
     QApplication::setFont(original);
-    QVERIFY2(std::abs(w1 / w0 - em1 / em0) < 0.02, qPrintable(QString("law %1 → %2 px").arg(w0).arg(w1)));
+    HSMC_COMPARE_NEAR(w1 / w0, em1 / em0, 0.02, QString("law %1 → %2 px").arg(w0).arg(w1));
     QTRY_VERIFY(std::abs(emPx(h.browser()) - em0) < 0.01);  // and back
-    QVERIFY(std::abs(width(h.browser()->document(), law) - w0) <= 1.0);
+    HSMC_COMPARE_NEAR(width(h.browser()->document(), law), w0, 1.0);
 }
 
 void TestHelpBrowser::pageIsLightWhateverTheScheme()
