@@ -3,6 +3,8 @@
 #include "Near.h"
 #include "io/Csv.h"
 
+#include "CliRun.h"
+
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
@@ -15,22 +17,11 @@
 
 namespace {
 
-struct Result {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using Result = hsmc::test::CliResult;
 
 Result runCli(const QStringList& args)
 {
-    QProcess p;
-    p.start(QStringLiteral(HSMC_CLI_PATH), args);
-    Result r;
-    if (!p.waitForFinished(120'000)) return r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return hsmc::test::runCli(args);
 }
 
 hsmc::core::CsvTable readTable(const QString& path)

@@ -3,6 +3,8 @@
 // fuzzy gain leaves as a file and comes back with the preset's values (the paper-like preset:
 // k1 = 5, S_scale = 0.001); options set every parameter; a file without the lab's structure is
 // refused with exit code 2 and the line; bad options write nothing; an unwritable --out is exit 1.
+#include "CliRun.h"
+
 #include <QDir>
 #include <QFile>
 #include <QProcess>
@@ -11,22 +13,11 @@
 
 namespace {
 
-struct Result {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using Result = hsmc::test::CliResult;
 
 Result runCli(const QStringList& args)
 {
-    QProcess p;
-    p.start(QStringLiteral(HSMC_CLI_PATH), args);
-    Result r;
-    if (!p.waitForFinished(60'000)) return r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return hsmc::test::runCli(args, 60'000);
 }
 
 bool writeFile(const QString& path, const QByteArray& bytes)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // `hsmc-cli reproduce` end to end (the real executable through QProcess): the structured
 // progress on standard error (text and JSON lines), the exit codes 0 / 1 / 2.
+#include "CliRun.h"
+
 #include <QDir>
 #include <QFile>
 #include <QJsonDocument>
@@ -12,25 +14,11 @@
 
 namespace {
 
-struct Result {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using Result = hsmc::test::CliResult;
 
 Result runCli(const QStringList& args)
 {
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert("QT_QPA_PLATFORM", "offscreen");
-    p.setProcessEnvironment(env);
-    p.start(QStringLiteral(HSMC_CLI_PATH), args);
-    Result r;
-    if (!p.waitForFinished(300'000)) return r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return hsmc::test::runCli(args, 300'000);
 }
 
 // The lines of standard error that are not the platform's own chatter.
