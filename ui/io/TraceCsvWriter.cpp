@@ -19,7 +19,7 @@ namespace {
 constexpr std::streamoff kFlushBytes = 1 << 20;
 
 /// The comment block: what the file is, how to read it, and the preset to replay it.
-std::string commentBlock(const core::Scenario& s, const PresetInfo& info)
+std::string commentBlock(const core::Scenario& s, const PresetInfo& info, const core::EventLog* events = nullptr)
 {
     std::string text =
         "# HSMC Lab trace: one row per control sample and controller (column controller: HRSMC or HRFSMC).\n"
@@ -28,7 +28,7 @@ std::string commentBlock(const core::Scenario& s, const PresetInfo& info)
         "# between the preset markers and load the result as a preset.\n";
     text += kPresetBegin;
     text += '\n';
-    const QByteArray json = presetToJson(s, info);
+    const QByteArray json = events ? presetToJson(PresetDocument{s, info, *events}) : presetToJson(s, info);
     // The writer escapes newlines inside strings, so every JSON line is one comment line.
     for (const QByteArray& line : json.trimmed().split('\n')) {
         text += "# ";
@@ -110,7 +110,7 @@ TraceCsvWriter::~TraceCsvWriter()
 }
 
 bool TraceCsvWriter::open(const QString& path, const core::Scenario& s, QString* error, const PresetInfo& info,
-                          const QByteArray& leadingComments)
+                          const QByteArray& leadingComments, const core::EventLog* events)
 {
     cancel();
     const int n = subsystemsOf(s, error, "exported");
@@ -126,7 +126,7 @@ bool TraceCsvWriter::open(const QString& path, const core::Scenario& s, QString*
     failed_ = false;
     buffer_.str({});
     buffer_.write(leadingComments.constData(), leadingComments.size());
-    buffer_ << commentBlock(s, info);
+    buffer_ << commentBlock(s, info, events);
     csv_.emplace(buffer_, n, std::vector<std::string>{"controller"});
     csv_->writeHeader();
     return true;

@@ -55,8 +55,10 @@ public:
 
     /// Starts a file for a run of s: writes leadingComments (whole "# …" lines, e.g. what the
     /// rows are a part of), the comments with the preset, and the header.
+    /// events: what changed during the run (the live lab's edits), written into the preset so that
+    /// loading it replays the run; may be null.
     bool open(const QString& path, const core::Scenario& s, QString* error = nullptr, const PresetInfo& info = {},
-              const QByteArray& leadingComments = {});
+              const QByteArray& leadingComments = {}, const core::EventLog* events = nullptr);
     [[nodiscard]] bool isOpen() const;
     /// One row. Cheap: rows are buffered and written in large blocks.
     void append(Lane lane, const core::Sample& sample);

@@ -91,6 +91,8 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     connect(bridge_, &SimulationBridge::editApplied, plots_, &PlotPanel::addMark);
     connect(bridge_, &SimulationBridge::editApplied, this,
             [this](double t, const QString& what) { recorder_.addEdit(t, what); });
+    connect(bridge_, &SimulationBridge::eventApplied, this,
+            [this](double, const core::Event& e) { recorder_.addEvent(e); });
     applied_ = new AppliedParamsFilter(bridge_, this);
     connect(bridge_, &SimulationBridge::paramsApplied, applied_, &AppliedParamsFilter::report);
     connect(applied_, &AppliedParamsFilter::show, this, &LabWindow::onParamsApplied);

@@ -42,6 +42,7 @@ void RunRecorder::start(const core::Scenario& s)
 {
     scenario_ = s;
     edits_.clear();
+    events_.clear();
     editsDropped_ = 0;
     batch_.clear();
     batchFirst_ = 0;
@@ -119,6 +120,11 @@ void RunRecorder::flush()
     }
 }
 
+void RunRecorder::addEvent(const core::Event& event)
+{
+    if (events_.size() < kMaxEdits) events_.add(event);
+}
+
 void RunRecorder::addEdit(double t, const QString& what)
 {
     if (edits_.size() >= kMaxEdits) {
@@ -168,7 +174,10 @@ bool RunRecorder::exportCsv(const QString& path, const io::PresetInfo& info, QSt
     // old file there is replaced only when everything was written.
     io::TraceCsvWriter writer;
     QString why;
-    if (!writer.open(path, scenario_, &why, info, head)) return fail(why);
+    // The preset carries the events only when it has all of them: a replay with some edits
+    // missing would not be this run.
+    const bool replayable = editsDropped_ == 0;
+    if (!writer.open(path, scenario_, &why, info, head, replayable ? &events_ : nullptr)) return fail(why);
     std::vector<core::Sample> block(2 * kReadPairs);
     const std::uint64_t oldest = total_ - count();
     for (std::uint64_t k = oldest; k < total_;) {

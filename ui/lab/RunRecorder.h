@@ -17,6 +17,7 @@
 #include "bridge/SimulationBridge.h"
 #include "io/Preset.h"
 #include "io/RunBudget.h"
+#include "sim/EventLog.h"
 #include "sim/Scenario.h"
 
 #include <QByteArray>
@@ -55,6 +56,10 @@ public:
     /// Writes the buffered pairs to the temporary file (one or two writes).
     void flush();
     void addEdit(double t, const QString& what);
+    /// The same edit as the worker applied it (an event of core's event log, stamped by its
+    /// sample): the exported CSV's preset carries them, so loading it replays the run.
+    void addEvent(const core::Event& event);
+    [[nodiscard]] const core::EventLog& events() const { return events_; }
 
     /// Pairs the recording holds (the most recent ones), at most capacity().
     [[nodiscard]] std::size_t count() const
@@ -93,6 +98,7 @@ private:
     std::uint64_t batchFirst_ = 0;  // pair index of batch_'s first pair
     core::Scenario scenario_;
     std::vector<Edit> edits_;
+    core::EventLog events_;  // at most kMaxEdits; later ones counted in editsDropped_
     std::size_t editsDropped_ = 0;
     std::uint64_t total_ = 0;
     std::size_t capacity_ = kCapacity;

@@ -12,7 +12,8 @@ QString sec(double v)
     return std::isnan(v) ? QStringLiteral("n/a") : QString::number(v, 'f', 3) + " s";
 }
 
-QString num(double v)
+// Four significant digits for the verdict text ("n/a" for NaN); files use io::num (round trip).
+QString fourDigits(double v)
 {
     return std::isnan(v) ? QStringLiteral("n/a") : QString::number(v, 'g', 4);
 }
@@ -118,12 +119,12 @@ std::vector<Verdict> judgeClaims(const SettingMetrics& m)
         v.evidence = QString(
                          "Pendubot RMS %1 vs %2 N·m (%3 %), sign changes %4 vs %5 (%6 %); cart double pendulum "
                          "RMS %7 vs %8 N (%9 %), sign changes %10 vs %11 (%12 %)")
-                         .arg(num(pb.hrfsmcK1Small.rmsULastSecond), num(pb.hrsmc.rmsULastSecond),
+                         .arg(fourDigits(pb.hrfsmcK1Small.rmsULastSecond), fourDigits(pb.hrsmc.rmsULastSecond),
                               QString::number(rp * 100.0, 'f', 1))
                          .arg(pb.hrfsmcK1Small.signChangesLastSecond)
                          .arg(pb.hrsmc.signChangesLastSecond)
                          .arg(sp * 100.0, 0, 'f', 1)
-                         .arg(num(dp.hrfsmcK1Small.rmsULastSecond), num(dp.hrsmc.rmsULastSecond),
+                         .arg(fourDigits(dp.hrfsmcK1Small.rmsULastSecond), fourDigits(dp.hrsmc.rmsULastSecond),
                               QString::number(rd * 100.0, 'f', 1))
                          .arg(dp.hrfsmcK1Small.signChangesLastSecond)
                          .arg(dp.hrsmc.signChangesLastSecond)
@@ -142,7 +143,7 @@ std::vector<Verdict> judgeClaims(const SettingMetrics& m)
         const bool more = pb.hrfsmcK1Large.rmsULastSecond > pb.hrsmc.rmsULastSecond;
         v.evidence = QString("settling %1 (k1 = 5) vs %2 (k1 = 0.01); RMS u last second %3 (k1 = 5) vs %4 N·m (HRSMC)")
                          .arg(sec(pb.hrfsmcK1Large.settlingTimeAll()), sec(pb.hrfsmcK1Small.settlingTimeAll()),
-                              num(pb.hrfsmcK1Large.rmsULastSecond), num(pb.hrsmc.rmsULastSecond));
+                              fourDigits(pb.hrfsmcK1Large.rmsULastSecond), fourDigits(pb.hrsmc.rmsULastSecond));
         v.outcome = fromCount(int(faster) + int(more), 2);
         out.push_back(v);
     }

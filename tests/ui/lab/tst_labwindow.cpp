@@ -7,6 +7,10 @@
 #include "ParameterSlider.h"
 #include "PlotPanel.h"
 
+#include "batch/RunAndMeasure.h"
+#include "io/CsvWriter.h"
+#include "io/TraceExport.h"
+#include "plants/Plant.h"
 #include "widgets/FuzzyEditor.h"
 
 #include <QAction>
@@ -25,6 +29,8 @@
 #include "Near.h"
 
 #include <cmath>
+#include <sstream>
+#include <string>
 
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
@@ -328,6 +334,64 @@ private slots:
         QVERIFY(w->close());
         delete w;  // joins the simulation thread
         QVERIFY(bridge.isNull());
+    }
+
+    void anExportedRunReplaysWithItsEdits()
+    {
+        // The event log is the one record of a live run's edits: the exported CSV's preset carries
+        // them, and running that preset again (core's runAndMeasure, what hsmc-cli run does) gives
+        // the same rows, bit for bit — edits included, at the samples the lab applied them.
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        w.setRate(0.0);
+        w.run();
+        waitForSamples(w, 200);
+        QDoubleSpinBox* spin = w.parameters()->control(QStringLiteral("k"))->spinBox();
+        spin->setFocus();
+        spin->selectAll();
+        QTest::keyClicks(spin, QStringLiteral("2.5"));
+        QTest::keyClick(spin, Qt::Key_Enter);
+        QTRY_COMPARE_WITH_TIMEOUT(w.bridge()->appliedParams(1).k, 2.5, 5000);
+        const double editedAt = w.bridge()->status().simTime;
+        QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->status().simTime > editedAt + 0.3, 15000);
+        w.pause();
+        QTRY_VERIFY(!w.bridge()->status().running);
+        QTest::qWait(100);  // the last frame drained into the recording
+        QCOMPARE(w.bridge()->status().dropped, std::uint64_t{0});  // as fast as possible: nothing lost
+
+        QTemporaryDir dir;
+        const QString csv = dir.filePath(QStringLiteral("run.csv"));
+        QVERIFY(w.exportRunCsv(csv));
+        const io::PresetResult preset = io::presetFromCsvComments(csv);
+        QVERIFY2(preset.ok(), qPrintable(preset.error));
+        QVERIFY(!preset.events.empty());
+
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QList<QByteArray> rows;
+        for (const QByteArray& line : f.readAll().split('\n'))
+            if (!line.isEmpty() && !line.startsWith('#')) rows << line;
+        rows.removeFirst();          // the header
+        QVERIFY(rows.size() > 600);  // two lanes, more than 0.3 s at Ts = 1 ms
+
+        core::Scenario s = *preset.scenario;
+        s.duration = s.sim.ts * static_cast<double>(rows.size() / 2 - 1);
+        std::ostringstream replayed;
+        core::CsvWriter writer(replayed, core::makePlant(s.plant)->subsystems(), {"controller"});
+        const std::string names[2] = {"HRSMC", "HRFSMC"};
+        core::RunOptions options;
+        options.events = &preset.events;
+        options.sink = [&](std::uint64_t, std::span<const core::Sample> lanes) {
+            for (std::size_t i = 0; i < lanes.size(); ++i) writer.writeRow(lanes[i], std::span(&names[i], 1));
+        };
+        const core::RunResult r = core::runAndMeasure(s, options);
+        QVERIFY2(r.finished(), r.message.c_str());
+        const QList<QByteArray> again = QByteArray::fromStdString(replayed.str()).split('\n');
+        for (qsizetype i = 0; i < rows.size(); ++i)
+            QVERIFY2(i < again.size() && rows[i] == again[i],
+                     qPrintable(QStringLiteral("row %1: lab %2 | replay %3")
+                                    .arg(i)
+                                    .arg(QString::fromUtf8(rows[i]), QString::fromUtf8(again.value(i)))));
     }
 
     void reproductionRunsInProcessAndCancels()
