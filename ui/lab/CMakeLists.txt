@@ -7,6 +7,7 @@ add_library(hsmc_ui STATIC
   PlotRows.h PlotRows.cpp
   ZoomLink.h ZoomLink.cpp
   EditMarks.h EditMarks.cpp
+  CanvasAligner.h CanvasAligner.cpp
   PlotPanel.h PlotPanel.cpp
   ClampingSpinBox.h ClampingSpinBox.cpp
   ParameterSlider.h ParameterSlider.cpp
@@ -26,6 +27,8 @@ add_library(hsmc_ui STATIC
   LabStatusBar.h LabStatusBar.cpp
   LabExporter.h LabExporter.cpp
   PlotContextMenu.h PlotContextMenu.cpp
+  ParameterTuner.h ParameterTuner.cpp
+  PresentationMode.h PresentationMode.cpp
   LabWindow.h LabWindow.cpp
 )
 set_target_properties(hsmc_ui PROPERTIES AUTOMOC ON)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "PlotPanel.h"
 
+#include "CanvasAligner.h"
 #include "TraceSeries.h"
 
 #include "widgets/LaneLabels.h"
@@ -9,6 +10,7 @@
 
 #include "sim/Scenario.h"
 
+#include <QEvent>
 #include <QGridLayout>
 #include <QLabel>
 #include <QPen>
@@ -48,6 +50,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent)
         header_[c]->setMinimumWidth(60);
         header_[c]->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
         grid_->addWidget(header_[c], 0, c);
+        grid_->setColumnStretch(c, 1);  // a fair side by side: both columns equally wide
     }
     updateHeaders();
 }
@@ -75,11 +78,12 @@ QColor PlotPanel::laneColour(int lane) const
 
 void PlotPanel::updateHeaders()
 {
-    const int pt = presentation_ ? 16 : 11;
+    // On a projector the column titles are a step above the (already enlarged) application font.
+    const double pt = presentation_ ? font().pointSizeF() * 1.2 : 11.0;
     auto css = [pt](const QColor& c) {
         return QStringLiteral("QLabel { color: %1; font-weight: bold; font-size: %2pt; padding: 2px; }")
             .arg(c.name())
-            .arg(pt);
+            .arg(pt, 0, 'f', 1);
     };
     if (overlay_) {
         header_[0]->setText(QStringLiteral("<span style='color:%1'>%2</span> vs <span style='color:%3'>%4</span>")
@@ -108,8 +112,6 @@ QwtPlot* PlotPanel::makePlot(int row, int column, const QString& yTitle, const Q
     // fit a 1366-px laptop beside the docks.
     plot->setMinimumSize(150, 90);
     plot->setAxisTitle(QwtAxis::YLeft, yTitle);
-    // The same left-axis width everywhere, so the canvases of a column line up.
-    plot->axisScaleDraw(QwtAxis::YLeft)->setMinimumExtent(48);
 
     auto* zero = new QwtPlotMarker;
     zero->setLineStyle(QwtPlotMarker::HLine);
@@ -186,6 +188,8 @@ void PlotPanel::setRows(std::vector<PlotRow> specs)
     positionRows_ = 0;
     for (const PlotRow& spec : specs_) positionRows_ += isPositionRow(spec, catalog) ? 1 : 0;
 
+    // A plant with fewer rows than the last one: the old rows' stretch would leave a blank band.
+    for (int r = 1; r < grid_->rowCount(); ++r) grid_->setRowStretch(r, 0);
     rows_.resize(specs_.size());
     zoom_.setRows(static_cast<int>(specs_.size()));
     for (std::size_t r = 0; r < specs_.size(); ++r) {
@@ -197,7 +201,7 @@ void PlotPanel::setRows(std::vector<PlotRow> specs)
             grid_->addWidget(row.plot[c], static_cast<int>(r) + 1, c);
             grid_->setRowStretch(static_cast<int>(r) + 1, 1);
             const bool last = r + 1 == specs_.size();
-            row.plot[c]->setAxisVisible(QwtAxis::XBottom, last);
+            CanvasAligner::showTimeAxis(row.plot[c], last);
             if (last) row.plot[c]->setAxisTitle(QwtAxis::XBottom, tr("t (s)"));
         }
         for (int lane = 0; lane < 2; ++lane) {
@@ -249,11 +253,12 @@ void PlotPanel::attachCurves()
 
 void PlotPanel::applyStyle()
 {
+    // On a projector every plot text takes the application font, which presentation mode enlarges.
     QFont axisFont = font();
-    axisFont.setPointSizeF(presentation_ ? 13.0 : 8.5);
+    if (!presentation_) axisFont.setPointSizeF(8.5);
     QFont titleFont = axisFont;
     titleFont.setBold(false);
-    titleFont.setPointSizeF(presentation_ ? 13.0 : 9.0);
+    if (!presentation_) titleFont.setPointSizeF(9.0);
     const std::vector<core::SignalInfo>& catalog = buffers_[0].catalog();
     for (Row& row : rows_) {
         for (int lane = 0; lane < 2; ++lane)
@@ -275,7 +280,6 @@ void PlotPanel::applyStyle()
                 t.setFont(titleFont);
                 label->setText(t);
             }
-            p->axisScaleDraw(QwtAxis::YLeft)->setMinimumExtent(presentation_ ? 70 : 48);
         }
     }
     marks_.setLabelFont(axisFont);
@@ -315,6 +319,13 @@ void PlotPanel::setPresentation(bool on)
     applyStyle();
 }
 
+void PlotPanel::changeEvent(QEvent* event)
+{
+    QWidget::changeEvent(event);
+    // Presentation mode enlarges the application font: the plot texts follow it.
+    if (event->type() == QEvent::FontChange && presentation_) applyStyle();
+}
+
 void PlotPanel::append(int lane, const core::Sample& s)
 {
     TraceBuffer& b = buffers_[lane];
@@ -333,7 +344,10 @@ void PlotPanel::clear()
 void PlotPanel::addMark(double t, const QString& what)
 {
     marks_.setBaseFont(font());
-    if (marks_.add(t, what)) dirty_ = true;
+    if (marks_.add(t, what)) {
+        if (presentation_) marks_.setLabelFont(font());  // as large as the axes on a projector
+        dirty_ = true;
+    }
 }
 
 void PlotPanel::resetZoom()
@@ -416,16 +430,24 @@ bool PlotPanel::refresh()
             QwtPlot* p = row.plot[c];
             p->setAxisScale(QwtAxis::XBottom, x0, x1);
             p->setAxisScale(QwtAxis::YLeft, y0, y1);
-            if (!p->isVisibleTo(this)) {
-                p->updateAxes();  // keeps axisInterval() in step for detectUserZoom()
-                continue;
-            }
-            p->replot();
-            if (zoom_.following() && !zoom_.userY(ri)) row.zoomer[c]->setZoomBase(false);
+            // (also for a hidden plot: keeps axisInterval() in step for detectUserZoom())
+            p->updateAxes();
         }
         zoom_.setY(ri, y0, y1);
     }
     zoom_.setX(x0, x1);
+    // The new tick labels may be wider: the canvases line up again before they are drawn.
+    std::vector<std::vector<QwtPlot*>> grid;
+    for (const Row& row : rows_) grid.push_back({row.plot[0], row.plot[1]});
+    CanvasAligner::align(grid, presentation_ ? 70 : 48);
+    for (std::size_t r = 0; r < rows_.size(); ++r) {
+        for (int c = 0; c < 2; ++c) {
+            QwtPlot* p = rows_[r].plot[c];
+            if (!p->isVisibleTo(this)) continue;
+            p->replot();
+            if (zoom_.following() && !zoom_.userY(static_cast<int>(r))) rows_[r].zoomer[c]->setZoomBase(false);
+        }
+    }
     return true;
 }
 

@@ -96,6 +96,9 @@ signals:
     /// The plots were rebuilt (new plant or rows): a context menu must be installed again.
     void plotsRebuilt();
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
     struct Row {
         std::vector<int> indices;  // signals: indices into the buffers' catalogue, one curve each per lane
