@@ -70,7 +70,8 @@ LabActions::LabActions(QWidget* host) : QObject(host), host_(host)
     resetZoom = make(QStringLiteral("actionResetZoom"), tr("Reset &zoom"), QKeySequence(Qt::Key_Z),
                      tr("Back to following the run after zooming or panning"));
     presentation = make(QStringLiteral("actionPresentation"), tr("&Presentation mode"), QKeySequence(Qt::Key_F5),
-                        tr("Larger fonts and thicker lines for a projector"));
+                        tr("Projector layout: full screen, the animation and every text large, the docks hidden "
+                           "(F6 shows them), Tab and Up / Down tune a parameter; F5 again restores the layout"));
     presentation->setCheckable(true);
 
     plants = new QActionGroup(this);

@@ -38,7 +38,7 @@ public:
     // View
     QAction* overlay = nullptr;  ///< checkable: both controllers in one plot per row
     QAction* resetZoom = nullptr;
-    QAction* presentation = nullptr;  ///< checkable: projector fonts and lines
+    QAction* presentation = nullptr;  ///< checkable: the projector layout (PresentationMode)
     // File
     QAction* open = nullptr;
     QAction* openFromCsv = nullptr;

@@ -11,6 +11,8 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QSignalBlocker>
+#include <QToolButton>
+#include <QWidgetAction>
 
 #include <algorithm>
 #include <cmath>
@@ -33,7 +35,7 @@ LabToolBar::LabToolBar(LabActions& actions, QAction* fuzzyEditor, QWidget* paren
     addAction(actions.reset);
     addSeparator();
 
-    addWidget(new QLabel(tr(" Plant "), this));
+    demoHidden_ << addWidget(new QLabel(tr(" Plant "), this));
     plantBox_ = new QComboBox(this);
     plantBox_->setObjectName(QStringLiteral("plantBox"));
     plantBox_->setFocusPolicy(Qt::ClickFocus);
@@ -44,7 +46,7 @@ LabToolBar::LabToolBar(LabActions& actions, QAction* fuzzyEditor, QWidget* paren
     addWidget(plantBox_);
     addSeparator();
 
-    addWidget(new QLabel(tr(" Rate "), this));
+    demoHidden_ << addWidget(new QLabel(tr(" Rate "), this));
     rateBox_ = new QComboBox(this);
     rateBox_->setObjectName(QStringLiteral("rateBox"));
     rateBox_->setFocusPolicy(Qt::ClickFocus);
@@ -75,6 +77,8 @@ LabToolBar::LabToolBar(LabActions& actions, QAction* fuzzyEditor, QWidget* paren
     durationBox_->setEnabled(false);
     connect(actions.duration, &QAction::toggled, durationBox_, &QWidget::setEnabled);
     connect(durationBox_, &QDoubleSpinBox::valueChanged, this, &LabToolBar::durationChanged);
+    // What a demo does not need (setDemoOnly hides it): from here to the presentation toggle.
+    const qsizetype demoEnd = QWidget::actions().size();
     addSeparator();
     addWidget(stopAt);
     addWidget(durationBox_);
@@ -94,7 +98,29 @@ LabToolBar::LabToolBar(LabActions& actions, QAction* fuzzyEditor, QWidget* paren
     addAction(actions.overlay);
     if (fuzzyEditor) addAction(fuzzyEditor);
     addAction(actions.resetZoom);
+    extras_ = QWidget::actions().mid(demoEnd);
+    demoSeparator_ = addSeparator();
     addAction(actions.presentation);
+    demoIconOnly_ = {actions.step, actions.reset};
+}
+
+void LabToolBar::setDemoOnly(bool on)
+{
+    // At 1.5 × the font the whole bar is ~1200 px: the demo keeps run with its word, step and
+    // reset as icons (their tooltips say what), the choosers without their captions.
+    for (QAction* a : demoIconOnly_)
+        if (auto* b = qobject_cast<QToolButton*>(widgetForAction(a)))
+            b->setToolButtonStyle(on ? Qt::ToolButtonIconOnly : toolButtonStyle());
+    for (QAction* a : demoHidden_) a->setVisible(!on);
+    for (QAction* a : extras_) {
+        if (qobject_cast<QWidgetAction*>(a) || a->isSeparator()) {
+            a->setVisible(!on);  // the toolbar's own choosers and separators
+        } else if (on) {
+            removeAction(a);  // shared with the menus, which keep it
+        } else if (!actions().contains(a)) {
+            insertAction(demoSeparator_, a);
+        }
+    }
 }
 
 double LabToolBar::rate() const

@@ -35,6 +35,9 @@ public:
     /// Selects the listed window equal to seconds (emits windowChanged); false when not listed.
     bool setWindowSeconds(double seconds);
 
+    /// Only what a demo needs (run, step, reset, plant, rate, presentation), or everything.
+    void setDemoOnly(bool on);
+
 signals:
     void plantChosen(const QString& plantId);
     void rateChanged(double rate);
@@ -46,6 +49,9 @@ private:
     QComboBox* rateBox_ = nullptr;
     QComboBox* windowBox_ = nullptr;
     QDoubleSpinBox* durationBox_ = nullptr;
+    QList<QAction*> extras_;  // hidden by setDemoOnly
+    QAction* demoSeparator_ = nullptr;
+    QList<QAction*> demoHidden_, demoIconOnly_;
 };
 
 }  // namespace hsmc::ui

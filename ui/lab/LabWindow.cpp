@@ -13,6 +13,7 @@
 #include "ParameterPanel.h"
 #include "PlotContextMenu.h"
 #include "PlotPanel.h"
+#include "PresentationMode.h"
 
 #include "widgets/FuzzyEditor.h"
 #include "widgets/HelpBrowser.h"
@@ -61,7 +62,6 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     setWindowTitle(tr("HSMC Lab — hierarchical sliding mode control"));
     prompts_ = LabPrompts::defaults(this);
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
-    baseFontPt_ = QApplication::font().pointSizeF();
 
     bridge_ = new SimulationBridge(this);
     plots_ = new PlotPanel(this);
@@ -79,6 +79,7 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     edits_ = new EditRouter(bridge_, this);
     exporter_ = new LabExporter(prompts_, recorder_, *plots_, *document_, this);
     plotMenus_ = new PlotContextMenu(plots_, actions_->resetZoom, this);
+    presentation_ = new PresentationMode(this, toolBar_, plots_, params_, actions_->presentation);
     wireActions();
     wireFiles();
 
@@ -141,7 +142,7 @@ void LabWindow::wireActions()
     connect(actions_->duration, &QAction::toggled, this, [this] { applyDuration(); });
     connect(actions_->overlay, &QAction::toggled, plots_, &PlotPanel::setOverlay);
     connect(actions_->resetZoom, &QAction::triggered, plots_, &PlotPanel::resetZoom);
-    connect(actions_->presentation, &QAction::toggled, this, &LabWindow::setPresentation);
+    connect(actions_->presentation, &QAction::toggled, presentation_, &PresentationMode::setActive);
     for (QAction* a : actions_->plants->actions())
         connect(a, &QAction::triggered, this, [this, id = a->data().toString()] { switchPlant(id); });
     connect(actions_->reproduce, &QAction::triggered, this,
@@ -411,14 +412,6 @@ void LabWindow::onFrame()
     }
 }
 
-void LabWindow::setPresentation(bool on)
-{
-    QFont f = QApplication::font();
-    f.setPointSizeF(on ? baseFontPt_ * 1.4 : baseFontPt_);
-    QApplication::setFont(f);
-    plots_->setPresentation(on);
-}
-
 void LabWindow::showHelp(const QString& page)
 {
     if (!help_) {
@@ -477,8 +470,9 @@ void LabWindow::closeEvent(QCloseEvent* event)
     if (document_->sessionStarted()) {
         const auto settings = io::SessionSettings::open();
         QSettings& s = *settings;
-        s.setValue(QStringLiteral("window/geometry"), saveGeometry());
-        s.setValue(QStringLiteral("window/state"), saveState());
+        // The layout before presentation mode, which the next start enters again by itself.
+        s.setValue(QStringLiteral("window/geometry"), presentation_->normalGeometry());
+        s.setValue(QStringLiteral("window/state"), presentation_->normalState());
         s.setValue(QStringLiteral("plots/window"), plots_->window());
         s.setValue(QStringLiteral("plots/overlay"), actions_->overlay->isChecked());
         s.setValue(QStringLiteral("plots/presentation"), actions_->presentation->isChecked());

@@ -50,6 +50,7 @@ class LabToolBar;
 class MetricsTable;
 class ParameterPanel;
 class PlantView;
+class PresentationMode;
 
 class LabWindow : public QMainWindow {
     Q_OBJECT
@@ -104,6 +105,7 @@ public:
     [[nodiscard]] FuzzyEditor* fuzzyEditor() const { return fuzzy_; }
     [[nodiscard]] MetricsTable* metrics() const { return metrics_; }
     [[nodiscard]] LabDocument* document() const { return document_; }
+    [[nodiscard]] PresentationMode* presentation() const { return presentation_; }
     [[nodiscard]] QAction* action(const QString& name) const;
     /// Mean time of the last frames' drain + replot, ms.
     [[nodiscard]] double meanFrameMs() const { return frameMsMean_; }
@@ -120,7 +122,6 @@ private:
     void refuse(const QString& message);
     void accepted();
     void applyDuration();
-    void setPresentation(bool on);
     void showHelp(const QString& page);
 
     SimulationBridge* bridge_ = nullptr;
@@ -148,7 +149,7 @@ private:
     SamplePair latest_{};
     QElapsedTimer metricsClock_;
     double frameMsMean_ = 0.0;
-    double baseFontPt_ = 0.0;
+    PresentationMode* presentation_ = nullptr;
 };
 
 }  // namespace hsmc::ui

@@ -3,6 +3,7 @@
 
 #include "Palette.h"
 
+#include <QFontInfo>
 #include <QPainter>
 #include <QPainterPath>
 #include <QResizeEvent>
@@ -110,17 +111,35 @@ void PlantView::resizeEvent(QResizeEvent* event)
     updateLayout();
 }
 
+void PlantView::changeEvent(QEvent* event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::FontChange) {
+        updateLayout();
+        update();
+    }
+}
+
+double PlantView::smallestTextPoints() const
+{
+    return std::min(
+        {QFontInfo(titleFont_).pointSizeF(), QFontInfo(valueFont_).pointSizeF(), QFontInfo(tickFont_).pointSizeF()});
+}
+
 void PlantView::updateLayout()
 {
     const double w = std::max(1, width()), h = std::max(1, height());
     const double base = std::min(w, h);
+    // The text grows with the view, never below the widget's font (presentation mode enlarges it).
+    const double fontPx = QFontInfo(font()).pixelSize();
+    auto px = [fontPx](double size, double lo, double hi) { return int(std::max(std::clamp(size, lo, hi), fontPx)); };
     titleFont_ = font();
-    titleFont_.setPixelSize(int(std::clamp(base * 0.085, 11.0, 40.0)));
+    titleFont_.setPixelSize(px(base * 0.085, 11.0, 40.0));
     titleFont_.setBold(true);
     valueFont_ = font();
-    valueFont_.setPixelSize(int(std::clamp(base * 0.058, 9.0, 28.0)));
+    valueFont_.setPixelSize(px(base * 0.058, 9.0, 28.0));
     tickFont_ = font();
-    tickFont_.setPixelSize(int(std::clamp(base * 0.042, 8.0, 20.0)));
+    tickFont_.setPixelSize(px(base * 0.042, 8.0, 20.0));
 
     // The label band (title, effort, time) sits above the world window, so a link never hides
     // behind a label; the world window gets the rest of the height.

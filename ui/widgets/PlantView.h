@@ -48,6 +48,8 @@ public:
     [[nodiscard]] double pixelsPerMetre() const { return ppm_; }
     /// Drawn radius of the tip marker, px.
     [[nodiscard]] double tipRadius() const;
+    /// The smallest text drawn (title, values, ticks), in points: never below the widget's font.
+    [[nodiscard]] double smallestTextPoints() const;
 
     [[nodiscard]] QSize sizeHint() const override { return {420, 340}; }
     [[nodiscard]] QSize minimumSizeHint() const override { return {160, 120}; }
@@ -55,6 +57,7 @@ public:
 protected:
     void paintEvent(QPaintEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
+    void changeEvent(QEvent* event) override;
 
 private:
     void updateLayout();                           // scale, origin and fonts from the widget size
