@@ -260,7 +260,13 @@ void PlotPanel::applyStyle()
     titleFont.setBold(false);
     if (!presentation_) titleFont.setPointSizeF(9.0);
     const std::vector<core::SignalInfo>& catalog = buffers_[0].catalog();
-    for (Row& row : rows_) {
+    for (std::size_t r = 0; r < rows_.size(); ++r) {
+        Row& row = rows_[r];
+        // On a projector the canvases are narrow: the caption keeps its symbol ("x1 = q1 − π/2"), the
+        // words in brackets are in the tooltip of the normal layout.
+        QString caption = specs_[r].caption;
+        if (const qsizetype cut = caption.indexOf(QStringLiteral(" (")); presentation_ && cut > 0)
+            caption.truncate(cut);
         for (int lane = 0; lane < 2; ++lane)
             for (std::size_t k = 0; k < row.curves[lane].size(); ++k)
                 row.curves[lane][k]->setPen(
@@ -272,11 +278,16 @@ void PlotPanel::applyStyle()
                 title.setFont(titleFont);
                 p->setAxisTitle(axis, title);
             }
-            for (QwtPlotItem* item : p->itemList(QwtPlotItem::Rtti_PlotLegend))
-                static_cast<QwtPlotLegendItem*>(item)->setFont(axisFont);
+            for (QwtPlotItem* item : p->itemList(QwtPlotItem::Rtti_PlotLegend)) {
+                auto* legend = static_cast<QwtPlotLegendItem*>(item);
+                legend->setFont(axisFont);
+                // Bottom right on a projector, clear of the caption (top left) on a narrow canvas.
+                legend->setAlignmentInCanvas(Qt::AlignRight | (presentation_ ? Qt::AlignBottom : Qt::AlignTop));
+            }
             for (QwtPlotItem* item : p->itemList(QwtPlotItem::Rtti_PlotTextLabel)) {
                 auto* label = static_cast<QwtPlotTextLabel*>(item);
                 QwtText t = label->text();
+                t.setText(caption);
                 t.setFont(titleFont);
                 label->setText(t);
             }

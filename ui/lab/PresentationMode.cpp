@@ -13,6 +13,7 @@
 #include <QEvent>
 #include <QMainWindow>
 #include <QMenu>
+#include <QScreen>
 #include <QSignalBlocker>
 #include <QTimer>
 
@@ -114,6 +115,8 @@ void PresentationMode::enter()
     if (animation_) animation_->show();
     if (views_) views_->setDirection(QBoxLayout::TopToBottom);
     window_->showFullScreen();
+    // Without a window manager (a kiosk X server) full screen is only a request: the screen's size.
+    if (const QScreen* screen = window_->screen()) window_->setGeometry(screen->geometry());
     sizeAnimation();
     tuner_->setActive(true);
 }
