@@ -114,9 +114,10 @@ void PresentationMode::enter()
     panels_->setEnabled(true);
     if (animation_) animation_->show();
     if (views_) views_->setDirection(QBoxLayout::TopToBottom);
-    window_->showFullScreen();
-    // Without a window manager (a kiosk X server) full screen is only a request: the screen's size.
+    // Without a window manager (a kiosk X server) full screen is only a request: the screen's size
+    // first (after showFullScreen a geometry would end the full-screen state).
     if (const QScreen* screen = window_->screen()) window_->setGeometry(screen->geometry());
+    window_->showFullScreen();
     sizeAnimation();
     tuner_->setActive(true);
 }
