@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ClampingSpinBox.h"
 
+#include <QKeyEvent>
+
 #include <algorithm>
 #include <cmath>
 
@@ -22,6 +24,19 @@ void ClampingSpinBox::fixup(QString& input) const
         return;
     }
     QDoubleSpinBox::fixup(input);
+}
+
+void ClampingSpinBox::keyPressEvent(QKeyEvent* event)
+{
+    const int key = event->key();
+    if (key == Qt::Key_Escape) {
+        setValue(value());  // the held value's text again; nothing is emitted (it did not change)
+        clearFocus();
+        event->accept();
+        return;
+    }
+    QDoubleSpinBox::keyPressEvent(event);  // Enter: the typed value is taken (valueChanged) first
+    if (key == Qt::Key_Return || key == Qt::Key_Enter) clearFocus();
 }
 
 std::optional<double> ClampingSpinBox::number(QString text) const
