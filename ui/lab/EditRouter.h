@@ -5,6 +5,11 @@
 // the simulation thread) and says how it went: accepted(), or refused() with the reason — the
 // panel then shows the values the simulation holds again.
 //
+// Every accepted edit is also announced as changed(before, key, text) — the scenario before it,
+// for the undo history (EditHistory) — and applyTunables() is the same route run backwards: it
+// sends, through the edit slots, whatever differs between the bridge's scenario and another one,
+// so an undo is an edit like any other (checked, applied from the current time on, marked).
+//
 // It holds no widget, so a test drives it with a bridge alone. GUI thread only.
 #include "bridge/SimulationBridge.h"
 
@@ -29,6 +34,10 @@ public slots:
     void editSimulation(const hsmc::core::SimulationConfig& config);
     /// The fuzzy block of HRFSMC (HRSMC's constant eta does not read it).
     void editFuzzy(const hsmc::core::FuzzyParams& fuzzy);
+    /// Sends what differs between the bridge's scenario and target: per lane every named
+    /// parameter, the fuzzy block and the mismatch term, then the simulation settings. The plant
+    /// must be the same (same n). False when any part was refused (refused() said why).
+    bool applyTunables(const hsmc::core::Scenario& target);
 
 signals:
     /// The bridge took the edit; the simulation applies it at its next step boundary.
@@ -37,8 +46,14 @@ signals:
     void refused(const QString& message);
     /// The sample period changed (s): the plots resize their rings.
     void samplePeriodChanged(double ts);
+    /// An edit was accepted: before is the scenario as it was, key names what was edited (the
+    /// parameter and the target, e.g. "k@0" for both lanes; edits of the same key may merge) and
+    /// text says it for people ("k = 3.9", "HRSMC: k = 3.9").
+    void changed(const hsmc::core::Scenario& before, const QString& key, const QString& text);
 
 private:
+    [[nodiscard]] QString describe(Target target, const QString& what) const;
+
     SimulationBridge* bridge_;
 };
 

@@ -140,8 +140,10 @@ ParameterSlider* ParameterPanel::addSlider(QWidget* box, const QString& name, co
                                .arg(u)
                                .arg(clamped, 0, 'g', 6));
             });
-    connect(s, &ParameterSlider::released, this,
-            [this] { QTimer::singleShot(kResyncAfterReleaseMs, this, [this] { showControls(); }); });
+    connect(s, &ParameterSlider::released, this, [this](const QString& key) {
+        emit sliderReleased(key);
+        QTimer::singleShot(kResyncAfterReleaseMs, this, [this] { showControls(); });
+    });
     connect(s, &ParameterSlider::edited, this, [this](const QString& key, double v) {
         updateBadges();  // the badge follows the control at once; the report confirms it
         if (key == QStringLiteral("amplitude") || key == QStringLiteral("ts")) {

@@ -66,6 +66,8 @@ signals:
     void parameterEdited(hsmc::ui::Target target, const QString& name, double value);
     void mismatchEdited(hsmc::ui::Target target, hsmc::core::MismatchTerm term);
     void simulationEdited(const hsmc::core::SimulationConfig& config);
+    /// The user let go of the slider of `name`: a drag's edits are complete (one undo step).
+    void sliderReleased(const QString& name);
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
