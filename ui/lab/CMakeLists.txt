@@ -20,6 +20,13 @@ add_library(hsmc_ui STATIC
   PaperReproduction.h PaperReproduction.cpp
   LabDocument.h LabDocument.cpp
   EditRouter.h EditRouter.cpp
+  TuningCommand.h TuningCommand.cpp
+  LoadCommand.h LoadCommand.cpp
+  EditHistory.h EditHistory.cpp
+  UprightKeeper.h UprightKeeper.cpp
+  StopCauses.h StopCauses.cpp
+  FailureBanner.h FailureBanner.cpp
+  LabTuning.h LabTuning.cpp
   AppliedParamsFilter.h AppliedParamsFilter.cpp
   LabActions.h LabActions.cpp
   LabToolBar.h LabToolBar.cpp

@@ -8,6 +8,7 @@
 #include "LabExporter.h"
 #include "LabStatusBar.h"
 #include "LabToolBar.h"
+#include "LabTuning.h"
 #include "MetricsTable.h"
 #include "PaperReproduction.h"
 #include "ParameterPanel.h"
@@ -48,11 +49,6 @@ namespace hsmc::ui {
 namespace {
 constexpr int kFrameMs = 25;          // 40 frames per second
 constexpr int kMetricsEveryMs = 250;  // the table and the status bar, four times a second
-
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
 }  // namespace
 
 LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWindow(parent)
@@ -77,6 +73,7 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     status_ = new LabStatusBar(this);
     setStatusBar(status_);
     edits_ = new EditRouter(bridge_, this);
+    tuning_ = new LabTuning({bridge_, edits_, params_, fuzzy_, plots_, this}, [this] { run(); });
     exporter_ = new LabExporter(prompts_, recorder_, *plots_, *document_, this);
     plotMenus_ = new PlotContextMenu(plots_, actions_->resetZoom, this);
     wireActions();
@@ -274,6 +271,7 @@ bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
         return false;
     }
     QString why;
+    const core::Scenario before = bridge_->scenario();
     if (!bridge_->load(s, &why)) {
         if (error) *error = why;
         return false;
@@ -302,14 +300,19 @@ bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
     applyDuration();
     bridge_->setRate(toolBar_->rate());
     actions_->showRunning(false);
-    status_->showMessage(tr("Loaded: %1").arg(qs(plant_->displayName())), 4000);
+    status_->showMessage(tr("Loaded: %1").arg(QString::fromStdString(std::string(plant_->displayName()))), 4000);
     document_->loaded(bridge_->scenario());
+    tuning_->loaded(before);
     return true;
 }
 
 void LabWindow::switchPlant(const QString& plantId)
 {
     const bool wasRunning = actions_->run->isChecked();
+    if (!document_->maybeSave(prompts_)) {  // Cancel keeps the plant and its edits
+        const QString id = QString::fromStdString(bridge_->scenario().plant);
+        return toolBar_->setPlant(id), actions_->checkPlant(id);
+    }
     core::Scenario s;
     try {
         s = LabDocument::defaultScenario(plantId);

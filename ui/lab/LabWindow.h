@@ -14,6 +14,7 @@
 //   parameters the simulation reports as applied (paramsApplied, AppliedParamsFilter) shown in
 //   the panels;
 // - LabDocument (the file, unsaved edits, the session, the autosave);
+// - LabTuning (undo/redo of every edit, Revert to preset, the failure banner and its restore);
 // - LabExporter (CSV and images), PlotContextMenu (the plots' menu); the paper's reproduction is ui/report's
 // ReproductionDialog. Every dialog goes through prompts(), so a test can answer it. GUI thread only.
 #include "LabDocument.h"
@@ -45,6 +46,7 @@ class EditRouter;
 class FuzzyEditor;
 class HelpBrowser;
 class LabActions;
+class LabTuning;
 class LabStatusBar;
 class LabToolBar;
 class MetricsTable;
@@ -104,6 +106,8 @@ public:
     [[nodiscard]] FuzzyEditor* fuzzyEditor() const { return fuzzy_; }
     [[nodiscard]] MetricsTable* metrics() const { return metrics_; }
     [[nodiscard]] LabDocument* document() const { return document_; }
+    /// Undo history, last upright settings, the failure banner.
+    [[nodiscard]] LabTuning* tuning() const { return tuning_; }
     [[nodiscard]] QAction* action(const QString& name) const;
     /// Mean time of the last frames' drain + replot, ms.
     [[nodiscard]] double meanFrameMs() const { return frameMsMean_; }
@@ -138,6 +142,7 @@ private:
     LabToolBar* toolBar_ = nullptr;
     LabStatusBar* status_ = nullptr;
     EditRouter* edits_ = nullptr;
+    LabTuning* tuning_ = nullptr;
     AppliedParamsFilter* applied_ = nullptr;
     LabDocument* document_ = nullptr;
     LabExporter* exporter_ = nullptr;

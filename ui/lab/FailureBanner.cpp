@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+#include "FailureBanner.h"
+
+#include "PlotPanel.h"
+
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <qwt_plot.h>
+
+#include <algorithm>
+
+namespace hsmc::ui {
+
+FailureBanner::FailureBanner(PlotPanel* plots) : QFrame(plots), plots_(plots)
+{
+    setObjectName(QStringLiteral("failureBanner"));
+    setAutoFillBackground(true);
+    setFrameShape(QFrame::StyledPanel);
+    // Colour and a symbol (⚠), for colour-blind viewers.
+    setStyleSheet(
+        QStringLiteral("#failureBanner { background: #fde7ea; border: 2px solid #b00020; border-radius: 4px; }"
+                       "#failureBanner QLabel { color: #5f0010; }"));
+    auto* h = new QHBoxLayout(this);
+    h->setContentsMargins(8, 6, 6, 6);
+    label_ = new QLabel(this);
+    label_->setObjectName(QStringLiteral("failureText"));
+    label_->setWordWrap(true);
+    label_->setTextFormat(Qt::PlainText);
+    h->addWidget(label_, 1);
+    auto* v = new QVBoxLayout;
+    restore_ = new QPushButton(tr("Restore the last settings that stayed upright"), this);
+    restore_->setObjectName(QStringLiteral("restoreUpright"));
+    v->addWidget(restore_);
+    auto* close = new QToolButton(this);
+    close->setText(QStringLiteral("✕"));
+    close->setToolTip(tr("Hide this banner (the parameters stay as they are)"));
+    close->setAutoRaise(true);
+    v->addWidget(close, 0, Qt::AlignRight);
+    v->addStretch(1);
+    h->addLayout(v);
+    connect(restore_, &QPushButton::clicked, this, [this] { emit restoreRequested(lane_); });
+    connect(close, &QToolButton::clicked, this, &QWidget::hide);
+    plots_->installEventFilter(this);
+    hide();
+}
+
+void FailureBanner::showFailure(int lane, const QString& message, const QStringList& causes, bool canRestore)
+{
+    lane_ = lane;
+    QString text = QStringLiteral("⚠ ") + message + QLatin1Char('.');
+    if (causes.isEmpty())
+        text += QLatin1Char('\n') + tr("No cause shows in the parameters: the initial state or the disturbance may be "
+                                       "more than these gains can hold.");
+    else
+        text += QLatin1Char('\n') + tr("Likely cause: %1.").arg(causes.join(QStringLiteral("; ")));
+    text += QLatin1Char('\n') + tr("Reset (R) starts again from the initial state with these same parameters.");
+    label_->setText(text);
+    restore_->setEnabled(canRestore);
+    restore_->setToolTip(canRestore ? tr("Apply the last parameters under which the run stayed within its envelope "
+                                         "for 2 s (undoable), and start again from the initial state")
+                                    : tr("No settings of this run stayed upright for 2 s yet"));
+    place();
+    show();
+    raise();
+}
+
+QString FailureBanner::text() const
+{
+    return label_->text();
+}
+
+bool FailureBanner::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == plots_ && (event->type() == QEvent::Resize || event->type() == QEvent::LayoutRequest) && isVisible())
+        place();
+    return QFrame::eventFilter(watched, event);
+}
+
+void FailureBanner::place()
+{
+    // Across the top of the lane's column: the union of its plots, in the panel's coordinates.
+    const QList<DashboardCell> cells = plots_->dashboardCells();
+    const bool overlay = std::none_of(cells.begin(), cells.end(), [](const DashboardCell& c) { return c.column > 0; });
+    QRect column;
+    for (const DashboardCell& c : cells)
+        if (overlay || c.column == lane_) column |= QRect(c.plot->mapTo(plots_, QPoint(0, 0)), c.plot->size());
+    if (column.isEmpty()) column = plots_->rect();
+    const int w = std::max(220, column.width() - 16);
+    setFixedWidth(w);
+    const int h = heightForWidth(w) > 0 ? heightForWidth(w) : sizeHint().height();
+    setGeometry(column.left() + (column.width() - w) / 2, column.top() + 8, w, h);
+}
+
+}  // namespace hsmc::ui
