@@ -25,24 +25,25 @@ FailureBanner::FailureBanner(PlotPanel* plots) : QFrame(plots), plots_(plots)
     setStyleSheet(
         QStringLiteral("#failureBanner { background: #fde7ea; border: 2px solid #b00020; border-radius: 4px; }"
                        "#failureBanner QLabel { color: #5f0010; }"));
-    auto* h = new QHBoxLayout(this);
-    h->setContentsMargins(8, 6, 6, 6);
+    // The text over the whole width, the buttons in a row under it.
+    auto* v = new QVBoxLayout(this);
+    v->setContentsMargins(8, 6, 6, 6);
     label_ = new QLabel(this);
     label_->setObjectName(QStringLiteral("failureText"));
     label_->setWordWrap(true);
     label_->setTextFormat(Qt::PlainText);
-    h->addWidget(label_, 1);
-    auto* v = new QVBoxLayout;
+    v->addWidget(label_);
+    auto* h = new QHBoxLayout;
+    h->addStretch(1);
     restore_ = new QPushButton(tr("Restore the last settings that stayed upright"), this);
     restore_->setObjectName(QStringLiteral("restoreUpright"));
-    v->addWidget(restore_);
+    h->addWidget(restore_);
     auto* close = new QToolButton(this);
     close->setText(QStringLiteral("✕"));
     close->setToolTip(tr("Hide this banner (the parameters stay as they are)"));
     close->setAutoRaise(true);
-    v->addWidget(close, 0, Qt::AlignRight);
-    v->addStretch(1);
-    h->addLayout(v);
+    h->addWidget(close);
+    v->addLayout(h);
     connect(restore_, &QPushButton::clicked, this, [this] { emit restoreRequested(lane_); });
     connect(close, &QToolButton::clicked, this, &QWidget::hide);
     plots_->installEventFilter(this);
@@ -92,7 +93,7 @@ void FailureBanner::place()
     if (column.isEmpty()) column = plots_->rect();
     const int w = std::max(220, column.width() - 16);
     setFixedWidth(w);
-    const int h = heightForWidth(w) > 0 ? heightForWidth(w) : sizeHint().height();
+    const int h = layout()->hasHeightForWidth() ? layout()->totalHeightForWidth(w) : sizeHint().height();
     setGeometry(column.left() + (column.width() - w) / 2, column.top() + 8, w, h);
 }
 

@@ -311,10 +311,8 @@ bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
 void LabWindow::switchPlant(const QString& plantId)
 {
     const bool wasRunning = actions_->run->isChecked();
-    if (!document_->maybeSave(prompts_)) {  // Cancel keeps the plant and its edits
-        const QString id = QString::fromStdString(bridge_->scenario().plant);
-        return toolBar_->setPlant(id), actions_->checkPlant(id);
-    }
+    const QString id = QString::fromStdString(bridge_->scenario().plant);  // Cancel keeps it and its edits:
+    if (!document_->maybeSave(prompts_)) return toolBar_->setPlant(id), actions_->checkPlant(id);
     core::Scenario s;
     try {
         s = LabDocument::defaultScenario(plantId);
