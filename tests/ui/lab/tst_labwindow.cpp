@@ -356,7 +356,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->status().simTime > editedAt + 0.3, 15000);
         w.pause();
         QTRY_VERIFY(!w.bridge()->status().running);
-        QTest::qWait(100);  // the last frame drained into the recording
+        QTest::qWait(100);                                         // the last frame drained into the recording
         QCOMPARE(w.bridge()->status().dropped, std::uint64_t{0});  // as fast as possible: nothing lost
 
         QTemporaryDir dir;
