@@ -223,9 +223,12 @@ private slots:
         ui::FailureBanner* banner = w->tuning()->banner();
         QTRY_VERIFY_WITH_TIMEOUT(banner->isVisible(), 20000);
         QVERIFY(!w->bridge()->status().running);
-        QCOMPARE(banner->lane(), 0);  // HRSMC's lane is checked first
+        // Both lanes got λ₁ = 1.92: whichever fell first is named, and the banner is over its plots.
+        QVERIFY(banner->lane() == 0 || banner->lane() == 1);
         const QString text = banner->text();
         QVERIFY2(text.contains(QStringLiteral("fell")), qPrintable(text));
+        QVERIFY2(text.contains(banner->lane() == 0 ? QStringLiteral("HRSMC:") : QStringLiteral("HRFSMC:")),
+                 qPrintable(text));
         QVERIFY2(text.contains(QStringLiteral("λ₁ = 1.92")), qPrintable(text));
         QVERIFY2(text.contains(QStringLiteral("1.896")), qPrintable(text));  // the singular value
         // Over the lane's plots, inside the window.
