@@ -16,3 +16,4 @@ hsmc_add_test(parameterpanel SOURCES tst_parameterpanel.cpp LIBS hsmc_ui GUI LAB
 hsmc_add_test(appliedparamsfilter SOURCES tst_appliedparamsfilter.cpp LIBS hsmc_ui LABELS ui lab)
 hsmc_add_test(plotlayout SOURCES tst_plotlayout.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
 hsmc_add_test(presentation SOURCES tst_presentation.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
+hsmc_add_test(safetuning SOURCES tst_safetuning.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
