@@ -11,7 +11,13 @@ namespace hsmc::ui {
 
 void startPaperReproduction(QWidget* window, const LabPrompts& prompts, QStatusBar* status)
 {
-    auto* d = report::ReproductionDialog::start(window, prompts);  // the lab's prompts are its prompts
+    report::ReproductionPrompts p;
+    p.directory = prompts.directory;
+    p.ask = prompts.ask;
+    p.warn = prompts.warn;
+    p.inform = prompts.inform;
+    p.openUrl = prompts.openUrl;
+    auto* d = report::ReproductionDialog::start(window, p);
     if (!d || !status) return;
     QPointer<QStatusBar> bar = status;
     QObject::connect(d, &report::ReproductionDialog::finished, status, [bar](const report::ReproductionResult& r) {

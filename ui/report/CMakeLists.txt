@@ -11,7 +11,7 @@ add_library(hsmc_report STATIC
   PaperFigures.h PaperFigures.cpp
   ReportDocument.h ReportDocument.cpp
   ReproduceOptions.h ReproduceOptions.cpp
-  ReproductionDialog.h ReproductionPrompts.h ReproductionDialog.cpp
+  ReproductionDialog.h ReproductionDialog.cpp
   ReproductionPlan.h ReproductionPlan.cpp
   ReproductionReport.h ReproductionReport.cpp
   ReproductionResult.h

@@ -10,7 +10,6 @@
 //
 // GUI thread only.
 #include "ReproduceOptions.h"
-#include "ReproductionPrompts.h"
 #include "ReproductionResult.h"
 #include "ReproductionRunner.h"
 
@@ -26,6 +25,22 @@
 class QWidget;
 
 namespace hsmc::report {
+
+struct ReproductionPrompts {
+    /// A folder for the output; empty when cancelled.
+    std::function<QString(const QString& title)> directory;
+    /// A question; returns the button pressed.
+    std::function<QMessageBox::StandardButton(const QString& title, const QString& text,
+                                              QMessageBox::StandardButtons buttons,
+                                              QMessageBox::StandardButton defaultButton)>
+        ask;
+    /// A failure the user must see.
+    std::function<void(const QString& title, const QString& text)> warn;
+    /// A notice (the run was cancelled).
+    std::function<void(const QString& title, const QString& text)> inform;
+    /// Opens a file in the desktop's viewer.
+    std::function<void(const QUrl& url)> openUrl;
+};
 
 class ReproductionDialog : public QObject {
     Q_OBJECT
