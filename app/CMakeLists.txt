@@ -1,9 +1,16 @@
 # SPDX-License-Identifier: MIT
 # Thin mains: hsmc-cli (headless runs) and hsmc-lab (the GUI).
+# hsmc-cli's option reading (run and bounds into a checked scenario), QtCore only and with no
+# output: the command links it, and so does a fuzz target.
+add_library(hsmc_clirequest STATIC cli/RunRequest.h cli/RunRequest.cpp cli/OptionValues.h cli/OptionValues.cpp)
+target_include_directories(hsmc_clirequest PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(hsmc_clirequest PUBLIC hsmc_core hsmc_io Qt6::Core)
+hsmc_warnings(hsmc_clirequest)
+
 qt_add_executable(hsmc-cli cli/main.cpp cli/CliCommands.h cli/CliCommands.cpp cli/DeviceStreamBuf.h
-                          cli/Console.h cli/Console.cpp cli/OptionValues.h cli/OptionValues.cpp
+                          cli/Console.h cli/Console.cpp
                           cli/Reproduce.h cli/Reproduce.cpp cli/FuzzyCommand.h cli/FuzzyCommand.cpp)
-target_link_libraries(hsmc-cli PRIVATE hsmc_core hsmc_io Qt6::Core)
+target_link_libraries(hsmc-cli PRIVATE hsmc_clirequest hsmc_core hsmc_io Qt6::Core)
 if(HSMC_BUILD_GUI)
   # reproduce draws its figures with offscreen Qwt plots; without the GUI it says it needs it.
   target_link_libraries(hsmc-cli PRIVATE hsmc_report Qt6::Widgets)

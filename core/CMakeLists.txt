@@ -14,6 +14,7 @@ add_library(hsmc_core STATIC
   control/HierarchicalSurfaces.h control/HierarchicalSurfaces.cpp
   control/SlidingModeController.h control/SlidingModeController.cpp control/Hrsmc.h control/Hrfsmc.h
   sim/SimulationConfig.h sim/Disturbance.h sim/Sample.h
+  sim/TruePlant.h sim/TruePlant.cpp
   sim/Simulator.h sim/Simulator.cpp
   sim/Scenario.h sim/Scenario.cpp
   sim/PaperCases.h sim/PaperCases.cpp

@@ -10,6 +10,7 @@
 #                                      the tests built with ASan+UBSan (all) or TSan (threaded ones)
 #   ./packaging/bootstrap.sh package   build, then make the .deb and .tar.gz (build/packages/)
 #   ./packaging/bootstrap.sh fuzz [S]  build the libFuzzer targets with clang, S seconds each (60)
+#   ./packaging/bootstrap.sh fuzz --ci each target with a fixed seed and run count (CI), findings printed
 #
 # Idempotent: a second call with nothing changed only re-checks and takes seconds.
 # Environment: QWT_ROOT (a Qt 6 Qwt install to use), HSMC_BUILD_TYPE (default Release),
@@ -35,7 +36,7 @@ say() { printf '[bootstrap] %s\n' "$*"; }
 die() { printf '[bootstrap] error: %s\n' "$*" >&2; exit 1; }
 
 usage() {
-  sed -n '2,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '3,13p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
 }
 
 as_root() {
@@ -212,23 +213,98 @@ run_tests() {
   QT_QPA_PLATFORM=offscreen ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" "${extra[@]}"
 }
 
+# The fuzz targets (tests/fuzz/fuzz_<t>.cpp), each as name:max_len:ci_runs. max_len: the longest
+# input tried, bytes (a little over the largest realistic input of its kind). ci_runs: how many
+# inputs `fuzz --ci` runs with -seed=1: about a minute each with ASan + UBSan on the 2-core
+# development machine with other work light (load about 2-4): 34-85 s each, 8.5 min in all with
+# the build cached; about twice that while two other builds run.
+fuzz_targets=(
+  parselist:256:3600000 csv:2048:1150000 preset:4096:950000 fuzzygain:4096:800000
+  csvpreset:8192:110000 cliopts:4096:260000 labcli:1024:600000 session:8192:40000 simulate:4096:300000
+)
+
+# The reproducing input of a finding, printed so that a CI log alone is enough to commit it.
+report_finding() {
+  local t=$1 file=$2
+  printf '\n[fuzz] FINDING in %s: %s (%s bytes)\n' "$t" "$file" "$(wc -c <"$file")"
+  printf '[fuzz] commit it as tests/fuzz/regressions/%s/%s (ctest replays it: fuzz_corpus_%s),\n' \
+    "$t" "$(basename "$file")" "$t"
+  printf '[fuzz] fix the product, and check with: build/tests/replay_%s tests/fuzz/regressions/%s/%s\n' \
+    "$t" "$t" "$(basename "$file")"
+  printf '[fuzz] reproduce under libFuzzer: build-fuzz/fuzz/fuzz_%s %s\n' "$t" "$file"
+  printf '[fuzz] the input, base64 (decode with: base64 -d > %s):\n' "$(basename "$file")"
+  base64 -w 76 "$file"
+  printf '[fuzz] the input, hex and characters (first 2 KiB):\n'
+  head -c 2048 "$file" | od -A d -t x1z -v
+}
+
+# fuzz [SECONDS]: each target for SECONDS (default 60), its corpus kept in build-fuzz/.
+# fuzz --ci: each target with -seed=1 and its fixed run count, from the seed corpus and the
+# regressions only (HSMC_FUZZ_TARGETS="a b" runs only those) (nothing kept from an earlier run), so a finding is the same on every machine
+# and a red CI always has an input to reproduce; it prints each finding's input in full.
 run_fuzz() {
-  local seconds=${1:-60}
+  local seconds=60 ci=0
+  case "${1:-}" in
+    --ci) ci=1 ;;
+    "") ;;
+    *) seconds=$1 ;;
+  esac
   packages+=(clang libclang-rt-14-dev)
   install_missing
   build_dir="$root/build-fuzz"
-  build_targets=(fuzz_parselist fuzz_csv fuzz_preset fuzz_fuzzygain)
+  local spec names=()
+  for spec in "${fuzz_targets[@]}"; do names+=("${spec%%:*}"); done
+  build_targets=()
+  for t in "${names[@]}"; do build_targets+=("fuzz_$t"); done
   CC=clang CXX=clang++ build_type=RelWithDebInfo configure_and_build -DHSMC_SANITIZE=address -DHSMC_BUILD_FUZZ=ON \
     -DHSMC_BUILD_GUI=OFF -DHSMC_BUILD_BENCH=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
-  local t status=0 findings="$build_dir/fuzz-findings"
-  for t in parselist csv preset fuzzygain; do
-    mkdir -p "$findings/$t" "$build_dir/fuzz-corpus/$t"
-    say "fuzzing $t for ${seconds}s (new crashes go to $findings/$t; copy them into tests/fuzz/regressions/$t)"
-    ASAN_OPTIONS=detect_leaks=0 "$build_dir/fuzz/fuzz_$t" -max_total_time="$seconds" -print_final_stats=1 \
-      -artifact_prefix="$findings/$t/" "$build_dir/fuzz-corpus/$t" "$root/tests/fuzz/corpus/$t" 2>&1 |
-      grep -E '^(#[0-9]+.*DONE|stat::number_of_executed_units|stat::peak_rss|==[0-9]+==ERROR|SUMMARY)' || true
-    if compgen -G "$findings/$t/crash-*" >/dev/null || compgen -G "$findings/$t/leak-*" >/dev/null; then status=1; fi
+  local t max_len runs status=0 failed=0 ran=0 findings="$build_dir/fuzz-findings" summary=() total_start=$SECONDS
+  rm -rf "$findings"
+  for spec in "${fuzz_targets[@]}"; do
+    IFS=: read -r t max_len runs <<<"$spec"
+    # HSMC_FUZZ_TARGETS="cliopts session": only these (to rerun one after a fix).
+    if [ -n "${HSMC_FUZZ_TARGETS:-}" ] && [[ " $HSMC_FUZZ_TARGETS " != *" $t "* ]]; then continue; fi
+    ran=$((ran + 1))
+    mkdir -p "$findings/$t"
+    local work="$build_dir/fuzz-corpus/$t" log="$findings/$t.log" args=() start rc=0
+    if [ $ci -eq 1 ]; then
+      work="$build_dir/fuzz-ci-corpus/$t"; rm -rf "$work"
+      args=(-seed=1 -runs="$runs")
+      say "fuzzing $t: -seed=1 -runs=$runs -max_len=$max_len"
+    else
+      args=(-max_total_time="$seconds")
+      say "fuzzing $t for ${seconds}s (new crashes go to $findings/$t; copy them into tests/fuzz/regressions/$t)"
+    fi
+    mkdir -p "$work"
+    start=$(date +%s.%N)
+    # detect_leaks=0: Qt's one-time allocations (plugins, resources) are not leaks of an input.
+    # QT_HASH_SEED=0: Qt's hashes in the same order in every process, so that the same seed takes
+    # the same path on every machine.
+    QT_HASH_SEED=0 ASAN_OPTIONS=detect_leaks=0:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      "$build_dir/fuzz/fuzz_$t" "${args[@]}" -max_len="$max_len" -timeout=60 -rss_limit_mb=4096 \
+      -print_final_stats=1 -artifact_prefix="$findings/$t/" \
+      "$work" "$root/tests/fuzz/corpus/$t" "$root/tests/fuzz/regressions/$t" >"$log" 2>&1 || rc=$?
+    local wall execs
+    wall=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+    execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n1)
+    grep -E '^(#[0-9]+.*DONE|stat::number_of_executed_units|stat::peak_rss_mb|==[0-9]+==ERROR|SUMMARY|fuzz invariant)' "$log" || true
+    summary+=("$(printf '%-10s %9s runs %7s s  %s' "$t" "${execs:-?}" "$wall" "$([ $rc -eq 0 ] && echo ok || echo "FAILED (exit $rc)")")")
+    local found=0 file
+    for file in "$findings/$t"/*; do
+      [ -f "$file" ] || continue
+      found=1; report_finding "$t" "$file"
+    done
+    if [ $rc -ne 0 ] || [ $found -eq 1 ]; then
+      status=1; failed=$((failed + 1))
+      say "fuzz_$t failed (exit $rc); the end of its log ($log):"
+      tail -n 60 "$log"
+    fi
   done
+  say "fuzzing summary (seed 1 in --ci; wall time per target):"
+  printf '  %s\n' "${summary[@]}"
+  say "fuzzing took $((SECONDS - total_start)) s in all"
+  printf 'fuzz: %d passed, %d failed\n' $((ran - failed)) "$failed"
+  [ $status -eq 0 ] || say "a fuzz target found an input that breaks an invariant (above): commit each under tests/fuzz/regressions/<target>/ and fix the product"
   return $status
 }
 

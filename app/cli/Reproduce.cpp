@@ -34,7 +34,8 @@ int cmdReproduce(const QStringList& args)
         "k1 = 0.01 and k1 = 5, default settings and paper-like settings), and write into DIR the figures\n"
         "equivalent to the paper's Figures 7–13 and 15–23 (PNG and SVG), the CSV trace of every run and\n"
         "report.md / report.html: metrics per case and, for every claim of the paper, whether this run\n"
-        "reproduces it by a stated numeric criterion.\n\n"
+        "reproduces it by a stated numeric criterion, judged on the disturbance seeds 1-5 and, where it\n"
+        "fails, on a grid of mismatch term x S_scale; claims.json: the same verdicts with their numbers.\n\n"
         "Progress goes to standard error, one line per step: '[done/total] what' (text), or one JSON\n"
         "object per line {\"done\", \"total\", \"what\"} ending with {\"status\", \"out\", \"report\",\n"
         "\"message\"} (json).");
@@ -126,7 +127,11 @@ int cmdReproduce(const QStringList& args)
         const char* status = result.status == Status::Succeeded   ? "succeeded"
                              : result.status == Status::Cancelled ? "cancelled"
                                                                   : "failed";
-        json({{"status", status}, {"out", result.outDir}, {"report", result.reportPath}, {"message", result.message}});
+        json({{"status", status},
+              {"out", result.outDir},
+              {"report", result.reportPath},
+              {"claims", result.claimsPath},
+              {"message", result.message}});
     }
     if (!result.succeeded()) {
         err << "hsmc-cli: " << result.message << '\n';
@@ -137,8 +142,8 @@ int cmdReproduce(const QStringList& args)
     out << "wrote " << result.files.size() << " files to " << o.outDir << " (report: " << o.outDir << "/report.md)\n";
     for (const auto& s : result.settings) {
         out << s.id << ":\n";
-        for (const auto& v : s.verdicts)
-            out << "  " << v.id << " " << report::outcomeText(v.outcome) << " — " << v.claim << '\n';
+        for (const auto& c : result.claims.claims)
+            if (c.setting == s.id) out << "  " << c.spec().id << " " << c.verdict.text() << '\n';
     }
     for (const auto& w : result.warnings) err << "hsmc-cli: warning: " << w << '\n';
     out.flush();

@@ -9,6 +9,7 @@
 // The last session (scenario, window layout, plot options) is restored unless --preset, --plant
 // or --fresh says otherwise; --rate and --presentation win over the restored options.
 #include "LabCommandLine.h"
+#include "LabDocument.h"
 #include "LabWindow.h"
 #include "PlotExport.h"
 #include "PlotPanel.h"
@@ -110,6 +111,12 @@ int main(int argc, char** argv)
         options.size = QSizeF(o.exportTo->width, o.exportTo->height);
         options.dpi = o.exportTo->dpi;
         hsmc::ui::LabWindow window(scenario);
+        // The dashboard's title names the preset (its own name, else the file's), not the plant's paper case.
+        if (preset.ok() && o.plant.isEmpty()) {
+            const hsmc::io::PresetInfo info = hsmc::io::presetInfoFromFile(presetPath);
+            window.document()->setSource(presetPath.startsWith(QLatin1Char(':')) ? QString() : presetPath, info.name,
+                                         info.description);
+        }
         if (o.presentation) window.action(QStringLiteral("actionPresentation"))->setChecked(true);
         window.resize(1600, 1000);
         window.show();  // offscreen: lays the plots out as a user would see them
@@ -119,7 +126,9 @@ int main(int argc, char** argv)
     hsmc::ui::LabWindow window(scenario);
     // The command line wins over the restored session.
     const bool explicitScenario = !o.presetPath.isEmpty() || !o.plant.isEmpty() || o.fresh;
-    window.startSession(!explicitScenario);
+    // A run or a preset from the command line (a kiosk, a class): an autosave is offered in a bar,
+    // not by a question that would hold the run up.
+    window.startSession(!explicitScenario, o.run || !o.presetPath.isEmpty());
     if (!o.presetPath.isEmpty()) window.openPresetFile(presetPath);  // its name in the title, Save writes to it
     if (o.rate) window.setRate(*o.rate);
     if (o.presentation) window.action(QStringLiteral("actionPresentation"))->setChecked(true);

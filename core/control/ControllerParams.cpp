@@ -104,6 +104,15 @@ std::vector<std::string> parameterNames(int n)
     return names;
 }
 
+bool controllerReads(std::string_view controllerId, std::string_view name)
+{
+    const bool fuzzy = name == "k1" || name == "s_scale" ||
+                       (name.size() == 2 && (name[0] == 'p' || name[0] == 'y') && name[1] >= '1' && name[1] <= '9');
+    if (controllerId == "hrsmc") return !fuzzy;
+    if (controllerId == "hrfsmc") return name != "eta";
+    return true;
+}
+
 std::optional<double> getParameter(const ControllerParams& p, std::string_view name)
 {
     double* s = slot(const_cast<ControllerParams&>(p), name);

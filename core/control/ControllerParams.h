@@ -55,6 +55,10 @@ struct ControllerParams {
 /// Names of every scalar parameter for n subsystems: c1.., lambda1.., k, eta, dbar1.., k1,
 /// s_scale, p1..p7 (fuzzy peaks), y1..y7 (fuzzy centres).
 [[nodiscard]] std::vector<std::string> parameterNames(int n);
+/// Whether the controller with this id reads the named parameter: HRSMC does not read the fuzzy
+/// block (k1, s_scale, p1..p7, y1..y7), HRFSMC does not read the constant eta (its switching gain
+/// is the fuzzy eta(S_n)). Every other name (and any other controller) reads it.
+[[nodiscard]] bool controllerReads(std::string_view controllerId, std::string_view name);
 /// Value of the named parameter; nullopt for an unknown name.
 [[nodiscard]] std::optional<double> getParameter(const ControllerParams& p, std::string_view name);
 /// Sets the named parameter when the result is valid; otherwise returns why and leaves p as it was.

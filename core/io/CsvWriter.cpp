@@ -5,7 +5,7 @@
 
 namespace hsmc::core {
 
-std::vector<std::string> CsvWriter::columns(int n)
+std::vector<std::string> CsvWriter::columns(int n, bool truePlant)
 {
     std::vector<std::string> c{"t"};
     for (int j = 1; j <= 2 * n; ++j) c.push_back("x" + num(j));
@@ -15,11 +15,17 @@ std::vector<std::string> CsvWriter::columns(int n)
     for (int i = 1; i < n; ++i) c.push_back("S" + num(i));
     for (const char* name : {"eta", "u_eq", "u_reach", "u_switch", "u_mismatch"}) c.emplace_back(name);
     for (int i = 1; i <= n; ++i) c.push_back("d" + num(i));
+    if (truePlant) {
+        c.emplace_back("u_applied");
+        for (int j = 1; j <= 2 * n; ++j) c.push_back("y" + num(j));
+        c.emplace_back("d_eff");
+        c.emplace_back("D");
+    }
     return c;
 }
 
-CsvWriter::CsvWriter(std::ostream& out, int n, std::vector<std::string> leadingColumns)
-    : out_(out), n_(n), leading_(std::move(leadingColumns))
+CsvWriter::CsvWriter(std::ostream& out, int n, std::vector<std::string> leadingColumns, bool truePlant)
+    : out_(out), n_(n), truePlant_(truePlant), leading_(std::move(leadingColumns))
 {
     line_.reserve(1024);
 }
@@ -28,7 +34,7 @@ void CsvWriter::writeHeader()
 {
     std::string h;
     for (const auto& c : leading_) h += c + ",";
-    const auto cols = columns(n_);
+    const auto cols = columns(n_, truePlant_);
     for (std::size_t i = 0; i < cols.size(); ++i) h += (i ? "," : "") + cols[i];
     out_ << h << '\n';
 }
@@ -59,6 +65,12 @@ void CsvWriter::writeRow(const Sample& s, std::span<const std::string> leading)
     put(c.uSwitching);
     put(c.uMismatch);
     for (int i = 0; i < n_; ++i) put(s.d[i]);
+    if (truePlant_) {
+        put(s.uApplied);
+        for (int j = 0; j < 2 * n_; ++j) put(s.seen[j]);
+        put(s.effectiveMismatch);
+        put(s.control.lumpedBound);
+    }
     line_.back() = '\n';
     out_ << line_;
 }

@@ -24,6 +24,10 @@ struct Metrics {
     double chatteringIndex = 0.0;          ///< Σ|u_{k+1} − u_k| / duration (total variation per second)
     double rmsULastSecond = 0.0;           ///< RMS of u over the last second
     int signChangesLastSecond = 0;         ///< sign changes of u over the last second
+    /// Per state: the RMS of x_j over the last second (state units), and how often x_j changed
+    /// sign there — what "the angle's oscillation" is measured by (the same window as u's).
+    std::array<double, kMaxStates> rmsXLastSecond{};
+    std::array<int, kMaxStates> signChangesXLastSecond{};
     /// The largest of the position settling times (x1, x3, …): when the whole plant has settled;
     /// NaN when one of them never settled.
     [[nodiscard]] double settlingTimeAll() const;

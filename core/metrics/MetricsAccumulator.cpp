@@ -11,11 +11,19 @@ MetricsAccumulator::MetricsAccumulator(int states, double ts) : states_(states),
 {
     if (states < 1 || states > kMaxStates || !(ts > 0.0)) throw std::invalid_argument("bad metrics set-up");
     window_.assign(static_cast<std::size_t>(std::ceil(1.0 / ts - 1e-9)), 0.0);
+    windowX_.assign(window_.size() * static_cast<std::size_t>(states), 0.0);
 }
 
 void MetricsAccumulator::reset()
 {
     *this = MetricsAccumulator(states_, ts_);
+}
+
+void MetricsAccumulator::restartSpan()
+{
+    const State bands = peak_;
+    *this = MetricsAccumulator(states_, ts_);
+    peak_ = bands;
 }
 
 void MetricsAccumulator::add(const Sample& s)
@@ -42,6 +50,7 @@ void MetricsAccumulator::add(const Sample& s)
     }
     peakU_ = std::max(peakU_, std::abs(u));
     window_[head_] = u;
+    for (int j = 0; j < states_; ++j) windowX_[head_ * static_cast<std::size_t>(states_) + j] = s.x[j];
     head_ = (head_ + 1) % window_.size();
     filled_ = std::min(filled_ + 1, window_.size());
     lastU_ = u;
@@ -59,8 +68,10 @@ Metrics MetricsAccumulator::result() const
         // Outside the band at the last row (or stopped early): it has not settled, whatever the
         // run's length says. Identically 0: settled from the first row.
         const bool settled = !stopped_ && count_ > 0 && (peak_[j] == 0.0 || lastOutside_[j] < tLast_);
+        // (Never outside since a restartSpan(): settled from its first sample. A whole run's first
+        // non-zero sample is always outside its own band, so there the max changes nothing.)
         m.settlingTime[j] = !settled         ? std::numeric_limits<double>::quiet_NaN()
-                            : peak_[j] > 0.0 ? lastOutside_[j] - tFirst_
+                            : peak_[j] > 0.0 ? std::max(0.0, lastOutside_[j] - tFirst_)
                                              : 0.0;
         m.overshoot[j] = overshoot_[j];
         m.iae[j] = iae_[j];
@@ -80,6 +91,18 @@ Metrics MetricsAccumulator::result() const
     }
     m.rmsULastSecond = filled_ > 0 ? std::sqrt(sum2 / static_cast<double>(filled_)) : 0.0;
     m.signChangesLastSecond = changes;
+    for (int j = 0; j < states_; ++j) {
+        double sumX2 = 0.0, prevX = 0.0;
+        int changesX = 0;
+        for (std::size_t i = 0; i < filled_; ++i) {
+            const double x = windowX_[((start + i) % window_.size()) * static_cast<std::size_t>(states_) + j];
+            sumX2 += x * x;
+            if (i > 0 && ((x > 0.0 && prevX < 0.0) || (x < 0.0 && prevX > 0.0))) ++changesX;
+            if (x != 0.0) prevX = x;
+        }
+        m.rmsXLastSecond[j] = filled_ > 0 ? std::sqrt(sumX2 / static_cast<double>(filled_)) : 0.0;
+        m.signChangesXLastSecond[j] = changesX;
+    }
     return m;
 }
 

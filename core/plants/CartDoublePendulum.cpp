@@ -62,6 +62,19 @@ Dynamics CartDoublePendulum::dynamics(const State& x) const
     return d;
 }
 
+std::array<double, kMaxSubsystems * kMaxSubsystems> CartDoublePendulum::massMatrix(const State& x) const
+{
+    // M in the physical coordinates q = (θ1, θ2, xc) (the one dynamics() solves with),
+    //   M_q = [C, E c12, B c1; E c12, F, D2 c2; B c1, D2 c2, A],
+    // carried to the controller's p = (x1, x3, x5) = (θ2 − θ1, θ1, xc) by q = T p, M_p = Tᵀ M_q T:
+    // T's columns are e_θ2 (for x1), e_θ1 + e_θ2 (for x3) and e_xc (for x5), written out.
+    const auto [A, B, C, D2, E, F] = lumped(p_);
+    const Physical q = toPhysical(x);
+    const double bc1 = B * std::cos(q.th1), dc2 = D2 * std::cos(q.th2), ec12 = E * std::cos(q.th1 - q.th2);
+    const double m01 = ec12 + F, m12 = bc1 + dc2;
+    return {F, m01, dc2, m01, C + 2.0 * ec12 + F, m12, dc2, m12, A};
+}
+
 double CartDoublePendulum::energy(const State& x) const
 {
     const auto [A, B, C, D2, E, F] = lumped(p_);

@@ -33,6 +33,14 @@ public:
     [[nodiscard]] std::string_view displayName() const override { return "Cart double inverted pendulum"; }
     [[nodiscard]] int subsystems() const override { return 3; }
     [[nodiscard]] Dynamics dynamics(const State& x) const override;
+    [[nodiscard]] std::array<double, kMaxSubsystems * kMaxSubsystems> massMatrix(const State& x) const override;
+    /// u is a force on the cart, along x5.
+    [[nodiscard]] SubVec inputDirection() const override { return {0.0, 0.0, 1.0}; }
+    /// x1 = θ2 − θ1 is joint 2 (between the rods), x3 = θ1 joint 1 (cart to lower rod), x5 the cart.
+    [[nodiscard]] std::string_view jointKey(int i) const override
+    {
+        return i == 0 ? "joint2" : i == 1 ? "joint1" : "cart";
+    }
     [[nodiscard]] double energy(const State& x) const override;
     [[nodiscard]] SubVec slopeBounds() const override;
     [[nodiscard]] std::vector<PlantParameter> parameters() const override;

@@ -38,6 +38,15 @@ Dynamics Pendubot::dynamics(const State& x) const
     return d;
 }
 
+std::array<double, kMaxSubsystems * kMaxSubsystems> Pendubot::massMatrix(const State& x) const
+{
+    // The controller's positions are q1 − π/2 and q2: M in them is M in (q1, q2).
+    const auto& [t1, t2, t3, t4, t5, g] = p_;
+    const double c2 = std::cos(x[2]);
+    const double m12 = t2 + t3 * c2;
+    return {t1 + t2 + 2.0 * t3 * c2, m12, m12, t2, 0.0, 0.0, 0.0, 0.0, 0.0};
+}
+
 double Pendubot::energy(const State& x) const
 {
     const auto& [t1, t2, t3, t4, t5, g] = p_;

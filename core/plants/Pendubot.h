@@ -26,6 +26,10 @@ public:
     [[nodiscard]] std::string_view displayName() const override { return "Pendubot"; }
     [[nodiscard]] int subsystems() const override { return 2; }
     [[nodiscard]] Dynamics dynamics(const State& x) const override;
+    [[nodiscard]] std::array<double, kMaxSubsystems * kMaxSubsystems> massMatrix(const State& x) const override;
+    /// u is a torque on joint 1, along x1.
+    [[nodiscard]] SubVec inputDirection() const override { return {1.0, 0.0, 0.0}; }
+    [[nodiscard]] std::string_view jointKey(int i) const override { return i == 0 ? "joint1" : "joint2"; }
     [[nodiscard]] double energy(const State& x) const override;
     [[nodiscard]] SubVec slopeBounds() const override;
     [[nodiscard]] std::vector<PlantParameter> parameters() const override;

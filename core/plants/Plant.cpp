@@ -4,11 +4,41 @@
 #include "plants/CartDoublePendulum.h"
 #include "plants/Pendubot.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace hsmc::core {
+
+namespace {
+// M⁻¹ Q for the fixed size N (no heap, unrolled): M is symmetric positive definite.
+template <int N>
+SubVec solveMass(const std::array<double, kMaxSubsystems * kMaxSubsystems>& m, const SubVec& Q)
+{
+    using Matrix = Eigen::Matrix<double, N, N, Eigen::RowMajor>;
+    using Vector = Eigen::Matrix<double, N, 1>;
+    const Vector a = Eigen::Map<const Matrix>(m.data()).llt().solve(Eigen::Map<const Vector>(Q.data()));
+    SubVec out{};
+    for (int i = 0; i < N; ++i) out[i] = a[i];
+    return out;
+}
+}  // namespace
+
+SubVec Plant::forcedAcceleration(const State& x, const SubVec& Q) const
+{
+    const auto m = massMatrix(x);
+    switch (subsystems()) {
+        case 1:
+            return solveMass<1>(m, Q);
+        case 2:
+            return solveMass<2>(m, Q);
+        default:
+            return solveMass<3>(m, Q);
+    }
+}
 
 std::vector<std::string> plantIds()
 {

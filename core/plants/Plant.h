@@ -71,6 +71,20 @@ public:
         }
     }
 
+    /// The mass matrix M(x) in the controller's position coordinates x1, x3, …, x_{2n−1} (the
+    /// kinetic energy is ½ ẋᵀ M ẋ over the rates x2, x4, …): row-major n×n in the first n·n entries.
+    [[nodiscard]] virtual std::array<double, kMaxSubsystems * kMaxSubsystems> massMatrix(const State& x) const = 0;
+
+    /// The accelerations x'_{2i} that generalised forces Q_i along the position coordinates
+    /// x_{2i−1} produce (a torque on a joint, N·m, or a force on the cart, N; Q_i·x_{2i} is their
+    /// power): M(x)⁻¹ Q, solved with the mass matrix. The input u enters as Q = u·inputDirection().
+    [[nodiscard]] SubVec forcedAcceleration(const State& x, const SubVec& Q) const;
+    /// The generalised force one unit of the input u is: b(x) = M(x)⁻¹ inputDirection().
+    [[nodiscard]] virtual SubVec inputDirection() const = 0;
+    /// Key of the joint (or the cart) at position coordinate x_{2i−1}, for friction settings:
+    /// "joint1", "joint2", "cart".
+    [[nodiscard]] virtual std::string_view jointKey(int i) const = 0;
+
     /// Total mechanical energy, J (conserved when u = 0 and d = 0).
     [[nodiscard]] virtual double energy(const State& x) const = 0;
 

@@ -36,11 +36,35 @@ Scenario Scenario::paper(std::string_view plantId, double k1)
     return s;
 }
 
+std::vector<ParameterChange> differencesFromPaper(const Scenario& s)
+{
+    const auto plant = makePlant(s.plant);
+    const ControllerParams paper = paperParams(*plant);
+    std::vector<ParameterChange> out;
+    for (std::size_t l = 0; l < s.lanes.size(); ++l) {
+        const Lane& lane = s.lanes[l];
+        for (const std::string& name : parameterNames(plant->subsystems())) {
+            if (!controllerReads(lane.controller, name)) continue;
+            const auto value = getParameter(lane.params, name);
+            const auto reference = getParameter(paper, name);
+            if (value && reference && *value != *reference)
+                out.push_back({l, lane.controller, name, *value, *reference});
+        }
+    }
+    return out;
+}
+
 std::optional<std::string> validate(const Scenario& s)
 {
     std::shared_ptr<const Plant> plant;
     try {
         plant = makePlant(s.plant, s.plantParams);
+    } catch (const std::invalid_argument& e) {
+        return std::string(e.what());
+    }
+    if (auto why = validate(s.truePlant, *plant)) return why;
+    try {
+        (void)makeTruePlant(plant, s.truePlant);
     } catch (const std::invalid_argument& e) {
         return std::string(e.what());
     }
@@ -86,7 +110,7 @@ Simulator build(const Scenario& s, std::span<const Lane> lanes)
 {
     std::vector<std::unique_ptr<SlidingModeController>> controllers;
     for (const Lane& lane : lanes) controllers.push_back(makeController(lane.controller, lane.params));
-    return Simulator(makePlant(s.plant, s.plantParams), std::move(controllers), s.sim, s.x0);
+    return Simulator(makePlant(s.plant, s.plantParams), std::move(controllers), s.sim, s.x0, s.truePlant);
 }
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include "plants/Plant.h"
 #include "sim/SimulationConfig.h"
 #include "sim/Simulator.h"
+#include "sim/TruePlant.h"
 
 #include <map>
 #include <memory>
@@ -30,7 +31,10 @@ inline constexpr std::size_t kLabLanes = 2;
 
 struct Scenario {
     std::string plant = "pendubot";
-    std::map<std::string, double> plantParams;  ///< overrides of the plant's paper parameters
+    std::map<std::string, double> plantParams;  ///< overrides of the plant's paper parameters: the nominal model
+    /// How the plant the integrator advances differs from the nominal model (default: not at all).
+    /// Every lane meets the same true plant.
+    TruePlant truePlant;
     State x0{};
     double duration = 5.0;  ///< s
     /// The controllers side by side, each on its own copy of the plant, all from x0 and with the
@@ -51,6 +55,18 @@ struct Scenario {
 /// The paper's controller parameters for a plant (both controllers start from these).
 [[nodiscard]] ControllerParams paperParams(const Plant& plant, double k1 = 0.01);
 
+/// A controller parameter of a scenario that is not the paper's.
+struct ParameterChange {
+    std::size_t lane = 0;
+    std::string controller;  ///< the lane's ControllerKind id
+    std::string name;        ///< a parameterNames() name
+    double value = 0.0;
+    double paper = 0.0;
+};
+/// The parameters each lane's controller reads (controllerReads) whose value differs from the
+/// paper's case for s.plant (paperParams with k1 = 0.01), lane by lane in parameterNames order.
+/// Throws std::invalid_argument for an unknown plant.
+[[nodiscard]] std::vector<ParameterChange> differencesFromPaper(const Scenario& s);
 /// The index of the first lane running controller id, or nullopt.
 [[nodiscard]] std::optional<std::size_t> findLane(const Scenario& s, std::string_view controllerId);
 

@@ -5,7 +5,7 @@
 
 namespace hsmc::core {
 
-std::vector<SignalInfo> signalCatalog(const Plant& plant)
+std::vector<SignalInfo> signalCatalog(const Plant& plant, bool truePlant)
 {
     const int n = plant.subsystems();
     const std::string uUnit(plant.inputUnit());
@@ -38,6 +38,18 @@ std::vector<SignalInfo> signalCatalog(const Plant& plant)
         c.push_back({"d" + num(i + 1), "d" + num(i + 1) + " (mismatch on x" + num(2 * i + 2) + "')", accel,
                      "disturbance", SignalKind::Disturbance, i});
     }
+    if (truePlant) {
+        c.push_back({"u_applied", "u_applied (input the plant received)", uUnit, "input", SignalKind::AppliedInput, 0});
+        for (int j = 0; j < 2 * n; ++j)
+            c.push_back({"y" + num(j + 1), "y" + num(j + 1) + " (x" + num(j + 1) + " as the controller saw it)",
+                         plant.stateUnit(j), "measured", SignalKind::SeenState, j});
+        // S_n's rate of change: S_n's unit per second (none when S_n has none).
+        const std::string mismatchUnit = layerUnit.empty() ? std::string() : layerUnit == "rad/s" ? "rad/s²" : "m/s²";
+        c.push_back({"d_eff", "d_eff (mismatch the model misses, Σ αᵢ(ẋ₂ᵢ − fᵢ − bᵢu))", mismatchUnit, "disturbance",
+                     SignalKind::EffectiveMismatch, 0});
+        c.push_back(
+            {"D", "D (the law's bound on it, Σ |αᵢ| d̄ᵢ)", mismatchUnit, "disturbance", SignalKind::LumpedBound, 0});
+    }
     return c;
 }
 
@@ -67,6 +79,14 @@ double signalValue(const Sample& s, SignalKind kind, int index)
             return c.uMismatch;
         case SignalKind::Disturbance:
             return s.d[static_cast<std::size_t>(index)];
+        case SignalKind::AppliedInput:
+            return s.uApplied;
+        case SignalKind::SeenState:
+            return s.seen[static_cast<std::size_t>(index)];
+        case SignalKind::EffectiveMismatch:
+            return s.effectiveMismatch;
+        case SignalKind::LumpedBound:
+            return c.lumpedBound;
     }
     return 0.0;
 }

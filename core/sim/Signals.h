@@ -3,6 +3,10 @@
 // The signals a sample carries, as data: what a plot row can show, what a CSV column holds.
 // A plant with n subsystems has, in this order (the order of the CSV columns after t):
 //   x1..x2n, u, s1..sn, Sn, S1..S(n−1), eta, u_eq, u_reach, u_switch, u_mismatch, d1..dn
+// With a true plant that is not its model (sim/TruePlant.h) these follow:
+//   u_applied, y1..y2n, d_eff, D
+// (the input the plant received; the state the controller saw; what the model misses, weighted
+// as S_n weighs it, and the bound D the law assumes for it).
 // Plots, the CSV writer and the signal chooser read this catalogue; none keeps its own list.
 #include "plants/Plant.h"
 #include "sim/Sample.h"
@@ -13,17 +17,21 @@
 namespace hsmc::core {
 
 enum class SignalKind {
-    StateEntry,   ///< x_{index+1}
-    Input,        ///< u
-    Surface,      ///< s_{index+1}
-    TopSurface,   ///< S_n
-    Layer,        ///< S_{index+1}, index < n − 1
-    Eta,          ///< the switching gain applied (HRFSMC: eta(S_n))
-    UEquivalent,  ///< u's equivalent part
-    UReaching,    ///< u's reaching part −k S_n / Σαb
-    USwitching,   ///< u's switching part −eta sgn(S_n) / Σαb
-    UMismatch,    ///< u's mismatch part −D m(S_n) / Σαb
-    Disturbance,  ///< d_{index+1}
+    StateEntry,         ///< x_{index+1}
+    Input,              ///< u
+    Surface,            ///< s_{index+1}
+    TopSurface,         ///< S_n
+    Layer,              ///< S_{index+1}, index < n − 1
+    Eta,                ///< the switching gain applied (HRFSMC: eta(S_n))
+    UEquivalent,        ///< u's equivalent part
+    UReaching,          ///< u's reaching part −k S_n / Σαb
+    USwitching,         ///< u's switching part −eta sgn(S_n) / Σαb
+    UMismatch,          ///< u's mismatch part −D m(S_n) / Σαb
+    Disturbance,        ///< d_{index+1}
+    AppliedInput,       ///< the u the plant received (after saturation, delay, lag)
+    SeenState,          ///< y_{index+1}: x_{index+1} as the controller saw it
+    EffectiveMismatch,  ///< Σ α_i (x'_{2i} − f_i − b_i u): what the nominal model misses
+    LumpedBound,        ///< D = Σ |α_i| dbar_i, the bound the law assumes for it
 };
 
 struct SignalInfo {
@@ -35,8 +43,9 @@ struct SignalInfo {
     int index = 0;
 };
 
-/// Every signal of a sample of this plant, in the order above.
-[[nodiscard]] std::vector<SignalInfo> signalCatalog(const Plant& plant);
+/// Every signal of a sample of this plant, in the order above; with truePlant, also the signals
+/// of the true plant (u_applied, y1..y2n, d_eff, D) after them.
+[[nodiscard]] std::vector<SignalInfo> signalCatalog(const Plant& plant, bool truePlant = false);
 /// The value of a signal in a sample.
 [[nodiscard]] double signalValue(const Sample& s, SignalKind kind, int index);
 [[nodiscard]] inline double signalValue(const Sample& s, const SignalInfo& info)

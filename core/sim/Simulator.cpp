@@ -29,6 +29,24 @@ namespace {
 // Step attempts the controlled stepper may make within one control sample (a few are normal).
 constexpr int kMaxStepAttempts = 20000;
 
+// One control sample [t, t + ts] with odeint's controlled Cash–Karp 5(4), starting from step h.
+// Cash–Karp has no first-same-as-last memory, so u jumping between samples is harmless. try_step
+// in our own loop rather than integrate_adaptive: a step size that collapses (a state the
+// tolerance cannot follow) must end the run with a message, never spin.
+template <class System>
+void stepControlled(System& system, State& x, double t, double h, const SimulationConfig& config)
+{
+    auto stepper = odeint::make_controlled(config.absTol, config.relTol, odeint::runge_kutta_cash_karp54<State>());
+    const double end = t + config.ts;
+    double tt = t, dt = h;
+    for (int attempts = 0; end - tt > 1e-12 * config.ts; ++attempts) {
+        if (attempts == kMaxStepAttempts || !(dt > 0.0))
+            throw std::runtime_error("no progress: the step size collapsed to " + num(dt) + " s within one sample");
+        dt = std::min(dt, end - tt);
+        (void)stepper.try_step(system, x, tt, dt);
+    }
+}
+
 // Six significant digits: enough to tell a value from the bound it just passed.
 std::string short6(double v)
 {
@@ -71,10 +89,15 @@ std::optional<std::string> validate(const SimulationConfig& c)
 }
 
 Simulator::Simulator(std::shared_ptr<const Plant> plant, std::vector<std::unique_ptr<SlidingModeController>> lanes,
-                     const SimulationConfig& config, const State& x0)
-    : plant_(std::move(plant)), controllers_(std::move(lanes)), config_(config), x0_(x0)
+                     const SimulationConfig& config, const State& x0, const TruePlant& truth)
+    : plant_(std::move(plant)), controllers_(std::move(lanes)), config_(config), x0_(x0), truth_(truth)
 {
     if (!plant_) throw std::invalid_argument("no plant");
+    truePlant_ = makeTruePlant(plant_, truth_);  // validates truth_
+    real_ = !truth_.ideal();
+    for (int i = 0; i < plant_->subsystems(); ++i)
+        quantum_[i] = plant_->stateUnit(2 * i) == "m" ? 1.0 / truth_.countsPerMetre
+                                                      : 2.0 * std::numbers::pi / truth_.countsPerRev;
     if (controllers_.empty()) throw std::invalid_argument("no controller");
     for (const auto& c : controllers_) {
         if (!c || c->params().n != plant_->subsystems())
@@ -101,14 +124,31 @@ Simulator::Simulator(std::shared_ptr<const Plant> plant, std::vector<std::unique
     setInitialState(x0);
     scratch_.resize(controllers_.size());
     fb_.resize(controllers_.size());
+    seen_.resize(controllers_.size());
     reset();
+}
+
+void Simulator::resetTrueMemory(LaneState& ls) const
+{
+    // Before t = 0 the plant rested at x0 and the actuator had received nothing.
+    ls.measured.assign(static_cast<std::size_t>(truth_.measurementDelay), x0_);
+    ls.commands.assign(static_cast<std::size_t>(truth_.actuationDelay), 0.0);
+    ls.uLag = 0.0;
+    for (int i = 0; i < plant_->subsystems(); ++i)
+        ls.lastPositions[i] = quantum_[i] * std::round(x0_[2 * i] / quantum_[i]);
 }
 
 void Simulator::reset()
 {
     state_ = SimulatorState{};
-    state_.lanes.assign(controllers_.size(), LaneState{x0_, {}});
+    LaneState start;
+    start.x = x0_;
+    state_.lanes.assign(controllers_.size(), start);
     state_.disturbance.reseed(config_.seed);
+    if (real_) {
+        for (LaneState& ls : state_.lanes) resetTrueMemory(ls);
+        state_.noise.reseed(noiseSeed(config_.seed));
+    }
 }
 
 void Simulator::restore(const SimulatorState& s)
@@ -192,20 +232,87 @@ void Simulator::integrate(State& x, double t, double u, const SubVec& d, const D
         rk4.do_step(system, x, dxdt, t, h);
         for (int j = 1; j < config_.substeps; ++j) rk4.do_step(system, x, t + j * h, h);
     } else {
-        // Cash–Karp has no first-same-as-last memory, so u jumping between samples is harmless.
-        auto stepper =
-            odeint::make_controlled(config_.absTol, config_.relTol, odeint::runge_kutta_cash_karp54<State>());
-        // try_step in our own loop rather than integrate_adaptive: a step size that collapses
-        // (a state the tolerance cannot follow) must end the run with a message, never spin.
-        const double end = t + config_.ts;
-        double tt = t, dt = h;
-        for (int attempts = 0; end - tt > 1e-12 * config_.ts; ++attempts) {
-            if (attempts == kMaxStepAttempts || !(dt > 0.0))
-                throw std::runtime_error("no progress: the step size collapsed to " + num(dt) + " s within one sample");
-            dt = std::min(dt, end - tt);
-            (void)stepper.try_step(system, x, tt, dt);
-        }
+        stepControlled(system, x, t, h, config_);
     }
+}
+
+void Simulator::integrateTrue(State& x, double t, double v, double uAt0, const SubVec& d) const
+{
+    const Plant& plant = *truePlant_;
+    const double tau = truth_.lag;
+    const Friction& friction = truth_.friction;
+    const bool rubs = friction.on();
+    // τ u_a' = v − u_a with v held: u_a(t + s) = v + (u_a(t) − v) e^{−s/τ}, exactly, so every
+    // stage sees the lagged input at its own time (smooth in t: RK4 keeps its order).
+    auto system = [&](const State& s, State& dsdt, double tt) {
+        const double u = tau > 0.0 ? v + (uAt0 - v) * std::exp(-(tt - t) / tau) : v;
+        plant.derivative(s, u, d, dsdt);
+        if (rubs) addFriction(plant, friction, s, dsdt);
+    };
+    const double h = config_.ts / config_.substeps;
+    if (config_.integrator == Integrator::Rk4) {
+        odeint::runge_kutta4<State> rk4;
+        for (int j = 0; j < config_.substeps; ++j) rk4.do_step(system, x, t + j * h, h);
+        return;
+    }
+    stepControlled(system, x, t, h, config_);
+}
+
+double Simulator::missedByModel(const State& x, double u, double uApplied, const SubVec& d, const SubVec& alpha) const
+{
+    // The true plant's accelerations at x with the input it receives, against the model's with u.
+    State truth{};
+    truePlant_->derivative(x, uApplied, d, truth);
+    if (truth_.friction.on()) addFriction(*truePlant_, truth_.friction, x, truth);
+    const Dynamics model = plant_->dynamics(x);
+    double missed = 0.0;
+    for (int i = 0; i < plant_->subsystems(); ++i)
+        missed += alpha[i] * (truth[2 * i + 1] - model.f[i] - model.b[i] * u);
+    return missed;
+}
+
+void Simulator::measure()
+{
+    const int states = states_;
+    const std::size_t k = static_cast<std::size_t>(state_.sample);
+    if (truth_.measurement == Measurement::Noise)
+        for (int j = 0; j < states; ++j) noise_[j] = state_.noise.next();  // once for every lane
+    for (std::size_t lane = 0; lane < controllers_.size(); ++lane) {
+        LaneState& ls = state_.lanes[lane];
+        State y = ls.x;
+        if (!ls.measured.empty()) {
+            State& slot = ls.measured[k % ls.measured.size()];
+            y = slot;  // x(t_{k−N})
+            slot = ls.x;
+        }
+        if (truth_.measurement == Measurement::Noise) {
+            for (int j = 0; j < states; ++j) y[j] += truth_.noiseSigma[j] * noise_[j];
+        } else if (truth_.measurement == Measurement::Quantised) {
+            for (int i = 0; i < plant_->subsystems(); ++i) {
+                const double q = quantum_[i] * std::round(y[2 * i] / quantum_[i]);
+                y[2 * i + 1] = (q - ls.lastPositions[i]) / config_.ts;
+                y[2 * i] = q;
+                ls.lastPositions[i] = q;
+            }
+        }
+        seen_[lane] = y;
+    }
+}
+
+double Simulator::actuate(LaneState& ls, double u, double& uAt0) const
+{
+    double v = truth_.uMax > 0.0 ? std::clamp(u, -truth_.uMax, truth_.uMax) : u;
+    if (!ls.commands.empty()) {
+        double& slot = ls.commands[static_cast<std::size_t>(state_.sample) % ls.commands.size()];
+        std::swap(v, slot);  // v = u_{k−N}; the slot keeps u_k
+    }
+    if (truth_.lag > 0.0) {
+        uAt0 = ls.uLag;
+        ls.uLag = v + (uAt0 - v) * std::exp(-config_.ts / truth_.lag);
+    } else {
+        uAt0 = v;
+    }
+    return v;
 }
 
 void Simulator::boundEnvelope()
@@ -265,11 +372,13 @@ bool Simulator::step(std::span<Sample> out)
     }
 
     const SubVec d = state_.disturbance.next(n, config_.amplitude, config_.disturbance);
+    if (real_) measure();
 
     for (std::size_t lane = 0; lane < controllers_.size(); ++lane) {
         LaneState& ls = state_.lanes[lane];
-        fb_[lane] = plant_->dynamics(ls.x);
-        scratch_[lane] = controllers_[lane]->step(ls.x, fb_[lane], ls.memory, config_.ts);
+        const State& y = real_ ? seen_[lane] : ls.x;
+        fb_[lane] = plant_->dynamics(y);
+        scratch_[lane] = controllers_[lane]->step(y, fb_[lane], ls.memory, config_.ts);
         const ControlOutput& c = scratch_[lane];
         if (c.singular || !std::isfinite(c.u)) {
             stop(c.singular ? RunStatus::Singular : RunStatus::Diverged,
@@ -290,7 +399,22 @@ bool Simulator::step(std::span<Sample> out)
         out[lane].control = scratch_[lane];
         out[lane].d = d;
         try {
-            integrate(x, t, scratch_[lane].u, d, fb_[lane]);
+            const SubVec& alpha = scratch_[lane].surfaces.alpha;
+            if (!real_) {
+                out[lane].seen = x;
+                out[lane].uApplied = scratch_[lane].u;
+                double missed = 0.0;  // the model is exact: it misses d alone
+                for (int i = 0; i < n; ++i) missed += alpha[i] * d[i];
+                out[lane].effectiveMismatch = missed;
+                integrate(x, t, scratch_[lane].u, d, fb_[lane]);
+            } else {
+                out[lane].seen = seen_[lane];
+                double uAt0 = 0.0;
+                const double v = actuate(state_.lanes[lane], scratch_[lane].u, uAt0);
+                out[lane].uApplied = uAt0;
+                out[lane].effectiveMismatch = missedByModel(x, scratch_[lane].u, uAt0, d, alpha);
+                integrateTrue(x, t, v, uAt0, d);
+            }
         } catch (const std::exception& e) {
             // odeint's controlled stepper gives up (throws) when it cannot meet its tolerance
             // with a step it can still take: that is a run that left the modelled region.

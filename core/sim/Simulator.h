@@ -9,11 +9,15 @@
 //      event), or the events of the log that run() was given for sample k;
 //   2. check every lane's x(t_k): non-finite or |x_j| > divergence limit stops the run (Diverged);
 //      a link or the cart outside the plant's envelope stops it (Fell); no sample is published;
-//   3. draw the disturbance d(t_k) once, for all lanes;
-//   4. each controller computes u(t_k) from x(t_k) and its memory (zero-order hold); a singular
-//      law stops the run;
+//   3. draw the disturbance d(t_k) once, for all lanes (and, with measurement noise, the noise of
+//      sample k once, for all lanes);
+//   4. each lane's measurement y(t_k) of x(t_k) (sim/TruePlant.h; y = x for an ideal plant);
+//      each controller computes u(t_k) from y(t_k), the nominal plant's f, b at y, and its memory
+//      (zero-order hold); a singular law stops the run;
 //   5. publish sample k of every lane;
-//   6. integrate every lane over [t_k, t_k + Ts) with u and d held (RK4 substeps or controlled).
+//   6. the actuator turns u into the plant's input (saturation, delay, lag; u itself when ideal)
+//      and every lane's true plant is integrated over [t_k, t_k + Ts) with it and d (RK4 substeps
+//      or controlled).
 //
 // Thread use: a Simulator is a plain object with no internal locking. One thread owns it; other
 // threads talk to that thread (see sim/SimulationWorker.h). The plant is shared const.
@@ -24,6 +28,7 @@
 #include "sim/EventLog.h"
 #include "sim/Sample.h"
 #include "sim/SimulationConfig.h"
+#include "sim/TruePlant.h"
 
 #include <array>
 #include <cmath>
@@ -45,10 +50,15 @@ enum class RunStatus {
 };
 
 /// One lane's share of the simulator state: its copy of the plant and its controller's memory.
-/// (Plant-side memory — an actuator lag's output, fixed-capacity delay lines — joins x here.)
+/// The true plant's memory (sim/TruePlant.h: delay lines, the lag's output) lives here beside x.
 struct LaneState {
     State x{};                  ///< x(t_k), controller coordinates
     ControllerMemory memory{};  ///< the law's memory at t_k (zero at reset)
+    // The true plant's memory (sim/TruePlant.h); empty or zero when its effect is off.
+    std::vector<State> measured;   ///< measurement delay line: slot k mod N holds x(t_{k−N})
+    std::vector<double> commands;  ///< actuation delay line: slot k mod N holds u_{k−N}
+    double uLag = 0.0;             ///< the lagged actuator's output at t_k
+    SubVec lastPositions{};        ///< quantised positions of the previous sample (rates by differencing)
     friend bool operator==(const LaneState&, const LaneState&) = default;
 };
 
@@ -60,15 +70,18 @@ struct SimulatorState {
     std::uint64_t sample = 0;  ///< k of the next sample since reset (the event log's index)
     std::vector<LaneState> lanes;
     Disturbance disturbance;
+    GaussianSource noise;  ///< measurement noise (seeded from the run seed, its own stream)
     RunStatus status = RunStatus::Running;
     std::string message;  ///< why the run stopped, for people
 };
 
 class Simulator {
 public:
-    /// Throws std::invalid_argument when the config, a controller or x0 does not fit the plant.
+    /// plant is the nominal model the controllers use; truth says how the plant the integrator
+    /// advances differs from it (default: not at all). Throws std::invalid_argument when the
+    /// config, a controller, x0 or truth does not fit the plant.
     Simulator(std::shared_ptr<const Plant> plant, std::vector<std::unique_ptr<SlidingModeController>> lanes,
-              const SimulationConfig& config, const State& x0);
+              const SimulationConfig& config, const State& x0, const TruePlant& truth = {});
 
     /// Advances one control sample; writes sample k of each lane into out (size ≥ lanes()).
     /// Returns false (writing nothing) once the run has stopped; see status() and message().
@@ -106,7 +119,11 @@ public:
     [[nodiscard]] std::uint64_t sampleIndex() const { return state_.sample; }
     [[nodiscard]] std::size_t lanes() const { return controllers_.size(); }
     [[nodiscard]] const SlidingModeController& controller(std::size_t lane) const { return *controllers_.at(lane); }
+    /// The nominal model (what the controllers compute f, b from).
     [[nodiscard]] const Plant& plant() const { return *plant_; }
+    /// The plant the integrator advances (the nominal one when every parameter error is zero).
+    [[nodiscard]] const Plant& truePlant() const { return *truePlant_; }
+    [[nodiscard]] const TruePlant& truth() const { return truth_; }
     [[nodiscard]] const SimulationConfig& config() const { return config_; }
     [[nodiscard]] const State& state(std::size_t lane) const { return state_.lanes.at(lane).x; }
     [[nodiscard]] const ControllerMemory& memory(std::size_t lane) const { return state_.lanes.at(lane).memory; }
@@ -116,6 +133,19 @@ public:
 private:
     /// fbAtX: the plant's f, b at x (already computed for the controller), RK4's first stage.
     void integrate(State& x, double t, double u, const SubVec& d, const Dynamics& fbAtX) const;
+    /// The true plant's step: input v held from the actuator over the sample (lagged from uAt0, its
+    /// value at t, when the actuator lags), friction as generalised forces.
+    void integrateTrue(State& x, double t, double v, double uAt0, const SubVec& d) const;
+    /// Step 4 for a non-ideal plant: y(t_k) of every lane into seen_.
+    void measure();
+    /// Step 6's actuator for a non-ideal plant: the input held over the sample from u; sets
+    /// uAt0 to the plant's input at t_k and advances the lane's actuator memory to t_{k+1}.
+    double actuate(LaneState& ls, double u, double& uAt0) const;
+    /// Sample::effectiveMismatch for a non-ideal plant at true state x.
+    [[nodiscard]] double missedByModel(const State& x, double u, double uApplied, const SubVec& d,
+                                       const SubVec& alpha) const;
+    /// A lane's true-plant memory at reset.
+    void resetTrueMemory(LaneState& ls) const;
     /// Step 2 of the order: kInside, or which check x fails (a state index < 2n: divergence;
     /// kEnvelope + i: limit i of the envelope). Kept small and branch-light: it runs every sample.
     [[nodiscard]] int firstOutside(const State& x) const;
@@ -146,6 +176,13 @@ private:
     SimulatorState state_;
     std::vector<ControlOutput> scratch_;
     std::vector<Dynamics> fb_;  // f, b at each lane's x_k: for the law and RK4's first stage
+    // The true plant: real_ is false for an ideal one, and the step is then exactly today's.
+    TruePlant truth_;
+    std::shared_ptr<const Plant> truePlant_;
+    bool real_ = false;
+    SubVec quantum_{};         // quantisation step of each position coordinate
+    std::vector<State> seen_;  // y(t_k) of each lane
+    State noise_{};            // this sample's noise draws (shared by every lane)
 };
 
 template <typename Sink>

@@ -53,10 +53,9 @@ void BM_Derivative(benchmark::State& st, const char* plantId)
     }
 }
 
-void BM_SideBySide(benchmark::State& st, const char* plantId)
+// Both lanes of s side by side, from a fresh simulator each iteration.
+void runSideBySide(benchmark::State& st, const core::Scenario& s)
 {
-    core::Scenario s = core::Scenario::paper(plantId, 0.01);
-    s.duration = 10.0;
     for (auto _ : st) {
         core::Simulator sim = core::makeSimulator(s);
         double sink = 0.0;
@@ -64,6 +63,33 @@ void BM_SideBySide(benchmark::State& st, const char* plantId)
         benchmark::DoNotOptimize(sink);
     }
     st.counters["sim_s"] = s.duration;
+}
+
+void BM_SideBySide(benchmark::State& st, const char* plantId)
+{
+    core::Scenario s = core::Scenario::paper(plantId, 0.01);
+    s.duration = 10.0;
+    runSideBySide(st, s);
+}
+
+// The same run on a realistic true plant: parameter errors, friction, actuator limit, delay and
+// lag, and measurement noise (what the true plant costs over the ideal BM_SideBySide).
+void BM_SideBySideTruePlant(benchmark::State& st, const char* plantId)
+{
+    core::Scenario s = core::Scenario::paper(plantId, 0.01);
+    s.duration = 10.0;
+    const auto plant = core::makePlant(plantId);
+    s.truePlant.error[plant->parameters().front().name] = 0.1;
+    for (int i = 0; i < plant->subsystems(); ++i) {
+        s.truePlant.friction.viscous[i] = 1e-3;
+        s.truePlant.friction.coulomb[i] = 1e-3;
+    }
+    s.truePlant.uMax = 100.0;
+    s.truePlant.actuationDelay = 1;
+    s.truePlant.lag = 0.002;
+    s.truePlant.measurement = core::Measurement::Noise;
+    for (int j = 0; j < plant->states(); ++j) s.truePlant.noiseSigma[j] = 1e-5;
+    runSideBySide(st, s);
 }
 
 void BM_MonteCarlo(benchmark::State& st)
@@ -119,6 +145,9 @@ BENCHMARK_CAPTURE(BM_Derivative, pendubot, "pendubot");
 BENCHMARK_CAPTURE(BM_Derivative, cart - double - pendulum, "cart-double-pendulum");
 BENCHMARK_CAPTURE(BM_SideBySide, pendubot, "pendubot")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SideBySide, cart - double - pendulum, "cart-double-pendulum")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SideBySideTruePlant, pendubot, "pendubot")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SideBySideTruePlant, cart - double - pendulum, "cart-double-pendulum")
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MonteCarlo)
     ->Name("BM_MonteCarlo/pendubot/1000")
     ->Unit(benchmark::kMillisecond)

@@ -43,6 +43,7 @@ private slots:
     void badInputWritesNothing_data();
     void badInputWritesNothing();
     void negativeCentreToStdout();
+    void emptyCsvNameIsBadInput();
     void stoppedRunKeepsTraceAndExits3_data();
     void stoppedRunKeepsTraceAndExits3();
     void sameSeedSameCsv();
@@ -53,6 +54,7 @@ private slots:
     void presetEventsApplyAtTheirSample();
     void userTextCitesOnlyTheLab_data();
     void userTextCitesOnlyTheLab();
+    void truePlantRun();
 };
 
 void TestCli::runWritesPaperCase_data()
@@ -120,6 +122,23 @@ void TestCli::badInputWritesNothing_data()
     QTest::newRow("bad mismatch") << base + QStringList{"--mismatch", "tanh"} << "sgn, sat or none";
     QTest::newRow("no controller") << QStringList{"run"} << "--controller is required";
     QTest::newRow("unknown command") << QStringList{"simulate"} << "unknown command";
+    // The true plant's options: refused, never clamped.
+    QTest::newRow("plant error without %") << base + QStringList{"--plant-error", "theta1=20"} << "NAME=±P%";
+    QTest::newRow("plant error unknown") << base + QStringList{"--plant-error", "m1=+20%"} << "unknown parameter 'm1'";
+    QTest::newRow("plant error -100%") << base + QStringList{"--plant-error", "theta1=-100%"} << "above −1";
+    QTest::newRow("plant error twice") << base + QStringList{"--plant-error", "g=1%,g=2%"} << "given twice";
+    QTest::newRow("indefinite true plant")
+        << base + QStringList{"--plant-error", "theta3=+100%"} << "positive-definite";
+    QTest::newRow("friction unknown") << base + QStringList{"--friction", "cart_viscous=1"} << "joint1_viscous";
+    QTest::newRow("friction negative") << base + QStringList{"--friction", "joint1_coulomb=-1"} << "≥ 0";
+    QTest::newRow("u-max zero") << base + QStringList{"--u-max", "0"} << "--u-max";
+    QTest::newRow("lag negative") << base + QStringList{"--lag", "-0.01"} << "--lag";
+    QTest::newRow("delay fraction") << base + QStringList{"--delay", "1.5"} << "whole number of samples";
+    QTest::newRow("sensor delay too long") << base + QStringList{"--sensor-delay", "1001"} << "0 to 1000";
+    QTest::newRow("noise count") << base + QStringList{"--noise", "0.1,0.1"} << "one sigma or 4";
+    QTest::newRow("noise and quantise") << base + QStringList{"--noise", "0.01", "--quantise", "4096"}
+                                        << "either noisy or quantised";
+    QTest::newRow("quantise zero") << base + QStringList{"--quantise", "0"} << "≥ 1";
 }
 
 void TestCli::badInputWritesNothing()
@@ -142,6 +161,16 @@ void TestCli::negativeCentreToStdout()
     const Result r = runCli({"run", "--controller", "hrfsmc", "--gains", "y1=-1", "--csv", "-"});
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(QString::fromUtf8(r.err).contains("y1"), r.err.constData());
+    QVERIFY(r.out.isEmpty());
+}
+
+void TestCli::emptyCsvNameIsBadInput()
+{
+    // --csv '' is bad input like any other (exit 2, the option named), not a failed write (exit 1).
+    // Found by the fuzz target cliopts (tests/fuzz/regressions/cliopts/empty-csv-name.args).
+    const Result r = runCli({"run", "--controller", "hrsmc", "--duration", "0.01", "--csv", ""});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(QString::fromUtf8(r.err).contains("--csv: the file name is empty"), r.err.constData());
     QVERIFY(r.out.isEmpty());
 }
 
@@ -230,6 +259,13 @@ void TestCli::boundsReportsSpecValues()
     QVERIFY2(r.out.contains("294.300") && r.out.contains("98.100") && r.out.contains("11.445"), r.out.constData());
     r = runCli({"bounds", "--plant", "pendubot", "--gains", "c1=70"});
     QVERIFY2(r.out.contains("OUTSIDE"), r.out.constData());
+    // A true plant's bounds beside the model's: the Pendubot's c_i0 are g times a function of the
+    // θ alone, so g −10 % gives 0.9 × 66.9695 = 60.273 and 0.9 × 68.684 = 61.816.
+    r = runCli({"bounds", "--plant", "pendubot", "--plant-error", "g=-10%"});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("true plant: c1_0 = 60.27") && r.out.contains("true plant: c2_0 = 61.81"),
+             r.out.constData());
+    QVERIFY(!runCli({"bounds"}).out.contains("true plant"));
 }
 
 void TestCli::presetStartsTheRun()
@@ -320,6 +356,55 @@ void TestCli::userTextCitesOnlyTheLab()
     QVERIFY(text.size() > 40);
     for (const char* outside : {"SPEC", "../shared", "seed-paper"})
         QVERIFY2(!text.contains(outside), qPrintable(QString("'%1' in: %2").arg(outside, QString::fromUtf8(text))));
+}
+
+void TestCli::truePlantRun()
+{
+    // The example: the cart's lower rod 20 % heavier than the model, a force limit of 8 N
+    // and an actuation delay of 2 samples. The trace gains u_applied and y1..y6 after d3; the
+    // plant receives the controller's u of two samples before, limited to ±8 N.
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("real.csv");
+    const Result r = runCli({"run", "--plant", "cart-double-pendulum", "--controller", "hrsmc", "--plant-error",
+                             "m1=+20%", "--u-max", "8", "--delay", "2", "--csv", csv});
+    QVERIFY2(r.exitCode == 0 || r.exitCode == 3, r.err.constData());
+    QVERIFY2(r.out.contains("true plant: m1 +20%, |u| ≤ 8, actuation delay 2 samples"), r.out.constData());
+    const auto table = readTable(csv);
+    const auto col = [&](const char* name) {
+        return static_cast<std::size_t>(std::find(table.header.begin(), table.header.end(), name) -
+                                        table.header.begin());
+    };
+    QCOMPARE(table.header.size(), col("d3") + 10);
+    QCOMPARE(col("D"), col("d3") + 9);
+    QCOMPARE(col("u_applied"), col("d3") + 1);
+    QCOMPARE(col("y6"), col("d3") + 7);
+    QVERIFY(table.rows.size() > 100);
+    bool bound = false;
+    for (std::size_t k = 0; k < table.rows.size(); ++k) {
+        const double applied = table.rows[k][col("u_applied")];
+        const double expected = k < 2 ? 0.0 : std::clamp(table.rows[k - 2][col("u")], -8.0, 8.0);
+        QCOMPARE(applied, expected);
+        bound = bound || std::abs(table.rows[k][col("u")]) > 8.0;
+        for (int j = 1; j <= 6; ++j)  // no sensor effect: the controller saw the true state
+            QCOMPARE(table.rows[k][col(("y" + std::to_string(j)).c_str())],
+                     table.rows[k][col(("x" + std::to_string(j)).c_str())]);
+    }
+    QVERIFY2(bound, "the force limit never bound");
+    // The realistic presets run from the command line, and both controllers still keep the plant up
+    // (the runs finish: exit 0, no fall).
+    for (const char* plant : {"pendubot", "cart-double-pendulum"})
+        for (const char* controller : {"hrsmc", "hrfsmc"}) {
+            const Result p =
+                runCli({"run", "--preset", QStringLiteral(":/presets/%1-realistic-k1-0.01.json").arg(plant),
+                        "--controller", controller, "--csv", dir.filePath("p.csv")});
+            QVERIFY2(p.exitCode == 0, p.err.constData());
+            QVERIFY2(p.out.contains("true plant: "), p.out.constData());
+            QVERIFY(readTable(dir.filePath("p.csv")).header.back() == "D");
+        }
+    // The ideal plant's trace keeps today's columns.
+    QCOMPARE(runCli({"run", "--controller", "hrsmc", "--duration", "0.01", "--csv", dir.filePath("i.csv")}).exitCode,
+             0);
+    QCOMPARE(readTable(dir.filePath("i.csv")).header.back(), std::string("d2"));
 }
 
 QTEST_GUILESS_MAIN(TestCli)

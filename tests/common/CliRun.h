@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The hsmc-cli executable run by the tests through QProcess: its exit code and both outputs.
-// HSMC_CLI_PATH is the executable (set by the test's CMakeLists.txt). The child gets the
-// offscreen platform (reproduce draws figures) and timeoutMs to finish; -1 means it did not
-// finish in time, -2 that it crashed.
+// The product's executables run by the tests through QProcess: exit code and both outputs.
+// runProgram runs any of them; runCli is hsmc-cli, HSMC_CLI_PATH (set by the test's
+// CMakeLists.txt). The child gets the offscreen platform (reproduce and the lab's --export draw)
+// and timeoutMs to finish; -1 means it did not finish in time, -2 that it crashed.
 #include <QByteArray>
 #include <QProcess>
 #include <QProcessEnvironment>
@@ -17,13 +17,13 @@ struct CliResult {
     QByteArray err;
 };
 
-inline CliResult runCli(const QStringList& args, int timeoutMs = 120'000)
+inline CliResult runProgram(const QString& program, const QStringList& args, int timeoutMs = 120'000)
 {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
     p.setProcessEnvironment(env);
-    p.start(QStringLiteral(HSMC_CLI_PATH), args);
+    p.start(program, args);
     CliResult r;
     if (!p.waitForFinished(timeoutMs)) {
         p.kill();
@@ -35,5 +35,12 @@ inline CliResult runCli(const QStringList& args, int timeoutMs = 120'000)
     r.err = p.readAllStandardError();
     return r;
 }
+
+#ifdef HSMC_CLI_PATH
+inline CliResult runCli(const QStringList& args, int timeoutMs = 120'000)
+{
+    return runProgram(QStringLiteral(HSMC_CLI_PATH), args, timeoutMs);
+}
+#endif
 
 }  // namespace hsmc::test

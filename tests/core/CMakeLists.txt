@@ -22,6 +22,7 @@ set(hsmc_core_tests
   controllermemory       # control/ControllerMemory in the simulator state (reset, copy, replay)
   runandmeasure          # batch/RunAndMeasure
   fuzzygainfile          # io/FuzzyGainFile (.fis / .fll export and import)
+  trueplant              # sim/TruePlant: model errors, friction, actuator, measurement, delays
 )
 foreach(name IN LISTS hsmc_core_tests)
   hsmc_add_test(${name} SOURCES tst_${name}.cpp CoreTestTypes.h LIBS hsmc_core LABELS core TIMEOUT 120)

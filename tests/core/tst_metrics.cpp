@@ -51,7 +51,10 @@ private slots:
     void squareWaves_data();
     void squareWaves();
     void shortTrace();
+    void stateWindows();
     void resetAndErrors();
+    void spanRestart();
+    void spanRestartOfASettledState();
 };
 
 void TestMetrics::settlingTime()
@@ -241,6 +244,40 @@ void TestMetrics::shortTrace()
     QCOMPARE(w.signChangesLastSecond, 0);
 }
 
+void TestMetrics::stateWindows()
+{
+    // 201 rows (2 s); the last second is rows 101..200. State 0: ±0.2 alternating every sample
+    // (99 changes, RMS 0.2); state 1: 3 until row 150, then −4 (one change; RMS over 50 rows of
+    // 3 and 50 of 4 = √((9 + 16)/2)); state 2: +A, 0, −A, 0 as u's zero rule (49 changes, RMS
+    // A/√2); state 3: 0 (no change, RMS 0). u stays 1: its own window is untouched.
+    const double A = 0.5;
+    const Metrics m = measure(
+        4, 201,
+        [&](int k, int j) {
+            switch (j) {
+                case 0:
+                    return k % 2 ? -0.2 : 0.2;
+                case 1:
+                    return k <= 150 ? 3.0 : -4.0;
+                case 2:
+                    return k % 2 ? 0.0 : (k % 4 == 0 ? A : -A);
+                default:
+                    return 0.0;
+            }
+        },
+        [](int) { return 1.0; });
+    HSMC_COMPARE_NEAR(m.rmsXLastSecond[0], 0.2, kTol);
+    QCOMPARE(m.signChangesXLastSecond[0], 99);
+    HSMC_COMPARE_NEAR(m.rmsXLastSecond[1], std::sqrt((50 * 9.0 + 50 * 16.0) / 100.0), kTol);
+    QCOMPARE(m.signChangesXLastSecond[1], 1);
+    HSMC_COMPARE_NEAR(m.rmsXLastSecond[2], A / std::sqrt(2.0), kTol);
+    QCOMPARE(m.signChangesXLastSecond[2], 49);
+    QCOMPARE(m.rmsXLastSecond[3], 0.0);
+    QCOMPARE(m.signChangesXLastSecond[3], 0);
+    HSMC_COMPARE_NEAR(m.rmsULastSecond, 1.0, kTol);
+    QCOMPARE(m.signChangesLastSecond, 0);
+}
+
 void TestMetrics::resetAndErrors()
 {
     MetricsAccumulator acc(4, 1e-3);
@@ -260,6 +297,65 @@ void TestMetrics::resetAndErrors()
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, MetricsAccumulator(0, 1e-3));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, MetricsAccumulator(7, 1e-3));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, MetricsAccumulator(4, 0.0));
+}
+
+void TestMetrics::spanRestart()
+{
+    // Rows k = 0..399 (t = k·Ts). x1 = 1 until t = 0.5, then 0.005 (inside 2 % of the peak 1), a
+    // kick to 0.5 over t = 3.00 … 3.09, 0.001 after; u = 100 at the start, 2 later, −3 at k = 350.
+    // A span restarted at t = 2 (before row 200) measures only rows 200..399.
+    auto x1 = [](int k) { return k < 50 ? 1.0 : (k >= 300 && k < 310 ? 0.5 : (k >= 310 ? 0.001 : 0.005)); };
+    auto u = [](int k) { return k < 50 ? 100.0 : (k == 350 ? -3.0 : 2.0); };
+    MetricsAccumulator acc(2, kTs);
+    for (int k = 0; k < 400; ++k) {
+        if (k == 200) acc.restartSpan();
+        Sample s;
+        s.t = k * kTs;
+        s.x[0] = x1(k);
+        s.control.u = u(k);
+        acc.add(s);
+    }
+    const Metrics m = acc.result();
+    QCOMPARE(acc.count(), std::uint64_t(200));
+    HSMC_COMPARE_NEAR(m.duration, 1.99, kTol);
+    // The kick's last row outside the band (2 % of 1) is t = 3.09: 1.09 s after the span's start.
+    HSMC_COMPARE_NEAR(m.settlingTime[0], 1.09, kTol);
+    QCOMPARE(m.settlingTime[1], 0.0);  // identically 0
+    HSMC_COMPARE_NEAR(m.settlingTimeAll(), 1.09, kTol);
+    QCOMPARE(m.peakAbsU, 3.0);  // not the start's 100
+    // ∫|x1| over rows 200..398: 100 rows of 0.005, 10 of 0.5, 89 of 0.001, each Ts long.
+    HSMC_COMPARE_NEAR(m.iae[0], (100 * 0.005 + 10 * 0.5 + 89 * 0.001) * kTs, kTol);
+    // ∫u² over rows 200..398: 198 rows of 4 and one of 9.
+    HSMC_COMPARE_NEAR(m.integralU2, (198 * 4.0 + 9.0) * kTs, kTol);
+    // The same trace without a restart: the whole run, as before (settling counted from t = 0).
+    const Metrics whole = measure(
+        2, 400, [&](int k, int j) { return j == 0 ? x1(k) : 0.0; }, u);
+    HSMC_COMPARE_NEAR(whole.settlingTime[0], 3.09, kTol);
+    QCOMPARE(whole.peakAbsU, 100.0);
+}
+
+void TestMetrics::spanRestartOfASettledState()
+{
+    // Settled by t = 0.5 (inside 2 % of the start's peak 1); a span restarted at t = 2 that stays
+    // inside the band has settled at once: 0 s, not "not settled", not 2 s, not negative.
+    MetricsAccumulator acc(2, kTs);
+    for (int k = 0; k < 400; ++k) {
+        if (k == 200) acc.restartSpan();
+        Sample s;
+        s.t = k * kTs;
+        s.x[0] = k < 50 ? 1.0 : (k % 2 ? 0.004 : -0.004);
+        acc.add(s);
+    }
+    const Metrics m = acc.result();
+    QCOMPARE(m.settlingTime[0], 0.0);
+    QCOMPARE(m.settlingTimeAll(), 0.0);
+    // A restart whose only row is outside the band at the last row: not settled.
+    acc.restartSpan();
+    Sample s;
+    s.t = 4.0;
+    s.x[0] = 0.5;
+    acc.add(s);
+    QVERIFY(std::isnan(acc.result().settlingTime[0]));
 }
 
 QTEST_APPLESS_MAIN(TestMetrics)

@@ -15,6 +15,10 @@ target_compile_definitions(tst_faults_cli PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:h
 qt_add_resources(tst_faults_cli "faults_presets" PREFIX "/presets" BASE ${CMAKE_SOURCE_DIR}/resources/presets
                  FILES ${CMAKE_SOURCE_DIR}/resources/presets/pendubot-paper-k1-0.01.json)
 add_dependencies(tst_faults_cli hsmc-cli)
+if(HSMC_BUILD_GUI)
+  target_compile_definitions(tst_faults_cli PRIVATE HSMC_LAB_PATH="$<TARGET_FILE:hsmc-lab>")
+  add_dependencies(tst_faults_cli hsmc-lab)
+endif()
 
 if(HSMC_BUILD_GUI)
   hsmc_add_test(faults_lab GUI SOURCES tst_faults_lab.cpp FaultEnv.h LIBS hsmc_ui LABELS faults)

@@ -2,6 +2,7 @@
 // The `faults` suite through hsmc-cli itself (QProcess): full disks, file-size limits, device
 // nodes and FIFOs of the test's own making, special-file inputs, over-budget runs, invalid
 // JSON, and the small command-line cases of issue 11.
+#include "CliRun.h"
 #include "FaultEnv.h"
 
 #include <QElapsedTimer>
@@ -95,6 +96,9 @@ private slots:
     void smallCommandLineCases_data();
     void smallCommandLineCases();
     void noArgumentsIsUsageOnStderr();
+    void aFallingPlantIsAStop_data();
+    void aFallingPlantIsAStop();
+    void theLabsExportRefusesAnOverBudgetRunAndStopsAtAFall();
 };
 
 void TestFaultsCli::csvOntoAFullDisk()
@@ -392,6 +396,64 @@ void TestFaultsCli::noArgumentsIsUsageOnStderr()
     QCOMPARE(h.exitCode, 0);
     QVERIFY(h.out.contains("Usage: hsmc-cli <command>"));
     QVERIFY(h.err.isEmpty());
+}
+
+void TestFaultsCli::aFallingPlantIsAStop_data()
+{
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("expected");
+    // Next to the Pendubot's singular weight lambda1 ≈ 1.896 the law's denominator nearly
+    // vanishes and the links fall; on the cart a negative lambda2 makes the layers fight.
+    QTest::newRow("Pendubot") << QStringList{"--gains", "lambda1=1.92"} << "fell at t = ";
+    QTest::newRow("cart double pendulum")
+        << QStringList{"--plant", "cart-double-pendulum", "--gains", "lambda2=-0.317"} << "fell at t = ";
+}
+
+void TestFaultsCli::aFallingPlantIsAStop()
+{
+    // A plant past its envelope (an absolute angle more than 90° from upright, or the cart off
+    // its track) is not a success: exit 3, the time and the state that left, nothing settled.
+    QFETCH(QStringList, args);
+    QFETCH(QString, expected);
+    QTemporaryDir dir;
+    const QString csv = dir.filePath(QStringLiteral("fall.csv"));
+    const Result r = cli(kRun + args + QStringList{"--csv", csv});
+    QVERIFY2(r.exitCode == 3, qPrintable(message(r)));
+    QVERIFY2(r.err.contains(expected.toUtf8()), qPrintable(message(r)));
+    QVERIFY2(!r.out.contains("settling time") || r.out.contains("not settled"), qPrintable(message(r)));
+    // The trace up to the fall is kept, every value finite.
+    const QByteArray trace = hsmc::test::fileBytes(csv);
+    QVERIFY(trace.count('\n') > 2);
+    QVERIFY(!trace.contains("nan") && !trace.contains("inf"));
+}
+
+void TestFaultsCli::theLabsExportRefusesAnOverBudgetRunAndStopsAtAFall()
+{
+#ifndef HSMC_LAB_PATH
+    QSKIP("the lab is not built (HSMC_BUILD_GUI=OFF)");
+#else
+    QTemporaryDir dir;
+    const QString png = dir.filePath(QStringLiteral("dashboard.png"));
+    QVERIFY(hsmc::test::putFile(png, kOld));
+    auto lab = [](const QStringList& args) {
+        const hsmc::test::CliResult c = hsmc::test::runProgram(QStringLiteral(HSMC_LAB_PATH), args);
+        Result r;
+        r.exitCode = c.exitCode;
+        r.out = c.out;
+        r.err = c.err;
+        return r;
+    };
+    // Ts = 1 ns for 5 s is 5·10⁹ + 1 samples per controller: refused before it runs, the old file kept.
+    const QString tiny = presetWith(dir, "tiny-ts.json", "\"ts\": 0.001", "\"ts\": 1e-9");
+    Result r = lab({"--preset", tiny, "--export", png});
+    QVERIFY2(r.exitCode == 2 && r.err.contains("--export") && r.err.contains("budget"), qPrintable(message(r)));
+    QCOMPARE(hsmc::test::fileBytes(png), kOld);
+    // A plant that falls stops the headless run: the dashboard up to the fall, exit 3.
+    const QString fall = presetWith(dir, "fall.json", "\"lambda\": [1.826]", "\"lambda\": [1.92]");
+    r = lab({"--preset", fall, "--export", png});
+    QVERIFY2(r.exitCode == 3 && r.err.contains("stopped early") && r.err.contains("fell"), qPrintable(message(r)));
+    QVERIFY(hsmc::test::fileBytes(png).startsWith("\x89PNG"));
+#endif
 }
 
 QTEST_GUILESS_MAIN(TestFaultsCli)

@@ -1,12 +1,20 @@
 # SPDX-License-Identifier: MIT
 # Fuzz targets. In an ordinary build each is linked with replay_main.cpp and run by ctest over
 # its seed corpus and regressions (corpus/<target>/, regressions/<target>/). With
-# HSMC_BUILD_FUZZ=ON and clang, each is also built as a libFuzzer binary (bootstrap.sh fuzz).
-set(fuzz_targets parselist csv preset fuzzygain)
+# HSMC_BUILD_FUZZ=ON and clang, each is also built as a libFuzzer binary (bootstrap.sh fuzz;
+# bootstrap.sh fuzz --ci is the fixed-seed, fixed-count run of .ci/run). The list and each
+# target's -max_len and run count are in packaging/bootstrap.sh (fuzz_targets): a target added here
+# goes there too, or CI does not fuzz it.
+set(fuzz_targets parselist csv preset fuzzygain csvpreset cliopts labcli session simulate)
 set(fuzz_libs_parselist hsmc_core)
 set(fuzz_libs_csv hsmc_core)
 set(fuzz_libs_preset hsmc_io)
 set(fuzz_libs_fuzzygain hsmc_core)
+set(fuzz_libs_csvpreset hsmc_io)
+set(fuzz_libs_cliopts hsmc_clirequest)
+set(fuzz_libs_labcli hsmc_labcommandline hsmc_core)
+set(fuzz_libs_session hsmc_io)
+set(fuzz_libs_simulate hsmc_io)
 foreach(t IN LISTS fuzz_targets)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
   add_executable(replay_${t} fuzz_${t}.cpp replay_main.cpp)

@@ -72,6 +72,7 @@ inline QString firstDifference(const core::Scenario& a, const core::Scenario& b)
     if (sa.integrator != sb.integrator) return QStringLiteral("sim.integrator");
     if (sa.disturbance != sb.disturbance) return QStringLiteral("sim.disturbance");
     if (sa.seed != sb.seed) return QStringLiteral("sim.seed: %1 vs %2").arg(sa.seed).arg(sb.seed);
+    if (!(a.truePlant == b.truePlant)) return QStringLiteral("truePlant");
     return {};
 }
 

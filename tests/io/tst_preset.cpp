@@ -126,6 +126,8 @@ private slots:
     void lanesRoundTrip();
     void eventsRoundTrip();
     void defaultPresetOfAPlant();
+    void idealTruePlantWritesTodaysBytes();
+    void realisticPresetsAreThePaperCaseOnARealPlant();
 };
 
 // ---- built-in presets -------------------------------------------------------------------
@@ -234,7 +236,7 @@ void TestPreset::builtInPresetsMatchSpec()
 void TestPreset::builtInListIsCompleteAndDefaultFirst()
 {
     const QStringList list = builtInPresets();
-    QCOMPARE(list.size(), 8);
+    QCOMPARE(list.size(), 10);
     QCOMPARE(list.first(), defaultPresetPath());
     QCOMPARE(defaultPresetPath(), QStringLiteral(":/presets/pendubot-paper-k1-0.01.json"));
     // Every compiled-in JSON file is listed, and every listed one exists.
@@ -251,6 +253,56 @@ void TestPreset::builtInListIsCompleteAndDefaultFirst()
 }
 
 // ---- round trip -------------------------------------------------------------------------
+
+void TestPreset::realisticPresetsAreThePaperCaseOnARealPlant()
+{
+    // The realistic presets are the paper's case (k1 = 0.01) with a true plant; the values in
+    // their descriptions, typed in here.
+    for (const char* plant : {"pendubot", "cart-double-pendulum"}) {
+        const auto r = loadPreset(QStringLiteral(":/presets/%1-realistic-k1-0.01.json").arg(plant));
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        Scenario ideal = *r.scenario;
+        const core::TruePlant t = ideal.truePlant;
+        ideal.truePlant = {};
+        QCOMPARE(test::firstDifference(ideal, Scenario::paper(plant, 0.01)), QString());
+        QCOMPARE(t.actuationDelay, 1);
+        QCOMPARE(t.lag, 0.002);
+        QVERIFY(t.measurement == core::Measurement::Quantised);
+        QCOMPARE(t.countsPerRev, 16384.0);
+        if (QByteArray(plant) == "pendubot") {
+            QCOMPARE(t.error, (std::map<std::string, double>{{"theta2", 0.1}, {"theta3", 0.1}, {"theta5", 0.1}}));
+            QCOMPARE(t.uMax, 5.0);
+        } else {
+            QCOMPARE(t.error, (std::map<std::string, double>{{"l1", 0.1}, {"l2", 0.1}, {"m1", 0.1}, {"m2", 0.1}}));
+            QCOMPARE(t.uMax, 50.0);
+            QCOMPARE(t.friction.viscous[2], 0.5);
+            QCOMPARE(t.friction.coulomb[2], 0.2);
+            QCOMPARE(t.countsPerMetre, 100000.0);
+        }
+    }
+}
+
+void TestPreset::idealTruePlantWritesTodaysBytes()
+{
+    // A preset of an ideal plant has no "true_plant" field: the file is the one written before the
+    // field existed (the built-in presets are such files, committed before it).
+    for (const QString& path : builtInPresets()) {
+        const auto r = loadPreset(path);
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        const bool realistic = path.contains("realistic");
+        QCOMPARE(r.scenario->truePlant.ideal(), !realistic);
+        QCOMPARE(presetToJson(*r.scenario, r.info).contains("true_plant"), realistic);
+        QCOMPARE(presetToJson(*r.scenario, r.info), readAll(path));
+    }
+    // A hand-written true plant may give only what it changes; the rest is off.
+    const QByteArray json =
+        edited(presetToJson(Scenario::paper("pendubot")), "true_plant", QJsonObject{{"u_max", 1.5}});
+    const auto r = presetFromJson(json);
+    QVERIFY2(r.ok(), qPrintable(r.error));
+    core::TruePlant expected;
+    expected.uMax = 1.5;
+    QVERIFY(r.scenario->truePlant == expected);
+}
 
 void TestPreset::roundTripIsExact_data()
 {
@@ -298,6 +350,27 @@ void TestPreset::roundTripIsExact_data()
     Scenario big = Scenario::paper("pendubot");
     big.sim.seed = std::numeric_limits<std::uint64_t>::max();
     QTest::newRow("largest seed") << big;
+
+    // The true plant: parameter errors, every actuator and sensor setting.
+    Scenario real = Scenario::paper("pendubot");
+    real.truePlant.error = {{"theta1", 0.1}, {"g", -1.0 / 3.0}};
+    real.truePlant.friction.viscous = {1e-3, 2e-3, 0.0};
+    real.truePlant.friction.coulomb = {0.0, 5e-3, 0.0};
+    real.truePlant.friction.smoothing = 0.02;
+    real.truePlant.uMax = 2.5;
+    real.truePlant.actuationDelay = 1;
+    real.truePlant.lag = 0.004;
+    real.truePlant.measurementDelay = 2;
+    real.truePlant.measurement = core::Measurement::Noise;
+    real.truePlant.noiseSigma = {1e-4, 1e-2, 1e-4, 1e-2, 0.0, 0.0};
+    QTest::newRow("true plant, noise") << real;
+    Scenario encoders = Scenario::paper("cart-double-pendulum");
+    encoders.truePlant.error = {{"m1", 0.2}, {"l2", -0.05}};
+    encoders.truePlant.measurement = core::Measurement::Quantised;
+    encoders.truePlant.countsPerRev = 2048;
+    encoders.truePlant.countsPerMetre = 25000;
+    encoders.truePlant.friction.viscous = {0.0, 0.0, 0.5};
+    QTest::newRow("true plant, encoders") << encoders;
 }
 
 void TestPreset::roundTripIsExact()
@@ -442,7 +515,34 @@ void TestPreset::refusesWithTheFieldNamed_data()
     row("schema version missing", edited(base, "schema_version", kRemove), "schema_version: missing");
     row("schema version a string", edited(base, "schema_version", "2"), "schema_version: must be a whole number");
     row("schema version 0", edited(base, "schema_version", 0), "schema_version: must be");
-    row("a later schema-2 field", edited(base, "true_plant", QJsonObject{}), "true_plant: this preset uses a feature");
+    row("a later schema-2 field", edited(base, "signals", QJsonArray{}), "signals: this preset uses a feature");
+    // The true plant (optional; every field in it optional): types by the reader, values by the core.
+    row("true plant unknown field", edited(base, "true_plant", QJsonObject{{"backlash", 1}}),
+        "unknown field 'true_plant.backlash'");
+    row("true plant error of an unknown parameter",
+        edited(base, "true_plant", QJsonObject{{"parameter_errors", QJsonObject{{"m1", 0.1}}}}),
+        "true_plant: true plant: unknown parameter 'm1'");
+    row("true plant error a string",
+        edited(base, "true_plant", QJsonObject{{"parameter_errors", QJsonObject{{"theta1", "10%"}}}}),
+        "true_plant.parameter_errors.theta1: must be a number");
+    row("true plant indefinite inertia",
+        edited(base, "true_plant", QJsonObject{{"parameter_errors", QJsonObject{{"theta3", 1.0}}}}),
+        "positive-definite");
+    row("true plant friction count",
+        edited(base, "true_plant", QJsonObject{{"friction", QJsonObject{{"viscous", QJsonArray{0.1, 0.1, 0.1}}}}}),
+        "true_plant.friction.viscous: the Pendubot has 2 joints");
+    row("true plant friction negative",
+        edited(base, "true_plant", QJsonObject{{"friction", QJsonObject{{"coulomb", QJsonArray{-0.1, 0.0}}}}}),
+        "true_plant: friction at joint1");
+    row("true plant u_max negative", edited(base, "true_plant", QJsonObject{{"u_max", -1}}), "true_plant: u_max");
+    row("true plant delay fraction", edited(base, "true_plant", QJsonObject{{"actuation_delay", 1.5}}),
+        "true_plant.actuation_delay: must be a whole number");
+    row("true plant delay too long", edited(base, "true_plant", QJsonObject{{"measurement_delay", 5000}}),
+        "true_plant: a delay must be 0 to 1000 samples");
+    row("true plant measurement", edited(base, "true_plant", QJsonObject{{"measurement", "kalman"}}),
+        "true_plant.measurement: must be \"exact\", \"noise\" or \"quantised\"");
+    row("true plant noise count", edited(base, "true_plant", QJsonObject{{"noise_sigma", QJsonArray{0.1}}}),
+        "true_plant.noise_sigma: the Pendubot has 4 states");
     // Unknown fields, at every level.
     row("unknown top-level field", edited(base, "colour", "red"), "unknown field 'colour'");
     row("schema-1 controller object in schema 2", edited(base, "hrsmc", QJsonObject{}), "unknown field 'hrsmc'");

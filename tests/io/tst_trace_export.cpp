@@ -69,12 +69,16 @@ std::vector<Sample> randomSamples(int count, int n, std::uint64_t seed)
         s.control.uReaching = any();
         s.control.uSwitching = any();
         s.control.uMismatch = any();
+        s.uApplied = any();
+        for (int j = 0; j < 2 * n; ++j) s.seen[j] = any();
+        s.effectiveMismatch = any();
+        s.control.lumpedBound = any();
     }
     return out;
 }
 
 // The values of one CSV row, in core::CsvWriter's column order (without `controller`).
-std::vector<double> expectedRow(const Sample& s, int n)
+std::vector<double> expectedRow(const Sample& s, int n, bool truePlant)
 {
     std::vector<double> v{s.t};
     for (int j = 0; j < 2 * n; ++j) v.push_back(s.x[j]);
@@ -86,6 +90,12 @@ std::vector<double> expectedRow(const Sample& s, int n)
          {s.control.eta, s.control.uEquivalent, s.control.uReaching, s.control.uSwitching, s.control.uMismatch})
         v.push_back(x);
     for (int i = 0; i < n; ++i) v.push_back(s.d[i]);
+    if (truePlant) {
+        v.push_back(s.uApplied);
+        for (int j = 0; j < 2 * n; ++j) v.push_back(s.seen[j]);
+        v.push_back(s.effectiveMismatch);
+        v.push_back(s.control.lumpedBound);
+    }
     return v;
 }
 
@@ -128,6 +138,16 @@ void TestTraceExport::readsBackBitForBit_data()
     QTest::newRow("cart, random doubles, several write blocks")
         << cart << randomSamples(4000, 3, 11) << randomSamples(4000, 3, 12);
     QTest::newRow("no samples") << pendubot << std::vector<Sample>{} << std::vector<Sample>{};
+
+    // A plant that is not its model: its preset carries true_plant, its rows u_applied, y1..y2n.
+    Scenario real = Scenario::paper("cart-double-pendulum", 0.01);
+    real.truePlant.error["m1"] = 0.2;
+    real.truePlant.actuationDelay = 1;
+    real.truePlant.measurement = core::Measurement::Noise;
+    real.truePlant.noiseSigma = {1e-3, 1e-2, 1e-3, 1e-2, 1e-4, 1e-3};
+    auto [ra, rb] = run(real, 300);
+    QTest::newRow("cart double pendulum, true plant, a real run") << real << ra << rb;
+    QTest::newRow("cart, true plant, random doubles") << real << randomSamples(200, 3, 13) << randomSamples(200, 3, 14);
 }
 
 void TestTraceExport::readsBackBitForBit()
@@ -136,6 +156,7 @@ void TestTraceExport::readsBackBitForBit()
     QFETCH(std::vector<Sample>, hrsmc);
     QFETCH(std::vector<Sample>, hrfsmc);
     const int n = core::makePlant(scenario.plant)->subsystems();
+    const bool truePlant = !scenario.truePlant.ideal();
 
     QTemporaryDir dir;
     const QString path = dir.filePath("run.csv");
@@ -148,7 +169,7 @@ void TestTraceExport::readsBackBitForBit()
     QVERIFY2(table, why.c_str());
 
     std::vector<std::string> header{"controller"};
-    for (const auto& c : core::CsvWriter::columns(n)) header.push_back(c);
+    for (const auto& c : core::CsvWriter::columns(n, truePlant)) header.push_back(c);
     QCOMPARE(table->header, header);
     QCOMPARE(table->rows.size(), hrsmc.size() + hrfsmc.size());
 
@@ -157,7 +178,7 @@ void TestTraceExport::readsBackBitForBit()
         const bool first = r % 2 == 0;
         const Sample& s = (first ? hrsmc : hrfsmc)[r / 2];
         QCOMPARE(QString::fromStdString(table->text[r].at(0)), QString(first ? "HRSMC" : "HRFSMC"));
-        const auto expected = expectedRow(s, n);
+        const auto expected = expectedRow(s, n, truePlant);
         QCOMPARE(table->rows[r].size(), expected.size());
         for (std::size_t c = 0; c < expected.size(); ++c)
             QVERIFY2(test::sameBits(table->rows[r][c], expected[c]),

@@ -40,4 +40,6 @@ qt_add_resources(hsmc_io "presets"
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-paper-k1-5.json
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-paper-like-k1-0.01.json
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-paper-like-k1-5.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/pendubot-realistic-k1-0.01.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-realistic-k1-0.01.json
 )

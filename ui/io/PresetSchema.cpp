@@ -27,7 +27,7 @@ QString qs(std::string_view s)
 
 // Fields of later schema-2 additions (see the version plan): named, so a file that has one is
 // refused with "needs a newer HSMC Lab" rather than "unknown field".
-constexpr const char* kLaterFields[] = {"true_plant", "signals"};
+constexpr const char* kLaterFields[] = {"signals"};
 
 int readVersion(const QJsonObject& root)
 {
@@ -192,6 +192,67 @@ std::vector<core::Lane> readLanesV1(const R& root, const core::Plant& plant)
     return lanes;
 }
 
+// The optional "true_plant" of schema 2: every field optional inside it, off when absent; the
+// core's validation (core::validate(TruePlant)) judges the values.
+core::TruePlant readTruePlant(const R& root, const std::shared_ptr<const core::Plant>& plant)
+{
+    const R o = root.child(QStringLiteral("true_plant"));
+    o.onlyKnownKeys({"parameter_errors", "friction", "u_max", "actuation_delay", "lag", "measurement_delay",
+                     "measurement", "noise_sigma", "counts_per_rev", "counts_per_metre"});
+    core::TruePlant t;
+    const int n = plant->subsystems();
+    const QString who = qs(plant->displayName());
+    if (o.has(QStringLiteral("parameter_errors"))) {
+        const R e = o.child(QStringLiteral("parameter_errors"));
+        for (auto it = e.object().begin(); it != e.object().end(); ++it)
+            t.error[it.key().toStdString()] = R::numberAt(it.value(), e.where(it.key()));
+    }
+    if (o.has(QStringLiteral("friction"))) {
+        const R f = o.child(QStringLiteral("friction"));
+        f.onlyKnownKeys({"viscous", "coulomb", "v_s"});
+        const QString count = QStringLiteral("the %1 has %2 joints").arg(who).arg(n);
+        if (f.has(QStringLiteral("viscous"))) {
+            const auto v = f.numbers(QStringLiteral("viscous"), n, count);
+            for (int i = 0; i < n; ++i) t.friction.viscous[i] = v[i];
+        }
+        if (f.has(QStringLiteral("coulomb"))) {
+            const auto v = f.numbers(QStringLiteral("coulomb"), n, count);
+            for (int i = 0; i < n; ++i) t.friction.coulomb[i] = v[i];
+        }
+        if (f.has(QStringLiteral("v_s"))) t.friction.smoothing = f.number(QStringLiteral("v_s"));
+    }
+    if (o.has(QStringLiteral("u_max"))) t.uMax = o.number(QStringLiteral("u_max"));
+    if (o.has(QStringLiteral("lag"))) t.lag = o.number(QStringLiteral("lag"));
+    if (o.has(QStringLiteral("actuation_delay"))) t.actuationDelay = o.wholeNumber(QStringLiteral("actuation_delay"));
+    if (o.has(QStringLiteral("measurement_delay")))
+        t.measurementDelay = o.wholeNumber(QStringLiteral("measurement_delay"));
+    if (o.has(QStringLiteral("measurement"))) {
+        const QString m = o.string(QStringLiteral("measurement"));
+        if (m == QLatin1String("exact"))
+            t.measurement = core::Measurement::Exact;
+        else if (m == QLatin1String("noise"))
+            t.measurement = core::Measurement::Noise;
+        else if (m == QLatin1String("quantised"))
+            t.measurement = core::Measurement::Quantised;
+        else
+            R::refuse(o.where(QStringLiteral("measurement")) +
+                      QStringLiteral(": must be \"exact\", \"noise\" or \"quantised\", got ") + R::describe(m));
+    }
+    if (o.has(QStringLiteral("noise_sigma"))) {
+        const auto v = o.numbers(QStringLiteral("noise_sigma"), plant->states(),
+                                 QStringLiteral("the %1 has %2 states").arg(who).arg(plant->states()));
+        for (int j = 0; j < plant->states(); ++j) t.noiseSigma[j] = v[j];
+    }
+    if (o.has(QStringLiteral("counts_per_rev"))) t.countsPerRev = o.number(QStringLiteral("counts_per_rev"));
+    if (o.has(QStringLiteral("counts_per_metre"))) t.countsPerMetre = o.number(QStringLiteral("counts_per_metre"));
+    try {
+        (void)core::makeTruePlant(plant, t);  // validates t, and that the true plant is a plant
+    } catch (const std::invalid_argument& e) {
+        R::refuse(o.path() + QStringLiteral(": ") + qs(e.what()));
+    }
+    return t;
+}
+
 core::EventLog readEvents(const R& root, std::size_t laneCount)
 {
     core::EventLog log;
@@ -238,8 +299,8 @@ PresetResult readDocument(const QJsonObject& json)
         root.onlyKnownKeys(
             {"schema_version", "name", "description", "plant", "x0", "duration", "hrsmc", "hrfsmc", "simulation"});
     else
-        root.onlyKnownKeys(
-            {"schema_version", "name", "description", "plant", "x0", "duration", "lanes", "simulation", "events"});
+        root.onlyKnownKeys({"schema_version", "name", "description", "plant", "x0", "duration", "lanes", "simulation",
+                            "true_plant", "events"});
     if (root.has(QStringLiteral("name"))) result.info.name = root.string(QStringLiteral("name"));
     if (root.has(QStringLiteral("description"))) result.info.description = root.string(QStringLiteral("description"));
 
@@ -258,6 +319,7 @@ PresetResult readDocument(const QJsonObject& json)
     CoreVerdict::check(probe, QStringLiteral("duration"), duration, [&](core::Scenario& q) { q.duration = duration; });
     s.duration = duration;
     s.lanes = v1 ? readLanesV1(root, *plant) : readLanes(root, *plant);
+    if (!v1 && root.has(QStringLiteral("true_plant"))) s.truePlant = readTruePlant(root, plant);
     if (!v1) result.events = readEvents(root, s.lanes.size());
     CoreVerdict::checkWhole(s, QString());
     if (v1)

@@ -11,10 +11,12 @@
 //      core::kMaxLanes controllers side by side; "events": the event log as text lines
 //      (core/sim/EventLog.h: "@<k> edit lanes=<mask> <name>=<value> …"), [] for a run that
 //      changes nothing.
-//   2, next additions, each optional so that every file written today stays a valid v2:
-//      "true_plant" (the plant the run integrates when it differs from the model the controllers
-//      assume) and "signals" (the plot rows, ids of core/sim/Signals.h). A reader that predates
-//      them refuses them by name, saying a newer HSMC Lab is needed, rather than guessing.
+//   2, optional additions, so that every file written before them stays a valid v2:
+//      "true_plant" (read and written by this build: the plant the run integrates when it differs
+//      from the model the controllers assume, core/sim/TruePlant.h; written only when it does, so
+//      an ideal scenario's file keeps its bytes; every field inside optional, off when absent).
+//      Next: "signals" (the plot rows, ids of core/sim/Signals.h). A reader that predates an
+//      addition refuses it by name, saying a newer HSMC Lab is needed, rather than guessing.
 //   Studies are files of their own that reference presets by path and schema version; a preset
 //   never embeds a study.
 // A change an old reader would misread (a new required field, a changed meaning) raises the

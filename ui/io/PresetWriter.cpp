@@ -36,6 +36,33 @@ void writeLane(JsonWriter& w, const core::Lane& lane)
     w.endObject();
 }
 
+// The true plant, all its fields (see resources/presets/README.md); only written when it differs
+// from the model, so every ideal scenario keeps the bytes it had before the field existed.
+void writeTruePlant(JsonWriter& w, const core::TruePlant& t, int n)
+{
+    const auto subsystems = static_cast<std::size_t>(std::clamp(n, 1, core::kMaxSubsystems));
+    w.beginObject("true_plant");
+    w.beginObject("parameter_errors");
+    for (const auto& [name, e] : t.error) w.field(name, e);
+    w.endObject();
+    w.beginObject("friction");
+    w.field("viscous", std::span<const double>(t.friction.viscous.data(), subsystems));
+    w.field("coulomb", std::span<const double>(t.friction.coulomb.data(), subsystems));
+    w.field("v_s", t.friction.smoothing);
+    w.endObject();
+    w.field("u_max", t.uMax);
+    w.field("actuation_delay", t.actuationDelay);
+    w.field("lag", t.lag);
+    w.field("measurement_delay", t.measurementDelay);
+    w.field("measurement", t.measurement == core::Measurement::Noise       ? "noise"
+                           : t.measurement == core::Measurement::Quantised ? "quantised"
+                                                                           : "exact");
+    w.field("noise_sigma", std::span<const double>(t.noiseSigma.data(), 2 * subsystems));
+    w.field("counts_per_rev", t.countsPerRev);
+    w.field("counts_per_metre", t.countsPerMetre);
+    w.endObject();
+}
+
 }  // namespace
 
 QByteArray PresetWriter::toJson(const PresetDocument& doc)
@@ -93,6 +120,8 @@ QByteArray PresetWriter::toJson(const PresetDocument& doc)
     w.rawField("seed", s.sim.seed <= kLargestJsonExactInteger ? seed : "\"" + seed + "\"");
     w.endObject();
     w.endObject();
+
+    if (!s.truePlant.ideal()) writeTruePlant(w, s.truePlant, states / 2);
 
     w.beginArray("events");
     for (const core::Event& e : doc.events.events()) w.element(QString::fromStdString(core::toText(e)));

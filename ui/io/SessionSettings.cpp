@@ -16,6 +16,7 @@
 #include <QStringList>
 #include <QTemporaryFile>
 
+#include <algorithm>
 #include <cmath>
 
 #ifdef Q_OS_UNIX
@@ -84,7 +85,15 @@ QVariant decode(const QJsonValue& v)
 
 bool readSession(QIODevice& device, QSettings::SettingsMap& map)
 {
-    const QByteArray bytes = device.read(SessionSettings::kMaxBytes + 1);
+    // In pieces: QIODevice::read(n) makes (and zeroes) an n-byte buffer first, 16 MiB for every
+    // session read, whatever the file's size.
+    QByteArray bytes;
+    while (bytes.size() <= SessionSettings::kMaxBytes) {
+        const QByteArray piece =
+            device.read(std::min<qint64>(qint64{1} << 16, SessionSettings::kMaxBytes + 1 - bytes.size()));
+        if (piece.isEmpty()) break;
+        bytes += piece;
+    }
     if (bytes.size() > SessionSettings::kMaxBytes) {
         qWarning("hsmc-lab: the session file is larger than %lld bytes; it is ignored",
                  static_cast<long long>(SessionSettings::kMaxBytes));

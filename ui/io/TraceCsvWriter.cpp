@@ -83,7 +83,8 @@ QByteArray traceCsv(const core::Scenario& s, std::span<const core::Sample> hrsmc
     if (n == 0) return {};
     std::ostringstream out;
     out << commentBlock(s, info);
-    core::CsvWriter csv(out, n, {"controller"});
+    // A plant that is not its model adds what the controller saw and the input the plant got.
+    core::CsvWriter csv(out, n, {"controller"}, !s.truePlant.ideal());
     csv.writeHeader();
     const std::array<std::string, 2> names = laneNames(s);
     interleave(hrsmc, hrfsmc, [&](Lane lane, const core::Sample& sample) {
@@ -127,7 +128,7 @@ bool TraceCsvWriter::open(const QString& path, const core::Scenario& s, QString*
     buffer_.str({});
     buffer_.write(leadingComments.constData(), leadingComments.size());
     buffer_ << commentBlock(s, info, events);
-    csv_.emplace(buffer_, n, std::vector<std::string>{"controller"});
+    csv_.emplace(buffer_, n, std::vector<std::string>{"controller"}, !s.truePlant.ideal());
     csv_->writeHeader();
     return true;
 }

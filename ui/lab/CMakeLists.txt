@@ -6,10 +6,13 @@ add_library(hsmc_ui STATIC
   TraceSeries.h TraceSeries.cpp
   PlotRows.h PlotRows.cpp
   ZoomLink.h ZoomLink.cpp
+  DataCursor.h DataCursor.cpp
+  EditLanes.h EditLanes.cpp
   EditMarks.h EditMarks.cpp
   CanvasAligner.h CanvasAligner.cpp
-  PlotPanel.h PlotPanel.cpp
+  PlotPanel.h PlotPanel.cpp PlotPanelStyle.cpp
   ClampingSpinBox.h ClampingSpinBox.cpp
+  KeyboardHandBack.h KeyboardHandBack.cpp
   ParameterSlider.h ParameterSlider.cpp
   ParameterPanel.h ParameterPanel.cpp
   MetricsTable.h MetricsTable.cpp
@@ -26,7 +29,9 @@ add_library(hsmc_ui STATIC
   EditHistory.h EditHistory.cpp
   UprightKeeper.h UprightKeeper.cpp
   StopCauses.h StopCauses.cpp
+  PlotOverlayBar.h PlotOverlayBar.cpp
   FailureBanner.h FailureBanner.cpp
+  RestoreOfferBar.h RestoreOfferBar.cpp
   LabTuning.h LabTuning.cpp
   AppliedParamsFilter.h AppliedParamsFilter.cpp
   LabActions.h LabActions.cpp
@@ -36,7 +41,7 @@ add_library(hsmc_ui STATIC
   PlotContextMenu.h PlotContextMenu.cpp
   ParameterTuner.h ParameterTuner.cpp
   PresentationMode.h PresentationMode.cpp
-  LabWindow.h LabWindow.cpp
+  LabWindow.h LabWindow.cpp LabWindowSession.cpp
 )
 set_target_properties(hsmc_ui PROPERTIES AUTOMOC ON)
 target_include_directories(hsmc_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/..")

@@ -112,8 +112,11 @@ void EditHistory::loaded(const core::Scenario& before, const QString& text)
     preset_ = bridge_->scenario();
     havePreset_ = true;
     if (first) return;
-    stack_->push(new LoadCommand(before, presetBefore, preset_, text,
-                                 [this](const core::Scenario& s, const core::Scenario& p) { load(s, p); }));
+    // The document has not taken the new source yet (the file is set once the load succeeded):
+    // what it holds now is the source before.
+    stack_->push(new LoadCommand(
+        before, presetBefore, preset_, text, [this](const core::Scenario& s, const core::Scenario& p) { load(s, p); },
+        snapshot_ ? snapshot_() : LoadCommand::Restore{}, snapshot_));
 }
 
 void EditHistory::applyAsEdit(const core::Scenario& target, const QString& text)

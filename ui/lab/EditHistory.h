@@ -13,6 +13,7 @@
 // GUI thread only.
 #include "EditRouter.h"
 
+#include "LoadCommand.h"
 #include "sim/Scenario.h"
 
 #include <QObject>
@@ -36,6 +37,8 @@ public:
     EditHistory(SimulationBridge* bridge, EditRouter* router, QWidget* host);
 
     void setLoader(Loader loader) { loader_ = std::move(loader); }
+    /// How a load's undo puts back the document's source (LoadCommand::Snapshot).
+    void setSourceSnapshot(LoadCommand::Snapshot snapshot) { snapshot_ = std::move(snapshot); }
     void setHeld(Held held) { held_ = std::move(held); }
     /// A load replaced `before` with the bridge's scenario: undoable (the first load is not: it
     /// only becomes the preset that Revert goes back to).
@@ -68,6 +71,7 @@ private:
     EditRouter* router_;
     QUndoStack* stack_;
     Loader loader_;
+    LoadCommand::Snapshot snapshot_;
     Held held_;
     core::Scenario preset_;
     bool havePreset_ = false;

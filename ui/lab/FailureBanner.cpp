@@ -3,7 +3,7 @@
 
 #include "PlotPanel.h"
 
-#include <QEvent>
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -16,15 +16,10 @@
 
 namespace hsmc::ui {
 
-FailureBanner::FailureBanner(PlotPanel* plots) : QFrame(plots), plots_(plots)
-{
-    setObjectName(QStringLiteral("failureBanner"));
-    setAutoFillBackground(true);
-    setFrameShape(QFrame::StyledPanel);
+FailureBanner::FailureBanner(PlotPanel* plots)
     // Colour and a symbol (⚠), for colour-blind viewers.
-    setStyleSheet(
-        QStringLiteral("#failureBanner { background: #fde7ea; border: 2px solid #b00020; border-radius: 4px; }"
-                       "#failureBanner QLabel { color: #5f0010; }"));
+    : PlotOverlayBar(plots, QStringLiteral("failureBanner"), {"#fde7ea", "#b00020", "#5f0010"}), plots_(plots)
+{
     // The text over the whole width, the buttons in a row under it.
     auto* v = new QVBoxLayout(this);
     v->setContentsMargins(8, 6, 6, 6);
@@ -46,8 +41,6 @@ FailureBanner::FailureBanner(PlotPanel* plots) : QFrame(plots), plots_(plots)
     v->addLayout(h);
     connect(restore_, &QPushButton::clicked, this, [this] { emit restoreRequested(lane_); });
     connect(close, &QToolButton::clicked, this, &QWidget::hide);
-    plots_->installEventFilter(this);
-    hide();
 }
 
 void FailureBanner::showFailure(int lane, const QString& message, const QStringList& causes, bool canRestore)
@@ -75,13 +68,6 @@ QString FailureBanner::text() const
     return label_->text();
 }
 
-bool FailureBanner::eventFilter(QObject* watched, QEvent* event)
-{
-    if (watched == plots_ && (event->type() == QEvent::Resize || event->type() == QEvent::LayoutRequest) && isVisible())
-        place();
-    return QFrame::eventFilter(watched, event);
-}
-
 void FailureBanner::place()
 {
     // Across the top of the lane's column: the union of its plots, in the panel's coordinates.
@@ -92,9 +78,12 @@ void FailureBanner::place()
         if (overlay || c.column == lane_) column |= QRect(c.plot->mapTo(plots_, QPoint(0, 0)), c.plot->size());
     if (column.isEmpty()) column = plots_->rect();
     const int w = std::max(220, column.width() - 16);
-    setFixedWidth(w);
-    const int h = layout()->hasHeightForWidth() ? layout()->totalHeightForWidth(w) : sizeHint().height();
-    setGeometry(column.left() + (column.width() - w) / 2, column.top() + 8, w, h);
+    // The button says it in full where it fits, and shorter in a narrow column (never cut off).
+    const QString full = tr("Restore the last settings that stayed upright");
+    const QFontMetrics fm(restore_->font());
+    const int room = w - 60;  // the margins and the ✕ beside it
+    restore_->setText(fm.horizontalAdvance(full) + 24 <= room ? full : tr("Restore upright settings"));
+    placeIn(column, Qt::AlignTop);
 }
 
 }  // namespace hsmc::ui

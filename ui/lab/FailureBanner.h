@@ -5,7 +5,8 @@
 // parameters (StopCauses), and "Restore the last settings that stayed upright". It floats over the
 // plot panel (a child, outside its layout), across the top of that lane's column of plots (the
 // whole width when the plots overlay both lanes), and follows the panel's resizes. GUI thread only.
-#include <QFrame>
+#include "PlotOverlayBar.h"
+
 #include <QPointer>
 #include <QString>
 #include <QStringList>
@@ -17,7 +18,7 @@ namespace hsmc::ui {
 
 class PlotPanel;
 
-class FailureBanner : public QFrame {
+class FailureBanner : public PlotOverlayBar {
     Q_OBJECT
 public:
     explicit FailureBanner(PlotPanel* plots);
@@ -32,11 +33,8 @@ public:
 signals:
     void restoreRequested(int lane);
 
-protected:
-    bool eventFilter(QObject* watched, QEvent* event) override;
-
 private:
-    void place();
+    void place() override;
 
     PlotPanel* plots_;
     QLabel* label_ = nullptr;

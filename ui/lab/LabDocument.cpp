@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "LabDocument.h"
 
+#include "control/ControllerKind.h"
 #include "io/SessionSettings.h"
 #include "io/TraceExport.h"
 #include "plants/Plant.h"
+#include "sim/TruePlant.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -68,6 +70,17 @@ void LabDocument::setSource(const QString& path, const QString& name, const QStr
     update();
 }
 
+std::function<void()> LabDocument::sourceSnapshot()
+{
+    return [this, file = file_, name = name_, description = description_, saved = savedJson_] {
+        file_ = file;
+        name_ = name;
+        description_ = description;
+        savedJson_ = saved;
+        update();
+    };
+}
+
 void LabDocument::markUnsaved()
 {
     savedJson_.clear();
@@ -79,6 +92,54 @@ QString LabDocument::displayName() const
     if (!name_.isEmpty()) return name_;
     if (!file_.isEmpty()) return QFileInfo(file_).completeBaseName();
     return tr("%1, paper case").arg(plantName_);
+}
+
+QString LabDocument::changesFromPaper() const
+{
+    std::vector<core::ParameterChange> changes;
+    try {
+        changes = core::differencesFromPaper(scenario_);
+    } catch (const std::exception&) {
+        return {};
+    }
+    // The plant the controllers met, when it is not their model.
+    QString real;
+    if (!scenario_.truePlant.ideal()) {
+        try {
+            real = tr(" True plant: %1.")
+                       .arg(QString::fromStdString(
+                           core::describe(scenario_.truePlant, *core::makePlant(scenario_.plant))));
+        } catch (const std::exception&) {
+        }
+    }
+    if (changes.empty()) return tr("The paper's gains.") + real;
+    auto number = [](double v) { return QString::number(v, 'g', 6); };
+    QStringList parts;
+    std::vector<bool> done(changes.size(), false);
+    for (std::size_t i = 0; i < changes.size(); ++i) {
+        if (done[i]) continue;
+        const core::ParameterChange& c = changes[i];
+        // The same value on every lane that reads it: said once, for all.
+        std::size_t same = 1;
+        for (std::size_t j = i + 1; j < changes.size(); ++j)
+            if (changes[j].name == c.name && changes[j].value == c.value) ++same;
+        std::size_t readers = 0;
+        for (const core::Lane& lane : scenario_.lanes) readers += core::controllerReads(lane.controller, c.name);
+        QString who;
+        if (same > 1 && same == readers) {
+            who = readers == scenario_.lanes.size() ? tr("both") : QString();
+            for (std::size_t j = i + 1; j < changes.size(); ++j)
+                if (changes[j].name == c.name && changes[j].value == c.value) done[j] = true;
+        } else {
+            const core::ControllerKind* kind = core::findControllerKind(c.controller);
+            who = kind ? QString::fromUtf8(kind->displayName.data(), static_cast<qsizetype>(kind->displayName.size()))
+                       : QString::fromStdString(c.controller);
+        }
+        const QString name = QString::fromStdString(c.name);
+        parts << tr("%1%2 = %3 (paper %4)")
+                     .arg(who.isEmpty() ? QString() : who + QLatin1Char(' '), name, number(c.value), number(c.paper));
+    }
+    return tr("Differs from the paper's case: %1.").arg(parts.join(QStringLiteral("; "))) + real;
 }
 
 QString LabDocument::title() const
@@ -182,8 +243,9 @@ bool LabDocument::writeTo(const QString& path, QString* error)
     name_ = info.name;
     description_ = info.description;
     savedJson_ = json_;
-    QFile::remove(autosavePath());  // saved: nothing to recover any more
+    removeAutosave(autosavePath());  // saved: nothing to recover any more
     autosavedJson_.clear();
+    autosavedFile_.clear();
     update();
     emit message(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
     return true;
@@ -227,7 +289,7 @@ bool LabDocument::maybeSave(const LabPrompts& prompts)
 
 // ---- session and autosave -----------------------------------------------------------------
 
-QStringList LabDocument::startSession(QSettings& s, bool restoreScenario, const LabPrompts& prompts)
+QStringList LabDocument::startSession(QSettings& s, bool restoreScenario, const LabPrompts& prompts, RestoreOffer offer)
 {
     QStringList problems;
     QString problem;
@@ -245,27 +307,36 @@ QStringList LabDocument::startSession(QSettings& s, bool restoreScenario, const 
         }
     }
 
+    // An autosave left by a session that did not end cleanly is moved aside before this session
+    // writes its own; one offered before and never answered is offered again.
     const QString autosaved = autosavePath();
     const bool clean = io::SessionSettings::boolValue(s, QStringLiteral("session/cleanExit"), true, &problem);
     if (!problem.isEmpty()) problems << problem;
     if (!clean && QFile::exists(autosaved)) {
-        const QString when = QFileInfo(autosaved).lastModified().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"));
-        const auto b = prompts.ask(tr("Restore unsaved work?"),
-                                   tr("HSMC Lab did not exit cleanly last time. An autosave of the scenario you "
-                                      "were editing is there (%1).\n\nRestore it?")
-                                       .arg(when),
-                                   QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-        if (b == QMessageBox::Yes) {
-            const io::PresetResult r = io::loadPreset(autosaved);
-            QString error = r.error;
-            if (r.ok() && load(*r.scenario, &error)) {
-                markUnsaved();  // restored edits are unsaved edits
-                emit message(tr("Restored the autosaved scenario."), 8000);
-            } else {
-                prompts.warn(tr("Restore unsaved work"), tr("The autosave could not be restored.\n\n%1").arg(error));
-            }
+        removeAutosave(offeredAutosavePath());
+        const bool moved = QFile::rename(autosaved, offeredAutosavePath());
+        offeredPath_ = moved ? offeredAutosavePath() : autosaved;
+        if (moved) QFile::rename(sourcePath(autosaved), sourcePath(offeredPath_));
+    } else if (QFile::exists(offeredAutosavePath())) {
+        offeredPath_ = offeredAutosavePath();
+    }
+    if (!offeredPath_.isEmpty()) {
+        offeredFile_ = readSource(offeredPath_);
+        const QString when = QFileInfo(offeredPath_).lastModified().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"));
+        QString what = io::presetInfoFromFile(offeredPath_).name;
+        if (what.isEmpty()) what = offeredFile_.isEmpty() ? tr("a scenario") : QFileInfo(offeredFile_).fileName();
+        if (offer == RestoreOffer::Offer) {
+            emit autosaveOffered(when, what);
         } else {
-            QFile::remove(autosaved);
+            const auto b = prompts.ask(tr("Restore unsaved work?"),
+                                       tr("HSMC Lab did not exit cleanly last time. An autosave of the scenario you "
+                                          "were editing is there (%1, written %2).\n\nRestore it?")
+                                           .arg(what, when),
+                                       QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+            if (b == QMessageBox::Yes)
+                restoreAutosave(prompts);
+            else
+                discardAutosave();
         }
     }
     s.setValue(QStringLiteral("session/cleanExit"), false);
@@ -273,6 +344,58 @@ QStringList LabDocument::startSession(QSettings& s, bool restoreScenario, const 
     sessionStarted_ = true;
     autosaveTimer_->start();
     return problems;
+}
+
+bool LabDocument::restoreAutosave(const LabPrompts& prompts)
+{
+    if (offeredPath_.isEmpty() || !maybeSave(prompts)) return false;
+    const io::PresetResult r = io::loadPreset(offeredPath_);
+    QString error = r.error;
+    if (!r.ok() || !load(*r.scenario, &error)) {
+        // Kept: the next start offers it again, and nothing is lost.
+        prompts.warn(tr("Restore unsaved work"), tr("The autosave could not be restored; it is kept (%1).\n\n%2")
+                                                     .arg(QDir::toNativeSeparators(offeredPath_), error));
+        offeredPath_.clear();
+        return false;
+    }
+    const io::PresetInfo info = io::presetInfoFromFile(offeredPath_);
+    // The edits' own preset: its name in the title, and Save writes back to its file.
+    file_ = QFileInfo::exists(offeredFile_) ? offeredFile_ : QString();
+    name_ = info.name;
+    description_ = info.description;
+    markUnsaved();  // restored edits are unsaved edits
+    const QString offered = std::exchange(offeredPath_, {});
+    autosavedJson_.clear();
+    autosave();  // this session's autosave holds them from now on
+    if (offered != autosavePath()) removeAutosave(offered);
+    emit message(tr("Restored the autosaved scenario."), 8000);
+    return true;
+}
+
+void LabDocument::discardAutosave()
+{
+    if (offeredPath_.isEmpty()) return;
+    removeAutosave(offeredPath_);
+    offeredPath_.clear();
+}
+
+QString LabDocument::sourcePath(const QString& autosave)
+{
+    return autosave + QStringLiteral(".source");
+}
+
+QString LabDocument::readSource(const QString& autosave)
+{
+    // A path, one line: anything longer than a path can be is not one.
+    QFile f(sourcePath(autosave));
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    return QString::fromUtf8(f.read(8192)).trimmed();
+}
+
+void LabDocument::removeAutosave(const QString& autosave)
+{
+    QFile::remove(autosave);
+    QFile::remove(sourcePath(autosave));
 }
 
 QString LabDocument::endSession(QSettings& s)
@@ -289,7 +412,9 @@ QString LabDocument::endSession(QSettings& s)
     const QString why = io::SessionSettings::sync(s);
     autosaveTimer_->stop();
     if (!why.isEmpty()) return why;  // the autosave stays for the next start
-    QFile::remove(autosavePath());
+    removeAutosave(autosavePath());
+    autosavedJson_.clear();
+    autosavedFile_.clear();
     return {};
 }
 
@@ -297,6 +422,12 @@ QString LabDocument::autosavePath()
 {
     return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
         .filePath(QStringLiteral("autosave.json"));
+}
+
+QString LabDocument::offeredAutosavePath()
+{
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+        .filePath(QStringLiteral("autosave-offered.json"));
 }
 
 void LabDocument::setAutosaveInterval(int ms)
@@ -307,11 +438,22 @@ void LabDocument::setAutosaveInterval(int ms)
 bool LabDocument::autosave()
 {
     if (!modified_ || json_ == autosavedJson_) return true;
+    // An offer that could not be moved aside is never overwritten before it is answered.
+    if (offeredPath_ == autosavePath()) return true;
     QDir().mkpath(QFileInfo(autosavePath()).absolutePath());
     QString error;
-    if (!io::writeFileAtomically(autosavePath(), json_, &error)) {
+    // With the preset's name and, in the session, its file: a restore puts both back.
+    if (!io::writeFileAtomically(autosavePath(), io::presetToJson(scenario_, info()), &error)) {
         emit autosaveFailed(error);
         return false;
+    }
+    // Beside it, the preset file the edits started from (a restore makes Save write there again).
+    if (file_ != autosavedFile_) {
+        if (!io::writeFileAtomically(sourcePath(autosavePath()), file_.toUtf8(), &error)) {
+            emit autosaveFailed(error);
+            return false;
+        }
+        autosavedFile_ = file_;
     }
     autosavedJson_ = json_;
     return true;

@@ -45,6 +45,9 @@ public:
     void setSource(const QString& path, const QString& name, const QString& description);
     /// The current scenario is saved nowhere (a restored autosave): it counts as unsaved.
     void markUnsaved();
+    /// Where the scenario came from as it is now (file, words, what counts as saved), as a
+    /// function that puts it back: an undone load returns to the file before it.
+    [[nodiscard]] std::function<void()> sourceSnapshot();
 
     [[nodiscard]] const core::Scenario& scenario() const { return scenario_; }
     [[nodiscard]] bool isModified() const { return modified_; }
@@ -54,6 +57,11 @@ public:
     [[nodiscard]] io::PresetInfo info() const { return {name_, description_}; }
     /// For people: the preset's name, else the file's base name, else "<plant>, paper case".
     [[nodiscard]] QString displayName() const;
+    /// The controller parameters that differ from the paper's case, for a figure's caption:
+    /// "Differs from the paper's case: HRSMC k = 3.88 (paper 3); both k1 = 5 (paper 0.01)", or
+    /// "The paper's gains." when none does; then, when the plant is not its model, " True plant:
+    /// m1 +10 %; friction at cart; …" (core::describe).
+    [[nodiscard]] QString changesFromPaper() const;
     /// The window title: "<displayName>[*] — HSMC Lab" ([*] is Qt's unsaved-edits marker).
     [[nodiscard]] QString title() const;
 
@@ -97,7 +105,20 @@ public:
     /// and left an autosave, offers it back (restored edits count as unsaved); then marks the
     /// session unclean until endSession() and starts the autosave.
     /// Returns what it could not read or write, for the status bar (empty: nothing).
-    [[nodiscard]] QStringList startSession(QSettings& settings, bool restoreScenario, const LabPrompts& prompts);
+    /// How an autosave left by a session that did not end cleanly is offered back: a question
+    /// (Ask), or without blocking (Offer: autosaveOffered() is emitted, and restoreAutosave() or
+    /// discardAutosave() answers it later; unanswered, the next start offers it again).
+    enum class RestoreOffer { Ask, Offer };
+    [[nodiscard]] QStringList startSession(QSettings& settings, bool restoreScenario, const LabPrompts& prompts,
+                                           RestoreOffer offer = RestoreOffer::Ask);
+    /// An autosave offered back and not answered yet.
+    [[nodiscard]] bool hasAutosaveOffer() const { return !offeredPath_.isEmpty(); }
+    /// Loads the offered autosave with its preset's name and file (Save writes to that file); its
+    /// edits count as unsaved. A failure is shown and the autosave is kept. False when nothing
+    /// was restored.
+    bool restoreAutosave(const LabPrompts& prompts);
+    /// Deletes the offered autosave.
+    void discardAutosave();
     /// Writes the document's part of the session (after "Discard", what was saved rather than the
     /// discarded edits), marks it clean, removes the autosave and stops it. No-op before
     /// startSession().
@@ -107,6 +128,9 @@ public:
 
     /// AppDataLocation/autosave.json.
     [[nodiscard]] static QString autosavePath();
+    /// AppDataLocation/autosave-offered.json: an autosave offered back and not answered yet (kept
+    /// apart, so this session's own autosave does not overwrite it).
+    [[nodiscard]] static QString offeredAutosavePath();
     void setAutosaveInterval(int ms);
     /// Writes the autosave now if there are unsaved edits not written yet; false (with
     /// autosaveFailed) when the write failed.
@@ -118,9 +142,16 @@ signals:
     /// A line for the status bar ("Saved …").
     void message(const QString& text, int timeoutMs);
     void autosaveFailed(const QString& error);
+    /// An autosave is offered back without blocking (RestoreOffer::Offer): when it was written
+    /// and what it holds (its preset's name).
+    void autosaveOffered(const QString& when, const QString& what);
 
 private:
     void update();
+    /// <autosave>.source: the preset file an autosave's edits started from, one line.
+    [[nodiscard]] static QString sourcePath(const QString& autosave);
+    [[nodiscard]] static QString readSource(const QString& autosave);
+    static void removeAutosave(const QString& autosave);
     bool load(const core::Scenario& s, QString* error);
 
     Loader loader_;
@@ -128,9 +159,12 @@ private:
     QByteArray json_;       // presetToJson(scenario_)
     QByteArray savedJson_;  // the JSON last loaded or saved; empty: saved nowhere
     QByteArray autosavedJson_;
-    QString plantName_;  // the plant's name for people, for the title
-    QString file_;       // the preset file Save writes to; empty: none yet
-    QString name_;       // the preset's name, for the title
+    QString autosavedFile_;  // the preset file recorded beside the autosave (<autosave>.source)
+    QString offeredPath_;    // the autosave offered back and not answered yet; empty: none
+    QString offeredFile_;    // the preset file that autosave's edits started from
+    QString plantName_;      // the plant's name for people, for the title
+    QString file_;           // the preset file Save writes to; empty: none yet
+    QString name_;           // the preset's name, for the title
     QString description_;
     bool modified_ = false;
     QString title_;

@@ -112,7 +112,11 @@ bool LabExporter::exportPlotImage(QwtPlot* plot, const QString& path, const Imag
 
 bool LabExporter::exportDashboardImage(const QString& path, const ImageExportOptions& options)
 {
-    const QString title = tr("%1 — t = %2 s").arg(document_.displayName()).arg(recorder_.lastTime(), 0, 'f', 2);
+    // The heading names the preset; the line under it the gains that make it differ from the paper.
+    const QString title = tr("%1 — t = %2 s\n%3")
+                              .arg(document_.displayName())
+                              .arg(recorder_.lastTime(), 0, 'f', 2)
+                              .arg(document_.changesFromPaper());
     const QString a = plots_.laneName(0), b = plots_.laneName(1);
     const QStringList columns = plots_.overlay() ? QStringList{tr("%1 (%2) and %3 (%4)")
                                                                    .arg(a, palette::colourName(plots_.laneColour(0)), b,

@@ -9,6 +9,7 @@
 #include <QStatusBar>
 
 class QLabel;
+class QToolButton;
 
 namespace hsmc::ui {
 
@@ -21,13 +22,25 @@ public:
 
     /// The bridge's status and the mean frame time (ms).
     void showStatus(const BridgeStatus& status, double frameMs);
+    /// The time of the newest sample drawn (s): called every frame, so it keeps up with the
+    /// animation rather than with the simulation thread, which runs ahead of the screen.
+    void showTime(double t);
     /// The recording: seconds recorded, capped, or stopped by an error (its reason on hover).
     void showRecording(const RunRecorder& recorder);
 
     /// "2×", "0.25×", "As fast as possible" (0).
     [[nodiscard]] static QString rateText(double rate);
 
+    /// Whether the plots follow the run: when a zoom or pan holds them, a button says so and
+    /// resumes following (like Z).
+    void showFollowing(bool following);
+    [[nodiscard]] QToolButton* followButton() const { return follow_; }
+
+signals:
+    void followRequested();
+
 private:
+    QToolButton* follow_ = nullptr;
     QLabel* time_ = nullptr;
     QLabel* rtf_ = nullptr;
     QLabel* dropped_ = nullptr;

@@ -35,6 +35,15 @@ LabTuning::LabTuning(const Parts& parts, std::function<void()> run)
         const ParameterSlider* control = parts_.parameters->control(name);
         return control && control->isHeld();
     });
+    // A drag is one edit and one mark, drawn at its release.
+    parts.plots->setEditHeld([this] {
+        if (parts_.fuzzy->isDragging()) return true;
+        for (const ParameterSlider* control : parts_.parameters->controls())
+            if (control->isHeld()) return true;
+        return false;
+    });
+    connect(parts.parameters, &ParameterPanel::sliderReleased, parts.plots, &PlotPanel::releaseEdits);
+    connect(parts.fuzzy, &FuzzyEditor::dragFinished, parts.plots, &PlotPanel::releaseEdits);
     connect(parts.parameters, &ParameterPanel::sliderReleased, history_, &EditHistory::released);
     connect(parts.fuzzy, &FuzzyEditor::dragFinished, history_, [this] { history_->released(QStringLiteral("fuzzy")); });
     connect(parts.bridge, &SimulationBridge::stopped, this, &LabTuning::stopped);

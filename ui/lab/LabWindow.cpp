@@ -2,7 +2,10 @@
 #include "LabWindow.h"
 
 #include "AppliedParamsFilter.h"
+#include "DataCursor.h"
+#include "EditHistory.h"
 #include "EditRouter.h"
+#include "KeyboardHandBack.h"
 #include "LabActions.h"
 #include "LabDocument.h"
 #include "LabExporter.h"
@@ -15,12 +18,15 @@
 #include "PlotContextMenu.h"
 #include "PlotPanel.h"
 #include "PresentationMode.h"
+#include "RestoreOfferBar.h"
 
+#include "control/HierarchicalSurfaces.h"
 #include "widgets/FuzzyEditor.h"
 #include "widgets/HelpBrowser.h"
 #include "widgets/LaneLabels.h"
 #include "widgets/Palette.h"
 #include "widgets/PlantView.h"
+#include "widgets/ToolTips.h"
 
 #include "io/Preset.h"
 #include "io/SessionSettings.h"
@@ -57,12 +63,20 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     setObjectName(QStringLiteral("labWindow"));
     setWindowTitle(tr("HSMC Lab — hierarchical sliding mode control"));
     prompts_ = LabPrompts::defaults(this);
+    ToolTips::install();  // long tooltips wrap instead of running off the screen
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
     bridge_ = new SimulationBridge(this);
     plots_ = new PlotPanel(this);
     setCentralWidget(plots_);
     document_ = new LabDocument(this);
+    restoreOffer_ = new RestoreOfferBar(plots_);
+    connect(document_, &LabDocument::autosaveOffered, restoreOffer_, &RestoreOfferBar::offer);
+    connect(restoreOffer_, &RestoreOfferBar::restoreRequested, this, [this] {
+        document_->restoreAutosave(prompts_);
+        if (document_->hasAutosaveOffer()) restoreOffer_->show();  // "Cancel" at the save question: still offered
+    });
+    connect(restoreOffer_, &RestoreOfferBar::discardRequested, document_, &LabDocument::discardAutosave);
     actions_ = new LabActions(this);
     buildDocks();
     toolBar_ = new LabToolBar(*actions_, action(QStringLiteral("actionFuzzyEditor")), this);
@@ -76,17 +90,24 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     tuning_ = new LabTuning({bridge_, edits_, params_, fuzzy_, plots_, this}, [this] { run(); });
     exporter_ = new LabExporter(prompts_, recorder_, *plots_, *document_, this);
     plotMenus_ = new PlotContextMenu(plots_, actions_->resetZoom, this);
+    cursor_ = new DataCursor(plots_, this);
     presentation_ = new PresentationMode(this, toolBar_, plots_, params_, actions_->presentation);
     wireActions();
     wireFiles();
 
     connect(bridge_, &SimulationBridge::cleared, this, [this] {
         plots_->clear();
+        plots_->setEditBaseline(bridge_->scenario());
         metrics_->clear();
+        metrics_->setScenario(bridge_->scenario());
         haveLatest_ = false;
         recorder_.start(bridge_->scenario());  // load or reset: a new recording
+        showInitialState();
     });
-    connect(bridge_, &SimulationBridge::editApplied, plots_, &PlotPanel::addMark);
+    // An applied edit: a mark on the plots of the lanes it changed, and those lanes' live metrics
+    // start again from it.
+    connect(bridge_, &SimulationBridge::eventApplied, plots_, &PlotPanel::addEdit);
+    connect(bridge_, &SimulationBridge::eventApplied, metrics_, &MetricsTable::edited);
     connect(bridge_, &SimulationBridge::editApplied, this,
             [this](double t, const QString& what) { recorder_.addEdit(t, what); });
     connect(bridge_, &SimulationBridge::eventApplied, this,
@@ -113,6 +134,8 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
                              15000);
         loadScenario(core::Scenario::paper("pendubot"));
     }
+
+    KeyboardHandBack::install();  // Enter/Escape in the seed, the duration, …: the shortcuts work again
 
     if (const QScreen* screen = QApplication::primaryScreen()) {
         const QRect avail = screen->availableGeometry();
@@ -141,6 +164,7 @@ void LabWindow::wireActions()
     connect(actions_->duration, &QAction::toggled, this, [this] { applyDuration(); });
     connect(actions_->overlay, &QAction::toggled, plots_, &PlotPanel::setOverlay);
     connect(actions_->resetZoom, &QAction::triggered, plots_, &PlotPanel::resetZoom);
+    connect(status_, &LabStatusBar::followRequested, plots_, &PlotPanel::resetZoom);
     connect(actions_->presentation, &QAction::toggled, presentation_, &PresentationMode::setActive);
     for (QAction* a : actions_->plants->actions())
         connect(a, &QAction::triggered, this, [this, id = a->data().toString()] { switchPlant(id); });
@@ -168,11 +192,26 @@ void LabWindow::wireActions()
     connect(edits_, &EditRouter::accepted, this, &LabWindow::accepted);
     connect(edits_, &EditRouter::refused, this, &LabWindow::refuse);
     connect(edits_, &EditRouter::samplePeriodChanged, plots_, &PlotPanel::setSamplePeriod);
+    connect(edits_, &EditRouter::samplePeriodChanged, this, [this](double ts) {
+        for (PlantView* v : views_) v->setSamplePeriod(ts);
+    });
+}
+
+void LabWindow::showInitialState()
+{
+    // After a load or a reset nothing has run yet: the animation, the fuzzy editor's S_n marker
+    // and the time show the initial state, not the last frame of the run before.
+    const core::Scenario& sc = bridge_->scenario();
+    for (PlantView* v : views_) v->setState(sc.x0, 0.0, 0.0);
+    if (sc.lanes.size() > EditRouter::kFuzzyLane)
+        fuzzy_->setLiveSurface(core::HierarchicalSurfaces::evaluate(sc.lanes[EditRouter::kFuzzyLane].params, sc.x0).Sn);
+    status_->showTime(0.0);
 }
 
 void LabWindow::wireFiles()
 {
     document_->setLoader([this](const core::Scenario& s, QString* error) { return loadScenario(s, error); });
+    tuning_->history()->setSourceSnapshot([this] { return document_->sourceSnapshot(); });
     connect(actions_->open, &QAction::triggered, this, [this] { document_->openDialog(prompts_); });
     connect(actions_->openFromCsv, &QAction::triggered, this, [this] { document_->openFromCsvDialog(prompts_); });
     connect(actions_, &LabActions::presetRequested, this, [this](const QString& path) {
@@ -293,8 +332,9 @@ bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
         views_[lane]->setTitle(laneName(*kinds[lane]));
         views_[lane]->setAccent(palette::laneColour(*kinds[lane]));
         views_[lane]->setPlant(plant_);
-        views_[lane]->setState(sc.x0, 0.0, 0.0);
+        views_[lane]->setSamplePeriod(sc.sim.ts);
     }
+    showInitialState();
     haveLatest_ = false;
     const QString qid = QString::fromStdString(sc.plant);
     actions_->checkPlant(qid);
@@ -304,8 +344,8 @@ bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
     bridge_->setRate(toolBar_->rate());
     actions_->showRunning(false);
     status_->showMessage(tr("Loaded: %1").arg(QString::fromStdString(std::string(plant_->displayName()))), 4000);
+    tuning_->loaded(before);  // first: its undo snapshots the document's source as it was before
     document_->loaded(bridge_->scenario());
-    tuning_->loaded(before);
     return true;
 }
 
@@ -401,8 +441,10 @@ void LabWindow::onFrame()
         for (int lane = 0; lane < 2; ++lane)
             views_[lane]->setState(latest_.lane[lane].x, latest_.lane[lane].control.u, latest_.lane[lane].t);
         fuzzy_->setLiveSurface(latest_.lane[EditRouter::kFuzzyLane].control.surfaces.Sn);
+        status_->showTime(latest_.lane[0].t);  // every frame, with the animation
     }
     const bool replotted = plots_->refresh();
+    status_->showFollowing(plots_->followingRun());
     if (metricsClock_.elapsed() >= kMetricsEveryMs) {
         metricsClock_.restart();
         metrics_->refresh();
@@ -427,68 +469,6 @@ void LabWindow::showHelp(const QString& page)
     help_->show();
     help_->raise();
     help_->activateWindow();
-}
-
-// ---- files --------------------------------------------------------------------------------
-
-void LabWindow::startSession(bool restoreScenario)
-{
-    // The session file goes through io::SessionSettings: a failed write keeps the old file and
-    // says so; a hand-edited value that is not what it should be is reported, not guessed.
-    const auto settings = io::SessionSettings::open();
-    QSettings& s = *settings;
-    QStringList problems;
-    QString problem;
-    auto note = [&problems, &problem] {
-        if (!problem.isEmpty()) problems << std::exchange(problem, {});
-    };
-    if (s.contains(QStringLiteral("window/geometry")))
-        restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
-    if (s.contains(QStringLiteral("window/state"))) restoreState(s.value(QStringLiteral("window/state")).toByteArray());
-    if (s.contains(QStringLiteral("plots/window"))) {
-        toolBar_->setWindowSeconds(
-            io::SessionSettings::numberValue(s, QStringLiteral("plots/window"), plots_->window(), &problem));
-        note();
-    }
-    actions_->overlay->setChecked(io::SessionSettings::boolValue(s, QStringLiteral("plots/overlay"), false, &problem));
-    note();
-    actions_->presentation->setChecked(
-        io::SessionSettings::boolValue(s, QStringLiteral("plots/presentation"), false, &problem));
-    note();
-    if (s.contains(QStringLiteral("plots/rate"))) {
-        const double rate = io::SessionSettings::numberValue(s, QStringLiteral("plots/rate"), 1.0, &problem);
-        note();
-        setRate(rate);
-    }
-    problems << document_->startSession(s, restoreScenario, prompts_);
-    if (!problems.isEmpty()) statusBar()->showMessage(problems.join(QStringLiteral("; ")), 15000);
-}
-
-void LabWindow::closeEvent(QCloseEvent* event)
-{
-    if (!document_->maybeSave(prompts_)) {
-        event->ignore();
-        return;
-    }
-    if (document_->sessionStarted()) {
-        const auto settings = io::SessionSettings::open();
-        QSettings& s = *settings;
-        // The layout before presentation mode, which the next start enters again by itself.
-        s.setValue(QStringLiteral("window/geometry"), presentation_->normalGeometry());
-        s.setValue(QStringLiteral("window/state"), presentation_->normalState());
-        s.setValue(QStringLiteral("plots/window"), plots_->window());
-        s.setValue(QStringLiteral("plots/overlay"), actions_->overlay->isChecked());
-        s.setValue(QStringLiteral("plots/presentation"), actions_->presentation->isChecked());
-        s.setValue(QStringLiteral("plots/rate"), toolBar_->rate());
-        if (const QString why = document_->endSession(s); !why.isEmpty())
-            // The autosave stays: the next start still offers the edits back.
-            prompts_.warn(tr("Save the session"),
-                          tr("The session (window layout, plot options, the scenario) was NOT saved.\n\n%1").arg(why));
-    }
-    frame_->stop();
-    bridge_->pause();
-    if (help_) help_->close();
-    event->accept();
 }
 
 }  // namespace hsmc::ui

@@ -42,10 +42,12 @@ class QwtPlot;
 namespace hsmc::ui {
 
 class AppliedParamsFilter;
+class DataCursor;
 class EditRouter;
 class FuzzyEditor;
 class HelpBrowser;
 class LabActions;
+class RestoreOfferBar;
 class LabTuning;
 class LabStatusBar;
 class LabToolBar;
@@ -73,7 +75,13 @@ public:
     /// Restores the last session from QSettings (geometry, docks, plot options and, when
     /// restoreScenario, the scenario), offers an autosave left by a run that did not exit cleanly,
     /// starts the autosave and marks the session unclean until closeEvent. Call once, before show.
-    void startSession(bool restoreScenario);
+    /// offerWithoutBlocking: the autosave is offered in a bar over the plots (RestoreOfferBar)
+    /// rather than by a question, so a run started from the command line goes on meanwhile.
+    void startSession(bool restoreScenario, bool offerWithoutBlocking = false);
+    /// The bar that offers an autosave back (hidden when there is no offer).
+    [[nodiscard]] RestoreOfferBar* restoreOfferBar() const { return restoreOffer_; }
+    /// The plots' data cursor (hover: t and every curve's value, a line across all plots).
+    [[nodiscard]] DataCursor* dataCursor() const { return cursor_; }
     /// Loads a preset file; on failure warns (naming the field) and changes nothing.
     bool openPresetFile(const QString& path) { return document_->openFile(path, prompts_); }
     /// Saves the scenario as a preset; false (with a warning) on failure.
@@ -122,6 +130,7 @@ private:
     void wireActions();
     void wireFiles();
     void onFrame();
+    void showInitialState();
     void onParamsApplied(int lane, const core::ControllerParams& params);
     void refuse(const QString& message);
     void accepted();
@@ -146,6 +155,8 @@ private:
     LabTuning* tuning_ = nullptr;
     AppliedParamsFilter* applied_ = nullptr;
     LabDocument* document_ = nullptr;
+    RestoreOfferBar* restoreOffer_ = nullptr;
+    DataCursor* cursor_ = nullptr;
     LabExporter* exporter_ = nullptr;
     PlotContextMenu* plotMenus_ = nullptr;
     RunRecorder recorder_;

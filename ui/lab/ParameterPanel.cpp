@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ParameterPanel.h"
 
+#include "sim/TruePlant.h"
+
 #include "ParameterSlider.h"
 
 #include "widgets/LaneLabels.h"
@@ -182,6 +184,25 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
     v->setContentsMargins(0, 0, 0, 0);
     v->setSpacing(4);
     layout_->insertWidget(3, body_);  // below the target selector, the error and the notice lines
+
+    // A plant that is not its model says so where the gains are tuned: the controllers use the
+    // model's parameters, the simulation advances the true plant (set in the preset).
+    if (!s.truePlant.ideal() && plant_) {
+        auto* real = new QLabel(body_);
+        real->setObjectName(QStringLiteral("truePlantNotice"));
+        real->setWordWrap(true);
+        real->setTextFormat(Qt::PlainText);
+        real->setText(
+            tr("⚙ True plant, not the model: %1.").arg(QString::fromStdString(core::describe(s.truePlant, *plant_))));
+        real->setToolTip(
+            tr("Both controllers compute with the model's parameters; the simulation advances the "
+               "true plant, the same for both. It is part of the preset (\"true_plant\"); "
+               "Help ▸ Conventions explains each effect."));
+        real->setStyleSheet(
+            QStringLiteral("QLabel { color: #4a3300; background: #fff4d6; border: 1px solid #e0c070;"
+                           " border-radius: 3px; padding: 3px; }"));
+        v->addWidget(real);
+    }
 
     const int n = s.lanes[0].params.n;
     const core::SubVec bounds = plant_ ? plant_->slopeBounds() : core::SubVec{};

@@ -61,6 +61,7 @@ public:
     /// The control for a controller parameter name ("c1", "k1", …) or a run setting
     /// ("amplitude", "ts"); nullptr if there is none.
     [[nodiscard]] ParameterSlider* control(const QString& name) const { return controls_.value(name, nullptr); }
+    [[nodiscard]] QList<ParameterSlider*> controls() const { return controls_.values(); }
 
 signals:
     void parameterEdited(hsmc::ui::Target target, const QString& name, double value);

@@ -143,14 +143,29 @@ bool exportDashboard(const QList<DashboardCell>& cells, const QString& title, co
         QFont columnFont = titleFont;
         columnFont.setPixelSize(std::max(7, static_cast<int>(std::lround(10.0 * pt))));
         const double margin = 6.0 * pt;
-        const double titleH = QFontMetricsF(titleFont).height() * 1.5;
+        const qsizetype cut = title.indexOf(QLatin1Char('\n'));
+        const QString heading = cut < 0 ? title : title.left(cut);
+        const QString notes = cut < 0 ? QString() : title.mid(cut + 1);
+        const double textW = page.width() - 2 * margin;
+        const double headingH = QFontMetricsF(titleFont).height() * 1.5;
+        const double notesH =
+            notes.isEmpty()
+                ? 0.0
+                : QFontMetricsF(columnFont).boundingRect(QRectF(0, 0, textW, 1e6), Qt::TextWordWrap, notes).height() +
+                      QFontMetricsF(columnFont).height() * 0.3;
+        const double titleH = headingH + notesH;
         const double columnH = columnTitles.isEmpty() ? 0.0 : QFontMetricsF(columnFont).height() * 1.4;
 
         p.save();
         p.setPen(Qt::black);
         p.setFont(titleFont);
-        p.drawText(QRectF(page.left() + margin, page.top(), page.width() - 2 * margin, titleH),
-                   Qt::AlignLeft | Qt::AlignVCenter, title);
+        p.drawText(QRectF(page.left() + margin, page.top(), textW, headingH), Qt::AlignLeft | Qt::AlignVCenter,
+                   heading);
+        if (!notes.isEmpty()) {
+            p.setFont(columnFont);
+            p.drawText(QRectF(page.left() + margin, page.top() + headingH, textW, notesH),
+                       Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, notes);
+        }
         const double gridTop = page.top() + titleH + columnH;
         const double cellW = (page.width() - 2 * margin) / columns;
         const double cellH = (page.bottom() - margin - gridTop) / rows;

@@ -30,7 +30,8 @@ struct DashboardCell {
 bool exportPlot(QwtPlot* plot, const QString& path, const ImageExportOptions& options, QString* error = nullptr);
 
 /// Renders every cell into one image/page: a title band, column titles over the grid, and each
-/// plot in its cell.
+/// plot in its cell. The title's first line is the heading; further lines (e.g. the gains that
+/// differ from the paper) go under it in a smaller font, wrapped to the page's width.
 bool exportDashboard(const QList<DashboardCell>& cells, const QString& title, const QStringList& columnTitles,
                      const QString& path, const ImageExportOptions& options, QString* error = nullptr);
 

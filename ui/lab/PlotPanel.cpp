@@ -62,6 +62,7 @@ void PlotPanel::setLanes(const core::ControllerKind& left, const core::Controlle
     if (lanes_[0] == &left && lanes_[1] == &right) return;
     lanes_[0] = &left;
     lanes_[1] = &right;
+    marks_.setLaneNames(laneName(0), laneName(1));
     attachCurves();  // the overlay's curve titles name the lanes
     applyStyle();    // and the pens take their colours
 }
@@ -111,7 +112,13 @@ QwtPlot* PlotPanel::makePlot(int row, int column, const QString& yTitle, const Q
     // An explicit minimum overrides Qwt's (which wants ~470 px for the tick labels): the grid must
     // fit a 1366-px laptop beside the docks.
     plot->setMinimumSize(150, 90);
-    plot->setAxisTitle(QwtAxis::YLeft, yTitle);
+    // Qwt wraps an axis title longer than its axis wherever a line ends ("s, Sₙ (rad/" over "s)"
+    // on a short row): fitAxisTitle() breaks it before the unit instead, when the canvas resizes.
+    QwtText title(yTitle);
+    title.setRenderFlags(Qt::AlignHCenter);
+    plot->setProperty("hsmcYTitle", yTitle);
+    plot->setAxisTitle(QwtAxis::YLeft, title);
+    plot->canvas()->installEventFilter(this);
 
     auto* zero = new QwtPlotMarker;
     zero->setLineStyle(QwtPlotMarker::HLine);
@@ -223,7 +230,6 @@ void PlotPanel::setRows(std::vector<PlotRow> specs)
     // The marks of the run so far, on the new plots.
     std::vector<std::vector<QwtPlot*>> plots;
     for (const Row& row : rows_) plots.push_back({row.plot[0], row.plot[1]});
-    marks_.setBaseFont(font());
     marks_.setPlots(std::move(plots));
     attachCurves();
     applyStyle();
@@ -251,53 +257,6 @@ void PlotPanel::attachCurves()
     updateHeaders();
 }
 
-void PlotPanel::applyStyle()
-{
-    // On a projector every plot text takes the application font, which presentation mode enlarges.
-    QFont axisFont = font();
-    if (!presentation_) axisFont.setPointSizeF(8.5);
-    QFont titleFont = axisFont;
-    titleFont.setBold(false);
-    if (!presentation_) titleFont.setPointSizeF(9.0);
-    const std::vector<core::SignalInfo>& catalog = buffers_[0].catalog();
-    for (std::size_t r = 0; r < rows_.size(); ++r) {
-        Row& row = rows_[r];
-        // On a projector the canvases are narrow: the caption keeps its symbol ("x1 = q1 − π/2"), the
-        // words in brackets are in the tooltip of the normal layout.
-        QString caption = specs_[r].caption;
-        if (const qsizetype cut = caption.indexOf(QStringLiteral(" (")); presentation_ && cut > 0)
-            caption.truncate(cut);
-        for (int lane = 0; lane < 2; ++lane)
-            for (std::size_t k = 0; k < row.curves[lane].size(); ++k)
-                row.curves[lane][k]->setPen(
-                    signalPen(catalog[static_cast<std::size_t>(row.indices[k])], laneColour(lane), presentation_));
-        for (QwtPlot* p : row.plot) {
-            for (QwtAxisId axis : {QwtAxisId(QwtAxis::YLeft), QwtAxisId(QwtAxis::XBottom)}) {
-                p->setAxisFont(axis, axisFont);
-                QwtText title = p->axisTitle(axis);
-                title.setFont(titleFont);
-                p->setAxisTitle(axis, title);
-            }
-            for (QwtPlotItem* item : p->itemList(QwtPlotItem::Rtti_PlotLegend)) {
-                auto* legend = static_cast<QwtPlotLegendItem*>(item);
-                legend->setFont(axisFont);
-                // Bottom right on a projector, clear of the caption (top left) on a narrow canvas.
-                legend->setAlignmentInCanvas(Qt::AlignRight | (presentation_ ? Qt::AlignBottom : Qt::AlignTop));
-            }
-            for (QwtPlotItem* item : p->itemList(QwtPlotItem::Rtti_PlotTextLabel)) {
-                auto* label = static_cast<QwtPlotTextLabel*>(item);
-                QwtText t = label->text();
-                t.setText(caption);
-                t.setFont(titleFont);
-                label->setText(t);
-            }
-        }
-    }
-    marks_.setLabelFont(axisFont);
-    updateHeaders();
-    dirty_ = true;
-}
-
 void PlotPanel::setSamplePeriod(double ts)
 {
     ts_ = ts;
@@ -319,6 +278,7 @@ void PlotPanel::setOverlay(bool on)
 {
     if (overlay_ == on) return;
     overlay_ = on;
+    marks_.setOverlay(on);
     attachCurves();
     dirty_ = true;
 }
@@ -352,13 +312,20 @@ void PlotPanel::clear()
     resetZoom();
 }
 
-void PlotPanel::addMark(double t, const QString& what)
+void PlotPanel::addEdit(double t, const core::Event& e)
 {
-    marks_.setBaseFont(font());
-    if (marks_.add(t, what)) {
-        if (presentation_) marks_.setLabelFont(font());  // as large as the axes on a projector
-        dirty_ = true;
-    }
+    if (marks_.add(t, e)) dirty_ = true;
+}
+
+void PlotPanel::setEditBaseline(const core::Scenario& s)
+{
+    marks_.setBaseline(s);
+}
+
+void PlotPanel::releaseEdits()
+{
+    marks_.release();
+    dirty_ = true;
 }
 
 void PlotPanel::resetZoom()

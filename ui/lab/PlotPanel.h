@@ -70,11 +70,19 @@ public:
     void append(int lane, const core::Sample& s);
     /// Drops all samples and parameter marks.
     void clear();
-    /// A vertical mark on the time axis at t (s) labelled `what`. Marks with the same label
-    /// within 0.3 s of each other (a slider drag) collapse into one.
-    void addMark(double t, const QString& what);
+    /// An edit the simulation applied at t (s): a mark on the time axis of the columns whose lane
+    /// it changed (EditMarks). While setEditHeld() says a control is held, the edits gather into
+    /// one mark, drawn at releaseEdits().
+    void addEdit(double t, const hsmc::core::Event& e);
+    /// The values the edits start from (the marks' tooltips): call on every load and reset.
+    void setEditBaseline(const core::Scenario& s);
+    void setEditHeld(EditMarks::Held held) { marks_.setHeld(std::move(held)); }
+    /// The user let go of the control of a drag: its mark is drawn.
+    void releaseEdits();
     /// Back to following the run after a zoom or pan.
     void resetZoom();
+    /// Something drawn over the plots changed (the data cursor): replot at the next refresh().
+    void requestReplot() { dirty_ = true; }
     /// Applies the window, the y-ranges and replots (once per frame). Returns true if it replotted.
     bool refresh();
 
@@ -90,6 +98,10 @@ public:
     [[nodiscard]] const TraceBuffer& buffer(int lane) const { return buffers_[lane]; }
     [[nodiscard]] QwtPlot* plot(int row, int column) const;
     [[nodiscard]] int markCount() const { return marks_.count(); }
+    /// Edits marked in a column's lane; the marks of a column as drawn now (merged, placed).
+    [[nodiscard]] int markCount(int column) const { return marks_.count(column); }
+    [[nodiscard]] std::vector<EditMarks::View> markViews(int column) const { return marks_.views(column); }
+    [[nodiscard]] const EditMarks& marks() const { return marks_; }
     [[nodiscard]] bool followingRun() const { return zoom_.following(); }
 
 signals:
@@ -98,6 +110,7 @@ signals:
 
 protected:
     void changeEvent(QEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     struct Row {
@@ -109,6 +122,9 @@ private:
     QwtPlot* makePlot(int row, int column, const QString& yTitle, const QString& caption);
     void attachCurves();
     void applyStyle();
+    /// The y-axis title on one line where it fits the canvas's height, else as two lines split
+    /// before its unit ("s, Sₙ" over "(rad/s)"), never wrapped by Qwt in the middle of the unit.
+    static void fitAxisTitle(QwtPlot* plot);
     void detectUserZoom();
     void updateHeaders();
     [[nodiscard]] bool rowRange(const Row& row, double x0, double x1, bool whole, double& lo, double& hi) const;

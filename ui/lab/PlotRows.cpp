@@ -35,10 +35,15 @@ QString signalSymbol(const core::SignalInfo& signal)
             return QStringLiteral("η");
         case core::SignalKind::Disturbance:
             return QStringLiteral("d") + io::subscript(signal.index + 1);
+        case core::SignalKind::SeenState:
+            return QStringLiteral("y") + io::subscript(signal.index + 1);
         case core::SignalKind::UEquivalent:
         case core::SignalKind::UReaching:
         case core::SignalKind::USwitching:
         case core::SignalKind::UMismatch:
+        case core::SignalKind::AppliedInput:
+        case core::SignalKind::EffectiveMismatch:
+        case core::SignalKind::LumpedBound:
             break;
     }
     return qs(signal.id);

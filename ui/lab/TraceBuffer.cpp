@@ -53,6 +53,8 @@ void TraceBuffer::setSignals(std::vector<core::SignalInfo> list)
     signals_ = std::move(list);
     n_ = signals_.size();
     scratch_.assign(n_, 0.0f);
+    pendingLo_.assign(n_, 0.0f);
+    pendingHi_.assign(n_, 0.0f);
     offsets_ = probeOffsets(signals_);
     capacity_ = 0;  // forces configure() to reallocate for the new signal count
     times_.clear();
@@ -70,8 +72,16 @@ void TraceBuffer::configure(double windowSeconds, double ts)
     ts_ = ts;
     const double w = std::clamp(windowSeconds, 0.1, 600.0);
     const double dt = std::clamp(ts, 1e-5, 1.0);
-    // A few samples of slack so the window's left edge is always covered; hard cap at 2M rows.
-    const auto want = static_cast<std::size_t>(std::min(std::ceil(w / dt) + 8.0, 2.0e6));
+    // A few samples of slack so the window's left edge is always covered. Past kMaxRecentRows,
+    // groups of `stride` samples become two rows each (their min and max), so the whole window
+    // still fits.
+    const double raw = std::ceil(w / dt) + 8.0;
+    const double maxRows = static_cast<double>(kMaxRecentRows - 16);
+    const std::size_t stride = raw <= maxRows ? 1 : static_cast<std::size_t>(std::ceil(2.0 * raw / maxRows));
+    const auto want = stride == 1 ? static_cast<std::size_t>(raw)
+                                  : 2 * static_cast<std::size_t>(std::ceil(raw / static_cast<double>(stride))) + 8;
+    pending_ = 0;
+    stride_ = stride;
     if (want == capacity_) return;
     std::vector<double> times(want);
     std::vector<float> values((want + kBlock - 1) / kBlock * kBlock * n_);  // whole blocks
@@ -93,6 +103,7 @@ void TraceBuffer::clear()
 {
     head_ = 0;
     count_ = 0;
+    pending_ = 0;
     bucketT_.clear();
     bucketLo_.clear();
     bucketHi_.clear();
@@ -114,19 +125,25 @@ void TraceBuffer::add(const core::Sample& s)
         v[c] = static_cast<float>(x);
     }
 
-    // Recent window: overwrite the oldest row when full.
-    if (capacity_ > 0) {
-        std::size_t k;
-        if (count_ < capacity_) {
-            k = slot(count_);
-            ++count_;
+    // Recent window: every sample a row, or a group's min and max as two rows.
+    if (stride_ == 1) {
+        pushRow(s.t, v);
+    } else {
+        if (pending_ == 0) {
+            pendingT0_ = s.t;
+            std::copy_n(v, n_, pendingLo_.data());
+            std::copy_n(v, n_, pendingHi_.data());
         } else {
-            k = head_;
-            if (++head_ == capacity_) head_ = 0;
+            for (std::size_t c = 0; c < n_; ++c) {
+                pendingLo_[c] = std::min(pendingLo_[c], v[c]);
+                pendingHi_[c] = std::max(pendingHi_[c], v[c]);
+            }
         }
-        times_[k] = s.t;
-        float* row = values_.data() + at(0, k);
-        for (std::size_t c = 0; c < n_; ++c) row[c * kBlock] = v[c];
+        if (++pending_ == stride_) {
+            pushRow(pendingT0_, pendingLo_.data());
+            pushRow(s.t, pendingHi_.data());
+            pending_ = 0;
+        }
     }
 
     // Whole run: extend the last bucket or open a new one (merging pairs first when full).
@@ -149,6 +166,23 @@ void TraceBuffer::add(const core::Sample& s)
     }
     lastT_ = s.t;
     ++total_;
+}
+
+void TraceBuffer::pushRow(double t, const float* v)
+{
+    if (capacity_ == 0) return;
+    // Full: the new row overwrites the oldest.
+    std::size_t k;
+    if (count_ < capacity_) {
+        k = slot(count_);
+        ++count_;
+    } else {
+        k = head_;
+        if (++head_ == capacity_) head_ = 0;
+    }
+    times_[k] = t;
+    float* row = values_.data() + at(0, k);
+    for (std::size_t c = 0; c < n_; ++c) row[c * kBlock] = v[c];
 }
 
 void TraceBuffer::compact()
@@ -195,6 +229,19 @@ QPointF TraceBuffer::wholePoint(int signal, std::size_t i) const
     // min at the bucket's start, max half-way: the curve zig-zags through the bucket's envelope.
     if (i % 2 == 0) return {bucketT_[b], static_cast<double>(bucketLo_[k])};
     return {bucketT_[b] + 0.5 * bucketWidth_, static_cast<double>(bucketHi_[k])};
+}
+
+bool TraceBuffer::nearest(int signal, double t, double& tRow, double& value) const
+{
+    if (count_ == 0 || signal < 0 || static_cast<std::size_t>(signal) >= n_) return false;
+    const double first = times_[slot(0)], last = times_[slot(count_ - 1)];
+    const double slack = ts_ * static_cast<double>(stride_);
+    if (t < first - slack || t > last + slack) return false;
+    std::size_t i = std::min(lowerBound(t), count_ - 1);
+    if (i > 0 && t - times_[slot(i - 1)] < times_[slot(i)] - t) --i;
+    tRow = times_[slot(i)];
+    value = values_[at(static_cast<std::size_t>(signal), slot(i))];
+    return true;
 }
 
 std::size_t TraceBuffer::lowerBound(double t) const

@@ -21,6 +21,10 @@
 //   each bucket are both drawn).
 // Memory: (8 + 4·signals) bytes per ring row and (8 + 8·signals) per bucket; for the cart double
 // pendulum (21 signals) a 10 s window at 1 kHz is 0.9 MB and the 4096 buckets 0.7 MB.
+// The ring holds at most kMaxRecentRows rows (24 MB for the cart): a window of more samples than
+// that (600 s at 10 µs is 6·10⁷) keeps, for every `recentStride()` samples, two rows — the
+// minimum of each signal at the group's first time and its maximum at its last — so the window
+// is still its full length and its envelope is the raw one, at a coarser time step.
 #include "sim/Sample.h"
 #include "sim/Signals.h"
 
@@ -54,7 +58,11 @@ public:
     [[nodiscard]] double lastTime() const { return lastT_; }
     [[nodiscard]] std::size_t totalAdded() const { return total_; }
 
-    /// Recent window: number of raw points and point i (oldest first) of signal `signal`.
+    /// The most rows the recent window holds, whatever its length and sample period.
+    static constexpr std::size_t kMaxRecentRows = 262144;
+    /// Samples per pair of rows in the recent window: 1 keeps every sample as a row.
+    [[nodiscard]] std::size_t recentStride() const { return stride_; }
+    /// Recent window: number of rows and row i (oldest first) of signal `signal`.
     [[nodiscard]] std::size_t recentSize() const { return count_; }
     [[nodiscard]] QPointF recentPoint(int signal, std::size_t i) const;
 
@@ -68,6 +76,10 @@ public:
     /// plus the nearest sample outside each edge so the line enters and leaves the window. The
     /// extremes are kept exactly, so the drawn envelope is the raw one. Replaces `out`'s content.
     void decimate(int signal, double t0, double t1, int columns, std::vector<QPointF>& out) const;
+
+    /// The recent window's row nearest to time t: its time and signal's value there; false when
+    /// the window is empty or t lies outside it (by more than one sample period).
+    bool nearest(int signal, double t, double& tRow, double& value) const;
 
     /// min/max of a signal over t in [t0, t1], from the recent window (whole = false) or the
     /// buckets; returns false when no point lies there.
@@ -88,6 +100,7 @@ private:
         return ((k / kBlock) * n_ + signal) * kBlock + k % kBlock;
     }
     [[nodiscard]] std::size_t lowerBound(double t) const;  // first recent row with time ≥ t
+    void pushRow(double t, const float* v);                // appends one row to the ring
     void compact();
 
     std::vector<core::SignalInfo> signals_;
@@ -98,6 +111,10 @@ private:
     std::size_t capacity_ = 0;
     std::size_t head_ = 0, count_ = 0;
     std::vector<float> scratch_;  // one sample's values, reused by add()
+    // A group of `stride_` samples being reduced to its min/max rows (stride_ > 1 only).
+    std::size_t stride_ = 1, pending_ = 0;
+    double pendingT0_ = 0.0;
+    std::vector<float> pendingLo_, pendingHi_;
     // Where each signal's double is in a core::Sample (from core::signalValue itself, probed once
     // per catalogue), or −1 to ask signalValue each time: add() then copies instead of calling.
     std::vector<std::ptrdiff_t> offsets_;

@@ -6,7 +6,8 @@
 # stated numeric criteria. ReproductionRunner drives it; ReproductionDialog is the lab's front.
 add_library(hsmc_report STATIC
   CaseRun.h CaseRun.cpp
-  Claims.h Claims.cpp
+  ClaimJudgement.h ClaimJudgement.cpp
+  Claims.h Claims.cpp ClaimTable.cpp
   FigureRenderer.h FigureRenderer.cpp
   PaperFigures.h PaperFigures.cpp
   ReportDocument.h ReportDocument.cpp

@@ -69,7 +69,23 @@ void howItRan(ReportDocument& doc, const ReproduceOptions& options, const Reprod
     doc.table({"Setting", "Mismatch term", "S_scale", "Seed", "Presets"}, rows);
 }
 
-void verdicts(ReportDocument& doc, const ReproductionPlan& plan, const std::vector<SettingOutcome>& outcomes)
+// What a claim is compared with, for people: "HRSMC", or "the paper's 0.6 s".
+QString comparatorText(const ClaimSpec& c)
+{
+    const QString id = QString::fromUtf8(c.comparator);
+    if (id == QLatin1String("hrsmc")) return QStringLiteral("HRSMC");
+    return c.test == ClaimTest::About ? QString("the paper's %1 s").arg(c.seconds) : id;
+}
+
+QString seedList(const std::vector<std::uint64_t>& seeds)
+{
+    QStringList l;
+    for (const auto s : seeds) l << QString::number(s);
+    return l.join(QStringLiteral(", "));
+}
+
+void verdicts(ReportDocument& doc, const ReproductionPlan& plan, const ClaimJudgement& claims,
+              const std::vector<std::uint64_t>& gridSeeds)
 {
     doc.heading(2, QStringLiteral("Verdicts"));
     doc.paragraph({plain(QStringLiteral(
@@ -81,24 +97,69 @@ void verdicts(ReportDocument& doc, const ReproductionPlan& plan, const std::vect
                                         "(S_scale ≈ 0.001)."))});
     doc.paragraph(QStringLiteral(
         "Settling time = the last time |x_j| is outside 2 % of its peak |x_j|; whole-plant settling = the "
-        "largest over the position states."));
-    QStringList header{QStringLiteral("Claim")};
+        "largest over the position states. Each claim names what it is compared with: HRSMC, or the time the paper "
+        "states. The general statements of Section 5.1 (G1–G6) are each judged against HRSMC: read against each "
+        "other, \"a smaller k1 … the transient will be larger\" and \"a larger k1 … larger transient\" cannot "
+        "both hold."));
+    if (!claims.claims.empty()) {
+        const auto& seeds = claims.claims.front().verdict.seeds;
+        doc.paragraph(QString("Every claim is judged on the disturbance seeds %1 (runs of metrics only, beside the "
+                              "runs drawn in the figures); a verdict that differs between seeds says so and is "
+                              "partly. Where a claim is not reproduced, the grid — mismatch term sgn, sat, "
+                              "none × S_scale 1, 0.1, 0.01, 0.001 on the default presets, every point run on the "
+                              "seeds %2 — names the settings under which it is (on every seed). claims.json holds "
+                              "the same verdicts, with every number behind them.")
+                          .arg(seedList(seeds), seedList(gridSeeds)));
+    }
+    QStringList header{QStringLiteral("Claim"), QStringLiteral("The paper says"), QStringLiteral("Compared with")};
     for (const auto& s : plan.settings()) header << s.id;
     std::vector<std::vector<ReportText>> rows;
-    for (std::size_t c = 0; c < outcomes.front().verdicts.size(); ++c) {
-        const Verdict& v = outcomes.front().verdicts[c];
-        std::vector<ReportText> row{{plain(v.id + " " + v.claim)}};
-        for (const auto& o : outcomes) row.push_back({strong(outcomeText(o.verdicts[c].outcome))});
+    for (std::size_t c = 0; c < claimTable().size(); ++c) {
+        const ClaimSpec& spec = claimTable()[c];
+        std::vector<ReportText> row{
+            {plain(QString::fromLatin1(spec.id))},
+            {plain(QString("“%1” (%2)").arg(QString::fromUtf8(spec.sentence), QString::fromUtf8(spec.figures)))},
+            {plain(comparatorText(spec))}};
+        for (const auto& s : plan.settings()) {
+            const JudgedClaim* j = claims.find(QString::fromLatin1(spec.id), s.id);
+            if (!j) {
+                row.push_back({plain(QStringLiteral("—"))});
+                continue;
+            }
+            ReportText cell{strong(verdictText(j->verdict.outcome, j->verdict.fasterThanPaper))};
+            if (!j->verdict.seedsAgree) cell.push_back(plain(QStringLiteral(", seeds differ")));
+            if (j->verdict.outcome != Outcome::Reproduced && !j->holdsAt().isEmpty())
+                cell.push_back(plain(QString("; holds at %1 of the 12 grid points").arg(j->holdsAt().size())));
+            row.push_back(cell);
+        }
         rows.push_back(std::move(row));
     }
     doc.table(header, rows);
-    for (const auto& o : outcomes) {
-        doc.heading(3, o.id);
+    for (const auto& s : plan.settings()) {
+        doc.heading(3, s.id);
         std::vector<ReportText> items;
-        for (const auto& v : o.verdicts)
-            items.push_back(
-                {plain(QString("Verdict %1 (%2): ").arg(v.id, o.id)), strong(outcomeText(v.outcome)),
-                 plain(QString(" — %1 Criterion: %2 Measured: %3.").arg(v.claim, v.criterion, v.evidence))});
+        for (const JudgedClaim& j : claims.claims) {
+            if (j.setting != s.id) continue;
+            const ClaimSpec& spec = j.spec();
+            const Verdict& first = j.verdict.perSeed.front();
+            QString text =
+                QString(" — “%1” (%2; %3) Measured: %4, compared with %5. Criterion: %6 Numbers (seed %7): %8.")
+                    .arg(QString::fromUtf8(spec.sentence), QString::fromUtf8(spec.where),
+                         QString::fromUtf8(spec.figures), QString::fromUtf8(spec.quantity), comparatorText(spec),
+                         criterionText(spec))
+                    .arg(j.verdict.seeds.front())
+                    .arg(first.evidence);
+            if (!j.verdict.seedsAgree) text += " The seeds differ: " + j.verdict.text() + ".";
+            if (j.verdict.outcome != Outcome::Reproduced && !j.grid.empty()) {
+                const QStringList at = j.holdsAt();
+                text += at.isEmpty() ? QStringLiteral(" On the grid it holds nowhere.")
+                                     : " On the grid it holds at: " + at.join(QStringLiteral("; ")) + ".";
+            }
+            items.push_back({plain(QString("Verdict %1 (%2): ").arg(QString::fromLatin1(spec.id), s.id)),
+                             strong(outcomeText(j.verdict.outcome)),
+                             plain(j.verdict.fasterThanPaper ? QStringLiteral(" (faster than the paper)") : QString()),
+                             plain(text)});
+        }
         doc.bulletList(items);
     }
 }
@@ -176,6 +237,7 @@ QString ReproductionReport::command(const ReproduceOptions& options)
 
 ReportDocument ReproductionReport::build(const ReproduceOptions& options, const ReproductionPlan& plan,
                                          std::span<const CaseRun> runs, const std::vector<SettingOutcome>& outcomes,
+                                         const ClaimJudgement& claims, const std::vector<std::uint64_t>& gridSeeds,
                                          const QStringList& files, const QStringList& warnings)
 {
     ReportDocument doc(QStringLiteral("HSMC Lab — reproduction of the paper's Figures 7–13 and 15–23"));
@@ -191,7 +253,8 @@ ReportDocument ReproductionReport::build(const ReproduceOptions& options, const 
         for (const auto& w : warnings) items.push_back({plain(w)});
         doc.bulletList(items);
     }
-    verdicts(doc, plan, outcomes);
+    (void)outcomes;
+    verdicts(doc, plan, claims, gridSeeds);
     metrics(doc, plan, runs);
     figures(doc, plan);
     doc.heading(2, QStringLiteral("Files"));

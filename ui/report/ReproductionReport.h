@@ -19,10 +19,12 @@ namespace hsmc::report {
 class ReproductionReport {
 public:
     /// runs: one per plan case, in plan order; outcomes: one per plan setting; files: the files
-    /// written before the report (relative to the output folder); warnings: shown at the top.
+    /// written before the report (relative to the output folder); warnings: shown at the top;
+    /// claims: every claim judged per setting on the seeds, with the grid run on gridSeeds.
     [[nodiscard]] static ReportDocument build(const ReproduceOptions& options, const ReproductionPlan& plan,
                                               std::span<const CaseRun> runs,
-                                              const std::vector<SettingOutcome>& outcomes, const QStringList& files,
+                                              const std::vector<SettingOutcome>& outcomes, const ClaimJudgement& claims,
+                                              const std::vector<std::uint64_t>& gridSeeds, const QStringList& files,
                                               const QStringList& warnings);
 
     /// How to rerun, as the report quotes it: options.command, or one built from the options.

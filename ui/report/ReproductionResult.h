@@ -3,6 +3,7 @@
 // How a reproduction ended (ReproductionRunner::finished): succeeded, cancelled or failed with a
 // message, where its files are, and each setting's metrics and verdicts for a caller that shows
 // them without reading the report.
+#include "ClaimJudgement.h"
 #include "Claims.h"
 
 #include <QMetaType>
@@ -17,7 +18,7 @@ namespace hsmc::report {
 struct SettingOutcome {
     QString id;  ///< the setting's id: "default", "paper-like"
     SettingMetrics metrics;
-    std::vector<Verdict> verdicts;  ///< judgeClaims(metrics)
+    std::vector<Verdict> verdicts;  ///< judgeClaims(metrics) on this setting's own run (the figures' seed)
 };
 
 struct ReproductionResult {
@@ -34,6 +35,8 @@ struct ReproductionResult {
     QStringList files;       ///< every file written, relative to outDir, in writing order
     QStringList warnings;    ///< e.g. a run that stopped early (its trace is written up to then)
     std::vector<SettingOutcome> settings;  ///< set on success
+    ClaimJudgement claims;                 ///< set on success: every claim per setting, seeds and grid
+    QString claimsPath;                    ///< outDir/claims.json, set on success only
 
     [[nodiscard]] bool succeeded() const { return status == Status::Succeeded; }
 };

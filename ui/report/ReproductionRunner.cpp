@@ -56,7 +56,8 @@ void ReproductionRunner::prepare()
 {
     if (cancel_) return finish(ReproductionResult::Status::Cancelled);
     if (auto why = checkOptions(options_)) return fail(ReproductionResult::Failure::BadOptions, *why);
-    plan_ = std::make_unique<ReproductionPlan>(options_.settings);
+    expanded_ = expandPlan(options_);
+    plan_ = std::make_unique<ReproductionPlan>(expanded_.settings);
 
     // The output folders first: an unwritable one fails before minutes of work.
     const QDir out(options_.outDir);
@@ -93,7 +94,7 @@ void ReproductionRunner::prepare()
     int figures = 0;
     for (const auto& s : plan_->settings())
         if (s.outputs) figures += static_cast<int>(PaperFigures::all().size());
-    total_ = static_cast<int>(runs_.size()) + traces + figures + 1;
+    total_ = static_cast<int>(runs_.size()) + traces + figures + 2;  // + claims.json, the report
     workerFinished_ = false;
     worker_ = std::thread([this] { work(); });
     drainTimer_.start();
@@ -190,9 +191,7 @@ void ReproductionRunner::writeReport()
         const auto lane = core::findLane(r.scenario, controllerId);
         return lane && *lane < r.metrics.size() ? r.metrics[*lane] : core::Metrics{};
     };
-    for (std::size_t si = 0; si < plan_->settings().size(); ++si) {
-        SettingOutcome o;
-        o.id = plan_->settings()[si].id;
+    auto settingMetrics = [&](std::size_t si) {
         auto caseOf = [&](std::size_t plant) {
             CaseMetrics c;
             c.hrsmc = metricsOf(plan_->caseIndex(si, plant, 0), "hrsmc");
@@ -200,17 +199,53 @@ void ReproductionRunner::writeReport()
             c.hrfsmcK1Large = metricsOf(plan_->caseIndex(si, plant, 1), "hrfsmc");
             return c;
         };
-        o.metrics.pendubot = caseOf(0);
-        o.metrics.cartDoublePendulum = caseOf(1);
+        SettingMetrics m;
+        m.pendubot = caseOf(0);
+        m.cartDoublePendulum = caseOf(1);
+        return m;
+    };
+    auto seedOf = [&](std::size_t si) { return runs_[plan_->caseIndex(si, 0, 0)].scenario.sim.seed; };
+    for (std::size_t si = 0; si < options_.settings.size(); ++si) {
+        SettingOutcome o;
+        o.id = plan_->settings()[si].id;
+        o.metrics = settingMetrics(si);
         o.verdicts = judgeClaims(o.metrics);
         result_.settings.push_back(std::move(o));
     }
+    ClaimJudgementInput in;
+    for (std::size_t si = 0; si < options_.settings.size(); ++si) {
+        in.settings << plan_->settings()[si].id;
+        std::vector<std::uint64_t> seeds;
+        std::vector<SettingMetrics> ms;
+        for (const std::size_t j : expanded_.judged[si]) {
+            seeds.push_back(seedOf(j));
+            ms.push_back(settingMetrics(j));
+        }
+        in.seeds.push_back(std::move(seeds));
+        in.metrics.push_back(std::move(ms));
+    }
+    for (const auto& point : expanded_.grid) {
+        std::vector<SettingMetrics> ms;
+        in.gridSeeds.clear();
+        for (const std::size_t j : point) {
+            in.gridSeeds.push_back(seedOf(j));
+            ms.push_back(settingMetrics(j));
+        }
+        in.grid.push_back(std::move(ms));
+    }
+    result_.claims = judgeAll(in);
+    if (!writeFile(QStringLiteral("claims.json"), result_.claims.toJson())) return;
+    step(QStringLiteral("wrote claims.json"));
+
+    const ReproductionPlan shown(options_.settings);
     const ReportDocument doc =
-        ReproductionReport::build(options_, *plan_, runs_, result_.settings, result_.files, result_.warnings);
+        ReproductionReport::build(options_, shown, std::span<const CaseRun>(runs_).first(shown.caseCount()),
+                                  result_.settings, result_.claims, in.gridSeeds, result_.files, result_.warnings);
     if (!writeFile(QStringLiteral("report.md"), doc.toMarkdown().toUtf8())) return;
     if (!writeFile(QStringLiteral("report.html"), doc.toHtml().toUtf8())) return;
     step(QStringLiteral("wrote the report"));
     const QDir out(options_.outDir);
+    result_.claimsPath = out.filePath(QStringLiteral("claims.json"));
     result_.reportPath = out.filePath(QStringLiteral("report.md"));
     result_.htmlReportPath = out.filePath(QStringLiteral("report.html"));
     finish(ReproductionResult::Status::Succeeded);
@@ -252,7 +287,10 @@ void ReproductionRunner::finish(ReproductionResult::Status status, const QString
                 : QString("The reproduction was cancelled; %1 holds the %2 files written before that (no report).")
                       .arg(QDir::toNativeSeparators(options_.outDir))
                       .arg(result_.files.size());
-    if (status != ReproductionResult::Status::Succeeded) result_.settings.clear();
+    if (status != ReproductionResult::Status::Succeeded) {
+        result_.settings.clear();
+        result_.claims = {};
+    }
     running_ = false;
     const ReproductionResult result = result_;  // a slot may start the next run
     emit finished(result);

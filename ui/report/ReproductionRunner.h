@@ -4,8 +4,12 @@
 // the figures and writes report.md / report.html into one folder —
 //   <setting>/<plant>-<preset infix>-k1-<k1>.csv        every run's trace (ui/io trace CSV)
 //   <setting>/figNN_<plant>_<quantity>_<series>.png/.svg the paper's Figures 7–13 and 15–23
+//   claims.json                                         every claim's verdict per setting, seeds, grid
 //   report.md, report.html                              how it ran, a verdict per claim, metrics, figures
-// with <setting> = "default" or "paper-like". Every file goes through SafeFile (ui/io).
+// with <setting> = "default" or "paper-like". Every file goes through SafeFile (ui/io). Beside
+// the runs that draw the figures, metrics-only runs judge every claim on the options' seeds and
+// on the grid of mismatch term × S_scale (ClaimJudgement.h); they are cases like the others
+// (a progress step each, cancelled the same way).
 //
 // Progress: progress(done, total, what) after each step (a case simulated, a trace written, a
 // figure drawn, the report written); then exactly one finished(result) per start(): succeeded,
@@ -69,6 +73,7 @@ private:
     void finish(ReproductionResult::Status status, const QString& message = {});
 
     ReproduceOptions options_;
+    ExpandedPlan expanded_;  // the options' settings, their judging seeds and the grid
     std::unique_ptr<ReproductionPlan> plan_;
     std::vector<CaseRun> runs_;  // the worker's while it runs; the GUI thread's after join()
     std::thread worker_;

@@ -9,6 +9,7 @@ add_library(hsmc_widgets STATIC
   FuzzyEditor.h FuzzyEditor.cpp
   FuzzyFileActions.h FuzzyFileActions.cpp
   HelpBrowser.h HelpBrowser.cpp
+  ToolTips.h ToolTips.cpp
 )
 # Both spellings work for users: #include "PlantView.h" and #include "widgets/PlantView.h".
 target_include_directories(hsmc_widgets PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/..")

@@ -89,6 +89,19 @@ void PlantView::setState(const core::State& x, double u, double t)
     update();  // coalesced by Qt: many calls before the next paint cost one repaint
 }
 
+void PlantView::setSamplePeriod(double ts)
+{
+    // As many decimals as the period has (1e-3 s: 3), so stepping shows every sample's time.
+    const int d = std::isfinite(ts) && ts > 0.0 ? static_cast<int>(std::ceil(-std::log10(ts) - 1e-9)) : 3;
+    timeDecimals_ = std::clamp(d, 0, 6);
+    update();
+}
+
+QString PlantView::timeText() const
+{
+    return QStringLiteral("t = %1 s").arg(t_, 0, 'f', timeDecimals_);
+}
+
 void PlantView::setEffortScale(double uReference)
 {
     if (std::isfinite(uReference) && uReference > 0.0) uRef_ = uReference;
@@ -157,11 +170,23 @@ void PlantView::updateLayout()
     followCart();
 }
 
+bool PlantView::stackValues() const
+{
+    // The effort and the cart's position share a line when the widest of each fits beside the other.
+    if (!onCart_) return false;
+    const QFontMetricsF vfm(valueFont_);
+    const double m = std::max(4.0, valueFont_.pixelSize() * 0.5);
+    const double need = vfm.horizontalAdvance(QStringLiteral("F = \u2212999.99 N")) +
+                        vfm.horizontalAdvance(QStringLiteral("x = \u22129.999 m")) + 2 * m + 12.0;
+    return need > width();
+}
+
 double PlantView::labelBandHeight() const
 {
     const QFontMetricsF tfm(titleFont_), vfm(valueFont_);
     const double m = std::max(4.0, valueFont_.pixelSize() * 0.5);
-    return m + tfm.ascent() + tfm.descent() + vfm.ascent() + vfm.descent() + 4.0;
+    const double line = vfm.ascent() + vfm.descent() + 4.0;
+    return m + tfm.ascent() + tfm.descent() + line * (stackValues() ? 2.0 : 1.0);
 }
 
 void PlantView::followCart()
@@ -379,32 +404,57 @@ void haloText(QPainter& p, QPointF baseline, const QString& text, const QColor& 
 }
 }  // namespace
 
-void PlantView::drawLabels(QPainter& p, const core::PlantPose& pose) const
+std::vector<PlantView::Label> PlantView::labels(const core::PlantPose& pose) const
 {
     const QFontMetricsF tfm(titleFont_), vfm(valueFont_);
     const double m = std::max(4.0, valueFont_.pixelSize() * 0.5);
+    std::vector<Label> out;
+    auto add = [&](const QString& text, QPointF baseline, const QFont& font, const QColor& colour) {
+        const QFontMetricsF fm(font);
+        const QRectF box(baseline.x() - 3, baseline.y() - fm.ascent() - 1, fm.horizontalAdvance(text) + 6,
+                         fm.ascent() + fm.descent() + 2);
+        out.push_back({text, baseline, box, font, colour});
+    };
     double y = m + tfm.ascent();
     if (!title_.isEmpty()) {
-        p.setFont(titleFont_);
-        haloText(p, QPointF(m, y), title_, accent_);
+        add(title_, QPointF(m, y), titleFont_, accent_);
         y += tfm.descent();
     }
-    p.setFont(valueFont_);
     const QString unit =
         plant_ ? QString::fromUtf8(plant_->inputUnit().data(), qsizetype(plant_->inputUnit().size())) : QString();
     const QString sym = onCart_ ? QStringLiteral("F") : QStringLiteral("τ");
     QString effort =
         QStringLiteral("%1 = %2 %3").arg(sym, QString::asprintf("%+.2f", std::abs(u_) < 0.005 ? 0.0 : u_), unit);
     effort.replace(QLatin1Char('-'), QChar(0x2212));
-    haloText(p, QPointF(m, y + vfm.ascent() + 2), effort, palette::effort());
+    add(effort, QPointF(m, y + vfm.ascent() + 2), valueFont_, palette::effort());
 
-    const QString time = QStringLiteral("t = %1 s").arg(QString::asprintf("%.2f", t_));
-    haloText(p, QPointF(width() - m - vfm.horizontalAdvance(time), m + tfm.ascent()), time, palette::ink());
+    const QString time = timeText();
+    add(time, QPointF(width() - m - vfm.horizontalAdvance(time), m + tfm.ascent()), valueFont_, palette::ink());
     if (onCart_ && pose.chainSize > 0) {
         QString pos = QStringLiteral("x = %1 m")
                           .arg(QString::asprintf("%+.3f", std::abs(pose.chain[0].x) < 0.0005 ? 0.0 : pose.chain[0].x));
         pos.replace(QLatin1Char('-'), QChar(0x2212));
-        haloText(p, QPointF(width() - m - vfm.horizontalAdvance(pos), y + vfm.ascent() + 2), pos, palette::mutedInk());
+        // Right-aligned beside the effort, or under it where the view is too narrow for both.
+        const bool stacked = stackValues();
+        const double baseline = y + vfm.ascent() + 2 + (stacked ? vfm.ascent() + vfm.descent() + 4.0 : 0.0);
+        const double x = stacked ? m : width() - m - vfm.horizontalAdvance(pos);
+        add(pos, QPointF(x, baseline), valueFont_, palette::mutedInk());
+    }
+    return out;
+}
+
+std::vector<QRectF> PlantView::labelRects() const
+{
+    std::vector<QRectF> out;
+    for (const Label& l : labels(plant_ ? plant_->pose(x_) : core::PlantPose{})) out.push_back(l.box);
+    return out;
+}
+
+void PlantView::drawLabels(QPainter& p, const core::PlantPose& pose) const
+{
+    for (const Label& l : labels(pose)) {
+        p.setFont(l.font);
+        haloText(p, l.baseline, l.text, l.colour);
     }
 }
 

@@ -14,10 +14,12 @@
 #include <QColor>
 #include <QFont>
 #include <QPointF>
+#include <QRectF>
 #include <QString>
 #include <QWidget>
 
 #include <memory>
+#include <vector>
 
 namespace hsmc::ui {
 
@@ -36,6 +38,9 @@ public:
     /// State x (controller coordinates), effort u (N·m or N) and sim time t (s); schedules a
     /// repaint. Call at most once per frame.
     void setState(const core::State& x, double u, double t);
+    /// The sample period (s): the time is drawn to its last digit (1 ms: "t = 1.234 s").
+    void setSamplePeriod(double ts);
+    [[nodiscard]] QString timeText() const;
 
     /// |u| that draws at tanh(1) ≈ 76 % of the longest arrow / arc (N or N·m). Defaults: 2 N·m
     /// for the Pendubot, 20 N for the cart. Use the same value in views you compare.
@@ -48,6 +53,9 @@ public:
     [[nodiscard]] double pixelsPerMetre() const { return ppm_; }
     /// Drawn radius of the tip marker, px.
     [[nodiscard]] double tipRadius() const;
+    /// The boxes of the texts drawn over the plant (title, effort, time, the cart's position), in
+    /// widget pixels: for the tests (none overlaps another, each inside the widget).
+    [[nodiscard]] std::vector<QRectF> labelRects() const;
     /// The smallest text drawn (title, values, ticks), in points: never below the widget's font.
     [[nodiscard]] double smallestTextPoints() const;
 
@@ -62,6 +70,7 @@ protected:
 private:
     void updateLayout();                           // scale, origin and fonts from the widget size
     [[nodiscard]] double labelBandHeight() const;  // px above the drawing for the labels
+    [[nodiscard]] bool stackValues() const;        // the cart's position under the effort (narrow view)
     void followCart();                             // moves the camera so the cart stays in view
     void drawTrack(QPainter& p) const;
     void drawCart(QPainter& p, const core::PlantPose& pose) const;
@@ -70,6 +79,14 @@ private:
     void drawForceArrow(QPainter& p, const core::PlantPose& pose) const;
     void drawTorqueArc(QPainter& p) const;
     void drawLabels(QPainter& p, const core::PlantPose& pose) const;
+    struct Label {
+        QString text;
+        QPointF baseline;
+        QRectF box;  // what haloText fills
+        QFont font;
+        QColor colour;
+    };
+    [[nodiscard]] std::vector<Label> labels(const core::PlantPose& pose) const;
 
     std::shared_ptr<const core::Plant> plant_;
     QString title_;
@@ -77,6 +94,7 @@ private:
     core::State x_{};
     double u_ = 0.0;
     double t_ = 0.0;
+    int timeDecimals_ = 3;
     double uRef_ = 1.0;
 
     // World window (m) the layout fits into the widget, and the resulting mapping.

@@ -17,3 +17,5 @@ hsmc_add_test(appliedparamsfilter SOURCES tst_appliedparamsfilter.cpp LIBS hsmc_
 hsmc_add_test(plotlayout SOURCES tst_plotlayout.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
 hsmc_add_test(presentation SOURCES tst_presentation.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
 hsmc_add_test(safetuning SOURCES tst_safetuning.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
+hsmc_add_test(editmarks SOURCES tst_editmarks.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
+hsmc_add_test(livemetrics SOURCES tst_livemetrics.cpp LIBS hsmc_ui GUI LABELS ui lab gui)

@@ -83,6 +83,8 @@ private slots:
     {
         QSettings().clear();
         QFile::remove(LabDocument::autosavePath());
+        QFile::remove(LabDocument::autosavePath() + QStringLiteral(".source"));
+        QFile::remove(LabDocument::offeredAutosavePath());
         questions_.clear();
         warnings_.clear();
         loads_.clear();
@@ -297,6 +299,97 @@ private slots:
         QVERIFY(loads_.empty());
         QVERIFY(!QFile::exists(LabDocument::autosavePath()));
         QVERIFY(!d->isModified());
+    }
+
+    void anOfferDoesNotAskAndKeepsThePresetsNameAndFile()
+    {
+        // Edits of a preset saved in a file, left by a session that crashed.
+        const QString presetFile = dir_.filePath(QStringLiteral("lecture.json"));
+        const core::Scenario unsaved = edited(4.25);
+        {
+            auto d = makeDocument();
+            QSettings s;
+            QVERIFY(d->startSession(s, true, prompts_).isEmpty());
+            QVERIFY(d->writeTo(presetFile));
+            QCOMPARE(d->name(), QStringLiteral("lecture"));
+            d->setScenario(unsaved);
+            QVERIFY(d->autosave());
+        }
+        // The next start offers it without a question...
+        QSettings s;
+        auto d = makeDocument();
+        loads_.clear();
+        QSignalSpy offered(d.get(), &LabDocument::autosaveOffered);
+        QVERIFY(d->startSession(s, false, prompts_, LabDocument::RestoreOffer::Offer).isEmpty());
+        QVERIFY(questions_.isEmpty());
+        QCOMPARE(offered.size(), 1);
+        QCOMPARE(offered[0][1].toString(), QStringLiteral("lecture"));
+        QVERIFY(d->hasAutosaveOffer());
+        QVERIFY(loads_.empty());  // nothing replaced the scenario yet
+        // ... and this session's own autosave does not overwrite the offer meanwhile.
+        d->setScenario(edited(6.0));
+        QVERIFY(d->autosave());
+        QVERIFY(QFile::exists(LabDocument::offeredAutosavePath()));
+        // Restored: the edits, unsaved, under the preset's name, and Save writes to its file.
+        answer_ = QMessageBox::Discard;
+        QVERIFY(d->restoreAutosave(prompts_));  // asked first: the 6.0 edit is unsaved
+        QCOMPARE(questions_.size(), 1);
+        QCOMPARE(json(loads_.back()), json(unsaved));
+        QVERIFY(d->isModified());
+        QCOMPARE(d->name(), QStringLiteral("lecture"));
+        QCOMPARE(d->file(), presetFile);
+        QVERIFY(d->title().startsWith(QStringLiteral("lecture[*]")));
+        QVERIFY(!d->hasAutosaveOffer());
+        QVERIFY(!QFile::exists(LabDocument::offeredAutosavePath()));
+        QVERIFY(d->save(prompts_));
+        QCOMPARE(io::loadPreset(presetFile).scenario->lanes[0].params.c[0], 4.25);
+    }
+
+    void anUnansweredOfferComesBack()
+    {
+        {
+            auto d = makeDocument();
+            QSettings s;
+            QVERIFY(d->startSession(s, true, prompts_).isEmpty());
+            d->setScenario(edited(4.5));
+            QVERIFY(d->autosave());
+        }
+        {
+            // Offered, not answered, then a clean exit.
+            QSettings s;
+            auto d = makeDocument();
+            QVERIFY(d->startSession(s, false, prompts_, LabDocument::RestoreOffer::Offer).isEmpty());
+            QVERIFY(d->hasAutosaveOffer());
+            QVERIFY(d->endSession(s).isEmpty());
+        }
+        QSettings s;
+        QVERIFY(s.value(QStringLiteral("session/cleanExit")).toBool());
+        auto d = makeDocument();
+        loads_.clear();
+        answer_ = QMessageBox::Yes;
+        QVERIFY(d->startSession(s, false, prompts_).isEmpty());
+        QCOMPARE(questions_.size(), 1);
+        QCOMPARE(loads_.size(), std::size_t{1});
+        QCOMPARE(loads_[0].lanes[0].params.c[0], 4.5);
+    }
+
+    void theExportNamesTheGainsThatDifferFromThePaper()
+    {
+        auto d = makeDocument();
+        QCOMPARE(d->changesFromPaper(), QStringLiteral("The paper's gains."));
+        core::Scenario s = core::Scenario::paper("pendubot");
+        // The paper's Pendubot gains: c1 = 5.807, k = 3.687, eta = 1.427, k1 = 0.01.
+        s.lanes[0].params.k = 3.88;
+        s.lanes[0].params.c[0] = 4.5;
+        s.lanes[1].params.c[0] = 4.5;
+        s.lanes[1].params.fuzzy.k1 = 5.0;
+        s.lanes[1].params.eta = 2.0;  // HRFSMC does not read eta: not a difference that shows
+        d->setScenario(s);
+        const QString text = d->changesFromPaper();
+        QVERIFY2(text.contains(QStringLiteral("both c1 = 4.5 (paper 5.807)")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("HRSMC k = 3.88 (paper 3.687)")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("HRFSMC k1 = 5 (paper 0.01)")), qPrintable(text));
+        QVERIFY2(!text.contains(QStringLiteral("eta")), qPrintable(text));
     }
 
     void aPlantsDefaultIsFoundByTheIdItsPresetDeclares_data()

@@ -4,11 +4,16 @@
 // mode, so the user's own settings are never touched), image export of a plot and of the
 // dashboard, the run's CSV, failed exports, and a typed value outside a slider's range.
 // Every dialog is answered through LabWindow::prompts().
+#include "EditHistory.h"
+#include "LabDocument.h"
+#include "LabDriving.h"
+#include "LabTuning.h"
 #include "LabWindow.h"
 #include "ParameterPanel.h"
 #include "ParameterSlider.h"
 #include "PlotExport.h"
 #include "PlotPanel.h"
+#include "RestoreOfferBar.h"
 
 #include "io/Csv.h"
 #include "io/Preset.h"
@@ -22,9 +27,11 @@
 #include <QFile>
 #include <QImage>
 #include <QMenu>
+#include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QUndoStack>
 #include <QtTest>
 #include "Near.h"
 
@@ -35,6 +42,7 @@
 #include <set>
 
 using namespace hsmc;
+using hsmc::test::typeInto;
 using hsmc::ui::ImageExportOptions;
 using hsmc::ui::LabWindow;
 
@@ -88,13 +96,6 @@ class TestLabFiles : public QObject {
         if (!QTest::qWaitForWindowExposed(w.get())) return nullptr;
         return w;
     }
-    static void typeInto(QDoubleSpinBox* spin, const QString& text)
-    {
-        spin->setFocus();
-        spin->selectAll();
-        QTest::keyClicks(spin, text);
-        QTest::keyClick(spin, Qt::Key_Enter);
-    }
     /// An accepted edit through the real control: c1 of both controllers.
     static void editC1(LabWindow& w, const QString& value)
     {
@@ -123,6 +124,8 @@ private slots:
     {
         QSettings().clear();
         QFile::remove(LabWindow::autosavePath());
+        QFile::remove(LabWindow::autosavePath() + QStringLiteral(".source"));
+        QFile::remove(ui::LabDocument::offeredAutosavePath());
         warnings_.clear();
         questions_.clear();
         answer_ = QMessageBox::Cancel;
@@ -282,6 +285,63 @@ private slots:
         QVERIFY(w2->close());
         QVERIFY(!QFile::exists(LabWindow::autosavePath()));
         QVERIFY(QSettings().value(QStringLiteral("session/cleanExit")).toBool());
+    }
+
+    void undoingAnOpenReturnsToTheFileBefore()
+    {
+        auto w = makeWindow();
+        QVERIFY(w);
+        const QString a = dir_.filePath(QStringLiteral("lecture-a.json"));
+        const QString b = dir_.filePath(QStringLiteral("lecture-b.json"));
+        editC1(*w, QStringLiteral("4.5"));
+        QVERIFY(w->savePresetAs(a));
+        editC1(*w, QStringLiteral("5.0"));
+        QVERIFY(w->savePresetAs(b));
+        QVERIFY(w->openPresetFile(a));
+        QVERIFY(w->openPresetFile(b));
+        QCOMPARE(w->currentFile(), b);
+        QUndoStack* stack = w->tuning()->history()->stack();
+        stack->undo();  // the open of b
+        QCOMPARE(w->bridge()->scenario().lanes[0].params.c[0], 4.5);
+        QCOMPARE(w->currentFile(), a);  // Save writes to a again
+        QVERIFY(w->windowTitle().startsWith(QStringLiteral("lecture-a")));
+        QVERIFY(!w->isWindowModified());
+        stack->redo();
+        QCOMPARE(w->currentFile(), b);
+        QCOMPARE(w->bridge()->scenario().lanes[0].params.c[0], 5.0);
+        QVERIFY(!w->isWindowModified());
+    }
+
+    void aRunFromTheCommandLineIsNotHeldUpByTheOffer()
+    {
+        // hsmc-lab --run after a crash: the offer is a bar, the run goes on, Restore answers later.
+        QByteArray edited;
+        {
+            auto w = makeWindow();
+            w->startSession(true);
+            w->setAutosaveInterval(20);
+            editC1(*w, QStringLiteral("4.75"));
+            QTRY_VERIFY(QFile::exists(LabWindow::autosavePath()));
+            edited = json(*w);
+        }
+        auto w = makeWindow();
+        w->startSession(false, true);
+        w->run();
+        QVERIFY(questions_.isEmpty());
+        ui::RestoreOfferBar* bar = w->restoreOfferBar();
+        QVERIFY(bar->isVisible());
+        QVERIFY(bar->text().contains(QStringLiteral("did not exit cleanly")));
+        // Inside the plots, across their bottom, not covering the window's other parts.
+        QVERIFY(w->plots()->rect().contains(bar->geometry()));
+        const std::size_t before = w->recorder().count();
+        QTRY_VERIFY_WITH_TIMEOUT(w->recorder().count() > before + 50, 20000);
+        QCOMPARE(json(*w), io::presetToJson(core::Scenario::paper("pendubot")));
+        QTest::mouseClick(bar->restoreButton(), Qt::LeftButton);
+        QVERIFY(!bar->isVisible());
+        QCOMPARE(json(*w), edited);
+        QVERIFY(w->isWindowModified());
+        answer_ = QMessageBox::Discard;
+        QVERIFY(w->close());
     }
 
     void exportImages_data()

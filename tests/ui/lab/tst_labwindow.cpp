@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // LabWindow end to end on the offscreen platform: the real window, the real simulation thread,
 // driven through its real controls (keys, sliders, spin boxes, the fuzzy editor's signal).
+#include "DataCursor.h"
 #include "LabWindow.h"
 #include "MetricsTable.h"
 #include "ParameterPanel.h"
@@ -9,9 +10,11 @@
 
 #include "batch/RunAndMeasure.h"
 #include "io/CsvWriter.h"
+#include "io/Preset.h"
 #include "io/TraceExport.h"
 #include "plants/Plant.h"
 #include "widgets/FuzzyEditor.h"
+#include "widgets/PlantView.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -25,6 +28,7 @@
 #include <QSlider>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QToolButton>
 #include <QtTest>
 #include "Near.h"
 
@@ -259,6 +263,123 @@ private slots:
         QTRY_COMPARE(w.plots()->curvePoints(0, 0), std::size_t{1});
     }
 
+    void resetShowsTheInitialStateEverywhere()
+    {
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        auto* view = w.findChild<ui::PlantView*>(QStringLiteral("viewHrsmc"));
+        auto* time = w.findChild<QLabel*>(QStringLiteral("simTimeLabel"));
+        QVERIFY(view && time);
+        w.run();
+        waitForSamples(w, 300);
+        QTest::keyClick(&w, Qt::Key_Space);  // pause
+        QTRY_VERIFY(!w.bridge()->status().running);
+        // The status bar shows the time the animation shows (to the millisecond of Ts = 1 ms),
+        // not the simulation thread's, which runs ahead of the screen.
+        QTRY_COMPARE(time->text(), view->timeText());
+        QVERIFY(view->timeText() != QStringLiteral("t = 0.000 s"));
+        QVERIFY(std::abs(w.fuzzyEditor()->liveSurface() - 0.308358) > 1e-3);
+        QTest::keyClick(&w, Qt::Key_R);
+        QTRY_COMPARE(view->timeText(), QStringLiteral("t = 0.000 s"));
+        QCOMPARE(time->text(), QStringLiteral("t = 0.000 s"));
+        // S_n at the paper's x0 = (0.1, 0.1, −0.1, −0.2): s1 = 5.807·0.1 + 0.1 = 0.6807,
+        // s2 = 7.346·(−0.1) − 0.2 = −0.9346, S2 = 1.826·s1 + s2 = 0.308358.
+        QVERIFY(std::abs(w.fuzzyEditor()->liveSurface() - 0.308358) < 1e-6);
+    }
+
+    void theDataCursorReadsTheSamplesOfBothLanes()
+    {
+        // Hovering at t shows the value of every curve of the row for both controllers: the
+        // numbers core's own run of the same scenario has at that sample.
+        const core::Scenario s = core::Scenario::paper("pendubot");
+        LabWindow w(s);
+        show(w);
+        w.run();
+        waitForSamples(w, 1500);
+        QTest::keyClick(&w, Qt::Key_Space);
+        QTRY_VERIFY(!w.bridge()->status().running);
+
+        double x1[2] = {0, 0}, u[2] = {0, 0};
+        core::Scenario shorter = s;
+        shorter.duration = 1.2;
+        core::RunOptions options;
+        options.sink = [&](std::uint64_t k, std::span<const core::Sample> lanes) {
+            if (k != 1000) return;  // t = 1.000 s at Ts = 1 ms
+            for (int lane = 0; lane < 2; ++lane) {
+                x1[lane] = lanes[static_cast<std::size_t>(lane)].x[0];
+                u[lane] = lanes[static_cast<std::size_t>(lane)].control.u;
+            }
+        };
+        QVERIFY(core::runAndMeasure(shorter, options).finished());
+
+        // The number after "<symbol> = " on the line of a lane.
+        auto valueIn = [](const QString& text, const QString& lane, const QString& symbol) {
+            for (const QString& line : text.split(QLatin1Char('\n'))) {
+                if (!line.startsWith(lane + QLatin1Char(':'))) continue;
+                const qsizetype at = line.indexOf(symbol + QStringLiteral(" = "));
+                if (at < 0) break;
+                return line.mid(at + symbol.size() + 3).section(QLatin1Char(' '), 0, 0).toDouble();
+            }
+            return std::nan("");
+        };
+        ui::DataCursor* cursor = w.dataCursor();
+        const QString row0 = cursor->readout(0, 1.0004);  // the nearest sample is t = 1.000 s
+        QVERIFY2(row0.startsWith(QStringLiteral("t = 1.000 s")), qPrintable(row0));
+        const int uRow = static_cast<int>(w.plots()->positionRows());
+        const QString rowU = cursor->readout(uRow, 0.9996);
+        for (int lane = 0; lane < 2; ++lane) {
+            const QString name = lane == 0 ? QStringLiteral("HRSMC") : QStringLiteral("HRFSMC");
+            // Five significant digits of the plotted value (a float).
+            QVERIFY2(std::abs(valueIn(row0, name, QStringLiteral("x₁")) - x1[lane]) <= 1e-4 * std::abs(x1[lane]) + 1e-9,
+                     qPrintable(row0 + QStringLiteral(" | core ") + QString::number(x1[lane], 'g', 17)));
+            QVERIFY2(std::abs(valueIn(rowU, name, QStringLiteral("u")) - u[lane]) <= 1e-4 * std::abs(u[lane]) + 1e-9,
+                     qPrintable(rowU + QStringLiteral(" | core ") + QString::number(u[lane], 'g', 17)));
+        }
+
+        // Hovering a plot puts the line on every plot at the pointer's time, and leaving removes it.
+        QwtPlot* plot = w.plots()->plot(0, 0);
+        QWidget* canvas = plot->canvas();
+        const QPoint at(canvas->width() / 2, canvas->height() / 2);
+        QTest::mouseMove(canvas, at);
+        QTRY_VERIFY(cursor->time().has_value());
+        const double t = plot->invTransform(QwtAxis::XBottom, at.x());
+        QVERIFY(std::abs(*cursor->time() - t) < 0.05);
+        auto* label = w.plots()->findChild<QLabel*>(QStringLiteral("dataCursorReadout"));
+        QVERIFY(label && label->isVisible());
+        QVERIFY(w.plots()->rect().contains(label->geometry()));
+        QEvent leave(QEvent::Leave);
+        QApplication::sendEvent(canvas, &leave);
+        QTRY_VERIFY(!cursor->time().has_value());
+        QVERIFY(!label->isVisible());
+        // A plant switch rebuilds the plots under the pointer (the window still has it over that
+        // canvas, which "leaves" as it is destroyed) with the line showing: nothing dangles.
+        cursor->moveTo(1.0);
+        w.action(QStringLiteral("actionPlant_cart-double-pendulum"))->trigger();
+        QTRY_VERIFY(!cursor->time().has_value());
+        cursor->moveTo(1.0);
+        QVERIFY(cursor->readout(0, 1.0).startsWith(QStringLiteral("t = 1.000 s")));
+    }
+
+    void aTruePlantIsShownWhereTheGainsAre()
+    {
+        // A realistic preset: the panel says the plant is not the model, and the export's caption too.
+        const io::PresetResult r =
+            io::loadPreset(QStringLiteral(":/presets/cart-double-pendulum-realistic-k1-0.01.json"));
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        LabWindow w(*r.scenario);
+        show(w);
+        auto* notice = w.findChild<QLabel*>(QStringLiteral("truePlantNotice"));
+        QVERIFY(notice && notice->isVisibleTo(&w));
+        QVERIFY2(notice->text().contains(QStringLiteral("m1 +10 %")) &&
+                     notice->text().contains(QStringLiteral("|u| ≤ 50 N")),
+                 qPrintable(notice->text()));
+        QVERIFY(w.document()->changesFromPaper().contains(QStringLiteral("True plant: ")));
+        // The paper's case is its own model: no notice.
+        w.action(QStringLiteral("actionPlant_pendubot"))->trigger();
+        QTRY_COMPARE(w.bridge()->scenario().plant, std::string("pendubot"));
+        QVERIFY(!w.findChild<QLabel*>(QStringLiteral("truePlantNotice")));
+    }
+
     void switchingPlantReconfiguresTheRows()
     {
         LabWindow w(core::Scenario::paper("pendubot"));
@@ -317,10 +438,23 @@ private slots:
         QTRY_COMPARE(w.plots()->plot(2, 1)->axisInterval(QwtAxis::XBottom).minValue(), 0.1);
         QCOMPARE(w.plots()->plot(2, 1)->axisInterval(QwtAxis::XBottom).maxValue(), 0.3);
         QCOMPARE(w.plots()->plot(0, 1)->axisInterval(QwtAxis::YLeft).maxValue(), 0.2);
+        // The status bar says the view is held, with a button that follows again.
+        auto* follow = w.findChild<QToolButton*>(QStringLiteral("followButton"));
+        QVERIFY(follow);
+        QTRY_VERIFY(follow->isVisible());
         // Reset zoom (Z): back to the scrolling window.
         QTest::keyClick(&w, Qt::Key_Z);
         QVERIFY(w.plots()->followingRun());
         QTRY_VERIFY(w.plots()->plot(2, 1)->axisInterval(QwtAxis::XBottom).maxValue() >= 10.0);
+        QTRY_VERIFY(!follow->isVisible());
+        // Held again, the button resumes like Z.
+        p->setAxisScale(QwtAxis::XBottom, 0.1, 0.3);
+        p->replot();
+        QTRY_VERIFY(!w.plots()->followingRun());
+        QTRY_VERIFY(follow->isVisible());
+        QTest::mouseClick(follow, Qt::LeftButton);
+        QVERIFY(w.plots()->followingRun());
+        QTRY_VERIFY(!follow->isVisible());
     }
 
     void closingDuringARunStopsTheThread()

@@ -5,6 +5,7 @@
 // fall with its "Restore the last settings that stayed upright".
 #include "EditHistory.h"
 #include "FailureBanner.h"
+#include "LabDriving.h"
 #include "LabTuning.h"
 #include "LabWindow.h"
 #include "ParameterPanel.h"
@@ -16,11 +17,14 @@
 #include <QMenuBar>
 #include <QPushButton>
 #include <QSlider>
+#include <QSpinBox>
 #include <QUndoStack>
 #include <QtTest>
 #include "Near.h"
 
 using namespace hsmc;
+using hsmc::test::applied;
+using hsmc::test::typeInto;
 using hsmc::ui::LabWindow;
 
 class TestSafeTuning : public QObject {
@@ -42,17 +46,6 @@ class TestSafeTuning : public QObject {
         w->show();
         if (!QTest::qWaitForWindowExposed(w.get())) return nullptr;
         return w;
-    }
-    static void typeInto(QDoubleSpinBox* spin, const QString& text)
-    {
-        spin->setFocus();
-        spin->selectAll();
-        QTest::keyClicks(spin, text);
-        QTest::keyClick(spin, Qt::Key_Enter);
-    }
-    static double applied(LabWindow& w, int lane, const char* name)
-    {
-        return core::getParameter(w.bridge()->appliedParams(lane), name).value_or(-1.0);
     }
     /// Where a key the user presses now goes: the focused widget, else the window.
     static QWidget* keyTarget(LabWindow& w) { return QApplication::focusWidget() ? QApplication::focusWidget() : &w; }
@@ -94,6 +87,50 @@ private slots:
         QTRY_VERIFY(w->bridge()->status().running);
         QCOMPARE(spin->text(), text);
         QTRY_COMPARE(applied(*w, 0, "c1"), c1);
+        QTest::keyClick(keyTarget(*w), Qt::Key_Space);
+        QTRY_VERIFY(!w->bridge()->status().running);
+    }
+
+    void enterInTheSeedAndDurationFieldsHandsTheKeyboardBack_data()
+    {
+        QTest::addColumn<QString>("field");
+        QTest::addColumn<int>("key");
+        QTest::newRow("seed, Enter") << QStringLiteral("seedBox") << int(Qt::Key_Enter);
+        QTest::newRow("seed, Escape") << QStringLiteral("seedBox") << int(Qt::Key_Escape);
+        QTest::newRow("duration, Return") << QStringLiteral("durationBox") << int(Qt::Key_Return);
+        QTest::newRow("seed after a plant switch, Enter") << QStringLiteral("seedBox@switched") << int(Qt::Key_Enter);
+    }
+    void enterInTheSeedAndDurationFieldsHandsTheKeyboardBack()
+    {
+        QFETCH(QString, field);
+        QFETCH(int, key);
+        auto w = makeWindow();
+        QVERIFY(w);
+        QApplication::setActiveWindow(w.get());
+        QVERIFY(QTest::qWaitForWindowActive(w.get()));
+        // A load rebuilds the parameter panel's fields: the new ones hand the keyboard back too.
+        if (field.endsWith(QStringLiteral("@switched"))) {
+            field.chop(9);
+            w->action(QStringLiteral("actionPlant_cart-double-pendulum"))->trigger();
+            QTRY_COMPARE(w->bridge()->scenario().plant, std::string("cart-double-pendulum"));
+        }
+        auto* box = w->findChild<QAbstractSpinBox*>(field);
+        QVERIFY2(box, qPrintable(field));
+        if (field == QStringLiteral("durationBox")) w->action(QStringLiteral("actionDuration"))->setChecked(true);
+        QVERIFY(box->isEnabled());
+        box->setFocus();
+        box->selectAll();
+        QTest::keyClicks(box, QStringLiteral("7"));
+        QVERIFY(box->hasFocus());
+        QTest::keyClick(box, Qt::Key(key));
+        QTRY_VERIFY(!box->hasFocus());
+        const QString text = box->text();
+        // Enter took the 7 (seed 7, or a 7 s run); Escape dropped it (the paper's seed is 1).
+        if (field == QStringLiteral("seedBox"))
+            QCOMPARE(static_cast<QSpinBox*>(box)->value(), key == Qt::Key_Escape ? 1 : 7);
+        QTest::keyClick(keyTarget(*w), Qt::Key_Space);  // the lab's Run, not a space in the field
+        QTRY_VERIFY(w->bridge()->status().running);
+        QCOMPARE(box->text(), text);
         QTest::keyClick(keyTarget(*w), Qt::Key_Space);
         QTRY_VERIFY(!w->bridge()->status().running);
     }
@@ -240,6 +277,9 @@ private slots:
             w->grab().save(QString::fromLocal8Bit(shot));
         QPushButton* restore = banner->restoreButton();
         QVERIFY(restore->isEnabled());
+        // Its words fit the button (the column may be narrow: at 1366×768 it is about 300 px).
+        QVERIFY2(restore->fontMetrics().horizontalAdvance(restore->text()) <= restore->contentsRect().width(),
+                 qPrintable(restore->text()));
         QTest::mouseClick(restore, Qt::LeftButton);
         QTRY_COMPARE(applied(*w, 0, "lambda1"), lambdaBefore);
         QTRY_COMPARE(applied(*w, 1, "lambda1"), lambdaBefore);

@@ -68,6 +68,37 @@ private slots:
             QVERIFY(b.recentPoint(kX1, i).x() > b.recentPoint(kX1, i - 1).x());
     }
 
+    void aLongFineWindowIsBoundedAndKeepsItsLengthAndPeaks()
+    {
+        // 600 s at 0.1 ms is 6·10⁶ samples: more than the ring holds. Two signals keep it quick.
+        std::vector<hsmc::core::SignalInfo> two{catalog()[static_cast<std::size_t>(kX1)],
+                                                catalog()[static_cast<std::size_t>(kU)]};
+        const double window = 600.0, ts = 1e-4;
+        TraceBuffer b(two, window, ts);
+        QVERIFY(b.recentStride() > 1);
+        // Samples per pair of rows such that the window fits: ⌈2·6·10⁶ / 262 144⌉ = 46 or so.
+        QVERIFY(2.0 * window / ts / static_cast<double>(b.recentStride()) <= TraceBuffer::kMaxRecentRows);
+        const int n = static_cast<int>(std::lround(700.0 / ts));          // 700 s: the ring wraps
+        const int spike = static_cast<int>(std::lround(650.0 / ts)) + 7;  // inside a group, not at its edge
+        for (int k = 0; k <= n; ++k) {
+            Sample s;
+            s.t = k * ts;
+            s.x[0] = k == spike ? 5.0 : (k == spike + 1 ? -4.0 : 0.25);
+            b.add(s);
+        }
+        QVERIFY(b.recentSize() <= TraceBuffer::kMaxRecentRows);
+        // Still the whole window (not the last 26 s that 262 144 raw rows would hold).
+        QVERIFY(b.recentPoint(0, 0).x() <= 700.0 - window + 1e-6);
+        // The one-sample peaks survive the reduction, exactly.
+        double lo = 0.0, hi = 0.0;
+        QVERIFY(b.range(0, 640.0, 660.0, false, lo, hi));
+        QCOMPARE(hi, 5.0);
+        QCOMPARE(lo, -4.0);
+        QVERIFY(b.range(0, 100.0, 600.0, false, lo, hi));
+        QCOMPARE(lo, 0.25);
+        QCOMPARE(hi, 0.25);
+    }
+
     void decimateKeepsEachColumnsExtremes_data()
     {
         QTest::addColumn<int>("columns");

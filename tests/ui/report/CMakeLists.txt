@@ -9,3 +9,8 @@ hsmc_add_test(reproductiondialog SOURCES tst_reproductiondialog.cpp LIBS hsmc_re
 hsmc_add_test(clireproduce SOURCES tst_clireproduce.cpp LIBS Qt6::Core LABELS report cli)
 target_compile_definitions(tst_clireproduce PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>")
 add_dependencies(tst_clireproduce hsmc-cli)
+# The README's verdict table against a full-length `hsmc-cli reproduce` (written to a temporary folder).
+hsmc_add_test(readmeverdicts SOURCES tst_readmeverdicts.cpp LIBS Qt6::Core LABELS report cli TIMEOUT 900)
+target_compile_definitions(tst_readmeverdicts PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>"
+                                                      HSMC_README_PATH="${PROJECT_SOURCE_DIR}/README.md")
+add_dependencies(tst_readmeverdicts hsmc-cli)

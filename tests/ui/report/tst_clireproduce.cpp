@@ -57,13 +57,16 @@ private slots:
             QVERIFY(!o.value("what").toString().isEmpty());
         }
         QCOMPARE(last, total);
-        QCOMPARE(total, 8 + 8 + 32 + 1);
+        QCOMPARE(total,
+                 8 + 40 + 240 + 8 + 32 + 1 + 1);  // simulations drawn and judged, traces, figures, claims.json, report
         const QJsonObject end = QJsonDocument::fromJson(lines.last()).object();
         QCOMPARE(end.value("status").toString(), QString("succeeded"));
         QCOMPARE(end.value("out").toString(), out);
         QCOMPARE(end.value("report").toString(), QDir(out).filePath("report.md"));
         QVERIFY(QFile::exists(end.value("report").toString()));
-        QVERIFY(r.out.contains("wrote 42 files"));  // 8 traces, 32 PNGs, report.md, report.html
+        QVERIFY(r.out.contains("wrote 43 files"));  // 8 traces, 32 PNGs, claims.json, report.md, report.html
+        QCOMPARE(end.value("claims").toString(), QDir(out).filePath("claims.json"));
+        QVERIFY(QFile::exists(end.value("claims").toString()));
     }
 
     void textProgressIsOneLinePerStep()
@@ -73,12 +76,12 @@ private slots:
         QCOMPARE(r.exitCode, 0);
         static const QRegularExpression line(QStringLiteral(R"(^\[\s*(\d+)/(\d+)\] \S.*$)"));
         const auto lines = ourLines(r.err);
-        QCOMPARE(lines.size(), 49);
+        QCOMPARE(lines.size(), 330);
         for (qsizetype i = 0; i < lines.size(); ++i) {
             const auto m = line.match(QString::fromUtf8(lines[i]));
             QVERIFY2(m.hasMatch(), lines[i].constData());
             QCOMPARE(m.captured(1).toInt(), int(i) + 1);
-            QCOMPARE(m.captured(2).toInt(), 49);
+            QCOMPARE(m.captured(2).toInt(), 330);
         }
     }
 

@@ -10,6 +10,9 @@
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QPointer>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -94,14 +97,15 @@ private slots:
         const ReproductionResult r = resultOf(finished);
         QVERIFY2(r.succeeded(), qPrintable(r.message));
         QVERIFY(!runner.isRunning());
-        // 8 simulations, 8 traces, 32 figures, the report.
-        QCOMPARE(lastTotal, 8 + 8 + 32 + 1);
+        // 8 simulations drawn, 2 settings × 5 seeds × 4 and 12 grid points × 5 seeds × 4 judged
+        // (metrics only), 8 traces, 32 figures, claims.json, the report.
+        QCOMPARE(lastTotal, 8 + 40 + 240 + 8 + 32 + 1 + 1);
         QCOMPARE(calls, lastTotal);
         QCOMPARE(lastDone, lastTotal);
         QVERIFY(stepsByOne);
 
         const QStringList expected = report::expectedFiles(o);
-        QCOMPARE(expected.size(), 2 * (4 + 16 * 2) + 2);
+        QCOMPARE(expected.size(), 2 * (4 + 16 * 2) + 3);
         QCOMPARE(r.files, expected);
         const QDir out(o.outDir);
         for (const QString& f : expected) QVERIFY2(QFile::exists(out.filePath(f)), qPrintable(f));
@@ -157,9 +161,26 @@ private slots:
         QCOMPARE(csvs, 8);
 
         const QString md = readText(out.filePath("report.md"));
+        const QStringList ids{"P1", "P2", "P3", "P4", "P5", "P6", "P7", "P8", "P9", "G1", "G2", "G3",
+                              "G4", "G5", "G6", "D1", "D2", "D3", "D4", "D5", "D6", "D7", "D8", "C1"};
         for (const char* setting : {"default", "paper-like"})
-            for (int c = 1; c <= 5; ++c) QCOMPARE(md.count(QString("- Verdict C%1 (%2): ").arg(c).arg(setting)), 1);
-        QCOMPARE(md.count("- Verdict C"), 10);
+            for (const QString& id : ids) QCOMPARE(md.count(QString("- Verdict %1 (%2): ").arg(id, setting)), 1);
+        QCOMPARE(md.count("- Verdict "), 48);
+        // claims.json: one object per claim and setting, each verdict as the report gives it.
+        QCOMPARE(r.claimsPath, out.filePath("claims.json"));
+        QFile claimsFile(r.claimsPath);
+        QVERIFY(claimsFile.open(QIODevice::ReadOnly));
+        const QJsonArray claims = QJsonDocument::fromJson(claimsFile.readAll()).array();
+        QCOMPARE(claims.size(), 48);
+        QCOMPARE(r.claims.claims.size(), std::size_t{48});
+        for (const auto& item : claims) {
+            const QJsonObject c = item.toObject();
+            const auto* j = r.claims.find(c["id"].toString(), c["setting"].toString());
+            QVERIFY(j);
+            QCOMPARE(c["verdict"].toString(), QString(report::outcomeKey(j->verdict.outcome)));
+            QCOMPARE(c["measured"].toArray().size(), 5);  // seeds 1–5
+            QCOMPARE(c["grid"].toArray().size(), 12);
+        }
         QVERIFY(md.contains("hsmc-cli reproduce"));
         QVERIFY(md.contains("seed 1"));
         QVERIFY(!md.contains("SPEC"));
@@ -173,12 +194,12 @@ private slots:
         QTextDocument fromMd, fromHtml;
         fromMd.setMarkdown(md);
         fromHtml.setHtml(html);
-        for (const auto& s : r.settings)
-            for (const auto& v : s.verdicts) {
-                const QString line = QString("Verdict %1 (%2): %3 — ").arg(v.id, s.id, report::outcomeText(v.outcome));
-                QVERIFY2(fromMd.toPlainText().contains(line), qPrintable(line));
-                QVERIFY2(fromHtml.toPlainText().contains(line), qPrintable(line));
-            }
+        for (const auto& j : r.claims.claims) {
+            const QString line =
+                QString("Verdict %1 (%2): %3").arg(j.spec().id, j.setting, report::outcomeText(j.verdict.outcome));
+            QVERIFY2(fromMd.toPlainText().contains(line), qPrintable(line));
+            QVERIFY2(fromHtml.toPlainText().contains(line), qPrintable(line));
+        }
     }
 
     // The shape a seed sweep and a settings grid use: more settings, metrics only.
@@ -223,8 +244,13 @@ private slots:
                 r.settings[0].metrics.pendubot.hrsmc.rmsULastSecond);
         const QString md = readText(r.reportPath);
         QCOMPARE(md.count("- Verdict C1 ("), 4);
-        QVERIFY(md.contains("- Verdict C3 (default-seed-2): "));
+        QVERIFY(md.contains("- Verdict P3 (default-seed-2): "));
         QVERIFY(md.contains("with the seed of each setting"));
+        // A setting with a seed of its own is judged on that seed alone; the others on seeds 1–5.
+        const auto* own = r.claims.find("P3", seed2.id);
+        QVERIFY(own);
+        QCOMPARE(own->verdict.seeds, std::vector<std::uint64_t>{2});
+        QCOMPARE(r.claims.find("P3", "default")->verdict.seeds, (std::vector<std::uint64_t>{1, 2, 3, 4, 5}));
     }
 
     void oneFigurePerEventLoopTurn()
@@ -289,8 +315,8 @@ private slots:
         QVERIFY(!QFile::exists(QDir(o.outDir).filePath("report.html")));
         QVERIFY(r.settings.empty());
         if (when == "drew") {
-            QCOMPARE(drawn, 1);  // cancel stops within one figure
-            QCOMPARE(r.files.size(), 8 + 1);
+            QCOMPARE(drawn, 1);               // cancel stops within one figure
+            QCOMPARE(r.files.size(), 8 + 1);  // the traces and one figure
         } else {
             QCOMPARE(drawn, 0);
             for (const QString& f : r.files) QVERIFY2(f.endsWith(".csv"), qPrintable(f));

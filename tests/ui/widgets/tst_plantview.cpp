@@ -36,6 +36,8 @@ private slots:
     void cartStaysInView();
     void effortChangesPixels();
     void smallSizeStillRenders();
+    void labelsNeverOverlap_data();
+    void labelsNeverOverlap();
 };
 
 void TestPlantView::rendersWithoutPlant()
@@ -165,6 +167,39 @@ void TestPlantView::smallSizeStillRenders()
     const QImage img = v.grab().toImage();
     const QPointF tip = v.toWidget(p->pose(State{}).chain[2]);
     QVERIFY(near(pixel(img, tip), hsmc::ui::palette::laneColour(hsmc::core::controllerKind("hrfsmc"))));
+}
+
+void TestPlantView::labelsNeverOverlap_data()
+{
+    QTest::addColumn<QString>("plant");
+    QTest::addColumn<int>("width");
+    // From a 1024-px screen's narrow dock (the cart's "x = −0.500 m" ran into "F = −45.67 N")
+    // to a projector's wide one.
+    for (const QString& p : {QStringLiteral("cart-double-pendulum"), QStringLiteral("pendubot")})
+        for (int w : {170, 200, 240, 300, 420, 800})
+            QTest::newRow(qPrintable(QStringLiteral("%1 %2 px").arg(p).arg(w))) << p << w;
+}
+
+void TestPlantView::labelsNeverOverlap()
+{
+    QFETCH(QString, plant);
+    QFETCH(int, width);
+    hsmc::ui::PlantView v;
+    v.setPlant(hsmc::core::makePlant(plant.toStdString()));
+    v.setTitle(QStringLiteral("HRFSMC"));
+    hsmc::core::State x{};
+    x[4] = -0.5;  // the cart half a metre left (ignored by the Pendubot's four states)
+    v.setState(x, -45.67, 123.456);
+    v.resize(width, 300);
+    v.show();  // the fonts follow the size the widget is shown at
+    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    const std::vector<QRectF> boxes = v.labelRects();
+    QVERIFY(boxes.size() >= 3);
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        QVERIFY2(QRectF(v.rect()).adjusted(-4, -2, 4, 2).contains(boxes[i]), qPrintable(QString::number(i)));
+        for (std::size_t j = i + 1; j < boxes.size(); ++j)
+            QVERIFY2(!boxes[i].intersects(boxes[j]), qPrintable(QStringLiteral("labels %1 and %2").arg(i).arg(j)));
+    }
 }
 
 QTEST_MAIN(TestPlantView)

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+#include "EditLanes.h"
+
+namespace hsmc::ui {
+
+std::uint32_t changedLanes(const core::Event& e, const core::Scenario& s)
+{
+    const std::uint32_t all = s.lanes.size() >= 32 ? ~0u : (1u << s.lanes.size()) - 1u;
+    if (e.kind != core::EventKind::Edit || e.lanes == 0) return all;
+    std::uint32_t out = 0;
+    for (std::size_t i = 0; i < s.lanes.size() && i < 32; ++i) {
+        if (!(e.lanes & (1u << i))) continue;
+        for (const core::Assignment& a : e.changes)
+            if (core::controllerReads(s.lanes[i].controller, a.name)) {
+                out |= 1u << i;
+                break;
+            }
+    }
+    return out;
+}
+
+QString parameterSymbol(const QString& name)
+{
+    if (name == QLatin1String("eta")) return QStringLiteral("η");
+    if (name == QLatin1String("s_scale")) return QStringLiteral("S_scale");
+    if (name == QLatin1String("ts")) return QStringLiteral("Ts");
+    if (name == QLatin1String("amplitude")) return QStringLiteral("A");
+    // A stem and a subsystem or set index: c1 → c₁, lambda2 → λ₂, dbar1 → d̄₁, k1 → k₁, p3 → p₃.
+    qsizetype digits = name.size();
+    while (digits > 0 && name[digits - 1].isDigit()) --digits;
+    if (digits == name.size() || digits == 0) return name;
+    const QString stem = name.left(digits);
+    QString out = stem == QLatin1String("lambda") ? QStringLiteral("λ")
+                  : stem == QLatin1String("dbar") ? QStringLiteral("d\u0304")
+                                                  : stem;
+    if (out == stem && stem != QLatin1String("c") && stem != QLatin1String("k") && stem != QLatin1String("p") &&
+        stem != QLatin1String("y"))
+        return name;
+    for (qsizetype i = digits; i < name.size(); ++i) out += QChar(0x2080 + (name[i].unicode() - '0'));
+    return out;
+}
+
+}  // namespace hsmc::ui
