@@ -56,7 +56,7 @@ bool WorkerReports::empty() const
 {
     for (const auto& p : params)
         if (p) return false;
-    return !status && edits.empty() && refused.empty() && stops.empty();
+    return !status && edits.empty() && refused.empty() && stops.empty() && !replayedTo;
 }
 
 struct SimulationWorker::Impl {
@@ -130,6 +130,8 @@ struct SimulationWorker::Impl {
                 continue;
             }
 
+            if (replaying && !replayStep()) continue;
+
             const double t = sim->time();
             if (duration && t > *duration + 0.5 * sim->config().ts) {
                 halt("Reached the duration t = " + num(*duration) + " s");
@@ -137,7 +139,7 @@ struct SimulationWorker::Impl {
             }
 
             const bool manual = stepRequested;
-            if (!manual) {
+            if (!manual && !replaying) {
                 const auto wait = pacer.wait(t);
                 if (wait > RealtimePacer::Nanos::zero()) {
                     lock.lock();
@@ -148,7 +150,7 @@ struct SimulationWorker::Impl {
             }
             // Backpressure: when no sample may be lost (as fast as possible, or a manual step),
             // wait for the owner to drain rather than drop. drainInto() notifies after it pops.
-            if ((manual || pacer.asFastAsPossible()) && ring.write_available() == 0) {
+            if ((manual || replaying || pacer.asFastAsPossible()) && ring.write_available() == 0) {
                 lock.lock();
                 cv.wait(lock, [&] { return commandOrQuit() || ring.write_available() > 0; });
                 lock.unlock();
@@ -175,9 +177,66 @@ struct SimulationWorker::Impl {
         }
     }
 
+    void apply(ReplayCmd& c)
+    {
+        LoadCmd load{std::move(c.scenario), c.epoch};
+        apply(load);
+        if (!sim) return;
+        replayEvents = std::move(c.events);
+        replayNext = 0;
+        replayUntil = c.until;
+        replayResume = c.resume;
+        replaying = true;
+        running = true;
+        pacer.resetMeter();
+        reportStatus();
+    }
+
+    // A replay that ends early (a stop, or a new run): the owner still learns it is over.
+    void endReplay()
+    {
+        if (!replaying) return;
+        replaying = false;
+        const double t = lastT;
+        report([&](WorkerReports& r) { r.replayedTo = t; });
+    }
+
+    // Before each sample of a replay: the end, or the events stamped with this sample. Returns
+    // false when the replay has ended (or an event was refused) and the loop must look again.
+    bool replayStep()
+    {
+        if (sim->time() > replayUntil + 0.5 * sim->config().ts) {
+            replaying = false;
+            running = replayResume;
+            pacer.resync();
+            pacer.resetMeter();
+            const double t = lastT;
+            report([&](WorkerReports& r) {
+                r.replayedTo = t;
+                for (std::size_t lane = 0; lane < sim->lanes(); ++lane) r.params[lane] = sim->controller(lane).params();
+            });
+            reportStatus();
+            return false;
+        }
+        const auto& log = replayEvents.events();
+        for (; replayNext < log.size() && log[replayNext].sample <= sim->sampleIndex(); ++replayNext) {
+            const Event& e = log[replayNext];
+            if (e.sample != sim->sampleIndex()) continue;  // history: before this run's first sample
+            AppliedEdit applied{sim->time(), e, {}};
+            if (!sim->apply(e)) {
+                halt(sim->message());
+                return false;
+            }
+            edits.push_back(std::move(applied));
+        }
+        flushEdits();
+        return true;
+    }
+
     void apply(LoadCmd& c)
     {
         epoch = c.epoch;
+        replaying = false;
         running = false;
         stepRequested = false;
         produced = dropped = 0;
@@ -207,6 +266,10 @@ struct SimulationWorker::Impl {
     void apply(RunCmd&)
     {
         if (!sim) return;
+        if (replaying) {  // the replay goes on to its end, then runs on
+            replayResume = true;
+            return;
+        }
         running = true;
         pacer.resync();  // paused wall time is not owed to the simulation
         pacer.resetMeter();
@@ -215,6 +278,10 @@ struct SimulationWorker::Impl {
 
     void apply(PauseCmd&)
     {
+        if (replaying) {  // the replay goes on to its end, then stays paused
+            replayResume = false;
+            return;
+        }
         running = false;
         stepRequested = false;
         pacer.resetMeter();
@@ -223,7 +290,7 @@ struct SimulationWorker::Impl {
 
     void apply(StepCmd&)
     {
-        if (!sim) return;
+        if (!sim || replaying) return;
         running = false;
         stepRequested = true;
         pacer.resetMeter();
@@ -232,6 +299,7 @@ struct SimulationWorker::Impl {
     void apply(ResetCmd& c)
     {
         epoch = c.epoch;
+        replaying = false;
         produced = dropped = 0;
         lastT = 0.0;
         stepRequested = false;
@@ -313,6 +381,7 @@ struct SimulationWorker::Impl {
 
     void halt(std::string message)
     {
+        endReplay();
         running = false;
         stepRequested = false;
         pacer.resetMeter();
@@ -369,6 +438,12 @@ struct SimulationWorker::Impl {
     RealtimePacer pacer;
     bool running = false;
     bool stepRequested = false;
+    // A replay in progress ("continue from here"): its events, the next one, where it ends.
+    bool replaying = false;
+    EventLog replayEvents;
+    std::size_t replayNext = 0;
+    double replayUntil = 0.0;
+    bool replayResume = false;
     std::optional<double> duration;
     std::uint64_t epoch = 0;
     std::uint64_t produced = 0;
@@ -393,6 +468,18 @@ std::optional<std::string> SimulationWorker::load(const Scenario& s)
         return "the live simulation runs at most " + num(static_cast<int>(kLabLanes)) + " lanes side by side, not " +
                num(static_cast<int>(s.lanes.size()));
     impl_->send(LoadCmd{s, ++impl_->ownerEpoch});
+    return std::nullopt;
+}
+
+std::optional<std::string> SimulationWorker::replay(const Scenario& s, const EventLog& events, double until,
+                                                    bool resume)
+{
+    if (!std::isfinite(until) || until < 0.0) return "the time to continue from must be a finite time ≥ 0 s";
+    if (auto why = validate(s)) return why;
+    if (s.lanes.size() > kLabLanes)
+        return "the live simulation runs at most " + num(static_cast<int>(kLabLanes)) + " lanes side by side, not " +
+               num(static_cast<int>(s.lanes.size()));
+    impl_->send(ReplayCmd{s, events, until, resume, ++impl_->ownerEpoch});
     return std::nullopt;
 }
 

@@ -71,6 +71,8 @@ struct WorkerReports {
     std::vector<AppliedEdit> edits;                                 ///< in the order applied
     std::vector<std::pair<double, std::string>> refused;            ///< edits the simulator refused (t, why)
     std::vector<std::string> stops;                                 ///< why the run stopped, in order
+    /// A replay (SimulationWorker::replay) has published its last sample, at this t.
+    std::optional<double> replayedTo;
     [[nodiscard]] bool empty() const;
 };
 
@@ -85,6 +87,15 @@ public:
     /// Replaces the run: plant, lanes, x0, settings; t = 0, paused. The duration and rate stay.
     /// Returns why s cannot run (invalid, or more lanes than kLabLanes), sending nothing.
     [[nodiscard]] std::optional<std::string> load(const Scenario& s);
+    /// "Continue from here": replaces the run as load(s) does, then re-simulates it as fast as
+    /// possible — every sample published, nothing dropped — applying the events of `events` at
+    /// their samples, until the sample at t = until has been published; then pauses, or runs on
+    /// at the set rate when resume. The replayed events are reported as applied edits (so the
+    /// owner records them again) and WorkerReports::replayedTo says when it is done. Deterministic:
+    /// the samples equal those of the live run the events were recorded from. Returns why it cannot
+    /// (as load(), or an until that is not a finite time ≥ 0), sending nothing.
+    [[nodiscard]] std::optional<std::string> replay(const Scenario& s, const EventLog& events, double until,
+                                                    bool resume);
     void run();       ///< start or resume (after a stop: reports the stop again)
     void pause();     ///< stop advancing
     void stepOnce();  ///< advance exactly one control sample, then stay paused

@@ -3,6 +3,7 @@
 // The commands SimulationWorker's owner sends to the simulation thread (sim/SimulationWorker.h
 // has the thread model). Each carries a complete value, never a delta, so applying only the latest
 // of a burst gives the same result as applying all of them — which is what coalesce() does.
+#include "sim/EventLog.h"
 #include "sim/Scenario.h"
 #include "sim/SimulationConfig.h"
 #include "sim/SimulationWorker.h"
@@ -17,6 +18,15 @@ namespace hsmc::core {
 struct LoadCmd {
     Scenario scenario;
     std::uint64_t epoch;  ///< the owner's number for the run it starts
+};
+/// Load, then re-run as fast as possible through events up to the sample at t = until, then
+/// pause (or run on, when resume): "continue from here" of the lab's replay.
+struct ReplayCmd {
+    Scenario scenario;
+    EventLog events;
+    double until;
+    bool resume;
+    std::uint64_t epoch;
 };
 struct RunCmd {};
 struct PauseCmd {};
@@ -37,7 +47,7 @@ struct ConfigCmd {
     SimulationConfig config;
 };
 using WorkerCommand =
-    std::variant<LoadCmd, RunCmd, PauseCmd, StepCmd, ResetCmd, RateCmd, DurationCmd, ParamsCmd, ConfigCmd>;
+    std::variant<LoadCmd, ReplayCmd, RunCmd, PauseCmd, StepCmd, ResetCmd, RateCmd, DurationCmd, ParamsCmd, ConfigCmd>;
 
 /// Latest value wins: folds c into a not-yet-drained command of the same kind in pending (for
 /// parameters, lane by lane), as long as no command whose order matters (load, run, pause, step,
@@ -45,9 +55,9 @@ using WorkerCommand =
 [[nodiscard]] inline bool coalesce(std::vector<WorkerCommand>& pending, WorkerCommand& c)
 {
     for (auto it = pending.rbegin(); it != pending.rend(); ++it) {
-        const bool ordered = std::holds_alternative<LoadCmd>(*it) || std::holds_alternative<RunCmd>(*it) ||
-                             std::holds_alternative<PauseCmd>(*it) || std::holds_alternative<StepCmd>(*it) ||
-                             std::holds_alternative<ResetCmd>(*it);
+        const bool ordered = std::holds_alternative<LoadCmd>(*it) || std::holds_alternative<ReplayCmd>(*it) ||
+                             std::holds_alternative<RunCmd>(*it) || std::holds_alternative<PauseCmd>(*it) ||
+                             std::holds_alternative<StepCmd>(*it) || std::holds_alternative<ResetCmd>(*it);
         if (ordered) return false;
         if (it->index() != c.index()) continue;
         if (auto* p = std::get_if<ParamsCmd>(&c)) {

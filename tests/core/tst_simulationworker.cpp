@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <thread>
 
 using namespace hsmc::core;
@@ -41,11 +42,13 @@ struct Seen {
     std::vector<std::string> stops;
     std::optional<ControllerParams> params[2];
     WorkerStatus status;
+    std::optional<double> replayedTo;
     void take(SimulationWorker& w)
     {
         w.drain([&](const SampleFrame& f) { frames.push_back(f); });
         WorkerReports r = w.takeReports();
         if (r.status) status = *r.status;
+        if (r.replayedTo) replayedTo = r.replayedTo;
         for (auto& e : r.edits) edits.push_back(std::move(e));
         for (auto& s : r.stops) stops.push_back(std::move(s));
         for (int lane = 0; lane < 2; ++lane)
@@ -70,6 +73,8 @@ private slots:
     void onlyWhatChanged();
     void liveEditsReplayBitForBit_data();
     void liveEditsReplayBitForBit();
+    void continueFromHereIsTheSameRun();
+    void aBadReplayIsRefused();
     void theInjectedClockPacesTheRun();
     void replacedRunsReportNothing();
     void tooManyLanesAreRefused();
@@ -196,6 +201,84 @@ void TestSimulationWorker::liveEditsReplayBitForBit()
         for (int lane = 0; lane < 2; ++lane)
             QVERIFY2(sameRow(rows[k][lane], seen.frames[k].lane[lane]),
                      qPrintable(QString("row %1 lane %2 (t = %3)").arg(k).arg(lane).arg(rows[k][lane].t)));
+}
+
+void TestSimulationWorker::continueFromHereIsTheSameRun()
+{
+    // A live run with edits of both lanes and of Ts; then "continue from here" at a sample m in
+    // the middle: the replay publishes exactly the first m + 1 rows of the live run (bit for bit),
+    // reports the events up to m again, and the run it leaves behind is the one a batch run of the
+    // scenario with those events has at m — stepping on from it gives that run's next rows.
+    const Scenario s = Scenario::paper("cart-double-pendulum");
+    SimulationWorker w(256);
+    QVERIFY(!w.load(s));
+    w.setRate(0.0);
+    w.run();
+    Seen live;
+    ControllerParams p[2] = {s.lanes[0].params, s.lanes[1].params};
+    SimulationConfig c = s.sim;
+    for (int i = 0; i < 20; ++i) {
+        const auto lane = static_cast<std::size_t>(i % 2);
+        p[lane].eta = 0.5 + 0.1 * i;
+        w.setParams(lane, p[lane]);
+        if (i == 9) {
+            c.ts = 2e-3;
+            w.setConfig(c);
+        }
+        const std::size_t target = live.frames.size() + 30;
+        QVERIFY(waitFor([&] { return live.take(w), live.frames.size() >= target || !live.stops.empty(); }));
+    }
+    w.pause();
+    QVERIFY(waitFor([&] { return live.take(w), !live.status.running; }));
+    live.take(w);
+    QVERIFY(live.stops.empty());
+    QVERIFY(live.edits.size() >= 20);
+    EventLog log;
+    for (const AppliedEdit& e : live.edits) log.add(e.event);
+
+    const std::size_t m = live.frames.size() * 2 / 3;
+    const double until = live.frames[m].lane[0].t;
+    QVERIFY(!w.replay(s, log, until, false));
+    Seen again;
+    QVERIFY(waitFor([&] { return again.take(w), again.replayedTo.has_value(); }));
+    again.take(w);
+    QCOMPARE(*again.replayedTo, until);
+    QCOMPARE(again.frames.size(), m + 1);
+    for (std::size_t k = 0; k <= m; ++k)
+        for (int lane = 0; lane < 2; ++lane)
+            QVERIFY2(sameRow(again.frames[k].lane[lane], live.frames[k].lane[lane]), qPrintable(QString::number(k)));
+    std::size_t before = 0;
+    for (const Event& e : log.events()) before += e.sample <= m ? 1 : 0;
+    QCOMPARE(again.edits.size(), before);
+    QVERIFY(before > 0 && before < log.size());  // some edits before m, some after: a real cut
+
+    // Paused at m: three steps on are the batch run's rows m + 1 … m + 3 with the events before m + 1.
+    for (int i = 0; i < 3; ++i) w.stepOnce();
+    QVERIFY(waitFor([&] { return again.take(w), again.frames.size() == m + 4; }));
+    const EventLog cut = log.before(m + 1);
+    std::vector<std::array<Sample, 2>> rows;
+    RunOptions options;
+    options.events = &cut;
+    options.sink = [&](std::uint64_t, std::span<const Sample> r) { rows.push_back({r[0], r[1]}); };
+    Scenario batch = s;
+    batch.duration = again.frames.back().lane[0].t;
+    const RunResult result = runAndMeasure(batch, options);
+    QVERIFY2(result.finished(), result.message.c_str());
+    QCOMPARE(rows.size(), m + 4);
+    for (std::size_t k = 0; k < rows.size(); ++k)
+        for (int lane = 0; lane < 2; ++lane)
+            QVERIFY2(sameRow(rows[k][lane], again.frames[k].lane[lane]), qPrintable(QString::number(k)));
+}
+
+void TestSimulationWorker::aBadReplayIsRefused()
+{
+    SimulationWorker w;
+    const Scenario s = Scenario::paper("pendubot");
+    QVERIFY(w.replay(s, {}, -1.0, false).has_value());
+    QVERIFY(w.replay(s, {}, std::numeric_limits<double>::quiet_NaN(), false).has_value());
+    Scenario bad = s;
+    bad.sim.ts = -1.0;
+    QVERIFY(w.replay(bad, {}, 1.0, false).has_value());
 }
 
 void TestSimulationWorker::theInjectedClockPacesTheRun()

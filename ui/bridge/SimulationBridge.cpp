@@ -2,6 +2,7 @@
 #include "SimulationBridge.h"
 
 #include "control/ControllerKind.h"
+#include "sim/EventEdits.h"
 
 #include <QMetaType>
 #include <QTimer>
@@ -39,9 +40,27 @@ bool SimulationBridge::load(const core::Scenario& s, QString* error)
     }
     scenario_ = s;
     loaded_ = true;
+    replaying_ = false;
     const double rate = status_.rate;
     status_ = BridgeStatus{};
     status_.rate = rate;
+    emit cleared();
+    return true;
+}
+
+bool SimulationBridge::replay(const core::Scenario& start, const core::EventLog& events, double until, bool resume,
+                              QString* error)
+{
+    if (auto why = worker_->replay(start, events, until, resume)) {
+        if (error) *error = QString::fromStdString(*why);
+        return false;
+    }
+    scenario_ = start;
+    loaded_ = true;
+    const double rate = status_.rate;
+    status_ = BridgeStatus{};
+    status_.rate = rate;
+    replaying_ = true;
     emit cleared();
     return true;
 }
@@ -65,6 +84,7 @@ void SimulationBridge::reset()
 {
     status_.simTime = 0.0;
     status_.produced = status_.dropped = 0;
+    replaying_ = false;
     worker_->reset();
     emit cleared();
 }
@@ -158,12 +178,24 @@ void SimulationBridge::takeReports()
     }
     for (const auto& [t, why] : r.refused) emit editApplied(t, QString::fromStdString(why));
     for (const core::AppliedEdit& e : r.edits) {
+        if (replaying_ && e.event.kind == core::EventKind::Edit) {
+            // The replayed values become what the GUI holds, as if it had sent them again. They
+            // were applied once already, so applyEdit accepts them.
+            std::vector<core::ControllerParams> lanes;
+            for (const core::Lane& lane : scenario_.lanes) lanes.push_back(lane.params);
+            if (!core::applyEdit(e.event, lanes, scenario_.sim))
+                for (std::size_t i = 0; i < lanes.size(); ++i) scenario_.lanes[i].params = std::move(lanes[i]);
+        }
         emit eventApplied(e.t, e.event);
         emit editApplied(e.t, QString::fromStdString(e.text));
     }
     if (r.status) {
         status_ = *r.status;
         emit statusChanged(status_);
+    }
+    if (r.replayedTo && replaying_) {
+        replaying_ = false;
+        emit replayed(*r.replayedTo);
     }
     for (const auto& message : r.stops) emit stopped(QString::fromStdString(message));
 }

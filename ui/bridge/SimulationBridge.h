@@ -62,6 +62,17 @@ public:
     /// Returns false (and changes nothing) with *error set when s is not valid.
     bool load(const core::Scenario& s, QString* error = nullptr);
 
+    /// "Continue from here": replaces the run with start (emits cleared() before returning, with
+    /// scenario() = start) and re-simulates it as fast as possible through events up to the sample
+    /// at t = until — every sample arrives through drain(), every replayed event through
+    /// eventApplied/editApplied, and scenario() follows the events — then emits replayed(t) and
+    /// pauses, or runs on when resume. Deterministic: the samples are the recorded run's.
+    /// Returns false (changing nothing) with *error set when it cannot.
+    bool replay(const core::Scenario& start, const core::EventLog& events, double until, bool resume,
+                QString* error = nullptr);
+    /// True from replay() until replayed() (or the next load/reset).
+    [[nodiscard]] bool replaying() const { return replaying_; }
+
     void run();  ///< start or resume at the current rate (after a stop: stops again, same message)
     void pause();
     void stepOnce();  ///< advance exactly one control sample, then stay paused
@@ -115,6 +126,8 @@ signals:
     void stopped(const QString& message);
     /// load() or reset() took effect: the GUI should clear its plot buffers.
     void cleared();
+    /// A replay() has delivered its last sample, at t (scenario() holds the values in force then).
+    void replayed(double t);
 
 private:
     void takeReports();  // GUI thread: empties the worker's mailbox and emits the signals
@@ -127,6 +140,7 @@ private:
     core::ControllerParams applied_[2];
     BridgeStatus status_;
     bool loaded_ = false;
+    bool replaying_ = false;
 };
 
 }  // namespace hsmc::ui

@@ -31,6 +31,7 @@ add_library(hsmc_ui STATIC
   StopCauses.h StopCauses.cpp
   PlotOverlayBar.h PlotOverlayBar.cpp
   FailureBanner.h FailureBanner.cpp
+  ReplayBar.h ReplayBar.cpp
   RestoreOfferBar.h RestoreOfferBar.cpp
   LabTuning.h LabTuning.cpp
   AppliedParamsFilter.h AppliedParamsFilter.cpp

@@ -18,6 +18,7 @@
 #include "PlotContextMenu.h"
 #include "PlotPanel.h"
 #include "PresentationMode.h"
+#include "ReplayBar.h"
 #include "RestoreOfferBar.h"
 
 #include "control/HierarchicalSurfaces.h"
@@ -91,6 +92,10 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     exporter_ = new LabExporter(prompts_, recorder_, *plots_, *document_, this);
     plotMenus_ = new PlotContextMenu(plots_, actions_->resetZoom, this);
     cursor_ = new DataCursor(plots_, this);
+    replay_ = new ReplayBar({bridge_, &recorder_, plots_, cursor_, {views_[0], views_[1]}}, this);
+    addToolBar(Qt::BottomToolBarArea, replay_);
+    connect(replay_, &ReplayBar::continued, this, [this] { accepted(); });
+    connect(replay_, &ReplayBar::message, status_, &QStatusBar::showMessage);
     presentation_ = new PresentationMode(this, toolBar_, plots_, params_, actions_->presentation);
     wireActions();
     wireFiles();

@@ -47,6 +47,7 @@ class EditRouter;
 class FuzzyEditor;
 class HelpBrowser;
 class LabActions;
+class ReplayBar;
 class RestoreOfferBar;
 class LabTuning;
 class LabStatusBar;
@@ -82,6 +83,8 @@ public:
     [[nodiscard]] RestoreOfferBar* restoreOfferBar() const { return restoreOffer_; }
     /// The plots' data cursor (hover: t and every curve's value, a line across all plots).
     [[nodiscard]] DataCursor* dataCursor() const { return cursor_; }
+    /// The time slider over the recorded run (scrub, play back, continue from here).
+    [[nodiscard]] ReplayBar* replayBar() const { return replay_; }
     /// Loads a preset file; on failure warns (naming the field) and changes nothing.
     bool openPresetFile(const QString& path) { return document_->openFile(path, prompts_); }
     /// Saves the scenario as a preset; false (with a warning) on failure.
@@ -157,6 +160,7 @@ private:
     LabDocument* document_ = nullptr;
     RestoreOfferBar* restoreOffer_ = nullptr;
     DataCursor* cursor_ = nullptr;
+    ReplayBar* replay_ = nullptr;
     LabExporter* exporter_ = nullptr;
     PlotContextMenu* plotMenus_ = nullptr;
     RunRecorder recorder_;

@@ -334,6 +334,17 @@ void PlotPanel::resetZoom()
     dirty_ = true;
 }
 
+void PlotPanel::showTime(double t)
+{
+    const double tLast = std::max(buffers_[0].lastTime(), buffers_[1].lastTime());
+    const auto [x0, x1] = zoom_.xRange(tLast, windowSeconds_);
+    if (t >= x0 && t <= x1) return;
+    const double half = 0.5 * (x1 - x0);
+    const double from = std::max(0.0, t - half);
+    zoom_.hold(from, from + 2.0 * half);
+    dirty_ = true;
+}
+
 void PlotPanel::detectUserZoom()
 {
     // The zoomer, panner and magnifier change a plot's scales directly; what differs from what

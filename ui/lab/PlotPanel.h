@@ -81,6 +81,9 @@ public:
     void releaseEdits();
     /// Back to following the run after a zoom or pan.
     void resetZoom();
+    /// Brings time t into view: when it lies outside the time axis shown, the axis is held (as
+    /// after a pan, so the view stops following the run) at the same width centred on t.
+    void showTime(double t);
     /// Something drawn over the plots changed (the data cursor): replot at the next refresh().
     void requestReplot() { dirty_ = true; }
     /// Applies the window, the y-ranges and replots (once per frame). Returns true if it replotted.

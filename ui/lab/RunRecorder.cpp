@@ -6,6 +6,7 @@
 #include <QDir>
 #include <QFile>
 
+#include <cmath>
 #include <cstring>
 #include <type_traits>
 
@@ -44,6 +45,7 @@ void RunRecorder::start(const core::Scenario& s)
     edits_.clear();
     events_.clear();
     editsDropped_ = 0;
+    eventsDropped_ = 0;
     batch_.clear();
     batchFirst_ = 0;
     total_ = 0;
@@ -122,7 +124,41 @@ void RunRecorder::flush()
 
 void RunRecorder::addEvent(const core::Event& event)
 {
-    if (events_.size() < kMaxEdits) events_.add(event);
+    if (events_.size() < kMaxEdits)
+        events_.add(event);
+    else
+        ++eventsDropped_;
+}
+
+bool RunRecorder::pairAt(double t, SamplePair* out)
+{
+    flush();
+    if (!file_ || count() == 0 || !std::isfinite(t)) return false;
+    const auto read = [this](std::uint64_t pair, SamplePair& p) {
+        return file_->seek(static_cast<qint64>(pair % capacity_) * kPair) &&
+               file_->read(reinterpret_cast<char*>(&p.lane[0]), kRecord) == kRecord &&
+               file_->read(reinterpret_cast<char*>(&p.lane[1]), kRecord) == kRecord;
+    };
+    // Times grow with the pair index: bisect for the first pair at or after t, then take the
+    // nearer of it and the one before.
+    std::uint64_t lo = total_ - count(), hi = total_;
+    SamplePair p;
+    while (lo < hi) {
+        const std::uint64_t mid = lo + (hi - lo) / 2;
+        if (!read(mid, p)) return false;
+        if (p.lane[0].t < t)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    const std::uint64_t first = total_ - count();
+    std::uint64_t best = std::min(lo, total_ - 1);
+    if (best > first) {
+        SamplePair before, after;
+        if (!read(best - 1, before) || !read(best, after)) return false;
+        if (std::abs(t - before.lane[0].t) <= std::abs(after.lane[0].t - t)) --best;
+    }
+    return read(best, *out);
 }
 
 void RunRecorder::addEdit(double t, const QString& what)
@@ -176,7 +212,7 @@ bool RunRecorder::exportCsv(const QString& path, const io::PresetInfo& info, QSt
     QString why;
     // The preset carries the events only when it has all of them: a replay with some edits
     // missing would not be this run.
-    const bool replayable = editsDropped_ == 0;
+    const bool replayable = editsDropped_ == 0 && eventsDropped_ == 0;
     if (!writer.open(path, scenario_, &why, info, head, replayable ? &events_ : nullptr)) return fail(why);
     std::vector<core::Sample> block(2 * kReadPairs);
     const std::uint64_t oldest = total_ - count();

@@ -76,6 +76,12 @@ public:
     [[nodiscard]] double lastTime() const { return lastT_; }
     [[nodiscard]] const core::Scenario& scenario() const { return scenario_; }
     [[nodiscard]] const std::vector<Edit>& edits() const { return edits_; }
+    /// The recorded pair nearest to time t (of those held), into *out; false when nothing is held
+    /// or the recording cannot be read. Flushes the pairs waiting first.
+    bool pairAt(double t, SamplePair* out);
+    /// True while every applied event of the run is kept (events() then replays the run exactly).
+    [[nodiscard]] bool eventsComplete() const { return eventsDropped_ == 0; }
+
     /// Set when the temporary file could not be created or written (the recording stops).
     [[nodiscard]] const QString& error() const { return error_; }
     /// One line for a status bar tooltip: the budget and what is kept.
@@ -100,6 +106,7 @@ private:
     std::vector<Edit> edits_;
     core::EventLog events_;  // at most kMaxEdits; later ones counted in editsDropped_
     std::size_t editsDropped_ = 0;
+    std::size_t eventsDropped_ = 0;  // events beyond kMaxEdits: the log no longer replays the run
     std::uint64_t total_ = 0;
     std::size_t capacity_ = kCapacity;
     std::size_t requestedCapacity_ = kCapacity;

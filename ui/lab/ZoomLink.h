@@ -16,6 +16,13 @@ public:
     void setRows(int rows);
     /// Back to following the run (the time axis scrolls, every row's y-range is automatic).
     void resume();
+    /// Holds the time axis at [x0, x1] (as a user pan would), e.g. to show a replayed time.
+    void hold(double x0, double x1)
+    {
+        frozenX_ = true;
+        frozenX0_ = x0;
+        frozenX1_ = x1;
+    }
 
     /// What a plot of `row` shows now. Returns true when it was a user zoom or pan (the link then
     /// holds that x-range for every plot and that y-range for the row). Ignored until the panel

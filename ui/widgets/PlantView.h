@@ -41,6 +41,9 @@ public:
     /// The sample period (s): the time is drawn to its last digit (1 ms: "t = 1.234 s").
     void setSamplePeriod(double ts);
     [[nodiscard]] QString timeText() const;
+    /// The state and time drawn now (the last setState()).
+    [[nodiscard]] const core::State& state() const { return x_; }
+    [[nodiscard]] double time() const { return t_; }
 
     /// |u| that draws at tanh(1) ≈ 76 % of the longest arrow / arc (N or N·m). Defaults: 2 N·m
     /// for the Pendubot, 20 N for the cart. Use the same value in views you compare.

@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: MIT
+// The replay bar on the real lab window (offscreen): scrubbing to t pauses the run and shows, in
+// both animations and on the cursor line, the sample the exported CSV has at t; "continue from
+// here" simulates the run again from t = 0 with the recorded edits up to t, and the run that then
+// goes on is the one core's batch run of the preset with those events is — bit for bit — while
+// the edits recorded after t are gone from it.
+#include "DataCursor.h"
+#include "LabWindow.h"
+#include "PlotPanel.h"
+#include "ReplayBar.h"
+
+#include "batch/RunAndMeasure.h"
+#include "io/Csv.h"
+#include "sim/EventEdits.h"
+#include "widgets/PlantView.h"
+
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+
+using namespace hsmc;
+using hsmc::ui::LabWindow;
+
+namespace {
+
+bool sameState(const core::State& a, const core::State& b)
+{
+    return std::memcmp(a.data(), b.data(), sizeof a) == 0;
+}
+
+}  // namespace
+
+class TestReplay : public QObject {
+    Q_OBJECT
+
+    static void show(LabWindow& w)
+    {
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+    }
+    // Runs as fast as possible to about t (the run pauses wherever the thread is then).
+    static void runTo(LabWindow& w, double t)
+    {
+        w.setRate(0.0);
+        w.run();
+        QTRY_VERIFY_WITH_TIMEOUT(w.recorder().lastTime() >= t, 30000);
+        w.pause();
+        QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->status().running, 10000);
+        QTest::qWait(100);  // the last frames drained
+    }
+
+private slots:
+    void scrubbingShowsTheRecordedSample()
+    {
+        const core::Scenario s = core::Scenario::paper("pendubot");
+        LabWindow w(s);
+        show(w);
+        runTo(w, 2.0);
+        ui::ReplayBar* bar = w.replayBar();
+        QVERIFY(bar->scrubTo(1.2345));
+        QVERIFY(std::abs(bar->scrubbedTime() - 1.2345) <= 0.5e-3 + 1e-12);  // the nearest sample at Ts = 1 ms
+        QCOMPARE(*w.dataCursor()->time(), bar->scrubbedTime());
+
+        // The same sample in the CSV the lab exports, and in core's own run of the scenario.
+        QTemporaryDir dir;
+        const QString csv = dir.filePath(QStringLiteral("run.csv"));
+        QVERIFY(w.exportRunCsv(csv));
+        core::Scenario shorter = s;
+        shorter.duration = 1.3;
+        core::State x[2];
+        const auto k = static_cast<std::uint64_t>(std::llround(bar->scrubbedTime() / 1e-3));
+        core::RunOptions options;
+        options.sink = [&](std::uint64_t i, std::span<const core::Sample> lanes) {
+            if (i == k)
+                for (int lane = 0; lane < 2; ++lane) x[lane] = lanes[static_cast<std::size_t>(lane)].x;
+        };
+        QVERIFY(core::runAndMeasure(shorter, options).finished());
+        auto* views = w.findChildren<ui::PlantView*>();
+        QCOMPARE(views.size(), 2);
+        for (ui::PlantView* v : views) {
+            const int lane = v->objectName() == QStringLiteral("viewHrsmc") ? 0 : 1;
+            QVERIFY2(sameState(v->state(), x[lane]), qPrintable(v->objectName()));
+            QCOMPARE(v->time(), bar->scrubbedTime());
+        }
+        // The CSV's HRSMC row at that time has the same x1, bit for bit (17 digits).
+        std::ifstream in(csv.toStdString());
+        std::string why;
+        const auto table = core::readCsv(in, why, {"controller"});
+        QVERIFY2(table, why.c_str());
+        // rows hold the numeric columns: the header without its leading "controller".
+        const auto numeric = [&](const std::string& name) {
+            const auto it = std::find(table->header.begin(), table->header.end(), name);
+            return it == table->header.end() ? -1 : static_cast<int>(it - table->header.begin()) - 1;
+        };
+        const int tCol = numeric("t"), x1Col = numeric("x1");
+        QVERIFY(tCol >= 0 && x1Col >= 0);
+        bool found = false;
+        for (std::size_t r = 0; r < table->rows.size(); ++r) {
+            if (table->text[r].at(0) != "HRSMC") continue;
+            const auto& row = table->rows[r];
+            if (std::abs(row[static_cast<std::size_t>(tCol)] - bar->scrubbedTime()) > 1e-9) continue;
+            QCOMPARE(row[static_cast<std::size_t>(x1Col)], x[0][0]);
+            found = true;
+        }
+        QVERIFY(found);
+    }
+
+    void continueFromHereIsTheRunUpToThere()
+    {
+        const core::Scenario s = core::Scenario::paper("pendubot");
+        LabWindow w(s);
+        show(w);
+        w.setRate(0.0);
+        w.run();
+        // An edit early in the run and one late: continuing from between them keeps the first.
+        QTRY_VERIFY_WITH_TIMEOUT(w.recorder().lastTime() >= 0.5, 30000);
+        QVERIFY(w.bridge()->setParameter(ui::Target::Both, "k", 3.0));
+        QTRY_VERIFY_WITH_TIMEOUT(w.recorder().events().size() == 1 && w.recorder().lastTime() >= 3.0, 30000);
+        QVERIFY(w.bridge()->setParameter(ui::Target::Hrsmc, "eta", 2.0));
+        QTRY_VERIFY_WITH_TIMEOUT(w.recorder().events().size() == 2 && w.recorder().lastTime() >= 4.0, 30000);
+        w.pause();
+        QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->status().running, 10000);
+        const core::EventLog log = w.recorder().events();
+        const std::uint64_t lateSample = log.events()[1].sample;
+        const double tLate = static_cast<double>(lateSample) * 1e-3;
+        QVERIFY(tLate > 2.5);
+
+        ui::ReplayBar* bar = w.replayBar();
+        QVERIFY(bar->scrubTo(tLate - 0.5));
+        const double from = bar->scrubbedTime();
+        QSignalSpy continued(bar, &ui::ReplayBar::continued);
+        QVERIFY(bar->continueFromHere(false));
+        QTRY_VERIFY_WITH_TIMEOUT(continued.count() == 1, 30000);
+        QCOMPARE(continued.at(0).at(0).toDouble(), from);
+        QTest::qWait(100);
+
+        // What the lab holds now: k = 3 on both (the early edit), eta as the paper has it.
+        QCOMPARE(w.bridge()->scenario().lanes[0].params.k, 3.0);
+        QCOMPARE(w.bridge()->scenario().lanes[0].params.eta, s.lanes[0].params.eta);
+        QCOMPARE(w.recorder().events().size(), std::size_t{1});
+        QCOMPARE(w.recorder().lastTime(), from);
+
+        // Run on to from + 0.5 s: core's batch run of the scenario with the early edit only.
+        w.run();
+        QTRY_VERIFY_WITH_TIMEOUT(w.recorder().lastTime() >= from + 0.5, 30000);
+        w.pause();
+        QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->status().running, 10000);
+        QTest::qWait(100);
+        const core::EventLog early = log.before(lateSample);
+        core::Scenario batch = s;
+        batch.duration = from + 0.5;
+        std::vector<core::Sample> hrsmc;
+        core::RunOptions options;
+        options.events = &early;
+        options.sink = [&](std::uint64_t, std::span<const core::Sample> lanes) { hrsmc.push_back(lanes[0]); };
+        QVERIFY(core::runAndMeasure(batch, options).finished());
+        ui::SamplePair p;
+        for (double t : {0.25, from - 0.1, from + 0.001, from + 0.25, from + 0.5}) {
+            QVERIFY(w.recorder().lastTime() >= t);
+            QVERIFY(bar->scrubTo(t));
+            const auto k = static_cast<std::size_t>(std::llround(bar->scrubbedTime() / 1e-3));
+            QVERIFY(k < hrsmc.size());
+            QVERIFY(w.replayBar() && w.findChild<ui::PlantView*>(QStringLiteral("viewHrsmc")));
+            QVERIFY2(sameState(w.findChild<ui::PlantView*>(QStringLiteral("viewHrsmc"))->state(), hrsmc[k].x),
+                     qPrintable(QString::number(t)));
+        }
+    }
+
+    void nothingRecordedNothingToScrub()
+    {
+        LabWindow w(core::Scenario::paper("cart-double-pendulum"));
+        show(w);
+        QVERIFY(!w.replayBar()->continueFromHere());
+        QVERIFY(!w.replayBar()->continueAction()->isEnabled());
+    }
+};
+
+QTEST_MAIN(TestReplay)
+#include "tst_replay.moc"
