@@ -78,7 +78,7 @@ private slots:
                 for (int lane = 0; lane < 2; ++lane) x[lane] = lanes[static_cast<std::size_t>(lane)].x;
         };
         QVERIFY(core::runAndMeasure(shorter, options).finished());
-        auto* views = w.findChildren<ui::PlantView*>();
+        const auto views = w.findChildren<ui::PlantView*>();
         QCOMPARE(views.size(), 2);
         for (ui::PlantView* v : views) {
             const int lane = v->objectName() == QStringLiteral("viewHrsmc") ? 0 : 1;
@@ -143,22 +143,23 @@ private slots:
         QCOMPARE(w.recorder().events().size(), std::size_t{1});
         QCOMPARE(w.recorder().lastTime(), from);
 
-        // Run on to from + 0.5 s: core's batch run of the scenario with the early edit only.
+        // Run on past where the late edit was: core's batch run of the scenario with the early
+        // edit only (the late one, eta on HRSMC, would change x from its sample + 1 on).
         w.run();
-        QTRY_VERIFY_WITH_TIMEOUT(w.recorder().lastTime() >= from + 0.5, 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(w.recorder().lastTime() >= from + 1.0, 30000);
         w.pause();
         QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->status().running, 10000);
         QTest::qWait(100);
         const core::EventLog early = log.before(lateSample);
         core::Scenario batch = s;
-        batch.duration = from + 0.5;
+        batch.duration = from + 1.0;
         std::vector<core::Sample> hrsmc;
         core::RunOptions options;
         options.events = &early;
         options.sink = [&](std::uint64_t, std::span<const core::Sample> lanes) { hrsmc.push_back(lanes[0]); };
         QVERIFY(core::runAndMeasure(batch, options).finished());
         ui::SamplePair p;
-        for (double t : {0.25, from - 0.1, from + 0.001, from + 0.25, from + 0.5}) {
+        for (double t : {0.25, from - 0.1, from + 0.001, from + 0.25, from + 0.75, from + 1.0}) {
             QVERIFY(w.recorder().lastTime() >= t);
             QVERIFY(bar->scrubTo(t));
             const auto k = static_cast<std::size_t>(std::llround(bar->scrubbedTime() / 1e-3));
