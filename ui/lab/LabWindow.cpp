@@ -441,8 +441,8 @@ void LabWindow::onFrame()
         latest_ = p;
         haveLatest_ = true;
     });
-    if (n > 0) recorder_.flush();  // one write per frame
-    if (n > 0 && haveLatest_) {
+    if (n > 0) recorder_.flush();                        // one write per frame
+    if (n > 0 && haveLatest_ && !replay_->scrubbed()) {  // a scrubbed pose stays until the run goes on
         for (int lane = 0; lane < 2; ++lane)
             views_[lane]->setState(latest_.lane[lane].x, latest_.lane[lane].control.u, latest_.lane[lane].t);
         fuzzy_->setLiveSurface(latest_.lane[EditRouter::kFuzzyLane].control.surfaces.Sn);

@@ -144,6 +144,12 @@ void ReplayBar::refreshRange()
 
 void ReplayBar::showTime()
 {
+    if (!haveScrub_ && parts_.bridge->status().running) {
+        // Following the live run: its time is in the status bar, a second copy here would lag it.
+        time_->setText(tr("live"));
+        time_->setToolTip(tr("The slider follows the run; drag it to look back"));
+        return;
+    }
     const double t = haveScrub_ ? scrubbed_ : last_;
     time_->setText(tr("t = %1 s").arg(t, 0, 'f', 3));
     time_->setToolTip(haveScrub_ ? tr("The recorded run at this time; the simulation is paused")
