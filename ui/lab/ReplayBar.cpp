@@ -64,6 +64,7 @@ ReplayBar::ReplayBar(const Parts& parts, QWidget* parent) : QToolBar(tr("Replay"
 
     time_ = new QLabel(this);
     time_->setObjectName(QStringLiteral("replayTime"));
+    time_->setContentsMargins(8, 0, 8, 0);
     time_->setMinimumWidth(time_->fontMetrics().horizontalAdvance(QStringLiteral("t = 0000.000 s  ")));
     addWidget(time_);
 
