@@ -868,7 +868,7 @@ void TestPreset::schemaOneMigrates()
     QTemporaryDir dir;
     const QString again = dir.filePath("again.json");
     QString error;
-    QVERIFY2(savePreset(again, PresetDocument{s, r.info, r.events}, &error), qPrintable(error));
+    QVERIFY2(savePreset(again, PresetDocument{s, r.info, r.events, r.plots}, &error), qPrintable(error));
     const QJsonObject o = QJsonDocument::fromJson(readAll(again)).object();
     QCOMPARE(o.value("schema_version").toInt(), 2);
     QVERIFY(!o.contains("hrsmc") && !o.contains("hrfsmc"));
@@ -959,7 +959,7 @@ void TestPreset::eventsRoundTrip()
     const auto r = presetFromJson(json);
     QVERIFY2(r.ok(), qPrintable(r.error));
     QVERIFY(r.events == doc.events);
-    QCOMPARE(presetToJson(PresetDocument{*r.scenario, r.info, r.events}), json);
+    QCOMPARE(presetToJson(PresetDocument{*r.scenario, r.info, r.events, r.plots}), json);
     // No events: an empty list is written, and reads back empty.
     QVERIFY(presetToJson(Scenario::paper("pendubot")).contains("\"events\": []"));
 }

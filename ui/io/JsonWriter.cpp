@@ -121,6 +121,13 @@ JsonWriter& JsonWriter::element(const QString& text)
     return *this;
 }
 
+JsonWriter& JsonWriter::rawElement(std::string_view json)
+{
+    member({});
+    out_ += json;
+    return *this;
+}
+
 JsonWriter& JsonWriter::field(std::string_view key, double v)
 {
     return rawField(key, jsonNumber(v));

@@ -32,6 +32,8 @@ public:
     JsonWriter& endArray();
     /// A string element of the current array.
     JsonWriter& element(const QString& text);
+    /// A raw JSON element of the current array (the caller formatted it), e.g. a short array.
+    JsonWriter& rawElement(std::string_view json);
     JsonWriter& field(std::string_view key, double v);
     JsonWriter& field(std::string_view key, bool v);
     JsonWriter& field(std::string_view key, int v);

@@ -63,12 +63,12 @@ PresetResult loadPreset(const QString& path)
 
 QByteArray presetToJson(const core::Scenario& s)
 {
-    return PresetWriter::toJson({s, {}, {}});
+    return PresetWriter::toJson({s, {}, {}, {}});
 }
 
 QByteArray presetToJson(const core::Scenario& s, const PresetInfo& info)
 {
-    return PresetWriter::toJson({s, info, {}});
+    return PresetWriter::toJson({s, info, {}, {}});
 }
 
 QByteArray presetToJson(const PresetDocument& doc)
@@ -78,12 +78,12 @@ QByteArray presetToJson(const PresetDocument& doc)
 
 bool savePreset(const QString& path, const core::Scenario& s, QString* error)
 {
-    return savePreset(path, PresetDocument{s, {}, {}}, error);
+    return savePreset(path, PresetDocument{s, {}, {}, {}}, error);
 }
 
 bool savePreset(const QString& path, const core::Scenario& s, const PresetInfo& info, QString* error)
 {
-    return savePreset(path, PresetDocument{s, info, {}}, error);
+    return savePreset(path, PresetDocument{s, info, {}, {}}, error);
 }
 
 bool savePreset(const QString& path, const PresetDocument& doc, QString* error)

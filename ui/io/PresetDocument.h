@@ -8,6 +8,8 @@
 #include <QString>
 
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace hsmc::io {
 
@@ -24,13 +26,20 @@ struct PresetDocument {
     /// Parameter edits (later kicks) stamped by sample index (core/sim/EventLog.h); empty for a
     /// run that changes nothing.
     core::EventLog events;
+    /// The signals of each plot row, by id of the plant's signal catalogue (core/sim/Signals.h),
+    /// e.g. {{"x1"}, {"u", "u_eq"}}; empty: the lab's default rows (and no "plots" in the file).
+    std::vector<std::vector<std::string>> plots;
 };
 
+/// The most plot rows a preset may ask for.
+inline constexpr std::size_t kMaxPlotRows = 8;
+
 struct PresetResult {
-    std::optional<core::Scenario> scenario;  ///< set on success
-    core::EventLog events;                   ///< the preset's events (schema 2); empty otherwise
-    PresetInfo info;                         ///< the preset's name and description
-    QString error;                           ///< set on failure: names the field and the problem
+    std::optional<core::Scenario> scenario;       ///< set on success
+    core::EventLog events;                        ///< the preset's events (schema 2); empty otherwise
+    std::vector<std::vector<std::string>> plots;  ///< the plot rows' signal ids; empty: the defaults
+    PresetInfo info;                              ///< the preset's name and description
+    QString error;                                ///< set on failure: names the field and the problem
     /// Set when the file was written by an older HSMC Lab and was read through a migration:
     /// one sentence a caller can show ("… saving it writes schema 2").
     QString note;

@@ -6,10 +6,12 @@
 #include "LaneReader.h"
 #include "control/ControllerKind.h"
 #include "model/Format.h"
+#include "sim/Signals.h"
 
 #include <QJsonArray>
 #include <QStringList>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -284,6 +286,47 @@ core::EventLog readEvents(const R& root, std::size_t laneCount)
     return log;
 }
 
+// The optional "plots" of schema 2: the signals of each plot row, by id of the plant's catalogue
+// (with the true plant's signals when it is not the model).
+std::vector<std::vector<std::string>> readPlots(const R& root, const core::Plant& plant, bool truePlant)
+{
+    const QJsonArray rows = root.array(QStringLiteral("plots"));
+    const std::vector<core::SignalInfo> catalog = core::signalCatalog(plant, truePlant);
+    QStringList known;
+    for (const core::SignalInfo& s : catalog) known << qs(s.id);
+    if (rows.isEmpty())
+        R::refuse(
+            QStringLiteral("plots: must list at least one row, such as [[\"x1\"], [\"u\", \"u_eq\"]]; leave "
+                           "it out for the default rows"));
+    if (static_cast<std::size_t>(rows.size()) > kMaxPlotRows)
+        R::refuse(QStringLiteral("plots: %1 rows, at most %2").arg(rows.size()).arg(kMaxPlotRows));
+    std::vector<std::vector<std::string>> out;
+    for (qsizetype i = 0; i < rows.size(); ++i) {
+        const QString at = QStringLiteral("plots[%1]").arg(i);
+        if (!rows.at(i).isArray() || rows.at(i).toArray().isEmpty())
+            R::refuse(at +
+                      QStringLiteral(": must be a non-empty array of signal names such as [\"u\", \"u_eq\"], got ") +
+                      R::describe(rows.at(i)));
+        const QJsonArray row = rows.at(i).toArray();
+        std::vector<std::string> ids;
+        for (qsizetype j = 0; j < row.size(); ++j) {
+            const QString where = QStringLiteral("%1[%2]").arg(at).arg(j);
+            if (!row.at(j).isString())
+                R::refuse(where + QStringLiteral(": must be a signal name, got ") + R::describe(row.at(j)));
+            const std::string id = row.at(j).toString().toStdString();
+            if (core::findSignal(catalog, id) < 0)
+                R::refuse(
+                    QStringLiteral("%1: unknown signal \"%2\"; the %3 has %4")
+                        .arg(where, row.at(j).toString(), qs(plant.displayName()), known.join(QStringLiteral(", "))));
+            if (std::find(ids.begin(), ids.end(), id) != ids.end())
+                R::refuse(QStringLiteral("%1: \"%2\" is already in this row").arg(where, row.at(j).toString()));
+            ids.push_back(id);
+        }
+        out.push_back(std::move(ids));
+    }
+    return out;
+}
+
 PresetResult readDocument(const QJsonObject& json)
 {
     PresetResult result;
@@ -300,7 +343,7 @@ PresetResult readDocument(const QJsonObject& json)
             {"schema_version", "name", "description", "plant", "x0", "duration", "hrsmc", "hrfsmc", "simulation"});
     else
         root.onlyKnownKeys({"schema_version", "name", "description", "plant", "x0", "duration", "lanes", "simulation",
-                            "true_plant", "events"});
+                            "true_plant", "events", "plots"});
     if (root.has(QStringLiteral("name"))) result.info.name = root.string(QStringLiteral("name"));
     if (root.has(QStringLiteral("description"))) result.info.description = root.string(QStringLiteral("description"));
 
@@ -321,6 +364,7 @@ PresetResult readDocument(const QJsonObject& json)
     s.lanes = v1 ? readLanesV1(root, *plant) : readLanes(root, *plant);
     if (!v1 && root.has(QStringLiteral("true_plant"))) s.truePlant = readTruePlant(root, plant);
     if (!v1) result.events = readEvents(root, s.lanes.size());
+    if (!v1 && root.has(QStringLiteral("plots"))) result.plots = readPlots(root, *plant, !s.truePlant.ideal());
     CoreVerdict::checkWhole(s, QString());
     if (v1)
         result.note =

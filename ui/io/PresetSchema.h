@@ -15,8 +15,11 @@
 //      "true_plant" (read and written by this build: the plant the run integrates when it differs
 //      from the model the controllers assume, core/sim/TruePlant.h; written only when it does, so
 //      an ideal scenario's file keeps its bytes; every field inside optional, off when absent).
-//      Next: "signals" (the plot rows, ids of core/sim/Signals.h). A reader that predates an
-//      addition refuses it by name, saying a newer HSMC Lab is needed, rather than guessing.
+//      "plots" (read and written by this build: the signals of each plot row, as arrays of ids of
+//      core/sim/Signals.h, [["x1"], ["u", "u_eq"]]; written only when they are not the lab's
+//      default rows; an unknown id is refused by name). A reader that predates an addition
+//      refuses it by name, saying a newer HSMC Lab is needed, rather than guessing ("signals" is
+//      such a name: reserved, refused).
 //   Studies are files of their own that reference presets by path and schema version; a preset
 //   never embeds a study.
 // A change an old reader would misread (a new required field, a changed meaning) raises the

@@ -123,6 +123,18 @@ QByteArray PresetWriter::toJson(const PresetDocument& doc)
 
     if (!s.truePlant.ideal()) writeTruePlant(w, s.truePlant, states / 2);
 
+    // The plot rows only when chosen: a file with the default rows keeps the bytes it had.
+    if (!doc.plots.empty()) {
+        w.beginArray("plots");
+        for (const std::vector<std::string>& row : doc.plots) {
+            std::string line = "[";
+            for (std::size_t i = 0; i < row.size(); ++i)
+                line += (i ? ", " : "") + jsonString(QString::fromStdString(row[i]));
+            w.rawElement(line + "]");
+        }
+        w.endArray();
+    }
+
     w.beginArray("events");
     for (const core::Event& e : doc.events.events()) w.element(QString::fromStdString(core::toText(e)));
     w.endArray();

@@ -28,7 +28,7 @@ std::string commentBlock(const core::Scenario& s, const PresetInfo& info, const 
         "# between the preset markers and load the result as a preset.\n";
     text += kPresetBegin;
     text += '\n';
-    const QByteArray json = events ? presetToJson(PresetDocument{s, info, *events}) : presetToJson(s, info);
+    const QByteArray json = events ? presetToJson(PresetDocument{s, info, *events, {}}) : presetToJson(s, info);
     // The writer escapes newlines inside strings, so every JSON line is one comment line.
     for (const QByteArray& line : json.trimmed().split('\n')) {
         text += "# ";

@@ -10,12 +10,14 @@ add_library(hsmc_ui STATIC
   EditLanes.h EditLanes.cpp
   EditMarks.h EditMarks.cpp
   CanvasAligner.h CanvasAligner.cpp
-  PlotPanel.h PlotPanel.cpp PlotPanelStyle.cpp
+  ReferenceTrace.h ReferenceTrace.cpp
+  PlotPanel.h PlotPanel.cpp PlotPanelStyle.cpp PlotPanelReference.cpp
   ClampingSpinBox.h ClampingSpinBox.cpp
   KeyboardHandBack.h KeyboardHandBack.cpp
   ParameterSlider.h ParameterSlider.cpp
   ParameterPanel.h ParameterPanel.cpp
   MetricsTable.h MetricsTable.cpp
+  ReferenceRun.h ReferenceRun.cpp
   RunRecorder.h RunRecorder.cpp
   ImageExportOptions.h ImageExportOptions.cpp
   ImageExportDialog.h ImageExportDialog.cpp

@@ -73,6 +73,17 @@ LabActions::LabActions(QWidget* host) : QObject(host), host_(host)
                         tr("Projector layout: full screen, the animation and every text large, the docks hidden "
                            "(F6 shows them), Tab and Up / Down tune a parameter; F5 again restores the layout"));
     presentation->setCheckable(true);
+    keepReference = make(QStringLiteral("actionKeepReference"), tr("&Keep as reference"), QKeySequence(Qt::Key_G),
+                         tr("The run so far becomes the reference: drawn pale under the live curves of every plot, "
+                            "its whole-run measures beside the live ones"));
+    clearReference = make(QStringLiteral("actionClearReference"), tr("C&lear reference"), QKeySequence(tr("Shift+G")),
+                          tr("Remove the reference run from the plots and the metrics"));
+    autoReference =
+        make(QStringLiteral("actionAutoReference"), tr("Reset and load keep the run as &reference"), QKeySequence(),
+             tr("Before a reset or a preset load clears the plots, the run becomes the "
+                "reference (a run of another plant is dropped)"));
+    autoReference->setCheckable(true);
+    autoReference->setChecked(true);
 
     plants = new QActionGroup(this);
     int i = 0;
@@ -185,6 +196,11 @@ void LabActions::buildMenus(QMenuBar* bar, const PlotPanel* plots, const QList<Q
     QMenu* view = bar->addMenu(tr("&View"));
     view->addAction(overlay);
     view->addAction(resetZoom);
+    view->addSeparator();
+    view->addAction(keepReference);
+    view->addAction(clearReference);
+    view->addAction(autoReference);
+    view->addSeparator();
     view->addAction(presentation);
     view->addSeparator();
     view->addActions(viewToggles);

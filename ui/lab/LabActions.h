@@ -38,7 +38,10 @@ public:
     // View
     QAction* overlay = nullptr;  ///< checkable: both controllers in one plot per row
     QAction* resetZoom = nullptr;
-    QAction* presentation = nullptr;  ///< checkable: the projector layout (PresentationMode)
+    QAction* presentation = nullptr;    ///< checkable: the projector layout (PresentationMode)
+    QAction* keepReference = nullptr;   ///< G: the run so far becomes the reference (ReferenceRun)
+    QAction* clearReference = nullptr;  ///< Shift+G
+    QAction* autoReference = nullptr;   ///< checkable (on): a reset or a load keeps the run as the reference
     // File
     QAction* open = nullptr;
     QAction* openFromCsv = nullptr;

@@ -51,13 +51,33 @@ void LabDocument::setScenario(const core::Scenario& s)
 {
     if (s.plant != scenario_.plant || plantName_.isEmpty()) plantName_ = plantDisplayName(s.plant);
     scenario_ = s;
-    json_ = io::presetToJson(s);
+    json_ = toJson(s);
     update();
+}
+
+QByteArray LabDocument::toJson(const core::Scenario& s) const
+{
+    return io::presetToJson(io::PresetDocument{s, {}, {}, plots_});
+}
+
+void LabDocument::setPlots(std::vector<std::vector<std::string>> rows)
+{
+    plots_ = std::move(rows);
+    json_ = toJson(scenario_);
+    update();
+}
+
+void LabDocument::takePlots(const std::vector<std::vector<std::string>>& rows)
+{
+    plots_ = rows;
+    json_ = toJson(scenario_);
+    if (!rows.empty()) emit plotsLoaded(plots_);
 }
 
 void LabDocument::loaded(const core::Scenario& s)
 {
-    savedJson_ = io::presetToJson(s);
+    plots_.clear();  // a new scenario starts on its plant's default rows
+    savedJson_ = toJson(s);
     setScenario(s);
 }
 
@@ -181,6 +201,7 @@ bool LabDocument::openFile(const QString& path, const LabPrompts& prompts)
                      tr("%1 was not loaded; nothing changed.\n\n%2").arg(QDir::toNativeSeparators(path), error));
         return false;
     }
+    takePlots(r.plots);
     const io::PresetInfo info = io::presetInfoFromFile(path);
     setSource(path.startsWith(QLatin1Char(':')) ? QString() : path, info.name, info.description);
     emit message(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
@@ -238,7 +259,7 @@ bool LabDocument::writeTo(const QString& path, QString* error)
         info.name = QFileInfo(path).completeBaseName();
         info.description = tr("Saved from HSMC Lab, starting from: %1").arg(from);
     }
-    if (!io::savePreset(path, scenario_, info, error)) return false;
+    if (!io::savePreset(path, io::PresetDocument{scenario_, info, {}, plots_}, error)) return false;
     file_ = path;
     name_ = info.name;
     description_ = info.description;
@@ -297,6 +318,7 @@ QStringList LabDocument::startSession(QSettings& s, bool restoreScenario, const 
         const io::PresetResult r = io::presetFromJson(s.value(QStringLiteral("session/scenario")).toByteArray());
         QString error = r.error;
         if (r.ok() && load(*r.scenario, &error)) {
+            takePlots(r.plots);
             file_ = s.value(QStringLiteral("session/file")).toString();
             name_ = s.value(QStringLiteral("session/name")).toString();
             description_ = s.value(QStringLiteral("session/description")).toString();
@@ -358,6 +380,7 @@ bool LabDocument::restoreAutosave(const LabPrompts& prompts)
         offeredPath_.clear();
         return false;
     }
+    takePlots(r.plots);
     const io::PresetInfo info = io::presetInfoFromFile(offeredPath_);
     // The edits' own preset: its name in the title, and Save writes back to its file.
     file_ = QFileInfo::exists(offeredFile_) ? offeredFile_ : QString();
@@ -443,7 +466,8 @@ bool LabDocument::autosave()
     QDir().mkpath(QFileInfo(autosavePath()).absolutePath());
     QString error;
     // With the preset's name and, in the session, its file: a restore puts both back.
-    if (!io::writeFileAtomically(autosavePath(), io::presetToJson(scenario_, info()), &error)) {
+    if (!io::writeFileAtomically(autosavePath(), io::presetToJson(io::PresetDocument{scenario_, info(), {}, plots_}),
+                                 &error)) {
         emit autosaveFailed(error);
         return false;
     }

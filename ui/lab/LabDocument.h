@@ -9,6 +9,9 @@
 // a file reaches the simulation), and it says what changed (modifiedChanged, titleChanged). Files
 // go through ui/io (presets, QSaveFile); questions and failures through LabPrompts. GUI thread only.
 //
+// The document also holds the plot rows' signals (setPlots; empty: the default rows), saved with
+// the preset as its "plots" and given back on every open or restore (plotsLoaded).
+//
 // Unsaved = the scenario's preset JSON differs from the JSON last loaded or saved. The autosave
 // (AppDataLocation/autosave.json) is written every few seconds while there are unsaved edits and
 // removed when they are saved or the session ends cleanly; a session that did not end cleanly
@@ -23,6 +26,8 @@
 #include <QString>
 
 #include <functional>
+#include <string>
+#include <vector>
 
 class QSettings;
 class QTimer;
@@ -50,6 +55,9 @@ public:
     [[nodiscard]] std::function<void()> sourceSnapshot();
 
     [[nodiscard]] const core::Scenario& scenario() const { return scenario_; }
+    /// The plot rows' signal ids (empty: the default rows); a change is an unsaved edit.
+    void setPlots(std::vector<std::vector<std::string>> rows);
+    [[nodiscard]] const std::vector<std::vector<std::string>>& plots() const { return plots_; }
     [[nodiscard]] bool isModified() const { return modified_; }
     [[nodiscard]] QString file() const { return file_; }
     [[nodiscard]] QString name() const { return name_; }
@@ -145,9 +153,15 @@ signals:
     /// An autosave is offered back without blocking (RestoreOffer::Offer): when it was written
     /// and what it holds (its preset's name).
     void autosaveOffered(const QString& when, const QString& what);
+    /// A file or a restored session chose the plot rows (empty: the default rows).
+    void plotsLoaded(const std::vector<std::vector<std::string>>& rows);
 
 private:
     void update();
+    /// The preset JSON of the scenario and the plot rows (what "unsaved" compares).
+    [[nodiscard]] QByteArray toJson(const core::Scenario& s) const;
+    /// Rows read with a scenario: they become the document's and the plots'.
+    void takePlots(const std::vector<std::vector<std::string>>& rows);
     /// <autosave>.source: the preset file an autosave's edits started from, one line.
     [[nodiscard]] static QString sourcePath(const QString& autosave);
     [[nodiscard]] static QString readSource(const QString& autosave);
@@ -156,6 +170,7 @@ private:
 
     Loader loader_;
     core::Scenario scenario_;
+    std::vector<std::vector<std::string>> plots_;
     QByteArray json_;       // presetToJson(scenario_)
     QByteArray savedJson_;  // the JSON last loaded or saved; empty: saved nowhere
     QByteArray autosavedJson_;

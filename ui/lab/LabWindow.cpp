@@ -18,6 +18,7 @@
 #include "PlotContextMenu.h"
 #include "PlotPanel.h"
 #include "PresentationMode.h"
+#include "ReferenceRun.h"
 #include "RestoreOfferBar.h"
 
 #include "control/HierarchicalSurfaces.h"
@@ -92,10 +93,15 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     plotMenus_ = new PlotContextMenu(plots_, actions_->resetZoom, this);
     cursor_ = new DataCursor(plots_, this);
     presentation_ = new PresentationMode(this, toolBar_, plots_, params_, actions_->presentation);
+    reference_ = new ReferenceRun(plots_, metrics_, this);
+    reference_->wire(*actions_);
+    connect(reference_, &ReferenceRun::changed, this,
+            [this](bool, const QString& m) { status_->showMessage(m, 6000); });
     wireActions();
     wireFiles();
 
     connect(bridge_, &SimulationBridge::cleared, this, [this] {
+        reference_->runEnding();  // the run about to go becomes the reference (before the plots clear)
         plots_->clear();
         plots_->setEditBaseline(bridge_->scenario());
         metrics_->clear();
@@ -208,30 +214,6 @@ void LabWindow::showInitialState()
     status_->showTime(0.0);
 }
 
-void LabWindow::wireFiles()
-{
-    document_->setLoader([this](const core::Scenario& s, QString* error) { return loadScenario(s, error); });
-    tuning_->history()->setSourceSnapshot([this] { return document_->sourceSnapshot(); });
-    connect(actions_->open, &QAction::triggered, this, [this] { document_->openDialog(prompts_); });
-    connect(actions_->openFromCsv, &QAction::triggered, this, [this] { document_->openFromCsvDialog(prompts_); });
-    connect(actions_, &LabActions::presetRequested, this, [this](const QString& path) {
-        if (document_->maybeSave(prompts_)) openPresetFile(path);
-    });
-    connect(actions_->save, &QAction::triggered, this, [this] { document_->save(prompts_); });
-    connect(actions_->saveAs, &QAction::triggered, this, [this] { document_->saveAsDialog(prompts_); });
-    connect(actions_->exportCsv, &QAction::triggered, exporter_, &LabExporter::exportRunCsvDialog);
-    connect(actions_->exportDashboard, &QAction::triggered, exporter_, &LabExporter::exportDashboardDialog);
-    connect(plotMenus_, &PlotContextMenu::exportPlotRequested, exporter_, &LabExporter::exportPlotDialog);
-    connect(plotMenus_, &PlotContextMenu::exportDashboardRequested, exporter_, &LabExporter::exportDashboardDialog);
-
-    connect(document_, &LabDocument::modifiedChanged, this, &QWidget::setWindowModified);
-    connect(document_, &LabDocument::titleChanged, this, &QWidget::setWindowTitle);
-    connect(document_, &LabDocument::message, status_, &QStatusBar::showMessage);
-    connect(exporter_, &LabExporter::message, status_, &QStatusBar::showMessage);
-    connect(document_, &LabDocument::autosaveFailed, this,
-            [this](const QString& error) { status_->showMessage(tr("Autosave failed: %1").arg(error), 10000); });
-}
-
 void LabWindow::buildDocks()
 {
     // Left: the parameters, with the fuzzy editor as a tab beside them.
@@ -322,7 +304,8 @@ bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
     const core::Scenario& sc = bridge_->scenario();
     const core::ControllerKind* kinds[2] = {&laneKind(sc, 0), &laneKind(sc, 1)};
     plots_->setLanes(*kinds[0], *kinds[1]);
-    plots_->setPlant(plant_, sc.sim.ts);
+    plots_->setPlant(plant_, sc.sim.ts, !sc.truePlant.ideal());
+    reference_->plantLoaded(sc.plant);
     params_->setScenario(sc, plant_);
     params_->showError({});
     fuzzy_->setParams(sc.lanes[EditRouter::kFuzzyLane].params.fuzzy, sc.lanes[EditRouter::kFuzzyLane].params.sScale);

@@ -55,6 +55,7 @@ class MetricsTable;
 class ParameterPanel;
 class PlantView;
 class PresentationMode;
+class ReferenceRun;
 
 class LabWindow : public QMainWindow {
     Q_OBJECT
@@ -118,6 +119,8 @@ public:
     [[nodiscard]] PresentationMode* presentation() const { return presentation_; }
     /// Undo history, last upright settings, the failure banner.
     [[nodiscard]] LabTuning* tuning() const { return tuning_; }
+    /// The reference run (the pale "ghost" of a run kept for comparison).
+    [[nodiscard]] ReferenceRun* reference() const { return reference_; }
     [[nodiscard]] QAction* action(const QString& name) const;
     /// Mean time of the last frames' drain + replot, ms.
     [[nodiscard]] double meanFrameMs() const { return frameMsMean_; }
@@ -166,6 +169,7 @@ private:
     QElapsedTimer metricsClock_;
     double frameMsMean_ = 0.0;
     PresentationMode* presentation_ = nullptr;
+    ReferenceRun* reference_ = nullptr;
 };
 
 }  // namespace hsmc::ui

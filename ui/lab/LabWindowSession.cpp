@@ -1,17 +1,24 @@
 // SPDX-License-Identifier: MIT
-// LabWindow's session: what it restores at start (window layout, plot options, the scenario, an
-// autosave offered back) and saves when it closes, through io::SessionSettings.
+// LabWindow's files and session: the file actions and the document's signals, what it restores
+// at start (window layout, plot options, the scenario, an autosave offered back) and saves when
+// it closes, through io::SessionSettings.
 #include "LabWindow.h"
 
+#include "EditHistory.h"
 #include "LabActions.h"
 #include "LabDocument.h"
+#include "LabExporter.h"
+#include "LabStatusBar.h"
 #include "LabToolBar.h"
+#include "LabTuning.h"
+#include "PlotContextMenu.h"
 #include "PlotPanel.h"
 #include "PresentationMode.h"
 #include "bridge/SimulationBridge.h"
 #include "io/SessionSettings.h"
 #include "widgets/HelpBrowser.h"
 
+#include <QAction>
 #include <QCloseEvent>
 #include <QSettings>
 #include <QStatusBar>
@@ -20,6 +27,36 @@
 #include <utility>
 
 namespace hsmc::ui {
+
+void LabWindow::wireFiles()
+{
+    document_->setLoader([this](const core::Scenario& s, QString* error) { return loadScenario(s, error); });
+    tuning_->history()->setSourceSnapshot([this] { return document_->sourceSnapshot(); });
+    connect(actions_->open, &QAction::triggered, this, [this] { document_->openDialog(prompts_); });
+    connect(actions_->openFromCsv, &QAction::triggered, this, [this] { document_->openFromCsvDialog(prompts_); });
+    connect(actions_, &LabActions::presetRequested, this, [this](const QString& path) {
+        if (document_->maybeSave(prompts_)) openPresetFile(path);
+    });
+    connect(actions_->save, &QAction::triggered, this, [this] { document_->save(prompts_); });
+    connect(actions_->saveAs, &QAction::triggered, this, [this] { document_->saveAsDialog(prompts_); });
+    connect(actions_->exportCsv, &QAction::triggered, exporter_, &LabExporter::exportRunCsvDialog);
+    connect(actions_->exportDashboard, &QAction::triggered, exporter_, &LabExporter::exportDashboardDialog);
+    connect(plotMenus_, &PlotContextMenu::exportPlotRequested, exporter_, &LabExporter::exportPlotDialog);
+    connect(plotMenus_, &PlotContextMenu::exportDashboardRequested, exporter_, &LabExporter::exportDashboardDialog);
+
+    // The plot rows' signals: chosen in a plot's menu (an unsaved edit), or read from a preset.
+    connect(document_, &LabDocument::plotsLoaded, plots_, &PlotPanel::chooseRows);
+    connect(plotMenus_, &PlotContextMenu::rowsChosen, this, [this](const std::vector<std::vector<std::string>>& rows) {
+        plots_->chooseRows(rows);
+        document_->setPlots(plots_->chosenRows());
+    });
+    connect(document_, &LabDocument::modifiedChanged, this, &QWidget::setWindowModified);
+    connect(document_, &LabDocument::titleChanged, this, &QWidget::setWindowTitle);
+    connect(document_, &LabDocument::message, status_, &QStatusBar::showMessage);
+    connect(exporter_, &LabExporter::message, status_, &QStatusBar::showMessage);
+    connect(document_, &LabDocument::autosaveFailed, this,
+            [this](const QString& error) { status_->showMessage(tr("Autosave failed: %1").arg(error), 10000); });
+}
 
 void LabWindow::startSession(bool restoreScenario, bool offerWithoutBlocking)
 {

@@ -10,6 +10,7 @@
 #include <QStringList>
 
 #include <cmath>
+#include <limits>
 
 namespace hsmc::ui {
 
@@ -39,6 +40,7 @@ void MetricsTable::setPlant(std::shared_ptr<const core::Plant> plant, double ts)
     plant_ = std::move(plant);
     const int n = plant_ ? plant_->subsystems() : 0;
     for (auto& a : acc_) a.emplace(2 * n, ts);
+    for (auto& a : whole_) a.emplace(2 * n, ts);
     for (int lane = 0; lane < 2; ++lane) {
         kept_[lane].clear();
         keptHead_[lane] = 0;
@@ -128,6 +130,7 @@ void MetricsTable::clear()
 {
     for (int lane = 0; lane < 2; ++lane) {
         if (acc_[lane]) acc_[lane]->reset();
+        if (whole_[lane]) whole_[lane]->reset();
         kept_[lane].clear();
         keptHead_[lane] = 0;
         spanStart_[lane] = 0.0;
@@ -141,6 +144,8 @@ void MetricsTable::clear()
 void MetricsTable::add(int lane, const core::Sample& s)
 {
     if (!acc_[lane]) return;
+    if (whole_[lane]) whole_[lane]->add(s);
+    lastT_[lane] = s.t;
     std::vector<Kept>& kept = kept_[lane];
     const Kept k{s.t, s.x, s.control.u};
     if (kept.size() < kKept) {
@@ -239,6 +244,88 @@ void MetricsTable::refresh()
     put(Chattering, m[0].chatteringIndex, m[1].chatteringIndex, 1, true, dash);
     put(RmsU, rms(m[0]), rms(m[1]), 4, true, dash);
     for (int i = 0; i < n; ++i) put(FirstIae + i, m[0].iae[2 * i], m[1].iae[2 * i], 4, true, dash);
+    showReference();
+}
+
+core::Metrics MetricsTable::wholeRun(int lane) const
+{
+    return whole_[lane] ? whole_[lane]->result() : core::Metrics{};
+}
+
+bool MetricsTable::keepReference()
+{
+    if (count(0) == 0 && count(1) == 0 && (!whole_[0] || whole_[0]->count() == 0) &&
+        (!whole_[1] || whole_[1]->count() == 0))
+        return false;
+    for (int lane = 0; lane < 2; ++lane) {
+        reference_[lane].reset();
+        if (whole_[lane] && whole_[lane]->count() > 1) {
+            reference_[lane] = whole_[lane]->result();
+            referenceEnd_[lane] = lastT_[lane];
+        }
+    }
+    if (!hasReference()) return false;
+    dirty_ = true;
+    refresh();
+    return true;
+}
+
+void MetricsTable::clearReference()
+{
+    if (!hasReference()) return;
+    reference_[0].reset();
+    reference_[1].reset();
+    showReference();
+}
+
+void MetricsTable::showReference()
+{
+    const bool on = hasReference() && plant_;
+    if (columnCount() != (on ? 4 : 2)) setColumnCount(on ? 4 : 2);  // fewer: the reference's items go
+    if (!on) return;
+    const int n = plant_->subsystems();
+    const QColor muted = palette::mutedInk();
+    auto text = [](double v, int prec, const QString& notFinite) {
+        return std::isfinite(v) ? QString::number(v, 'f', prec) : notFinite;
+    };
+    const QString dash = QStringLiteral("—");
+    for (int lane = 0; lane < 2; ++lane) {
+        const int c = 2 + lane;
+        QTableWidgetItem* h = horizontalHeaderItem(c);
+        if (!h) {
+            h = new QTableWidgetItem;
+            setHorizontalHeaderItem(c, h);
+        }
+        const QString who = kinds_[lane] ? laneName(*kinds_[lane]) : QString();
+        h->setText(tr("%1\nreference\nwhole run").arg(who));
+        QColor colour = kinds_[lane] ? palette::laneColour(*kinds_[lane]) : muted;
+        colour.setAlphaF(0.6f);
+        h->setForeground(colour);
+        const std::optional<core::Metrics>& m = reference_[lane];
+        h->setToolTip(m ? tr("%1's reference run (drawn pale under the live curves): every measure below is of "
+                             "that whole run, from its start to t = %2 s, not of a span since an edit.")
+                              .arg(who)
+                              .arg(referenceEnd_[lane], 0, 'f', 1)
+                        : tr("%1's reference run had no samples.").arg(who));
+        QStringList values;
+        if (m) {
+            const double rms =
+                m->duration > 0.0 ? std::sqrt(m->integralU2 / m->duration) : std::numeric_limits<double>::quiet_NaN();
+            values << text(m->settlingTimeAll(), 3, tr("not settled")) << text(m->peakAbsU, 3, dash)
+                   << text(m->chatteringIndex, 1, dash) << text(rms, 4, dash);
+            for (int i = 0; i < n; ++i) values << text(m->iae[2 * i], 4, dash);
+        }
+        for (int r = 0; r < rowCount(); ++r) {
+            QTableWidgetItem* it = item(r, c);
+            if (!it) {
+                it = new QTableWidgetItem;
+                it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+                it->setForeground(muted);
+                setItem(r, c, it);
+            }
+            it->setText(r < values.size() ? values[r] : dash);
+        }
+    }
 }
 
 }  // namespace hsmc::ui

@@ -12,6 +12,10 @@
 // is reported a little after the samples that follow it may have been drained: the table keeps
 // the last 16 384 samples of each lane and measures the span again from the edit's own sample.
 // The better value of each row is shown in bold.
+//
+// A reference run (keepReference(), with the plots' ghost) adds a column per lane after the live
+// ones: that run's whole-run measures, from its first sample to its last (the table keeps a
+// whole-run accumulator per lane beside the span's), headed "<lane> reference / whole run".
 #include "control/ControllerKind.h"
 #include "metrics/MetricsAccumulator.h"
 #include "plants/Plant.h"
@@ -47,6 +51,15 @@ public:
     /// The measures of a lane over its span.
     [[nodiscard]] core::Metrics metrics(int lane) const;
     [[nodiscard]] std::uint64_t count(int lane) const;
+    /// The run so far becomes the reference: its whole-run measures are shown beside the live
+    /// ones until clearReference(). False (the old reference kept) when nothing has run.
+    bool keepReference();
+    void clearReference();
+    [[nodiscard]] bool hasReference() const { return reference_[0].has_value() || reference_[1].has_value(); }
+    /// The reference's whole-run measures of a lane (nullopt: none, or that lane had no sample).
+    [[nodiscard]] const std::optional<core::Metrics>& reference(int lane) const { return reference_[lane]; }
+    /// The whole run's measures of a lane since the last reset or load (what keepReference keeps).
+    [[nodiscard]] core::Metrics wholeRun(int lane) const;
     /// Where the lane's span starts (s), and the span in words as its column's header says it.
     [[nodiscard]] double spanStart(int lane) const { return spanStart_[lane]; }
     [[nodiscard]] QString spanText(int lane) const;
@@ -59,10 +72,15 @@ private:
     };
     void restart(int lane, double t, const QString& what);
     void updateHeaders();
+    void showReference();
 
     std::shared_ptr<const core::Plant> plant_;
     std::optional<core::MetricsAccumulator> acc_[2];
-    std::vector<Kept> kept_[2];  // a ring of the last samples of each lane
+    std::optional<core::MetricsAccumulator> whole_[2];  // since the last reset, never restarted
+    std::optional<core::Metrics> reference_[2];
+    double referenceEnd_[2] = {0.0, 0.0};  // the reference run's last sample, s
+    double lastT_[2] = {0.0, 0.0};         // the newest sample's time, s
+    std::vector<Kept> kept_[2];            // a ring of the last samples of each lane
     std::size_t keptHead_[2] = {0, 0};
     core::Scenario scenario_;
     const core::ControllerKind* kinds_[2] = {nullptr, nullptr};

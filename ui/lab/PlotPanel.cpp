@@ -169,13 +169,13 @@ QwtPlot* PlotPanel::makePlot(int row, int column, const QString& yTitle, const Q
     return plot;
 }
 
-void PlotPanel::setPlant(std::shared_ptr<const core::Plant> plant, double ts)
+void PlotPanel::setPlant(std::shared_ptr<const core::Plant> plant, double ts, bool truePlant)
 {
     plant_ = std::move(plant);
     ts_ = ts;
     marks_.clear();  // a new plant's run starts without marks
     for (TraceBuffer& b : buffers_) {
-        b.setSignals(plant_ ? core::signalCatalog(*plant_) : std::vector<core::SignalInfo>{});
+        b.setSignals(plant_ ? core::signalCatalog(*plant_, truePlant) : std::vector<core::SignalInfo>{});
         b.configure(windowSeconds_ > 0 ? windowSeconds_ : 10.0, ts_);
     }
     setRows(plant_ ? defaultPlotRows(*plant_) : std::vector<PlotRow>{});
@@ -231,6 +231,7 @@ void PlotPanel::setRows(std::vector<PlotRow> specs)
     std::vector<std::vector<QwtPlot*>> plots;
     for (const Row& row : rows_) plots.push_back({row.plot[0], row.plot[1]});
     marks_.setPlots(std::move(plots));
+    buildGhosts();
     attachCurves();
     applyStyle();
     dirty_ = true;
@@ -252,6 +253,7 @@ void PlotPanel::attachCurves()
                 curve->attach(target);
             }
         }
+        attachGhosts(row);
         row.plot[1]->setVisible(!overlay_);
     }
     updateHeaders();
@@ -360,6 +362,14 @@ bool PlotPanel::rowRange(const Row& row, double x0, double x1, bool whole, doubl
             // again otherwise), the buffer's samples when not.
             if (!series->reducedRange(l, h) && !buffers_[lane].range(row.indices[k], x0, x1, whole, l, h)) continue;
             if (!std::isfinite(l) || !std::isfinite(h)) continue;
+            lo = any ? std::min(lo, l) : l;
+            hi = any ? std::max(hi, h) : h;
+            any = true;
+        }
+        // The reference run is in view too: the comparison needs both whole.
+        for (const int k : row.indices) {
+            double l = 0.0, h = 0.0;
+            if (!referenceRange(lane, k, x0, x1, l, h)) continue;
             lo = any ? std::min(lo, l) : l;
             hi = any ? std::max(hi, h) : h;
             any = true;

@@ -13,9 +13,15 @@
 // Mouse: drag a rectangle to zoom (right click: back), middle-drag to pan, wheel to magnify. A
 // zoom or pan in one plot moves the time axis of every plot and the y-axis of its row partner
 // (ZoomLink); resetZoom() returns to following the run.
+//
+// A reference run (keepReference(), PlotPanelReference.cpp) is drawn under the live curves of
+// every plot, in a pale wide pen (referencePen): a decimated copy of both lanes' buffers
+// (ReferenceTrace), kept through replots, zooms, row changes and clear(), dropped by
+// clearReference(). Which signals each row shows can be chosen (chooseRows(), by catalogue id).
 #include "EditMarks.h"
 #include "PlotExport.h"
 #include "PlotRows.h"
+#include "ReferenceTrace.h"
 #include "TraceBuffer.h"
 #include "ZoomLink.h"
 
@@ -44,12 +50,35 @@ public:
     explicit PlotPanel(QWidget* parent = nullptr);
     ~PlotPanel() override;
 
-    /// Builds the default rows for a plant; ts (s) sizes the recent-window rings. Clears the data.
-    void setPlant(std::shared_ptr<const core::Plant> plant, double ts);
+    /// Builds the default rows for a plant; ts (s) sizes the recent-window rings. Clears the data
+    /// (not the reference run). truePlant: the catalogue has the true plant's signals too
+    /// (u_applied, y1…, d_eff, D), for a run whose plant is not its model.
+    void setPlant(std::shared_ptr<const core::Plant> plant, double ts, bool truePlant = false);
     /// Replaces the rows (ids of the plant's signal catalogue; an unknown id is left out of its
     /// row). Keeps the data: every signal is recorded whichever rows show it.
     void setRows(std::vector<PlotRow> rows);
     [[nodiscard]] const std::vector<PlotRow>& rows() const { return specs_; }
+    /// The plant the rows are for (nullptr before setPlant).
+    [[nodiscard]] const core::Plant* plant() const { return plant_.get(); }
+    /// The signals of each row by id ("x1", "u_eq", …), as a preset's "plots" holds them; empty:
+    /// the plant's default rows. An id not in the catalogue is left out; a row left with none,
+    /// and a list of no rows, fall back to the defaults.
+    void chooseRows(const std::vector<std::vector<std::string>>& ids);
+    /// The rows' signal ids; empty when the rows are the plant's default ones.
+    [[nodiscard]] std::vector<std::vector<std::string>> chosenRows() const;
+    /// Every signal a row can show (the buffers' catalogue).
+    [[nodiscard]] const std::vector<core::SignalInfo>& catalog() const { return buffers_[0].catalog(); }
+
+    // ---- the reference run (PlotPanelReference.cpp) ----
+    /// The run drawn now becomes the reference of both lanes; false (and the old reference kept)
+    /// when nothing has run.
+    bool keepReference();
+    void clearReference();
+    [[nodiscard]] bool hasReference() const { return !reference_[0].empty() || !reference_[1].empty(); }
+    [[nodiscard]] const ReferenceTrace& reference(int lane) const { return reference_[lane]; }
+    /// The reference's curves of a row and lane, and their points (0: none drawn).
+    [[nodiscard]] int referenceCurves(int row, int lane) const;
+    [[nodiscard]] std::size_t referencePoints(int row, int lane) const;
     /// The controllers of the two columns (names and colours); default: core's default pair.
     void setLanes(const core::ControllerKind& left, const core::ControllerKind& right);
     [[nodiscard]] QString laneName(int lane) const;
@@ -118,9 +147,15 @@ private:
         QwtPlot* plot[2] = {nullptr, nullptr};
         QwtPlotZoomer* zoomer[2] = {nullptr, nullptr};
         std::vector<QwtPlotCurve*> curves[2];  // per lane
+        std::vector<QwtPlotCurve*> ghosts[2];  // the reference run's curves, per lane (under curves)
+        std::vector<int> ghostSignals[2];      // the catalogue index each of them shows
     };
     QwtPlot* makePlot(int row, int column, const QString& yTitle, const QString& caption);
     void attachCurves();
+    void buildGhosts();  // the reference's curves for every row (again after a new reference)
+    void attachGhosts(Row& row);
+    void styleGhosts();
+    bool referenceRange(int lane, int signal, double x0, double x1, double& lo, double& hi) const;
     void applyStyle();
     /// The y-axis title on one line where it fits the canvas's height, else as two lines split
     /// before its unit ("s, Sₙ" over "(rad/s)"), never wrapped by Qwt in the middle of the unit.
@@ -132,6 +167,7 @@ private:
     std::shared_ptr<const core::Plant> plant_;
     const core::ControllerKind* lanes_[2];
     TraceBuffer buffers_[2];
+    ReferenceTrace reference_[2];
     std::vector<PlotRow> specs_;
     std::vector<Row> rows_;
     EditMarks marks_;

@@ -79,6 +79,7 @@ void PlotPanel::applyStyle()
             }
         }
     }
+    styleGhosts();
     QFont markFont = axisFont;  // as large as the axes on a projector
     if (!presentation_) markFont.setPointSizeF(8.0);
     marks_.setLabelFont(markFont);

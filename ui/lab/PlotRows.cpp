@@ -4,6 +4,7 @@
 #include "io/TextFormat.h"
 
 #include <QCoreApplication>
+#include <QStringList>
 
 namespace hsmc::ui {
 
@@ -75,6 +76,34 @@ std::vector<PlotRow> defaultPlotRows(const core::Plant& plant)
     surfaces.caption = tr("sliding surfaces");
     rows.push_back(std::move(surfaces));
     return rows;
+}
+
+PlotRow plotRowFor(const std::vector<std::string>& ids, const core::Plant& plant,
+                   const std::vector<core::SignalInfo>& catalog)
+{
+    for (PlotRow& d : defaultPlotRows(plant))
+        if (d.signalIds == ids) return d;
+    PlotRow row;
+    QStringList symbols;
+    std::string unit;
+    bool shared = true;
+    const core::SignalInfo* only = nullptr;
+    for (const std::string& id : ids) {
+        const int k = core::findSignal(catalog, id);
+        if (k < 0) continue;
+        const core::SignalInfo& s = catalog[static_cast<std::size_t>(k)];
+        if (row.signalIds.empty())
+            unit = s.unit;
+        else
+            shared = shared && s.unit == unit;
+        row.signalIds.push_back(id);
+        symbols << signalSymbol(s);
+        only = &s;
+    }
+    const QString list = symbols.join(QStringLiteral(", "));
+    row.yTitle = QStringLiteral("%1 (%2)").arg(list, shared && !unit.empty() ? qs(unit) : QStringLiteral("SI"));
+    row.caption = row.signalIds.size() == 1 ? qs(only->label) : list;
+    return row;
 }
 
 bool isPositionRow(const PlotRow& row, const std::vector<core::SignalInfo>& catalog)

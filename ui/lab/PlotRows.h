@@ -23,6 +23,12 @@ struct PlotRow {
 /// The lab's default rows for a plant: one per position x_{2i−1}, then u, then s_1..s_n and S_n.
 [[nodiscard]] std::vector<PlotRow> defaultPlotRows(const core::Plant& plant);
 
+/// A row showing the signals `ids` of catalog (an id not in it is left out): the default row's
+/// titles when ids are one of the plant's default rows, else the signals' symbols over their
+/// unit when they share one ("u, u_eq (N·m)"), "SI" when they do not.
+[[nodiscard]] PlotRow plotRowFor(const std::vector<std::string>& ids, const core::Plant& plant,
+                                 const std::vector<core::SignalInfo>& catalog);
+
 /// A signal's short name on a plot: "x₁", "u", "s₂", "Sₙ", "S₁", "η", "d₁", "u_eq".
 [[nodiscard]] QString signalSymbol(const core::SignalInfo& signal);
 

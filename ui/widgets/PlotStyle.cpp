@@ -60,4 +60,19 @@ QPen signalPen(const core::SignalInfo& signal, const QColor& lane, bool presenta
     return QPen(lane, base);
 }
 
+QPen referencePen(const core::SignalInfo& signal, const QColor& lane, bool presentation)
+{
+    // 40 % of the lane's colour over white: pale beside the live line, still the lane's hue.
+    const auto mix = [](int c) { return static_cast<int>(0.4 * c + 0.6 * 255 + 0.5); };
+    const QColor pale(mix(lane.red()), mix(lane.green()), mix(lane.blue()));
+    QPen pen(pale, presentation ? 5.0 : 2.5);
+    pen.setCapStyle(Qt::RoundCap);
+    pen.setJoinStyle(Qt::RoundJoin);
+    if (signal.kind == core::SignalKind::Surface) {
+        static const Qt::PenStyle styles[] = {Qt::DashLine, Qt::DotLine, Qt::DashDotLine};
+        pen.setStyle(styles[signal.index % 3]);
+    }
+    return pen;
+}
+
 }  // namespace hsmc::ui

@@ -37,4 +37,9 @@ QwtPlotGrid* stylePlot(QwtPlot* plot, const PlotLook& look);
 /// wider ones go through Qt's general stroker, about 2.5× the paint time of a dashboard.
 [[nodiscard]] QPen signalPen(const core::SignalInfo& signal, const QColor& lane, bool presentation);
 
+/// The pen of a reference run's curve (the "ghost" under the live one): the lane's colour washed
+/// towards white and wider than the live line, solid, so it reads as a pale band the live curve
+/// runs over — on a projector too, where it is wider still. The s_i keep their dashes.
+[[nodiscard]] QPen referencePen(const core::SignalInfo& signal, const QColor& lane, bool presentation);
+
 }  // namespace hsmc::ui
