@@ -17,6 +17,7 @@ add_library(hsmc_ui STATIC
   ParameterSlider.h ParameterSlider.cpp
   ParameterPanel.h ParameterPanel.cpp
   MetricsTable.h MetricsTable.cpp
+  MetricsReference.cpp
   ReferenceRun.h ReferenceRun.cpp
   RunRecorder.h RunRecorder.cpp
   ImageExportOptions.h ImageExportOptions.cpp

@@ -33,6 +33,7 @@ MetricsTable::MetricsTable(QWidget* parent) : QTableWidget(parent)
     setFocusPolicy(Qt::NoFocus);
     setAlternatingRowColors(true);
     setWordWrap(true);
+    setItemDelegate(referenceDelegate(this));  // a reference run's value under each live one
 }
 
 void MetricsTable::setPlant(std::shared_ptr<const core::Plant> plant, double ts)
@@ -120,9 +121,15 @@ void MetricsTable::updateHeaders()
         const QString span = spanWhat_[c].isEmpty()
                                  ? spanText(c)
                                  : tr("since t = %1 s\nlast edit: %2").arg(spanStart_[c], 0, 'f', 1).arg(spanWhat_[c]);
-        h->setText(QStringLiteral("%1\n%2").arg(laneName(*kinds_[c]), span));
+        const bool ref = reference_[c].has_value();
+        h->setText(QStringLiteral("%1\n%2").arg(laneName(*kinds_[c]), span) +
+                   (ref ? tr("\nref: whole run") : QString()));
         h->setForeground(palette::laneColour(*kinds_[c]));
-        h->setToolTip(tr("%1: every measure below is %2.").arg(laneName(*kinds_[c]), spanText(c)));
+        h->setToolTip(tr("%1: every measure below is %2.").arg(laneName(*kinds_[c]), spanText(c)) +
+                      (ref ? tr("\nUnder each, in grey: the reference run's measure (the run drawn pale under the "
+                                "live curves) over that whole run, from its start to t = %1 s, not since an edit.")
+                                 .arg(referenceEnd_[c], 0, 'f', 2)
+                           : QString()));
     }
 }
 
@@ -245,87 +252,6 @@ void MetricsTable::refresh()
     put(RmsU, rms(m[0]), rms(m[1]), 4, true, dash);
     for (int i = 0; i < n; ++i) put(FirstIae + i, m[0].iae[2 * i], m[1].iae[2 * i], 4, true, dash);
     showReference();
-}
-
-core::Metrics MetricsTable::wholeRun(int lane) const
-{
-    return whole_[lane] ? whole_[lane]->result() : core::Metrics{};
-}
-
-bool MetricsTable::keepReference()
-{
-    if (count(0) == 0 && count(1) == 0 && (!whole_[0] || whole_[0]->count() == 0) &&
-        (!whole_[1] || whole_[1]->count() == 0))
-        return false;
-    for (int lane = 0; lane < 2; ++lane) {
-        reference_[lane].reset();
-        if (whole_[lane] && whole_[lane]->count() > 1) {
-            reference_[lane] = whole_[lane]->result();
-            referenceEnd_[lane] = lastT_[lane];
-        }
-    }
-    if (!hasReference()) return false;
-    dirty_ = true;
-    refresh();
-    return true;
-}
-
-void MetricsTable::clearReference()
-{
-    if (!hasReference()) return;
-    reference_[0].reset();
-    reference_[1].reset();
-    showReference();
-}
-
-void MetricsTable::showReference()
-{
-    const bool on = hasReference() && plant_;
-    if (columnCount() != (on ? 4 : 2)) setColumnCount(on ? 4 : 2);  // fewer: the reference's items go
-    if (!on) return;
-    const int n = plant_->subsystems();
-    const QColor muted = palette::mutedInk();
-    auto text = [](double v, int prec, const QString& notFinite) {
-        return std::isfinite(v) ? QString::number(v, 'f', prec) : notFinite;
-    };
-    const QString dash = QStringLiteral("—");
-    for (int lane = 0; lane < 2; ++lane) {
-        const int c = 2 + lane;
-        QTableWidgetItem* h = horizontalHeaderItem(c);
-        if (!h) {
-            h = new QTableWidgetItem;
-            setHorizontalHeaderItem(c, h);
-        }
-        const QString who = kinds_[lane] ? laneName(*kinds_[lane]) : QString();
-        h->setText(tr("%1\nreference\nwhole run").arg(who));
-        QColor colour = kinds_[lane] ? palette::laneColour(*kinds_[lane]) : muted;
-        colour.setAlphaF(0.6f);
-        h->setForeground(colour);
-        const std::optional<core::Metrics>& m = reference_[lane];
-        h->setToolTip(m ? tr("%1's reference run (drawn pale under the live curves): every measure below is of "
-                             "that whole run, from its start to t = %2 s, not of a span since an edit.")
-                              .arg(who)
-                              .arg(referenceEnd_[lane], 0, 'f', 1)
-                        : tr("%1's reference run had no samples.").arg(who));
-        QStringList values;
-        if (m) {
-            const double rms =
-                m->duration > 0.0 ? std::sqrt(m->integralU2 / m->duration) : std::numeric_limits<double>::quiet_NaN();
-            values << text(m->settlingTimeAll(), 3, tr("not settled")) << text(m->peakAbsU, 3, dash)
-                   << text(m->chatteringIndex, 1, dash) << text(rms, 4, dash);
-            for (int i = 0; i < n; ++i) values << text(m->iae[2 * i], 4, dash);
-        }
-        for (int r = 0; r < rowCount(); ++r) {
-            QTableWidgetItem* it = item(r, c);
-            if (!it) {
-                it = new QTableWidgetItem;
-                it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-                it->setForeground(muted);
-                setItem(r, c, it);
-            }
-            it->setText(r < values.size() ? values[r] : dash);
-        }
-    }
 }
 
 }  // namespace hsmc::ui

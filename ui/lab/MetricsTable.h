@@ -13,9 +13,10 @@
 // the last 16 384 samples of each lane and measures the span again from the edit's own sample.
 // The better value of each row is shown in bold.
 //
-// A reference run (keepReference(), with the plots' ghost) adds a column per lane after the live
-// ones: that run's whole-run measures, from its first sample to its last (the table keeps a
-// whole-run accumulator per lane beside the span's), headed "<lane> reference / whole run".
+// A reference run (keepReference(), with the plots' ghost; MetricsReference.cpp) shows, in grey
+// under each live value, that run's whole-run measure ("ref 0.595"; the item's kReferenceRole),
+// from its first sample to its last — the table keeps a whole-run accumulator per lane beside the
+// span's; the column header says "ref: whole run".
 #include "control/ControllerKind.h"
 #include "metrics/MetricsAccumulator.h"
 #include "plants/Plant.h"
@@ -35,6 +36,8 @@ class MetricsTable : public QTableWidget {
     Q_OBJECT
 public:
     explicit MetricsTable(QWidget* parent = nullptr);
+    /// The item data role holding the reference run's value under a live one ("ref 0.595").
+    static constexpr int kReferenceRole = Qt::UserRole + 1;
 
     /// Sets the rows for a plant and sample period ts (s); clears the measures.
     void setPlant(std::shared_ptr<const core::Plant> plant, double ts);
@@ -73,6 +76,7 @@ private:
     void restart(int lane, double t, const QString& what);
     void updateHeaders();
     void showReference();
+    static QAbstractItemDelegate* referenceDelegate(QObject* parent);
 
     std::shared_ptr<const core::Plant> plant_;
     std::optional<core::MetricsAccumulator> acc_[2];

@@ -23,6 +23,7 @@
 #include "sim/Scenario.h"
 
 #include <QAction>
+#include <QComboBox>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -211,12 +212,15 @@ private slots:
                                                                                   .arg(m->settlingTimeAll())
                                                                                   .arg(settlingAll(tr))));
         }
-        // The table shows them in a column per lane after the live ones, labelled as a whole run.
+        // The table shows them under the live ones, labelled as a whole run.
         ui::MetricsTable* table2 = w->metrics();
         table2->refresh();
-        QCOMPARE(table2->columnCount(), 4);
-        QVERIFY(table2->horizontalHeaderItem(2)->text().contains(QStringLiteral("whole run")));
-        QCOMPARE(table2->item(1, 2)->text(), QString::number(w->metrics()->reference(0)->peakAbsU, 'f', 3));
+        QVERIFY(table2->horizontalHeaderItem(0)->text().contains(QStringLiteral("ref: whole run")));
+        const int ref = ui::MetricsTable::kReferenceRole;
+        QCOMPARE(table2->item(1, 0)->data(ref).toString(),
+                 QStringLiteral("ref ") + QString::number(w->metrics()->reference(0)->peakAbsU, 'f', 3));
+        QCOMPARE(table2->item(1, 1)->data(ref).toString(),
+                 QStringLiteral("ref ") + QString::number(w->metrics()->reference(1)->peakAbsU, 'f', 3));
 
         // A zoom, the whole-run window and the overlay keep it; a new run draws over it.
         QwtPlot* p = plots->plot(0, 0);
@@ -239,8 +243,9 @@ private slots:
         w->action(QStringLiteral("actionClearReference"))->trigger();
         QVERIFY(!plots->hasReference());
         for (int r = 0; r < plots->rowCount(); ++r) QCOMPARE(plots->referenceCurves(r, 0), 0);
-        QCOMPARE(w->metrics()->columnCount(), 2);
         QVERIFY(!w->metrics()->hasReference());
+        QVERIFY(w->metrics()->item(1, 0)->data(ui::MetricsTable::kReferenceRole).toString().isEmpty());
+        QVERIFY(!w->metrics()->horizontalHeaderItem(0)->text().contains(QStringLiteral("ref:")));
     }
 
     void keepKeyAndPlantSwitch()
@@ -351,7 +356,7 @@ private slots:
     }
 
     // Not a check: with HSMC_SCREENSHOT=file.png, the lab at 1366×768 with a reference run (the
-    // paper's gains) under a run with a steeper c1, for people to look at.
+    // paper's gains) under a run with a larger k and a smaller c1, for people to look at.
     void screenshot()
     {
         const QString path = qEnvironmentVariable("HSMC_SCREENSHOT");
@@ -361,9 +366,14 @@ private slots:
         runToEnd(*w);
         if (QTest::currentTestFailed()) return;
         w->action(QStringLiteral("actionReset"))->trigger();
-        test::typeInto(w->parameters()->control(QStringLiteral("c1"))->spinBox(), QStringLiteral("3"));
+        test::typeInto(w->parameters()->control(QStringLiteral("k"))->spinBox(), QStringLiteral("12"));
+        test::typeInto(w->parameters()->control(QStringLiteral("c1"))->spinBox(), QStringLiteral("4.5"));
         runToEnd(*w);
         if (QTest::currentTestFailed()) return;
+        // The whole run on the time axis (the toolbar's "whole run"), the keyboard off the fields.
+        auto* window = w->findChild<QComboBox*>(QStringLiteral("windowBox"));
+        window->setCurrentIndex(window->findData(0.0));
+        w->setFocus();
         QTest::qWait(300);
         w->metrics()->refresh();
         w->plots()->refresh();
