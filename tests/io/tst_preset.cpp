@@ -516,6 +516,23 @@ void TestPreset::refusesWithTheFieldNamed_data()
     row("schema version a string", edited(base, "schema_version", "2"), "schema_version: must be a whole number");
     row("schema version 0", edited(base, "schema_version", 0), "schema_version: must be");
     row("a later schema-2 field", edited(base, "signals", QJsonArray{}), "signals: this preset uses a feature");
+    // The plot rows (optional): ids of the plant's signal catalogue.
+    const auto rows = [](std::initializer_list<QJsonArray> r) {
+        QJsonArray a;
+        for (const QJsonArray& x : r) a.append(x);
+        return a;
+    };
+    row("plots with an unknown signal", edited(base, "plots", rows({{"x1"}, {"u", "u_wobble"}})),
+        "plots[1][1]: unknown signal \"u_wobble\"");
+    row("plots with another plant's signal", edited(base, "plots", rows({{"x5"}})),
+        "plots[0][0]: unknown signal \"x5\"");
+    row("plots with the true plant's signal and no true plant", edited(base, "plots", rows({{"u_applied"}})),
+        "unknown signal \"u_applied\"");
+    row("plots empty", edited(base, "plots", QJsonArray{}), "plots: must list at least one row");
+    row("plots with an empty row", edited(base, "plots", rows({{}})), "plots[0]: must be a non-empty array");
+    row("plots with a number", edited(base, "plots", rows({{1}})), "plots[0][0]: must be a signal name");
+    row("plots with a repeat", edited(base, "plots", rows({{"u", "u"}})), "plots[0][1]: \"u\" is already in this row");
+    row("plots not an array", edited(base, "plots", "u"), "plots: must be an array");
     // The true plant (optional; every field in it optional): types by the reader, values by the core.
     row("true plant unknown field", edited(base, "true_plant", QJsonObject{{"backlash", 1}}),
         "unknown field 'true_plant.backlash'");

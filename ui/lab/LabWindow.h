@@ -15,6 +15,8 @@
 //   the panels;
 // - LabDocument (the file, unsaved edits, the session, the autosave);
 // - LabTuning (undo/redo of every edit, Revert to preset, the failure banner and its restore);
+// - ReferenceRun (the run kept as a reference at a reset, a load or on G: the plots' pale ghost
+//   and its whole-run measures in the metrics table);
 // - LabExporter (CSV and images), PlotContextMenu (the plots' menu); the paper's reproduction is ui/report's
 // ReproductionDialog. Every dialog goes through prompts(), so a test can answer it. GUI thread only.
 #include "LabDocument.h"

@@ -20,13 +20,43 @@
 
 #include <QAction>
 #include <QCloseEvent>
+#include <QCoreApplication>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
+#include <QUndoCommand>
+#include <QUndoStack>
 
+#include <functional>
+#include <string>
 #include <utility>
+#include <vector>
 
 namespace hsmc::ui {
+
+namespace {
+
+using PlotRowIds = std::vector<std::vector<std::string>>;
+
+// A choice of the plot rows' signals, as an undo step: undo shows the rows before it.
+class PlotRowsCommand final : public QUndoCommand {
+public:
+    PlotRowsCommand(PlotRowIds before, PlotRowIds after, std::function<void(const PlotRowIds&)> apply)
+        : QUndoCommand(QCoreApplication::translate("LabWindow", "choice of plotted signals")),
+          before_(std::move(before)),
+          after_(std::move(after)),
+          apply_(std::move(apply))
+    {
+    }
+    void redo() override { apply_(after_); }
+    void undo() override { apply_(before_); }
+
+private:
+    PlotRowIds before_, after_;
+    std::function<void(const PlotRowIds&)> apply_;
+};
+
+}  // namespace
 
 void LabWindow::wireFiles()
 {
@@ -46,9 +76,12 @@ void LabWindow::wireFiles()
 
     // The plot rows' signals: chosen in a plot's menu (an unsaved edit), or read from a preset.
     connect(document_, &LabDocument::plotsLoaded, plots_, &PlotPanel::chooseRows);
-    connect(plotMenus_, &PlotContextMenu::rowsChosen, this, [this](const std::vector<std::vector<std::string>>& rows) {
-        plots_->chooseRows(rows);
-        document_->setPlots(plots_->chosenRows());
+    // A choice is undoable like any edit (pushing it applies it).
+    connect(plotMenus_, &PlotContextMenu::rowsChosen, this, [this](const PlotRowIds& rows) {
+        tuning_->history()->stack()->push(new PlotRowsCommand(plots_->chosenRows(), rows, [this](const PlotRowIds& r) {
+            plots_->chooseRows(r);
+            document_->setPlots(plots_->chosenRows());
+        }));
     });
     connect(document_, &LabDocument::modifiedChanged, this, &QWidget::setWindowModified);
     connect(document_, &LabDocument::titleChanged, this, &QWidget::setWindowTitle);

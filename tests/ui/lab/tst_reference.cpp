@@ -6,10 +6,12 @@
 //   by the textbook definitions (rectangle rule on the ZOH grid, the 2 % band);
 // - it survives a zoom, the whole-run window and the overlay; "Clear reference" removes it; a
 //   plant switch drops it, a preset of the same plant keeps it; G keeps the run while it goes on;
-// - the signals of a row chosen in its plot's menu are saved in the preset ("plots") and come
+// - the signals of a row chosen in its plot's menu are undoable, saved in the preset ("plots") and come
 //   back when it is opened; a file naming an unknown signal is refused, naming it; a file without
 //   "plots" opens on the default rows.
+#include "EditHistory.h"
 #include "LabDriving.h"
+#include "LabTuning.h"
 #include "LabWindow.h"
 #include "MetricsTable.h"
 #include "ParameterPanel.h"
@@ -291,6 +293,12 @@ private slots:
         ueq->trigger();
         delete menu;
         QTRY_COMPARE(plots->rows()[uRow].signalIds, (std::vector<std::string>{"u", "u_eq"}));
+        // An undoable edit like any other.
+        w->tuning()->history()->undo->trigger();
+        QCOMPARE(plots->rows()[uRow].signalIds, std::vector<std::string>{"u"});
+        QVERIFY(!w->document()->isModified());
+        w->tuning()->history()->redo->trigger();
+        QCOMPARE(plots->rows()[uRow].signalIds, (std::vector<std::string>{"u", "u_eq"}));
         menu = w->plotMenu(plots->plot(uRow, 1));
         menu->findChild<QAction*>(QStringLiteral("addRow_eta"))->trigger();
         delete menu;
