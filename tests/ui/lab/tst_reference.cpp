@@ -256,6 +256,15 @@ private slots:
         QVERIFY(w);
         runToEnd(*w);
         if (QTest::currentTestFailed()) return;
+        // G and Shift+G are no other action's keys.
+        int g = 0, shiftG = 0;
+        for (const QAction* a : w->findChildren<QAction*>())
+            for (const QKeySequence& k : a->shortcuts()) {
+                g += k == QKeySequence(Qt::Key_G);
+                shiftG += k == QKeySequence(Qt::SHIFT | Qt::Key_G);
+            }
+        QCOMPARE(g, 1);
+        QCOMPARE(shiftG, 1);
         // G: the run so far becomes the reference, the live run is not cleared.
         QTest::keyClick(w.get(), Qt::Key_G);
         QVERIFY(w->plots()->hasReference());
