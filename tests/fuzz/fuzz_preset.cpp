@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Fuzz target: the preset loader (any schema version it reads). Invariant: never crash; a
-// preset it accepts is a valid scenario, and writing it back (scenario, words and events) and
-// reading it again gives the same JSON text.
+// preset it accepts is a valid scenario, and writing it back (scenario, words, events and plot
+// rows) and reading it again gives the same JSON text.
 #include "Preset.h"
 
 #include <cstdint>
@@ -13,9 +13,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto result = hsmc::io::presetFromJson(json);
     if (result.ok()) {
         if (hsmc::core::validate(*result.scenario)) std::abort();
-        const QByteArray again = hsmc::io::presetToJson({*result.scenario, result.info, result.events});
+        const QByteArray again = hsmc::io::presetToJson({*result.scenario, result.info, result.events, result.plots});
         const auto reread = hsmc::io::presetFromJson(again);
-        if (!reread.ok() || hsmc::io::presetToJson({*reread.scenario, reread.info, reread.events}) != again)
+        if (!reread.ok() ||
+            hsmc::io::presetToJson({*reread.scenario, reread.info, reread.events, reread.plots}) != again)
             std::abort();
     } else if (result.error.isEmpty()) {
         std::abort();

@@ -9,7 +9,8 @@
 // window reduced to `columns` min/max columns (at most 2·columns + 3 points), in time order. The
 // envelope of a chattering u is kept (each column keeps its extremes). Memory: at most
 // (2·4096 + 2·columns + 3) · 16 bytes per signal — with the default 4096 columns and the cart
-// double pendulum's 21 signals, 2.8 MB per lane, whatever the run's length.
+// double pendulum's 21 signals, 5.5 MB per lane at most, whatever the run's length (a run
+// shorter than the recent window has no bucket part: 2.8 MB).
 // Signals are looked up by id, so a reference stays drawable when the rows change.
 #include "TraceBuffer.h"
 
