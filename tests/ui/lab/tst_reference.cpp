@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The reference run and the choice of plotted signals, in the real lab window (offscreen):
+// The reference run and the choice of plotted signals: the reference's copy of a long run is
+// bounded and keeps its envelope; then in the real lab window (offscreen):
 // - a reset keeps the finished run as a reference: a pale curve under every live curve of every
 //   plot, its envelope the run's own (from the exported CSV), its memory bounded, and beside the
 //   live metrics that run's whole-run measures — equal to the ones worked out here from the CSV
@@ -19,10 +20,14 @@
 #include "PlotPanel.h"
 #include "PlotRows.h"
 #include "ReferenceRun.h"
+#include "ReferenceTrace.h"
+#include "TraceBuffer.h"
 
 #include "io/Csv.h"
 #include "io/Preset.h"
+#include "plants/Plant.h"
 #include "sim/Scenario.h"
+#include "sim/Signals.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -153,6 +158,40 @@ private slots:
         QVERIFY(dir_.isValid());
     }
     void init() { warnings_.clear(); }
+
+    void aLongRunsReferenceIsBounded()
+    {
+        // 200 s at 1 kHz of the cart double pendulum's signals, a 10 s window: the copy keeps the
+        // whole run within its bound, in time order, with a chattering u's envelope exactly ±1.5
+        // and x1 = sin(t) to within what a bucket's width lets it move (|d sin/dt| ≤ 1).
+        const auto plant = core::makePlant("cart-double-pendulum");
+        ui::TraceBuffer buffer(core::signalCatalog(*plant), 10.0, 1e-3);
+        core::Sample s;
+        for (int k = 0; k <= 200000; ++k) {
+            s.t = k * 1e-3;
+            s.x[0] = std::sin(s.t);
+            s.control.u = (k % 2 == 0) ? 1.5 : -1.5;
+            buffer.add(s);
+        }
+        const ui::ReferenceTrace ref = ui::ReferenceTrace::fromBuffer(buffer);
+        QCOMPARE(ref.endTime(), 200.0);
+        QVERIFY2(ref.pointCount() <= ref.catalog().size() * (2 * 4096 + 2 * 4096 + 3),
+                 qPrintable(QString::number(ref.pointCount())));
+        const std::vector<QPointF>& x1 = ref.points(ref.signalIndex("x1"));
+        QVERIFY(x1.size() > 4096);  // the buckets before the window and the window's columns
+        for (std::size_t i = 1; i < x1.size(); ++i) QVERIFY(x1[i].x() >= x1[i - 1].x());
+        const double slack = buffer.bucketWidth() + 1e-6;  // how far sin moves within a bucket
+        for (const QPointF& p : x1) QVERIFY(std::abs(p.y() - std::sin(p.x())) <= slack);
+        double lo = 0.0, hi = 0.0;
+        QVERIFY(ref.range(ref.signalIndex("u"), 0.0, 200.0, lo, hi));
+        QCOMPARE(lo, -1.5);
+        QCOMPARE(hi, 1.5);
+        QVERIFY(ref.range(ref.signalIndex("u"), 195.0, 196.0, lo, hi));  // in the window's part too
+        QCOMPARE(lo, -1.5);
+        QCOMPARE(hi, 1.5);
+        // Nothing ran: no reference.
+        QVERIFY(ui::ReferenceTrace::fromBuffer(ui::TraceBuffer(core::signalCatalog(*plant))).empty());
+    }
 
     void resetKeepsTheRunAsReference()
     {
