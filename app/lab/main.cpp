@@ -116,6 +116,7 @@ int main(int argc, char** argv)
             const hsmc::io::PresetInfo info = hsmc::io::presetInfoFromFile(presetPath);
             window.document()->setSource(presetPath.startsWith(QLatin1Char(':')) ? QString() : presetPath, info.name,
                                          info.description);
+            window.plots()->chooseRows(preset.plots);  // the preset's plot rows (none: the defaults)
         }
         if (o.presentation) window.action(QStringLiteral("actionPresentation"))->setChecked(true);
         window.resize(1600, 1000);

@@ -52,10 +52,15 @@ void PlotPanel::applyStyle()
         QString caption = specs_[r].caption;
         if (const qsizetype cut = caption.indexOf(QStringLiteral(" (")); presentation_ && cut > 0)
             caption.truncate(cut);
-        for (int lane = 0; lane < 2; ++lane)
-            for (std::size_t k = 0; k < row.curves[lane].size(); ++k)
-                row.curves[lane][k]->setPen(
-                    signalPen(catalog[static_cast<std::size_t>(row.indices[k])], laneColour(lane), presentation_));
+        for (int lane = 0; lane < 2; ++lane) {
+            int nth = 0;  // the row's curves that are not surfaces s_i, in order
+            for (std::size_t k = 0; k < row.curves[lane].size(); ++k) {
+                const core::SignalInfo& s = catalog[static_cast<std::size_t>(row.indices[k])];
+                // The default surfaces row (s_i dashed, S_n solid) keeps its look; S_n is its first.
+                const int position = s.kind == core::SignalKind::Surface ? 0 : nth++;
+                row.curves[lane][k]->setPen(signalPen(s, laneColour(lane), presentation_, position));
+            }
+        }
         for (QwtPlot* p : row.plot) {
             for (QwtAxisId axis : {QwtAxisId(QwtAxis::YLeft), QwtAxisId(QwtAxis::XBottom)}) {
                 p->setAxisFont(axis, axisFont);

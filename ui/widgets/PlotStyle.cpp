@@ -60,6 +60,16 @@ QPen signalPen(const core::SignalInfo& signal, const QColor& lane, bool presenta
     return QPen(lane, base);
 }
 
+QPen signalPen(const core::SignalInfo& signal, const QColor& lane, bool presentation, int nth)
+{
+    QPen pen = signalPen(signal, lane, presentation);
+    if (nth <= 0 || signal.kind == core::SignalKind::Surface) return pen;
+    static const Qt::PenStyle styles[] = {Qt::DashLine, Qt::DotLine, Qt::DashDotLine, Qt::DashDotDotLine};
+    pen.setColor(nth % 2 == 1 ? lane.darker(160) : lane.lighter(135));
+    pen.setStyle(styles[(nth - 1) % 4]);
+    return pen;
+}
+
 QPen referencePen(const core::SignalInfo& signal, const QColor& lane, bool presentation)
 {
     // 40 % of the lane's colour over white: pale beside the live line, still the lane's hue.

@@ -36,6 +36,10 @@ QwtPlotGrid* stylePlot(QwtPlot* plot, const PlotLook& look);
 /// out; `presentation` draws thicker lines for a projector. Lines stay 1 px on screen otherwise:
 /// wider ones go through Qt's general stroker, about 2.5× the paint time of a dashboard.
 [[nodiscard]] QPen signalPen(const core::SignalInfo& signal, const QColor& lane, bool presentation);
+/// The same for the `nth` (0, 1, …) curve of a row that is not a surface s_i: the first as
+/// above, the others darker or lighter and dashed, dotted, …, so a chosen row of several signals
+/// ("u, u_eq") tells them apart in one lane's colour.
+[[nodiscard]] QPen signalPen(const core::SignalInfo& signal, const QColor& lane, bool presentation, int nth);
 
 /// The pen of a reference run's curve (the "ghost" under the live one): the lane's colour washed
 /// towards white and wider than the live line, solid, so it reads as a pale band the live curve

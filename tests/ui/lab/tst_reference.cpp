@@ -35,11 +35,13 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QMenu>
+#include <QPen>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include <qwt_plot.h>
+#include <qwt_plot_curve.h>
 
 #include <cmath>
 #include <fstream>
@@ -341,6 +343,16 @@ private slots:
         ueq->trigger();
         delete menu;
         QTRY_COMPARE(plots->rows()[uRow].signalIds, (std::vector<std::string>{"u", "u_eq"}));
+        {
+            // In one lane's colour, the two curves are told apart by their pens.
+            QList<QPen> pens;
+            for (QwtPlotItem* item : plots->plot(uRow, 0)->itemList(QwtPlotItem::Rtti_PlotCurve)) {
+                const auto* c = static_cast<QwtPlotCurve*>(item);
+                if (c->z() >= 20) pens << c->pen();  // the live curves (a reference is under them)
+            }
+            QCOMPARE(pens.size(), 2);
+            QVERIFY(pens[0].color() != pens[1].color() && pens[0].style() != pens[1].style());
+        }
         // An undoable edit like any other.
         w->tuning()->history()->undo->trigger();
         QCOMPARE(plots->rows()[uRow].signalIds, std::vector<std::string>{"u"});
