@@ -15,6 +15,8 @@
 //   the panels;
 // - LabDocument (the file, unsaved edits, the session, the autosave);
 // - LabTuning (undo/redo of every edit, Revert to preset, the failure banner and its restore);
+// - ReferenceRun (the run kept as a reference at a reset, a load or on G: the plots' pale ghost
+//   and its whole-run measures in the metrics table);
 // - LabExporter (CSV and images), PlotContextMenu (the plots' menu); the paper's reproduction is ui/report's
 // ReproductionDialog. Every dialog goes through prompts(), so a test can answer it. GUI thread only.
 #include "LabDocument.h"
@@ -56,6 +58,7 @@ class MetricsTable;
 class ParameterPanel;
 class PlantView;
 class PresentationMode;
+class ReferenceRun;
 
 class LabWindow : public QMainWindow {
     Q_OBJECT
@@ -121,6 +124,8 @@ public:
     [[nodiscard]] PresentationMode* presentation() const { return presentation_; }
     /// Undo history, last upright settings, the failure banner.
     [[nodiscard]] LabTuning* tuning() const { return tuning_; }
+    /// The reference run (the pale "ghost" of a run kept for comparison).
+    [[nodiscard]] ReferenceRun* reference() const { return reference_; }
     [[nodiscard]] QAction* action(const QString& name) const;
     /// Mean time of the last frames' drain + replot, ms.
     [[nodiscard]] double meanFrameMs() const { return frameMsMean_; }
@@ -170,6 +175,7 @@ private:
     QElapsedTimer metricsClock_;
     double frameMsMean_ = 0.0;
     PresentationMode* presentation_ = nullptr;
+    ReferenceRun* reference_ = nullptr;
 };
 
 }  // namespace hsmc::ui

@@ -1,25 +1,95 @@
 // SPDX-License-Identifier: MIT
-// LabWindow's session: what it restores at start (window layout, plot options, the scenario, an
-// autosave offered back) and saves when it closes, through io::SessionSettings.
+// LabWindow's files and session: the file actions and the document's signals, what it restores
+// at start (window layout, plot options, the scenario, an autosave offered back) and saves when
+// it closes, through io::SessionSettings.
 #include "LabWindow.h"
 
+#include "EditHistory.h"
 #include "LabActions.h"
 #include "LabDocument.h"
+#include "LabExporter.h"
+#include "LabStatusBar.h"
 #include "LabToolBar.h"
+#include "LabTuning.h"
+#include "PlotContextMenu.h"
 #include "PlotPanel.h"
 #include "PresentationMode.h"
 #include "bridge/SimulationBridge.h"
 #include "io/SessionSettings.h"
 #include "widgets/HelpBrowser.h"
 
+#include <QAction>
 #include <QCloseEvent>
+#include <QCoreApplication>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
+#include <QUndoCommand>
+#include <QUndoStack>
 
+#include <functional>
+#include <string>
 #include <utility>
+#include <vector>
 
 namespace hsmc::ui {
+
+namespace {
+
+using PlotRowIds = std::vector<std::vector<std::string>>;
+
+// A choice of the plot rows' signals, as an undo step: undo shows the rows before it.
+class PlotRowsCommand final : public QUndoCommand {
+public:
+    PlotRowsCommand(PlotRowIds before, PlotRowIds after, std::function<void(const PlotRowIds&)> apply)
+        : QUndoCommand(QCoreApplication::translate("LabWindow", "choice of plotted signals")),
+          before_(std::move(before)),
+          after_(std::move(after)),
+          apply_(std::move(apply))
+    {
+    }
+    void redo() override { apply_(after_); }
+    void undo() override { apply_(before_); }
+
+private:
+    PlotRowIds before_, after_;
+    std::function<void(const PlotRowIds&)> apply_;
+};
+
+}  // namespace
+
+void LabWindow::wireFiles()
+{
+    document_->setLoader([this](const core::Scenario& s, QString* error) { return loadScenario(s, error); });
+    tuning_->history()->setSourceSnapshot([this] { return document_->sourceSnapshot(); });
+    connect(actions_->open, &QAction::triggered, this, [this] { document_->openDialog(prompts_); });
+    connect(actions_->openFromCsv, &QAction::triggered, this, [this] { document_->openFromCsvDialog(prompts_); });
+    connect(actions_, &LabActions::presetRequested, this, [this](const QString& path) {
+        if (document_->maybeSave(prompts_)) openPresetFile(path);
+    });
+    connect(actions_->save, &QAction::triggered, this, [this] { document_->save(prompts_); });
+    connect(actions_->saveAs, &QAction::triggered, this, [this] { document_->saveAsDialog(prompts_); });
+    connect(actions_->exportCsv, &QAction::triggered, exporter_, &LabExporter::exportRunCsvDialog);
+    connect(actions_->exportDashboard, &QAction::triggered, exporter_, &LabExporter::exportDashboardDialog);
+    connect(plotMenus_, &PlotContextMenu::exportPlotRequested, exporter_, &LabExporter::exportPlotDialog);
+    connect(plotMenus_, &PlotContextMenu::exportDashboardRequested, exporter_, &LabExporter::exportDashboardDialog);
+
+    // The plot rows' signals: chosen in a plot's menu (an unsaved edit), or read from a preset.
+    connect(document_, &LabDocument::plotsLoaded, plots_, &PlotPanel::chooseRows);
+    // A choice is undoable like any edit (pushing it applies it).
+    connect(plotMenus_, &PlotContextMenu::rowsChosen, this, [this](const PlotRowIds& rows) {
+        tuning_->history()->stack()->push(new PlotRowsCommand(plots_->chosenRows(), rows, [this](const PlotRowIds& r) {
+            plots_->chooseRows(r);
+            document_->setPlots(plots_->chosenRows());
+        }));
+    });
+    connect(document_, &LabDocument::modifiedChanged, this, &QWidget::setWindowModified);
+    connect(document_, &LabDocument::titleChanged, this, &QWidget::setWindowTitle);
+    connect(document_, &LabDocument::message, status_, &QStatusBar::showMessage);
+    connect(exporter_, &LabExporter::message, status_, &QStatusBar::showMessage);
+    connect(document_, &LabDocument::autosaveFailed, this,
+            [this](const QString& error) { status_->showMessage(tr("Autosave failed: %1").arg(error), 10000); });
+}
 
 void LabWindow::startSession(bool restoreScenario, bool offerWithoutBlocking)
 {

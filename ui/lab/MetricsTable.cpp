@@ -10,6 +10,7 @@
 #include <QStringList>
 
 #include <cmath>
+#include <limits>
 
 namespace hsmc::ui {
 
@@ -32,6 +33,7 @@ MetricsTable::MetricsTable(QWidget* parent) : QTableWidget(parent)
     setFocusPolicy(Qt::NoFocus);
     setAlternatingRowColors(true);
     setWordWrap(true);
+    setItemDelegate(referenceDelegate(this));  // a reference run's value under each live one
 }
 
 void MetricsTable::setPlant(std::shared_ptr<const core::Plant> plant, double ts)
@@ -39,6 +41,7 @@ void MetricsTable::setPlant(std::shared_ptr<const core::Plant> plant, double ts)
     plant_ = std::move(plant);
     const int n = plant_ ? plant_->subsystems() : 0;
     for (auto& a : acc_) a.emplace(2 * n, ts);
+    for (auto& a : whole_) a.emplace(2 * n, ts);
     for (int lane = 0; lane < 2; ++lane) {
         kept_[lane].clear();
         keptHead_[lane] = 0;
@@ -118,9 +121,15 @@ void MetricsTable::updateHeaders()
         const QString span = spanWhat_[c].isEmpty()
                                  ? spanText(c)
                                  : tr("since t = %1 s\nlast edit: %2").arg(spanStart_[c], 0, 'f', 1).arg(spanWhat_[c]);
-        h->setText(QStringLiteral("%1\n%2").arg(laneName(*kinds_[c]), span));
+        const bool ref = reference_[c].has_value();
+        h->setText(QStringLiteral("%1\n%2").arg(laneName(*kinds_[c]), span) +
+                   (ref ? tr("\nref: whole run") : QString()));
         h->setForeground(palette::laneColour(*kinds_[c]));
-        h->setToolTip(tr("%1: every measure below is %2.").arg(laneName(*kinds_[c]), spanText(c)));
+        h->setToolTip(tr("%1: every measure below is %2.").arg(laneName(*kinds_[c]), spanText(c)) +
+                      (ref ? tr("\nUnder each, in grey: the reference run's measure (the run drawn pale under the "
+                                "live curves) over that whole run, from its start to t = %1 s, not since an edit.")
+                                 .arg(referenceEnd_[c], 0, 'f', 2)
+                           : QString()));
     }
 }
 
@@ -128,6 +137,7 @@ void MetricsTable::clear()
 {
     for (int lane = 0; lane < 2; ++lane) {
         if (acc_[lane]) acc_[lane]->reset();
+        if (whole_[lane]) whole_[lane]->reset();
         kept_[lane].clear();
         keptHead_[lane] = 0;
         spanStart_[lane] = 0.0;
@@ -141,6 +151,8 @@ void MetricsTable::clear()
 void MetricsTable::add(int lane, const core::Sample& s)
 {
     if (!acc_[lane]) return;
+    if (whole_[lane]) whole_[lane]->add(s);
+    lastT_[lane] = s.t;
     std::vector<Kept>& kept = kept_[lane];
     const Kept k{s.t, s.x, s.control.u};
     if (kept.size() < kKept) {
@@ -239,6 +251,7 @@ void MetricsTable::refresh()
     put(Chattering, m[0].chatteringIndex, m[1].chatteringIndex, 1, true, dash);
     put(RmsU, rms(m[0]), rms(m[1]), 4, true, dash);
     for (int i = 0; i < n; ++i) put(FirstIae + i, m[0].iae[2 * i], m[1].iae[2 * i], 4, true, dash);
+    showReference();
 }
 
 }  // namespace hsmc::ui
