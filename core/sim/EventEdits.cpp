@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cstring>
+#include <limits>
+#include <map>
 
 namespace hsmc::core {
 
@@ -82,18 +84,85 @@ std::optional<std::string> setSetting(SimulationConfig& c, const Assignment& a)
            "angle_limit, track_limit)";
 }
 
+// "v3" with prefix "v" and 3 ≤ count: 2 (0-based); −1 when name is not that.
+int indexed(std::string_view name, std::string_view prefix, int count)
+{
+    if (name.substr(0, prefix.size()) != prefix) return -1;
+    const auto n = parseWhole(name.substr(prefix.size()));
+    return n && *n >= 1 && *n <= static_cast<std::uint64_t>(count) ? static_cast<int>(*n) - 1 : -1;
+}
+
+// One true-plant setting of sim/EventLog.h set from its text. known is false when a.name is not
+// a true-plant name; the ranges are the plant's to judge (core::validate(TruePlant, Plant)).
+std::optional<std::string> setTruth(TruePlant& t, const Assignment& a, bool& known)
+{
+    known = true;
+    const std::string& v = a.name;
+    const auto x = parseNumber(a.value);
+    auto number = [&](double& field) -> std::optional<std::string> {
+        if (!x) return a.name + ": '" + a.value + "' is not a finite number";
+        field = *x;
+        return std::nullopt;
+    };
+    auto samples = [&](int& field) -> std::optional<std::string> {
+        const auto n = parseWhole(a.value);
+        if (!n || *n > static_cast<std::uint64_t>(kMaxDelaySamples))
+            return a.name + ": '" + a.value + "' is not a whole number of samples from 0 to " +
+                   std::to_string(kMaxDelaySamples);
+        field = static_cast<int>(*n);
+        return std::nullopt;
+    };
+    if (v.rfind("err.", 0) == 0 && v.size() > 4) return number(t.error[v.substr(4)]);
+    if (const int i = indexed(v, "fric.v", kMaxSubsystems); i >= 0) return number(t.friction.viscous[i]);
+    if (const int i = indexed(v, "fric.c", kMaxSubsystems); i >= 0) return number(t.friction.coulomb[i]);
+    if (v == "fric.v_s") return number(t.friction.smoothing);
+    if (const int j = indexed(v, "sigma", kMaxStates); j >= 0) return number(t.noiseSigma[j]);
+    if (v == "u_max") return number(t.uMax);
+    if (v == "lag") return number(t.lag);
+    if (v == "counts_per_rev") return number(t.countsPerRev);
+    if (v == "counts_per_metre") return number(t.countsPerMetre);
+    if (v == "actuation_delay") return samples(t.actuationDelay);
+    if (v == "measurement_delay") return samples(t.measurementDelay);
+    if (v == "measurement") {
+        if (a.value == "exact")
+            t.measurement = Measurement::Exact;
+        else if (a.value == "noise")
+            t.measurement = Measurement::Noise;
+        else if (a.value == "quantised")
+            t.measurement = Measurement::Quantised;
+        else
+            return "measurement: '" + a.value + "' is not exact, noise or quantised";
+        return std::nullopt;
+    }
+    known = false;
+    return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<std::string> applyEdit(const Event& e, std::span<ControllerParams> lanes, SimulationConfig& config)
+{
+    TruePlant scratch;  // true-plant names are read, and their values dropped
+    return applyEdit(e, lanes, config, scratch);
+}
+
+std::optional<std::string> applyEdit(const Event& e, std::span<ControllerParams> lanes, SimulationConfig& config,
+                                     TruePlant& truth)
 {
     if (e.kind != EventKind::Edit) return where(e) + "only edit events change values";
     if (e.changes.empty()) return where(e) + "an edit with no change";
     if (e.lanes == 0) {
         SimulationConfig next = config;
-        for (const Assignment& a : e.changes)
+        TruePlant nextTruth = truth;
+        for (const Assignment& a : e.changes) {
+            bool truthName = false;
+            if (auto why = setTruth(nextTruth, a, truthName)) return where(e) + *why;
+            if (truthName) continue;
             if (auto why = setSetting(next, a)) return where(e) + *why;
+        }
         if (auto why = validate(next)) return where(e) + *why;
         config = next;
+        truth = nextTruth;
         return std::nullopt;
     }
     if (lanes.size() < 32 && (e.lanes >> lanes.size()) != 0)
@@ -121,6 +190,55 @@ std::optional<std::string> applyEdit(const Event& e, std::span<ControllerParams>
     }
     std::copy(next.begin(), next.end(), lanes.begin());
     return std::nullopt;
+}
+
+std::vector<Assignment> diff(const TruePlant& before, const TruePlant& after)
+{
+    std::vector<Assignment> out;
+    auto number = [&](const std::string& name, double a, double b) {
+        if (differs(a, b)) out.push_back({name, num(b)});
+    };
+    // Every parameter either names, in name order; an error that is not listed is zero.
+    std::map<std::string, std::pair<double, double>> errors;
+    for (const auto& [name, e] : before.error) errors[name].first = e;
+    for (const auto& [name, e] : after.error) errors[name].second = e;
+    for (const auto& [name, e] : errors) number("err." + name, e.first, e.second);
+    for (int i = 0; i < kMaxSubsystems; ++i) {
+        number("fric.v" + std::to_string(i + 1), before.friction.viscous[i], after.friction.viscous[i]);
+        number("fric.c" + std::to_string(i + 1), before.friction.coulomb[i], after.friction.coulomb[i]);
+    }
+    number("fric.v_s", before.friction.smoothing, after.friction.smoothing);
+    number("u_max", before.uMax, after.uMax);
+    number("lag", before.lag, after.lag);
+    if (before.actuationDelay != after.actuationDelay)
+        out.push_back({"actuation_delay", std::to_string(after.actuationDelay)});
+    if (before.measurementDelay != after.measurementDelay)
+        out.push_back({"measurement_delay", std::to_string(after.measurementDelay)});
+    if (before.measurement != after.measurement)
+        out.push_back({"measurement", after.measurement == Measurement::Noise       ? "noise"
+                                      : after.measurement == Measurement::Quantised ? "quantised"
+                                                                                    : "exact"});
+    for (int j = 0; j < kMaxStates; ++j)
+        number("sigma" + std::to_string(j + 1), before.noiseSigma[j], after.noiseSigma[j]);
+    number("counts_per_rev", before.countsPerRev, after.countsPerRev);
+    number("counts_per_metre", before.countsPerMetre, after.countsPerMetre);
+    return out;
+}
+
+std::string valueOf(const TruePlant& t, std::string_view name)
+{
+    // Against a true plant no value equals (NaN differs bitwise from every number), diff lists them all.
+    TruePlant none;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    none.friction.viscous.fill(nan);
+    none.friction.coulomb.fill(nan);
+    none.noiseSigma.fill(nan);
+    none.friction.smoothing = none.uMax = none.lag = none.countsPerRev = none.countsPerMetre = nan;
+    none.actuationDelay = none.measurementDelay = -1;
+    none.measurement = static_cast<Measurement>(-1);
+    for (const Assignment& a : diff(none, t))
+        if (a.name == name) return a.value;
+    return name.substr(0, 4) == "err." ? "0" : "?";
 }
 
 std::string describe(const Event& e, std::span<const std::string> laneNames)

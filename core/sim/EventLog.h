@@ -26,6 +26,16 @@
 //     divergence_limit=    |x_j| beyond it is a divergence
 //     angle_limit=<rad>    a link's absolute angle from upright beyond it is a fall (default π/2)
 //     track_limit=<m>      the cart beyond ±track_limit is a fall (default 1 m)
+//   lanes = 0 too, the true plant (sim/TruePlant.h; every lane meets the same one). From this
+//   sample on, unless said otherwise:
+//     err.<parameter>=<relative error>  e.g. err.m1=0.1: the plant's m1 is 10 % above the model's
+//     fric.v<i>=, fric.c<i>=  viscous b_i and Coulomb F_i along coordinate x_{2i−1} (i = 1..n)
+//     fric.v_s=<m/s or rad/s> the Coulomb term's smoothing velocity
+//     u_max=<≥ 0>          |applied u| ≤ u_max (0: no limit)
+//     lag=<s>              the actuator's time constant τ (0: none)
+//     measurement=exact|noise|quantised, sigma<j>= (σ of x_j), counts_per_rev=, counts_per_metre=
+//     actuation_delay=, measurement_delay=  (samples, 0..1000) take effect at the next reset: a
+//                          delay line does not change length within a run
 // A value the simulator refuses (unknown name, not a number, out of range) stops a replay with
 // a message naming the event; nothing of that event is applied.
 #include <cstdint>

@@ -279,6 +279,18 @@ struct SimulationWorker::Impl {
         record(0, diff(before, sim->config()));
     }
 
+    void apply(TruthCmd& c)
+    {
+        if (!sim) return;
+        const TruePlant before = sim->truth();
+        try {
+            sim->setTruth(c.truth);  // the delays at the next reset
+        } catch (const std::exception& e) {
+            refuse(std::string("true plant refused: ") + e.what());
+        }
+        record(0, diff(before, sim->truth()));
+    }
+
     // An applied change becomes an event stamped with the sample it takes effect before.
     void record(std::uint32_t lanes, std::vector<Assignment> changes)
     {
@@ -443,6 +455,11 @@ void SimulationWorker::setParams(std::size_t lane, const ControllerParams& param
 void SimulationWorker::setConfig(const SimulationConfig& config)
 {
     impl_->send(ConfigCmd{config});
+}
+
+void SimulationWorker::setTruth(const TruePlant& truth)
+{
+    impl_->send(TruthCmd{truth});
 }
 
 std::size_t SimulationWorker::drainInto(void (*fn)(void*, const SampleFrame&), void* ctx)

@@ -103,6 +103,9 @@ public:
     /// New simulation settings (Ts takes effect at the next sample with t continuous; a new seed
     /// at the next reset or load). Validated by the simulator as setParams.
     void setConfig(const SimulationConfig& config);
+    /// A new true plant (Simulator::setTruth: live, the delays at the next reset). Validated by
+    /// the simulator as setParams.
+    void setTruth(const TruePlant& truth);
 
     /// Moves every waiting frame of the current run into sink(const SampleFrame&); returns how
     /// many. The owner thread is the ring's only consumer.

@@ -95,9 +95,7 @@ Simulator::Simulator(std::shared_ptr<const Plant> plant, std::vector<std::unique
     if (!plant_) throw std::invalid_argument("no plant");
     truePlant_ = makeTruePlant(plant_, truth_);  // validates truth_
     real_ = !truth_.ideal();
-    for (int i = 0; i < plant_->subsystems(); ++i)
-        quantum_[i] = plant_->stateUnit(2 * i) == "m" ? 1.0 / truth_.countsPerMetre
-                                                      : 2.0 * std::numbers::pi / truth_.countsPerRev;
+    setQuanta();
     if (controllers_.empty()) throw std::invalid_argument("no controller");
     for (const auto& c : controllers_) {
         if (!c || c->params().n != plant_->subsystems())
@@ -138,6 +136,13 @@ void Simulator::resetTrueMemory(LaneState& ls) const
         ls.lastPositions[i] = quantum_[i] * std::round(x0_[2 * i] / quantum_[i]);
 }
 
+void Simulator::setQuanta()
+{
+    for (int i = 0; i < plant_->subsystems(); ++i)
+        quantum_[i] = plant_->stateUnit(2 * i) == "m" ? 1.0 / truth_.countsPerMetre
+                                                      : 2.0 * std::numbers::pi / truth_.countsPerRev;
+}
+
 void Simulator::reset()
 {
     state_ = SimulatorState{};
@@ -145,10 +150,31 @@ void Simulator::reset()
     start.x = x0_;
     state_.lanes.assign(controllers_.size(), start);
     state_.disturbance.reseed(config_.seed);
-    if (real_) {
-        for (LaneState& ls : state_.lanes) resetTrueMemory(ls);
-        state_.noise.reseed(noiseSeed(config_.seed));
-    }
+    // The true plant's memory even for an ideal plant: a live edit may make it real (setTruth).
+    for (LaneState& ls : state_.lanes) resetTrueMemory(ls);
+    state_.noise.reseed(noiseSeed(config_.seed));
+    real_ = !truth_.ideal();
+}
+
+void Simulator::setTruth(const TruePlant& t)
+{
+    auto plant = makeTruePlant(plant_, t);  // validates t; throws, changing nothing
+    const bool requantise = t.measurement == Measurement::Quantised &&
+                            (truth_.measurement != Measurement::Quantised || t.countsPerRev != truth_.countsPerRev ||
+                             t.countsPerMetre != truth_.countsPerMetre);
+    truth_ = t;
+    truePlant_ = std::move(plant);
+    setQuanta();
+    // The delay lines keep the length they had at the reset: a lane with one is still real.
+    bool lines = false;
+    for (const LaneState& ls : state_.lanes) lines = lines || !ls.measured.empty() || !ls.commands.empty();
+    real_ = !truth_.ideal() || lines;
+    // Encoders switched on (or changed) now start from the position they read now: the first
+    // rate they give is zero rather than the jump from the reset's position.
+    if (requantise)
+        for (LaneState& ls : state_.lanes)
+            for (int i = 0; i < plant_->subsystems(); ++i)
+                ls.lastPositions[i] = quantum_[i] * std::round(ls.x[2 * i] / quantum_[i]);
 }
 
 void Simulator::restore(const SimulatorState& s)
@@ -194,13 +220,29 @@ bool Simulator::apply(const Event& e)
     params.reserve(controllers_.size());
     for (const auto& c : controllers_) params.push_back(c->params());
     SimulationConfig config = config_;
-    if (auto why = applyEdit(e, params, config)) {
+    TruePlant truth = truth_;
+    if (auto why = applyEdit(e, params, config, truth)) {
         stop(RunStatus::Refused, *why);
         return false;
     }
-    // applyEdit validated everything, so none of these throws: the event applies whole.
+    if (e.lanes == 0 && truth != truth_) {
+        std::optional<std::string> why = validate(truth, *plant_);
+        if (!why) {
+            try {
+                (void)makeTruePlant(plant_, truth);  // the erred parameters must make a plant
+            } catch (const std::invalid_argument& x) {
+                why = x.what();
+            }
+        }
+        if (why) {
+            stop(RunStatus::Refused, "event @" + std::to_string(e.sample) + ": " + *why);
+            return false;
+        }
+    }
+    // Everything was validated, so none of these throws: the event applies whole.
     if (e.lanes == 0) {
         setConfig(config);
+        if (truth != truth_) setTruth(truth);
     } else {
         for (std::size_t lane = 0; lane < controllers_.size(); ++lane)
             if (lane < 32 && (e.lanes & (1u << lane))) setParams(lane, params[lane]);
@@ -311,6 +353,7 @@ double Simulator::actuate(LaneState& ls, double u, double& uAt0) const
         ls.uLag = v + (uAt0 - v) * std::exp(-config_.ts / truth_.lag);
     } else {
         uAt0 = v;
+        ls.uLag = v;  // held to t_{k+1}: a lag switched on then starts from it
     }
     return v;
 }
@@ -406,6 +449,7 @@ bool Simulator::step(std::span<Sample> out)
                 double missed = 0.0;  // the model is exact: it misses d alone
                 for (int i = 0; i < n; ++i) missed += alpha[i] * d[i];
                 out[lane].effectiveMismatch = missed;
+                state_.lanes[lane].uLag = scratch_[lane].u;  // the actuator's output, should a lag start
                 integrate(x, t, scratch_[lane].u, d, fb_[lane]);
             } else {
                 out[lane].seen = seen_[lane];

@@ -104,6 +104,12 @@ public:
     /// seed takes effect at the next reset().
     void setConfig(const SimulationConfig& c);
     void setInitialState(const State& x0);
+    /// A new true plant (sim/TruePlant.h), from the next sample on: parameter errors, friction,
+    /// u_max, lag, measurement and noise at once (a lag switched on starts from the input the
+    /// plant had, encoders switched on from the position they read now); the delays at the next
+    /// reset() (a delay line keeps its length within a run). Throws std::invalid_argument,
+    /// changing nothing, when t does not fit the plant.
+    void setTruth(const TruePlant& t);
     /// Applies an edit event (sim/EventLog.h) now, all or nothing. When it cannot be applied the
     /// run stops (status Refused, message() says why, naming the event) and false is returned.
     bool apply(const Event& e);
@@ -146,6 +152,8 @@ private:
                                        const SubVec& alpha) const;
     /// A lane's true-plant memory at reset.
     void resetTrueMemory(LaneState& ls) const;
+    /// quantum_ from truth_'s encoder resolution.
+    void setQuanta();
     /// Step 2 of the order: kInside, or which check x fails (a state index < 2n: divergence;
     /// kEnvelope + i: limit i of the envelope). Kept small and branch-light: it runs every sample.
     [[nodiscard]] int firstOutside(const State& x) const;

@@ -36,8 +36,11 @@ struct ParamsCmd {
 struct ConfigCmd {
     SimulationConfig config;
 };
+struct TruthCmd {
+    TruePlant truth;
+};
 using WorkerCommand =
-    std::variant<LoadCmd, RunCmd, PauseCmd, StepCmd, ResetCmd, RateCmd, DurationCmd, ParamsCmd, ConfigCmd>;
+    std::variant<LoadCmd, RunCmd, PauseCmd, StepCmd, ResetCmd, RateCmd, DurationCmd, ParamsCmd, ConfigCmd, TruthCmd>;
 
 /// Latest value wins: folds c into a not-yet-drained command of the same kind in pending (for
 /// parameters, lane by lane), as long as no command whose order matters (load, run, pause, step,

@@ -23,6 +23,7 @@ set(hsmc_core_tests
   runandmeasure          # batch/RunAndMeasure
   fuzzygainfile          # io/FuzzyGainFile (.fis / .fll export and import)
   trueplant              # sim/TruePlant: model errors, friction, actuator, measurement, delays
+  trueplantedits         # Simulator::setTruth and the true plant's edit names: live, replayed, all or nothing
 )
 foreach(name IN LISTS hsmc_core_tests)
   hsmc_add_test(${name} SOURCES tst_${name}.cpp CoreTestTypes.h LIBS hsmc_core LABELS core TIMEOUT 120)
