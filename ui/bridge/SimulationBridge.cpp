@@ -147,6 +147,24 @@ bool SimulationBridge::setSimulation(const core::SimulationConfig& config, QStri
     return true;
 }
 
+bool SimulationBridge::setTruePlant(const core::TruePlant& truth, QString* error)
+{
+    if (!loaded_) {
+        if (error) *error = QStringLiteral("no scenario is loaded");
+        return false;
+    }
+    try {
+        // Validates, and checks the erred parameters still make a plant (a mass above zero, …).
+        (void)core::makeTruePlant(core::makePlant(scenario_.plant, scenario_.plantParams), truth);
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+    scenario_.truePlant = truth;
+    worker_->setTruth(truth);
+    return true;
+}
+
 void SimulationBridge::takeReports()
 {
     core::WorkerReports r = worker_->takeReports();

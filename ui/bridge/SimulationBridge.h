@@ -83,6 +83,9 @@ public:
     /// Ts, substeps, integrator, disturbance on/amplitude/seed. Validated as above. Ts takes effect
     /// at the next sample (t stays continuous); a new seed at the next reset()/load().
     bool setSimulation(const core::SimulationConfig& config, QString* error = nullptr);
+    /// The true plant every lane meets (core::Simulator::setTruth: live from the next sample,
+    /// the delays at the next reset()). Validated as above.
+    bool setTruePlant(const core::TruePlant& truth, QString* error = nullptr);
 
     /// Moves every sample waiting in the ring into sink(const SamplePair&); returns how many.
     /// Call it from the GUI thread (the ring's only consumer), typically once per frame.

@@ -15,6 +15,8 @@ add_library(hsmc_ui STATIC
   KeyboardHandBack.h KeyboardHandBack.cpp
   ParameterSlider.h ParameterSlider.cpp
   ParameterPanel.h ParameterPanel.cpp
+  TruePlantPanel.h TruePlantPanel.cpp
+  RealPlant.h RealPlant.cpp
   MetricsTable.h MetricsTable.cpp
   RunRecorder.h RunRecorder.cpp
   ImageExportOptions.h ImageExportOptions.cpp

@@ -126,6 +126,7 @@ void EditHistory::applyAsEdit(const core::Scenario& target, const QString& text)
     for (std::size_t lane = 0; lane < after.lanes.size() && lane < target.lanes.size(); ++lane)
         after.lanes[lane].params = target.lanes[lane].params;
     after.sim = target.sim;
+    after.truePlant = target.truePlant;
     stack_->push(new TuningCommand(bridge_->scenario(), after, {}, text, false,
                                    [this](const core::Scenario& s) { applyTunables(s); }));
 }

@@ -40,10 +40,12 @@ public:
     /// How a load's undo puts back the document's source (LoadCommand::Snapshot).
     void setSourceSnapshot(LoadCommand::Snapshot snapshot) { snapshot_ = std::move(snapshot); }
     void setHeld(Held held) { held_ = std::move(held); }
+    [[nodiscard]] const Held& held() const { return held_; }
     /// A load replaced `before` with the bridge's scenario: undoable (the first load is not: it
     /// only becomes the preset that Revert goes back to).
     void loaded(const core::Scenario& before, const QString& text);
-    /// Applies target's tunables as one undoable edit named text (Revert, Restore).
+    /// Applies target's tunables (the lanes' parameters, the run's settings, the true plant) as one
+    /// undoable edit named text (Revert, Restore, the Ideal / Realistic switch).
     void applyAsEdit(const core::Scenario& target, const QString& text);
     /// The parameters of the scenario last loaded, as an undoable edit.
     void revertToPreset();

@@ -58,7 +58,7 @@ bool sameValue(const QString& a, const QString& b)
     return okA && okB ? x == y : a == b;
 }
 
-QString simValue(const core::SimulationConfig& c, const std::string& name)
+QString simValue(const core::SimulationConfig& c, const core::TruePlant& truth, const std::string& name)
 {
     auto num = [](double v) { return QString::number(v, 'g', QLocale::FloatingPointShortest); };
     if (name == "ts") return num(c.ts);
@@ -73,7 +73,7 @@ QString simValue(const core::SimulationConfig& c, const std::string& name)
     if (name == "divergence_limit") return num(c.divergenceLimit);
     if (name == "angle_limit") return num(c.angleLimit);
     if (name == "track_limit") return num(c.trackLimit);
-    return QStringLiteral("?");
+    return QString::fromStdString(core::valueOf(truth, name));  // the true plant's settings
 }
 
 QString paramValue(const core::ControllerParams& p, const std::string& name)
@@ -151,6 +151,7 @@ void EditMarks::setBaseline(const core::Scenario& s)
 {
     baseline_ = s;
     knownSim_ = s.sim;
+    knownTruth_ = s.truePlant;
     for (std::size_t i = 0; i < 2; ++i) known_[i] = i < s.lanes.size() ? s.lanes[i].params : core::ControllerParams{};
 }
 
@@ -183,7 +184,8 @@ EditMarks::Edit EditMarks::makeEdit(double t, const core::Event& e, std::uint32_
             static_cast<std::size_t>(lane) < baseline_.lanes.size() ? baseline_.lanes[lane].controller : std::string();
         for (const core::Assignment& a : e.changes) {
             if (e.lanes != 0 && !core::controllerReads(controller, a.name)) continue;
-            const QString before = e.lanes == 0 ? simValue(knownSim_, a.name) : paramValue(known_[lane], a.name);
+            const QString before =
+                e.lanes == 0 ? simValue(knownSim_, knownTruth_, a.name) : paramValue(known_[lane], a.name);
             out.changes[lane].push_back(
                 {parameterSymbol(QString::fromStdString(a.name)), before, QString::fromStdString(a.value)});
         }
@@ -192,7 +194,7 @@ EditMarks::Edit EditMarks::makeEdit(double t, const core::Event& e, std::uint32_
     if (e.kind == core::EventKind::Edit && baseline_.lanes.size() >= 2) {
         std::vector<core::ControllerParams> lanesNow(baseline_.lanes.size());
         for (std::size_t i = 0; i < lanesNow.size(); ++i) lanesNow[i] = i < 2 ? known_[i] : baseline_.lanes[i].params;
-        if (!core::applyEdit(e, std::span<core::ControllerParams>(lanesNow), knownSim_))
+        if (!core::applyEdit(e, std::span<core::ControllerParams>(lanesNow), knownSim_, knownTruth_))
             for (std::size_t i = 0; i < 2; ++i) known_[i] = lanesNow[i];
     }
     return out;

@@ -68,6 +68,7 @@ public:
     void setOverlay(bool on);
     void setLaneNames(const QString& left, const QString& right);
     void setHeld(Held held) { held_ = std::move(held); }
+    [[nodiscard]] const Held& held() const { return held_; }
 
     /// An edit the simulation applied at t (s). Returns false when nothing is to be marked (no
     /// lane changed, or no plot).
@@ -139,6 +140,7 @@ private:
     core::Scenario baseline_;
     core::ControllerParams known_[2];
     core::SimulationConfig knownSim_;
+    core::TruePlant knownTruth_;
     QString laneNames_[2];
     Held held_;
     QFont font_;

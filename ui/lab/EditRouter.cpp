@@ -62,6 +62,18 @@ void EditRouter::editSimulation(const core::SimulationConfig& config)
     if (std::abs(config.ts - oldTs) > 0.0) emit samplePeriodChanged(config.ts);
 }
 
+void EditRouter::editTruePlant(const core::TruePlant& truth, const QString& key, const QString& text)
+{
+    const core::Scenario before = bridge_->scenario();
+    QString error;
+    if (!bridge_->setTruePlant(truth, &error)) {
+        emit refused(tr("Real plant: %1").arg(error));
+        return;
+    }
+    emit changed(before, QStringLiteral("true.%1").arg(key), tr("real plant: %1").arg(text));
+    emit accepted();
+}
+
 void EditRouter::editFuzzy(const core::FuzzyParams& fuzzy)
 {
     const core::Scenario before = bridge_->scenario();
@@ -118,6 +130,13 @@ bool EditRouter::applyTunables(const core::Scenario& target)
             ok = false;
         } else if (c.ts != oldTs) {
             emit samplePeriodChanged(c.ts);
+        }
+    }
+    if (bridge_->scenario().truePlant != target.truePlant) {
+        QString error;
+        if (!bridge_->setTruePlant(target.truePlant, &error)) {
+            emit refused(tr("Real plant: %1").arg(error));
+            ok = false;
         }
     }
     if (ok) emit accepted();

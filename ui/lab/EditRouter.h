@@ -32,10 +32,14 @@ public slots:
     void editMismatch(hsmc::ui::Target target, hsmc::core::MismatchTerm term);
     /// Ts, the disturbance and its seed (the other settings of config as they are).
     void editSimulation(const hsmc::core::SimulationConfig& config);
+    /// The true plant both lanes meet; key names the setting edited (edits of one key merge, e.g.
+    /// a slider drag), text says it for people ("m1 error = +10 %").
+    void editTruePlant(const hsmc::core::TruePlant& truth, const QString& key, const QString& text);
     /// The fuzzy block of HRFSMC (HRSMC's constant eta does not read it).
     void editFuzzy(const hsmc::core::FuzzyParams& fuzzy);
     /// Sends what differs between the bridge's scenario and target: per lane every named
-    /// parameter, the fuzzy block and the mismatch term, then the simulation settings. The plant
+    /// parameter, the fuzzy block and the mismatch term, then the simulation settings and the true
+    /// plant. The plant
     /// must be the same (same n). False when any part was refused (refused() said why).
     bool applyTunables(const hsmc::core::Scenario& target);
 

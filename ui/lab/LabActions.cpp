@@ -203,6 +203,7 @@ void LabActions::buildMenus(QMenuBar* bar, const PlotPanel* plots, const QList<Q
         {QStringLiteral("class-demo"), tr("A &class demo, step by step"), QKeySequence(tr("Ctrl+F1"))},
         {QStringLiteral("figures"), tr("Reproducing the paper's &figures"), QKeySequence(tr("Alt+F1"))},
         {QStringLiteral("plants"), tr("The p&lants"), QKeySequence()},
+        {QStringLiteral("real-plant"), tr("The &real plant: errors, friction, limits, noise, delay"), QKeySequence()},
         {QStringLiteral("conventions"), tr("&Conventions: signs, angles and units"), QKeySequence()},
         {QStringLiteral("design"), tr("How the lab is &built"), QKeySequence()}};
     for (const Page& p : pages) {

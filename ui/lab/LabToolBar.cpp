@@ -123,6 +123,11 @@ void LabToolBar::setDemoOnly(bool on)
     }
 }
 
+void LabToolBar::addDemoAction(QAction* action)
+{
+    insertAction(demoSeparator_, action);
+}
+
 double LabToolBar::rate() const
 {
     return rateBox_->currentData().toDouble();

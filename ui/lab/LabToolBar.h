@@ -37,6 +37,8 @@ public:
 
     /// Only what a demo needs (run, step, reset, plant, rate, presentation), or everything.
     void setDemoOnly(bool on);
+    /// An action kept in the demo too (the Ideal / Realistic switch): before the presentation toggle.
+    void addDemoAction(QAction* action);
 
 signals:
     void plantChosen(const QString& plantId);

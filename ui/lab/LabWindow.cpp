@@ -18,6 +18,7 @@
 #include "PlotContextMenu.h"
 #include "PlotPanel.h"
 #include "PresentationMode.h"
+#include "RealPlant.h"
 #include "RestoreOfferBar.h"
 
 #include "control/HierarchicalSurfaces.h"
@@ -81,6 +82,8 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     buildDocks();
     toolBar_ = new LabToolBar(*actions_, action(QStringLiteral("actionFuzzyEditor")), this);
     addToolBar(toolBar_);
+    realPlant_ = new RealPlant(this, bridge_, findChild<QDockWidget*>(QStringLiteral("parametersDock")));
+    toolBar_->addDemoAction(realPlant_->realisticAction());
     QList<QAction*> dockToggles;
     for (QDockWidget* d : findChildren<QDockWidget*>()) dockToggles << d->toggleViewAction();
     actions_->buildMenus(menuBar(), plots_, dockToggles);
@@ -88,6 +91,7 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     setStatusBar(status_);
     edits_ = new EditRouter(bridge_, this);
     tuning_ = new LabTuning({bridge_, edits_, params_, fuzzy_, plots_, this}, [this] { run(); });
+    realPlant_->wire(edits_, tuning_->history(), params_, plots_);
     exporter_ = new LabExporter(prompts_, recorder_, *plots_, *document_, this);
     plotMenus_ = new PlotContextMenu(plots_, actions_->resetZoom, this);
     cursor_ = new DataCursor(plots_, this);
@@ -323,7 +327,13 @@ bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
     const core::ControllerKind* kinds[2] = {&laneKind(sc, 0), &laneKind(sc, 1)};
     plots_->setLanes(*kinds[0], *kinds[1]);
     plots_->setPlant(plant_, sc.sim.ts);
+    if (!sc.truePlant.ideal()) {
+        std::vector<PlotRow> rows = defaultPlotRows(*plant_);
+        rows.push_back(mismatchRow(*plant_));  // d_eff against D: where the Lyapunov argument stops holding
+        plots_->setRows(std::move(rows));
+    }
     params_->setScenario(sc, plant_);
+    realPlant_->loaded(plant_);
     params_->showError({});
     fuzzy_->setParams(sc.lanes[EditRouter::kFuzzyLane].params.fuzzy, sc.lanes[EditRouter::kFuzzyLane].params.sScale);
     metrics_->setLanes(*kinds[0], *kinds[1]);

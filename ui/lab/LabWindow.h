@@ -47,6 +47,7 @@ class EditRouter;
 class FuzzyEditor;
 class HelpBrowser;
 class LabActions;
+class RealPlant;
 class RestoreOfferBar;
 class LabTuning;
 class LabStatusBar;
@@ -118,6 +119,7 @@ public:
     [[nodiscard]] PresentationMode* presentation() const { return presentation_; }
     /// Undo history, last upright settings, the failure banner.
     [[nodiscard]] LabTuning* tuning() const { return tuning_; }
+    [[nodiscard]] RealPlant* realPlant() const { return realPlant_; }
     [[nodiscard]] QAction* action(const QString& name) const;
     /// Mean time of the last frames' drain + replot, ms.
     [[nodiscard]] double meanFrameMs() const { return frameMsMean_; }
@@ -153,6 +155,7 @@ private:
     LabStatusBar* status_ = nullptr;
     EditRouter* edits_ = nullptr;
     LabTuning* tuning_ = nullptr;
+    RealPlant* realPlant_ = nullptr;
     AppliedParamsFilter* applied_ = nullptr;
     LabDocument* document_ = nullptr;
     RestoreOfferBar* restoreOffer_ = nullptr;

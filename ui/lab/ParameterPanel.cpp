@@ -185,24 +185,18 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
     v->setSpacing(4);
     layout_->insertWidget(3, body_);  // below the target selector, the error and the notice lines
 
-    // A plant that is not its model says so where the gains are tuned: the controllers use the
-    // model's parameters, the simulation advances the true plant (set in the preset).
-    if (!s.truePlant.ideal() && plant_) {
-        auto* real = new QLabel(body_);
-        real->setObjectName(QStringLiteral("truePlantNotice"));
-        real->setWordWrap(true);
-        real->setTextFormat(Qt::PlainText);
-        real->setText(
-            tr("⚙ True plant, not the model: %1.").arg(QString::fromStdString(core::describe(s.truePlant, *plant_))));
-        real->setToolTip(
-            tr("Both controllers compute with the model's parameters; the simulation advances the "
-               "true plant, the same for both. It is part of the preset (\"true_plant\"); "
-               "Help ▸ Conventions explains each effect."));
-        real->setStyleSheet(
-            QStringLiteral("QLabel { color: #4a3300; background: #fff4d6; border: 1px solid #e0c070;"
-                           " border-radius: 3px; padding: 3px; }"));
-        v->addWidget(real);
-    }
+    // A plant that is not its model says so where the gains are tuned (showTruePlant).
+    truthNotice_ = new QLabel(body_);
+    truthNotice_->setObjectName(QStringLiteral("truePlantNotice"));
+    truthNotice_->setWordWrap(true);
+    truthNotice_->setTextFormat(Qt::PlainText);
+    truthNotice_->setToolTip(
+        tr("Both controllers compute with the model's parameters; the simulation advances the "
+           "true plant, the same for both (the Real plant tab edits it)."));
+    truthNotice_->setStyleSheet(
+        QStringLiteral("QLabel { color: #4a3300; background: #fff4d6; border: 1px solid "
+                       "#e0c070; border-radius: 3px; padding: 3px; }"));
+    v->addWidget(truthNotice_);
 
     const int n = s.lanes[0].params.n;
     const core::SubVec bounds = plant_ ? plant_->slopeBounds() : core::SubVec{};
@@ -340,6 +334,22 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
     v->addWidget(run);
     v->addStretch(1);
     showScenario(s);
+    showTruePlant(s.truePlant);
+}
+
+void ParameterPanel::showTruePlant(const core::TruePlant& truth)
+{
+    trueBounds_.reset();
+    if (!plant_ || !truthNotice_) return;
+    truthNotice_->setText(
+        tr("⚙ True plant, not the model: %1.").arg(QString::fromStdString(core::describe(truth, *plant_))));
+    truthNotice_->setVisible(!truth.ideal());
+    try {
+        if (!truth.exactModel()) trueBounds_ = core::makeTruePlant(plant_, truth)->slopeBounds();
+    } catch (const std::exception&) {
+        // The bridge accepted it, so it makes a plant; without one there is no true bound to show.
+    }
+    updateBadges();
 }
 
 void ParameterPanel::showScenario(const core::Scenario& s)
@@ -462,10 +472,15 @@ void ParameterPanel::updateBadges()
         const bool ok = c > 0.0 && c < bounds[i];
         const QString ci = QStringLiteral("c") + sub(i + 1);
         QLabel* b = it.value();
-        b->setText(badgeText(i + 1, c, bounds[i]));
+        const QString real = trueBounds_ ? tr(" · true %1").arg(io::decimals((*trueBounds_)[i], 2)) : QString();
+        b->setText(badgeText(i + 1, c, bounds[i]) + real);
         b->setToolTip(tr("%1 = %2, bound %3 = %4 (the stability condition, Help ▸ The method): %5")
                           .arg(ci, QString::number(c, 'g', 4), ci + sub(0), io::decimals(bounds[i], 2),
-                               ok ? tr("within the bound") : tr("outside the bound — stability is not guaranteed")));
+                               ok ? tr("within the bound") : tr("outside the bound — stability is not guaranteed")) +
+                      (trueBounds_ ? tr("\nThe true plant's bound, from its parameters: %1 (the controllers design "
+                                        "against the model's).")
+                                         .arg(io::decimals((*trueBounds_)[i], 2))
+                                   : QString()));
         b->setProperty("within", ok);
         b->setStyleSheet(ok ? QStringLiteral("QLabel { color: #1b5e20; background: #e3f2e5; border-radius: 3px;"
                                              " padding: 1px 4px; }")

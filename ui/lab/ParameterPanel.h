@@ -20,6 +20,7 @@
 #include <QWidget>
 
 #include <memory>
+#include <optional>
 
 class QCheckBox;
 class QComboBox;
@@ -49,6 +50,9 @@ public:
     void showHeld(const core::SimulationConfig& sim);
     /// The simulation settings as the bridge holds them (after an accepted edit).
     void showSimulation(const core::SimulationConfig& sim);
+    /// The true plant the lanes meet: a notice when it is not the model, and each c_i badge shows
+    /// the true plant's bound c_i0 beside the model's ("… · true 60.12") when its parameters differ.
+    void showTruePlant(const core::TruePlant& truth);
     /// The text of c_i's bound badge, e.g. "c₁ < c₁₀ = 66.97 ✓" (i from 1).
     [[nodiscard]] static QString badgeText(int i, double c, double bound);
     /// A visible message under the controls; empty clears it.
@@ -98,6 +102,8 @@ private:
     QMap<QString, int> badgeRows_;  // the grid row of each badge's slider (the next row is kept free)
     bool badgesBeside_ = true;
     QWidget* surfaces_ = nullptr;  // the group with the slopes and their badges
+    QLabel* truthNotice_ = nullptr;
+    std::optional<core::SubVec> trueBounds_;  // the true plant's c_i0 when its parameters differ
 };
 
 }  // namespace hsmc::ui

@@ -175,7 +175,7 @@ void PlotPanel::setPlant(std::shared_ptr<const core::Plant> plant, double ts)
     ts_ = ts;
     marks_.clear();  // a new plant's run starts without marks
     for (TraceBuffer& b : buffers_) {
-        b.setSignals(plant_ ? core::signalCatalog(*plant_) : std::vector<core::SignalInfo>{});
+        b.setSignals(plant_ ? plotCatalog(*plant_) : std::vector<core::SignalInfo>{});
         b.configure(windowSeconds_ > 0 ? windowSeconds_ : 10.0, ts_);
     }
     setRows(plant_ ? defaultPlotRows(*plant_) : std::vector<PlotRow>{});

@@ -77,6 +77,7 @@ public:
     /// The values the edits start from (the marks' tooltips): call on every load and reset.
     void setEditBaseline(const core::Scenario& s);
     void setEditHeld(EditMarks::Held held) { marks_.setHeld(std::move(held)); }
+    [[nodiscard]] const EditMarks::Held& editHeld() const { return marks_.held(); }
     /// The user let go of the control of a drag: its mark is drawn.
     void releaseEdits();
     /// Back to following the run after a zoom or pan.

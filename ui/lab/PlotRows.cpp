@@ -77,6 +77,23 @@ std::vector<PlotRow> defaultPlotRows(const core::Plant& plant)
     return rows;
 }
 
+std::vector<core::SignalInfo> plotCatalog(const core::Plant& plant)
+{
+    std::vector<core::SignalInfo> out;
+    for (core::SignalInfo& s : core::signalCatalog(plant, true))
+        if (s.kind != core::SignalKind::SeenState) out.push_back(std::move(s));
+    return out;
+}
+
+PlotRow mismatchRow(const core::Plant& plant)
+{
+    const std::vector<core::SignalInfo> catalog = plotCatalog(plant);
+    const std::string& unit = catalog.at(static_cast<std::size_t>(core::findSignal(catalog, "D"))).unit;
+    return {{"d_eff", "D"},
+            QStringLiteral("d_eff, D (%1)").arg(unit.empty() ? QStringLiteral("SI") : qs(unit)),
+            tr("d_eff: what the model misses; the law's argument holds while |d_eff| ≤ D")};
+}
+
 bool isPositionRow(const PlotRow& row, const std::vector<core::SignalInfo>& catalog)
 {
     if (row.signalIds.empty()) return false;

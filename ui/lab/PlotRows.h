@@ -23,6 +23,13 @@ struct PlotRow {
 /// The lab's default rows for a plant: one per position x_{2i−1}, then u, then s_1..s_n and S_n.
 [[nodiscard]] std::vector<PlotRow> defaultPlotRows(const core::Plant& plant);
 
+/// The signals the plots record: the plant's catalogue with the true plant's u_applied, d_eff and
+/// D (what the controller saw, y, is left to the CSV).
+[[nodiscard]] std::vector<core::SignalInfo> plotCatalog(const core::Plant& plant);
+/// The row that shows the effective mismatch d_eff against the bound D the law assumes (the
+/// lab adds it under the default rows when a scenario's plant is not its model).
+[[nodiscard]] PlotRow mismatchRow(const core::Plant& plant);
+
 /// A signal's short name on a plot: "x₁", "u", "s₂", "Sₙ", "S₁", "η", "d₁", "u_eq".
 [[nodiscard]] QString signalSymbol(const core::SignalInfo& signal);
 

@@ -118,9 +118,9 @@ QToolButton* toolButton(QWidget* parent, QStyle::StandardPixmap icon, const QStr
 
 QStringList HelpBrowser::pages()
 {
-    return {QStringLiteral("index"),   QStringLiteral("method"),     QStringLiteral("conventions"),
-            QStringLiteral("plants"),  QStringLiteral("parameters"), QStringLiteral("class-demo"),
-            QStringLiteral("figures"), QStringLiteral("design")};
+    return {QStringLiteral("index"),      QStringLiteral("method"),     QStringLiteral("conventions"),
+            QStringLiteral("plants"),     QStringLiteral("parameters"), QStringLiteral("real-plant"),
+            QStringLiteral("class-demo"), QStringLiteral("figures"),    QStringLiteral("design")};
 }
 
 QUrl HelpBrowser::pageUrl(const QString& page)

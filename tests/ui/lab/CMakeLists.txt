@@ -19,3 +19,6 @@ hsmc_add_test(presentation SOURCES tst_presentation.cpp LIBS hsmc_ui GUI LABELS 
 hsmc_add_test(safetuning SOURCES tst_safetuning.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
 hsmc_add_test(editmarks SOURCES tst_editmarks.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
 hsmc_add_test(livemetrics SOURCES tst_livemetrics.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
+hsmc_add_test(realplant SOURCES tst_realplant.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
+target_compile_definitions(tst_realplant PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>")
+add_dependencies(tst_realplant hsmc-cli)

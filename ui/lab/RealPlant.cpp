@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: MIT
+#include "RealPlant.h"
+
+#include "EditHistory.h"
+#include "EditRouter.h"
+#include "ParameterPanel.h"
+#include "ParameterSlider.h"
+#include "PlotPanel.h"
+#include "TruePlantPanel.h"
+
+#include "bridge/SimulationBridge.h"
+#include "io/Preset.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QMainWindow>
+#include <QScrollArea>
+
+namespace hsmc::ui {
+
+RealPlant::RealPlant(QMainWindow* window, SimulationBridge* bridge, QDockWidget* beside)
+    : QObject(window), bridge_(bridge), panel_(new TruePlantPanel)
+{
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(panel_);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    dock_ = new QDockWidget(tr("Real plant"), window);
+    dock_->setObjectName(QStringLiteral("realPlantDock"));
+    dock_->setWidget(scroll);
+    dock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                       QDockWidget::DockWidgetClosable);
+    window->addDockWidget(Qt::LeftDockWidgetArea, dock_);
+    if (beside) {
+        window->tabifyDockWidget(beside, dock_);
+        beside->raise();
+    }
+
+    realistic_ = new QAction(tr("Realistic plant"), window);
+    realistic_->setObjectName(QStringLiteral("actionRealistic"));
+    realistic_->setCheckable(true);
+    realistic_->setShortcut(QKeySequence(Qt::Key_P));
+    realistic_->setToolTip(
+        tr("Ideal / Realistic (P): run both controllers on the plant's documented realistic plant — parameter "
+           "errors, friction, an input limit, lag, delay, encoders — or on the exact model again. Undoable, "
+           "marked on the plots; the gains stay."));
+    window->addAction(realistic_);
+    connect(realistic_, &QAction::triggered, this, &RealPlant::switchTo);
+    panel_->setSwitch(realistic_);
+    connect(bridge_, &SimulationBridge::cleared, this, [this] { panel_->resetTaken(bridge_->scenario().truePlant); });
+}
+
+void RealPlant::wire(EditRouter* router, EditHistory* history, ParameterPanel* params, PlotPanel* plots)
+{
+    history_ = history;
+    params_ = params;
+    connect(panel_, &TruePlantPanel::truePlantEdited, router, &EditRouter::editTruePlant);
+    connect(panel_, &TruePlantPanel::sliderReleased, history,
+            [history](const QString& key) { history->released(QStringLiteral("true.") + key); });
+    connect(router, &EditRouter::accepted, this, &RealPlant::show);
+    connect(router, &EditRouter::refused, this, &RealPlant::show);
+    // A drag of one of the panel's sliders is one undo step and one mark, like a gain's.
+    history->setHeld([previous = history->held(), this](const QString& name) {
+        if (!name.startsWith(QStringLiteral("true."))) return previous && previous(name);
+        const ParameterSlider* c = panel_->control(name.mid(5));
+        return c && c->isHeld();
+    });
+    plots->setEditHeld([previous = plots->editHeld(), this] {
+        for (const ParameterSlider* c : panel_->controls())
+            if (c->isHeld()) return true;
+        return previous && previous();
+    });
+    connect(panel_, &TruePlantPanel::sliderReleased, plots, &PlotPanel::releaseEdits);
+}
+
+std::optional<core::TruePlant> RealPlant::realisticFor(const std::string& plantId)
+{
+    for (const QString& path : io::builtInPresets()) {
+        const io::PresetResult r = io::loadPreset(path);
+        if (r.ok() && r.scenario->plant == plantId && !r.scenario->truePlant.ideal()) return r.scenario->truePlant;
+    }
+    return std::nullopt;
+}
+
+void RealPlant::loaded(std::shared_ptr<const core::Plant> plant)
+{
+    const core::Scenario& s = bridge_->scenario();
+    preset_ = realisticFor(s.plant);
+    realistic_->setEnabled(preset_.has_value());
+    panel_->setPlant(std::move(plant), s.truePlant);
+    show();
+}
+
+void RealPlant::show()
+{
+    const core::TruePlant& t = bridge_->scenario().truePlant;
+    panel_->showTruePlant(t);
+    realistic_->setChecked(!t.ideal());
+    realistic_->setText(t.ideal() ? tr("Ideal plant") : tr("Realistic plant"));
+    if (params_) params_->showTruePlant(t);
+}
+
+void RealPlant::switchTo(bool realistic)
+{
+    if (!history_ || (realistic && !preset_)) return show();
+    core::Scenario target = bridge_->scenario();
+    target.truePlant = realistic ? *preset_ : core::TruePlant{};
+    history_->applyAsEdit(target, realistic ? tr("realistic plant") : tr("ideal plant"));
+    show();
+}
+
+}  // namespace hsmc::ui
