@@ -473,10 +473,8 @@ std::size_t SimulationWorker::drainInto(void (*fn)(void*, const SampleFrame&), v
     });
     if (popped > 0) {
         // The simulation thread may be waiting for room (as fast as possible); taking the mutex
-        // orders this wake-up after its check of the ring, so it cannot be lost.
-        {
-            std::lock_guard lock(impl_->mutex);
-        }
+        // orders this wake-up after its check of the ring, so it cannot be lost (locked, let go).
+        (void)std::lock_guard<std::mutex>{impl_->mutex};
         impl_->cv.notify_one();
     }
     return delivered;

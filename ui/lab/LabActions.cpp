@@ -167,6 +167,7 @@ void LabActions::buildMenus(QMenuBar* bar, const PlotPanel* plots, const QList<Q
     fileMenu->addAction(quit);
 
     QMenu* sim = bar->addMenu(tr("&Simulation"));
+    simulationMenu = sim;
     sim->addAction(run);
     sim->addAction(step);
     sim->addAction(reset);

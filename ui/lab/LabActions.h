@@ -13,6 +13,7 @@
 class QAction;
 class QActionGroup;
 class QKeySequence;
+class QMenu;
 class QMenuBar;
 class QWidget;
 
@@ -56,6 +57,8 @@ public:
     /// The menus: File (with the built-in presets and the image export of each visible plot of
     /// plots), Simulation, View (with viewToggles, e.g. the docks'), Help.
     void buildMenus(QMenuBar* bar, const PlotPanel* plots, const QList<QAction*>& viewToggles);
+    /// The Simulation menu, once buildMenus() made it (the window adds the Ideal / Realistic switch).
+    QMenu* simulationMenu = nullptr;
 
 signals:
     void presetRequested(const QString& path);  ///< a built-in preset (a ":/presets/…" path)

@@ -42,6 +42,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QHBoxLayout>
+#include <QMenu>
 #include <QMenuBar>
 #include <QScreen>
 #include <QScrollArea>
@@ -87,6 +88,8 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     QList<QAction*> dockToggles;
     for (QDockWidget* d : findChildren<QDockWidget*>()) dockToggles << d->toggleViewAction();
     actions_->buildMenus(menuBar(), plots_, dockToggles);
+    actions_->simulationMenu->insertAction(actions_->reproduce, realPlant_->realisticAction());
+    actions_->simulationMenu->insertSeparator(actions_->reproduce);
     status_ = new LabStatusBar(this);
     setStatusBar(status_);
     edits_ = new EditRouter(bridge_, this);
@@ -327,11 +330,6 @@ bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
     const core::ControllerKind* kinds[2] = {&laneKind(sc, 0), &laneKind(sc, 1)};
     plots_->setLanes(*kinds[0], *kinds[1]);
     plots_->setPlant(plant_, sc.sim.ts);
-    if (!sc.truePlant.ideal()) {
-        std::vector<PlotRow> rows = defaultPlotRows(*plant_);
-        rows.push_back(mismatchRow(*plant_));  // d_eff against D: where the Lyapunov argument stops holding
-        plots_->setRows(std::move(rows));
-    }
     params_->setScenario(sc, plant_);
     realPlant_->loaded(plant_);
     params_->showError({});

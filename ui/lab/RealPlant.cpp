@@ -16,6 +16,8 @@
 #include <QMainWindow>
 #include <QScrollArea>
 
+#include <algorithm>
+
 namespace hsmc::ui {
 
 RealPlant::RealPlant(QMainWindow* window, SimulationBridge* bridge, QDockWidget* beside)
@@ -71,6 +73,7 @@ void RealPlant::wire(EditRouter* router, EditHistory* history, ParameterPanel* p
         return previous && previous();
     });
     connect(panel_, &TruePlantPanel::sliderReleased, plots, &PlotPanel::releaseEdits);
+    plots_ = plots;
 }
 
 std::optional<core::TruePlant> RealPlant::realisticFor(const std::string& plantId)
@@ -87,6 +90,7 @@ void RealPlant::loaded(std::shared_ptr<const core::Plant> plant)
     const core::Scenario& s = bridge_->scenario();
     preset_ = realisticFor(s.plant);
     realistic_->setEnabled(preset_.has_value());
+    plant_ = plant;
     panel_->setPlant(std::move(plant), s.truePlant);
     show();
 }
@@ -98,6 +102,14 @@ void RealPlant::show()
     realistic_->setChecked(!t.ideal());
     realistic_->setText(t.ideal() ? tr("Ideal plant") : tr("Realistic plant"));
     if (params_) params_->showTruePlant(t);
+    // A plant that is not its model: a row of d_eff against D, where the Lyapunov argument stops
+    // holding (kept when the plant is ideal again: a row does not come and go with an undo).
+    if (!plots_ || !plant_ || t.ideal()) return;
+    std::vector<PlotRow> rows = plots_->rows();
+    for (const PlotRow& r : rows)
+        if (std::find(r.signalIds.begin(), r.signalIds.end(), "d_eff") != r.signalIds.end()) return;
+    rows.push_back(mismatchRow(*plant_));
+    plots_->setRows(std::move(rows));
 }
 
 void RealPlant::switchTo(bool realistic)

@@ -6,7 +6,8 @@
 // realistic preset (resources/presets/*-realistic-*.json) in place of the ideal one, or back,
 // leaving the gains as they are; like every edit of the panel it goes through the edit route
 // (EditRouter::editTruePlant, EditHistory::applyAsEdit): undoable, recorded in the event log,
-// marked on the plots of both controllers. GUI thread only.
+// marked on the plots of both controllers. While the plant is not its model the plots get a row of
+// d_eff against the bound D (PlotRows' mismatchRow). GUI thread only.
 #include "plants/Plant.h"
 #include "sim/TruePlant.h"
 
@@ -54,6 +55,8 @@ private:
     SimulationBridge* bridge_;
     EditHistory* history_ = nullptr;
     ParameterPanel* params_ = nullptr;
+    PlotPanel* plots_ = nullptr;
+    std::shared_ptr<const core::Plant> plant_;
     TruePlantPanel* panel_;
     QDockWidget* dock_;
     QAction* realistic_;

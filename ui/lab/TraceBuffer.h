@@ -20,8 +20,9 @@
 //   same memory as a ten-second one and a chattering u still shows its envelope (min and max of
 //   each bucket are both drawn).
 // Memory: (8 + 4·signals) bytes per ring row and (8 + 8·signals) per bucket; for the cart double
-// pendulum (21 signals) a 10 s window at 1 kHz is 0.9 MB and the 4096 buckets 0.7 MB.
-// The ring holds at most kMaxRecentRows rows (24 MB for the cart): a window of more samples than
+// pendulum (24 signals, the true plant's u_applied, d_eff and D included) a 10 s window at 1 kHz is
+// 1.0 MB and the 4096 buckets 0.8 MB.
+// The ring holds at most kMaxRecentRows rows (27 MB for the cart): a window of more samples than
 // that (600 s at 10 µs is 6·10⁷) keeps, for every `recentStride()` samples, two rows — the
 // minimum of each signal at the group's first time and its maximum at its last — so the window
 // is still its full length and its envelope is the raw one, at a coarser time step.

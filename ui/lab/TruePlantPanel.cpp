@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -69,6 +70,16 @@ TruePlantPanel::TruePlantPanel(QWidget* parent) : QWidget(parent)
     summary_->setWordWrap(true);
     summary_->setTextFormat(Qt::PlainText);
     layout_->addWidget(summary_);
+    notice_ = new QLabel(this);
+    notice_->setObjectName(QStringLiteral("truePlantClamped"));
+    notice_->setWordWrap(true);
+    notice_->setStyleSheet(QStringLiteral("QLabel { color: #6d4c00; background: #fff4d6; padding: 2px; }"));
+    notice_->hide();
+    layout_->addWidget(notice_);
+    noticeTimer_ = new QTimer(this);
+    noticeTimer_->setSingleShot(true);
+    noticeTimer_->setInterval(10000);
+    connect(noticeTimer_, &QTimer::timeout, notice_, &QWidget::hide);
     layout_->addWidget(
         note(tr("Both controllers compute with the model; the simulation advances this plant, the same for "
                 "both. Every change takes effect at once, from the current sample on, except the delays: "
@@ -94,6 +105,19 @@ ParameterSlider* TruePlantPanel::addSlider(QWidget* box, const QString& key, con
     grid->addWidget(s, row, 1);
     controls_.insert(key, s);
     connect(s, &ParameterSlider::edited, this, [this, key](const QString&, double v) { edit(key, v); });
+    // A typed value outside the control's range is clamped, and the panel says so.
+    connect(s, &ParameterSlider::clamped, this,
+            [this, label, unit](const QString&, double typed, double to, double lo, double hi) {
+                const QString u = unit.isEmpty() ? QString() : QStringLiteral(" ") + unit;
+                notice_->setText(tr("%1: %2%5 is outside %3 … %4%5 — clamped to %6%5.")
+                                     .arg(label)
+                                     .arg(typed, 0, 'g', 6)
+                                     .arg(lo, 0, 'g', 6)
+                                     .arg(hi, 0, 'g', 6)
+                                     .arg(u)
+                                     .arg(to, 0, 'g', 6));
+                notice_->show();
+            });
     connect(s, &ParameterSlider::released, this, [this, key] {
         emit sliderReleased(key);
         showControls();

@@ -24,6 +24,7 @@
 class QComboBox;
 class QLabel;
 class QSpinBox;
+class QTimer;
 class QToolButton;
 class QAction;
 class QVBoxLayout;
@@ -74,6 +75,8 @@ private:
     QWidget* body_ = nullptr;
     QToolButton* switch_ = nullptr;
     QLabel* summary_ = nullptr;
+    QLabel* notice_ = nullptr;  // a typed value was clamped to the control's range
+    QTimer* noticeTimer_ = nullptr;
     QComboBox* measurement_ = nullptr;
     QSpinBox* actuationDelay_ = nullptr;
     QSpinBox* measurementDelay_ = nullptr;

@@ -377,7 +377,8 @@ private slots:
         // The paper's case is its own model: no notice.
         w.action(QStringLiteral("actionPlant_pendubot"))->trigger();
         QTRY_COMPARE(w.bridge()->scenario().plant, std::string("pendubot"));
-        QVERIFY(!w.findChild<QLabel*>(QStringLiteral("truePlantNotice")));
+        auto* none = w.findChild<QLabel*>(QStringLiteral("truePlantNotice"));
+        QVERIFY(!none || !none->isVisibleTo(&w));
     }
 
     void switchingPlantReconfiguresTheRows()

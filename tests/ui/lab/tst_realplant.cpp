@@ -163,6 +163,8 @@ private slots:
         // Marked on the plots of both controllers (the plant is every lane's).
         QTRY_VERIFY_WITH_TIMEOUT(w.plots()->markCount(0) > 0 && w.plots()->markCount(1) > 0, 5000);
         QVERIFY(w.plots()->markCount() > marks);
+        // And a row of d_eff against D, the bound the law assumes, under the default rows.
+        QCOMPARE(w.plots()->rows().back().signalIds, (std::vector<std::string>{"d_eff", "D"}));
         w.action(QStringLiteral("actionUndo"))->trigger();
         QVERIFY(w.bridge()->scenario().truePlant == core::TruePlant{});
         QCOMPARE(io::presetToJson(w.bridge()->scenario()), before);
@@ -224,6 +226,28 @@ private slots:
         QVERIFY(w.realPlant()->panel()->pendingNote().contains(QStringLiteral("next reset")));
         w.action(QStringLiteral("actionReset"))->trigger();
         QTRY_VERIFY(w.realPlant()->panel()->pendingNote().isEmpty());
+    }
+
+    // Not a check: with HSMC_SCREENSHOT=file.png (and HSMC_SCREENSHOT_SIZE=WxH, default
+    // 1366x768), the lab on the realistic Pendubot with the Real plant tab raised, for people.
+    void screenshot()
+    {
+        const QString path = qEnvironmentVariable("HSMC_SCREENSHOT");
+        if (path.isEmpty()) QSKIP("HSMC_SCREENSHOT is not set");
+        const QStringList size = qEnvironmentVariable("HSMC_SCREENSHOT_SIZE", QStringLiteral("1366x768")).split('x');
+        LabWindow w(core::Scenario::paper("pendubot"));
+        w.resize(size.value(0).toInt(), size.value(1).toInt());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.setRate(2.0);
+        w.run();
+        QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->status().simTime > 1.5, 20000);
+        w.action(QStringLiteral("actionRealistic"))->trigger();
+        w.realPlant()->dock()->raise();
+        QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->status().simTime > 4.0, 20000);
+        w.pause();
+        QTest::qWait(200);
+        QVERIFY(w.grab().save(path));
     }
 };
 
