@@ -105,7 +105,7 @@ void PresentationMode::enter()
     QApplication::setFont(f);
     plots_->setPresentation(true);
     toolBar_->setDemoOnly(true);
-    for (const char* name : {"parametersDock", "realPlantDock", "metricsDock", "fuzzyDock"})
+    for (const char* name : {"parametersDock", "metricsDock", "fuzzyDock"})
         if (QDockWidget* d = dock(window_, name)) d->hide();
     {
         const QSignalBlocker b(panels_);
@@ -145,7 +145,7 @@ void PresentationMode::leave()
 void PresentationMode::showPanels(bool on)
 {
     if (!active_) return;
-    for (const char* name : {"parametersDock", "realPlantDock", "metricsDock"})
+    for (const char* name : {"parametersDock", "metricsDock"})
         if (QDockWidget* d = dock(window_, name)) d->setVisible(on);
     // With the panels back the keys belong to their fields; hidden again, to the tuning.
     tuner_->setActive(!on);

@@ -15,28 +15,27 @@
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QScrollArea>
+#include <QTabWidget>
 
 #include <algorithm>
 
 namespace hsmc::ui {
 
-RealPlant::RealPlant(QMainWindow* window, SimulationBridge* bridge, QDockWidget* beside)
+RealPlant::RealPlant(QMainWindow* window, SimulationBridge* bridge, QDockWidget* parameters)
     : QObject(window), bridge_(bridge), panel_(new TruePlantPanel)
 {
     auto* scroll = new QScrollArea;
     scroll->setWidget(panel_);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
-    dock_ = new QDockWidget(tr("Real plant"), window);
-    dock_->setObjectName(QStringLiteral("realPlantDock"));
-    dock_->setWidget(scroll);
-    dock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
-                       QDockWidget::DockWidgetClosable);
-    window->addDockWidget(Qt::LeftDockWidgetArea, dock_);
-    if (beside) {
-        window->tabifyDockWidget(beside, dock_);
-        beside->raise();
-    }
+    // A tab of the parameters' dock: it hides and shows with it (presentation mode, F6).
+    tabs_ = new QTabWidget;
+    tabs_->setObjectName(QStringLiteral("parameterTabs"));
+    tabs_->setDocumentMode(true);
+    if (parameters && parameters->widget()) tabs_->addTab(parameters->widget(), tr("Gains"));
+    tabs_->addTab(scroll, tr("Real plant"));
+    tabs_->setTabToolTip(tabs_->count() - 1, tr("The plant both controllers meet, when it is not their model"));
+    if (parameters) parameters->setWidget(tabs_);
 
     realistic_ = new QAction(tr("Realistic plant"), window);
     realistic_->setObjectName(QStringLiteral("actionRealistic"));
@@ -110,6 +109,11 @@ void RealPlant::show()
         if (std::find(r.signalIds.begin(), r.signalIds.end(), "d_eff") != r.signalIds.end()) return;
     rows.push_back(mismatchRow(*plant_));
     plots_->setRows(std::move(rows));
+}
+
+void RealPlant::showTab()
+{
+    tabs_->setCurrentIndex(tabs_->count() - 1);
 }
 
 void RealPlant::switchTo(bool realistic)

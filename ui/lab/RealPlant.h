@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// RealPlant: the lab's real plant — the "Real plant" dock (TruePlantPanel, tabbed with the
-// parameters) and the one-click Ideal / Realistic switch (an action in the toolbar, kept in
+// RealPlant: the lab's real plant — the "Real plant" tab of the parameters' dock (TruePlantPanel,
+// beside the gains) and the one-click Ideal / Realistic switch (an action in the toolbar, kept in
 // presentation mode, and in the panel). The switch puts the true plant of the plant's documented
 // realistic preset (resources/presets/*-realistic-*.json) in place of the ideal one, or back,
 // leaving the gains as they are; like every edit of the panel it goes through the edit route
@@ -20,6 +20,7 @@
 class QAction;
 class QDockWidget;
 class QMainWindow;
+class QTabWidget;
 
 namespace hsmc::ui {
 
@@ -33,8 +34,9 @@ class TruePlantPanel;
 class RealPlant : public QObject {
     Q_OBJECT
 public:
-    /// Builds the dock (tabbed with `beside`, when given) and the switch's action.
-    RealPlant(QMainWindow* window, SimulationBridge* bridge, QDockWidget* beside);
+    /// Puts the parameters' dock's widget and the Real plant panel in two tabs of that dock; builds
+    /// the switch's action.
+    RealPlant(QMainWindow* window, SimulationBridge* bridge, QDockWidget* parameters);
     /// Connects the panel and the switch to the edit route (after LabTuning: it chains its "held"
     /// tests); params shows the true c_i0 badges, plots mark a drag once.
     void wire(EditRouter* router, EditHistory* history, ParameterPanel* params, PlotPanel* plots);
@@ -46,7 +48,8 @@ public:
 
     [[nodiscard]] QAction* realisticAction() const { return realistic_; }
     [[nodiscard]] TruePlantPanel* panel() const { return panel_; }
-    [[nodiscard]] QDockWidget* dock() const { return dock_; }
+    /// Brings the Real plant tab to the front.
+    void showTab();
 
 private:
     void switchTo(bool realistic);
@@ -58,7 +61,7 @@ private:
     PlotPanel* plots_ = nullptr;
     std::shared_ptr<const core::Plant> plant_;
     TruePlantPanel* panel_;
-    QDockWidget* dock_;
+    QTabWidget* tabs_;
     QAction* realistic_;
     std::optional<core::TruePlant> preset_;
 };

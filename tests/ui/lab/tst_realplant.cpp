@@ -23,6 +23,7 @@
 #include "sim/EventEdits.h"
 
 #include <QAction>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
@@ -243,7 +244,7 @@ private slots:
         w.run();
         QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->status().simTime > 1.5, 20000);
         w.action(QStringLiteral("actionRealistic"))->trigger();
-        w.realPlant()->dock()->raise();
+        w.realPlant()->showTab();
         QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->status().simTime > 4.0, 20000);
         w.pause();
         QTest::qWait(200);
