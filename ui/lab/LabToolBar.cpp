@@ -44,7 +44,7 @@ LabToolBar::LabToolBar(LabActions& actions, QAction* fuzzyEditor, QWidget* paren
     connect(plantBox_, &QComboBox::activated, this,
             [this](int i) { emit plantChosen(plantBox_->itemData(i).toString()); });
     addWidget(plantBox_);
-    addSeparator();
+    plantSeparator_ = addSeparator();
 
     demoHidden_ << addWidget(new QLabel(tr(" Rate "), this));
     rateBox_ = new QComboBox(this);
@@ -125,7 +125,7 @@ void LabToolBar::setDemoOnly(bool on)
 
 void LabToolBar::addDemoAction(QAction* action)
 {
-    insertAction(demoSeparator_, action);
+    insertAction(plantSeparator_, action);
 }
 
 double LabToolBar::rate() const

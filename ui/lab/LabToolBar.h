@@ -37,7 +37,7 @@ public:
 
     /// Only what a demo needs (run, step, reset, plant, rate, presentation), or everything.
     void setDemoOnly(bool on);
-    /// An action kept in the demo too (the Ideal / Realistic switch): before the presentation toggle.
+    /// An action kept in the demo too (the Ideal / Realistic switch): beside the plant chooser.
     void addDemoAction(QAction* action);
 
 signals:
@@ -53,6 +53,7 @@ private:
     QDoubleSpinBox* durationBox_ = nullptr;
     QList<QAction*> extras_;  // hidden by setDemoOnly
     QAction* demoSeparator_ = nullptr;
+    QAction* plantSeparator_ = nullptr;  // after the plant chooser: the Ideal / Realistic switch goes before it
     QList<QAction*> demoHidden_, demoIconOnly_;
 };
 

@@ -28,6 +28,7 @@ RealPlant::RealPlant(QMainWindow* window, SimulationBridge* bridge, QDockWidget*
     scroll->setWidget(panel_);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setMinimumWidth(260);  // as the gains' tab
     // A tab of the parameters' dock: it hides and shows with it (presentation mode, F6).
     tabs_ = new QTabWidget;
     tabs_->setObjectName(QStringLiteral("parameterTabs"));

@@ -230,7 +230,8 @@ private slots:
     }
 
     // Not a check: with HSMC_SCREENSHOT=file.png (and HSMC_SCREENSHOT_SIZE=WxH, default
-    // 1366x768), the lab on the realistic Pendubot with the Real plant tab raised, for people.
+    // 1366x768), the lab on the realistic Pendubot with the Real plant tab raised (HSMC_SCREENSHOT_TAB=gains:
+    // the gains and their badges), in presentation mode with HSMC_SCREENSHOT_PRESENTATION, for people.
     void screenshot()
     {
         const QString path = qEnvironmentVariable("HSMC_SCREENSHOT");
@@ -244,7 +245,13 @@ private slots:
         w.run();
         QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->status().simTime > 1.5, 20000);
         w.action(QStringLiteral("actionRealistic"))->trigger();
-        w.realPlant()->showTab();
+        if (qEnvironmentVariable("HSMC_SCREENSHOT_TAB") != QStringLiteral("gains")) w.realPlant()->showTab();
+        if (qEnvironmentVariableIsSet("HSMC_SCREENSHOT_PRESENTATION")) {
+            w.action(QStringLiteral("actionPresentation"))->trigger();
+            QTest::qWait(300);
+            w.resize(size.value(0).toInt(), size.value(1).toInt());
+            QTest::qWait(300);
+        }
         QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->status().simTime > 4.0, 20000);
         w.pause();
         QTest::qWait(200);
