@@ -18,6 +18,8 @@
 #include "TruePlantPanel.h"
 
 #include "CliRun.h"
+#include "EditHistory.h"
+#include "LabTuning.h"
 #include "io/Preset.h"
 #include "io/TraceExport.h"
 #include "sim/EventEdits.h"
@@ -27,7 +29,9 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
+#include <QSlider>
 #include <QTemporaryDir>
+#include <QUndoStack>
 #include <QtTest>
 
 #include <cmath>
@@ -214,6 +218,23 @@ private slots:
         QCOMPARE(static_cast<int>(w.action(QStringLiteral("actionUndo"))->isEnabled()), undoable);
         // The panel's own field cannot go below zero: it shows the held value, 0.
         QCOMPARE(w.realPlant()->panel()->control(QStringLiteral("lag"))->value(), 0.0);
+    }
+
+    void aDragIsOneUndoStep()
+    {
+        // As a gain's: the successive values of one drag are one edit, undone at once.
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        QUndoStack* stack = w.tuning()->history()->stack();
+        const int before = stack->count();
+        QSlider* s = w.realPlant()->panel()->control(QStringLiteral("u_max"))->slider();
+        s->setSliderDown(true);
+        for (int step = 1; step <= 5; ++step) s->setSliderPosition(s->value() + 50);
+        s->setSliderDown(false);
+        QTRY_COMPARE(stack->count(), before + 1);
+        QVERIFY(w.bridge()->scenario().truePlant.uMax > 0.0);
+        w.action(QStringLiteral("actionUndo"))->trigger();
+        QCOMPARE(w.bridge()->scenario().truePlant.uMax, 0.0);
     }
 
     void delaysSayTheyWaitForTheReset()
