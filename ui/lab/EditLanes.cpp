@@ -25,16 +25,25 @@ QString parameterSymbol(const QString& name)
     if (name == QLatin1String("s_scale")) return QStringLiteral("S_scale");
     if (name == QLatin1String("ts")) return QStringLiteral("Ts");
     if (name == QLatin1String("amplitude")) return QStringLiteral("A");
+    // The real plant's settings: err.theta2 → Δθ₂, fric.v1 → b₁, fric.c2 → F₂, lag → τ.
+    if (name.startsWith(QLatin1String("err.")))
+        return QStringLiteral("Δ") +
+               parameterSymbol(QString(name.mid(4)).replace(QLatin1String("theta"), QStringLiteral("θ")));
+    if (name.startsWith(QLatin1String("fric.v")) || name.startsWith(QLatin1String("fric.c")))
+        return parameterSymbol((name[5] == QLatin1Char('v') ? QStringLiteral("b") : QStringLiteral("F")) + name.mid(6));
+    if (name == QLatin1String("lag")) return QStringLiteral("τ");
     // A stem and a subsystem or set index: c1 → c₁, lambda2 → λ₂, dbar1 → d̄₁, k1 → k₁, p3 → p₃.
     qsizetype digits = name.size();
     while (digits > 0 && name[digits - 1].isDigit()) --digits;
     if (digits == name.size() || digits == 0) return name;
     const QString stem = name.left(digits);
-    QString out = stem == QLatin1String("lambda") ? QStringLiteral("λ")
-                  : stem == QLatin1String("dbar") ? QStringLiteral("d\u0304")
-                                                  : stem;
+    QString out = stem == QLatin1String("lambda")  ? QStringLiteral("λ")
+                  : stem == QLatin1String("dbar")  ? QStringLiteral("d\u0304")
+                  : stem == QLatin1String("sigma") ? QStringLiteral("σ")
+                                                   : stem;
     if (out == stem && stem != QLatin1String("c") && stem != QLatin1String("k") && stem != QLatin1String("p") &&
-        stem != QLatin1String("y"))
+        stem != QLatin1String("y") && stem != QStringLiteral("θ") && stem != QLatin1String("b") &&
+        stem != QLatin1String("F") && stem != QLatin1String("m") && stem != QLatin1String("l"))
         return name;
     for (qsizetype i = digits; i < name.size(); ++i) out += QChar(0x2080 + (name[i].unicode() - '0'));
     return out;

@@ -131,6 +131,12 @@ private slots:
         QCOMPARE(ui::parameterSymbol(QStringLiteral("dbar1")), QStringLiteral("d\u0304₁"));
         QCOMPARE(ui::parameterSymbol(QStringLiteral("c3")), QStringLiteral("c₃"));
         QCOMPARE(ui::parameterSymbol(QStringLiteral("mismatch")), QStringLiteral("mismatch"));
+        // The real plant's settings (mask 0): both lanes, named as the tab names them.
+        QCOMPARE(ui::changedLanes(edit(0, {{"err.theta2", "0.1"}}), s), 3u);
+        QCOMPARE(ui::parameterSymbol(QStringLiteral("err.theta2")), QStringLiteral("Δθ₂"));
+        QCOMPARE(ui::parameterSymbol(QStringLiteral("err.M")), QStringLiteral("ΔM"));
+        QCOMPARE(ui::parameterSymbol(QStringLiteral("fric.c3")), QStringLiteral("F₃"));
+        QCOMPARE(ui::parameterSymbol(QStringLiteral("lag")), QStringLiteral("τ"));
     }
 
     void twoEditsTenMillisecondsApartAreOneMark()
