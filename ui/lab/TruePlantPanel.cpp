@@ -182,15 +182,16 @@ void TruePlantPanel::setPlant(std::shared_ptr<const core::Plant> plant, const co
             box = new QSpinBox(actuator);
             box->setObjectName(name);
             box->setRange(0, kMaxDelayInPanel);
+            box->setSuffix(tr(" × Ts"));  // whole samples
             box->setKeyboardTracking(false);
             box->setToolTip(tip);
             l->setToolTip(tip);
             grid->addWidget(l, row, 0);
             grid->addWidget(box, row, 1);
         };
-        spin(actuationDelay_, QStringLiteral("actuationDelayBox"), tr("Input delay (samples)"),
+        spin(actuationDelay_, QStringLiteral("actuationDelayBox"), tr("Input delay"),
              tr("The plant receives the controller's u this many samples late. Takes effect at the next reset."));
-        spin(measurementDelay_, QStringLiteral("measurementDelayBox"), tr("Sensor delay (samples)"),
+        spin(measurementDelay_, QStringLiteral("measurementDelayBox"), tr("Sensor delay"),
              tr("The controller sees the state this many samples late. Takes effect at the next reset."));
         connect(actuationDelay_, &QSpinBox::valueChanged, this,
                 [this](int k) { edit(QStringLiteral("actuation_delay"), k); });
