@@ -347,6 +347,18 @@ struct SimulationWorker::Impl {
         record(0, diff(before, sim->config()));
     }
 
+    void apply(TruthCmd& c)
+    {
+        if (!sim) return;
+        const TruePlant before = sim->truth();
+        try {
+            sim->setTruth(c.truth);  // the delays at the next reset
+        } catch (const std::exception& e) {
+            refuse(std::string("true plant refused: ") + e.what());
+        }
+        record(0, diff(before, sim->truth()));
+    }
+
     // An applied change becomes an event stamped with the sample it takes effect before.
     void record(std::uint32_t lanes, std::vector<Assignment> changes)
     {
@@ -532,6 +544,11 @@ void SimulationWorker::setConfig(const SimulationConfig& config)
     impl_->send(ConfigCmd{config});
 }
 
+void SimulationWorker::setTruth(const TruePlant& truth)
+{
+    impl_->send(TruthCmd{truth});
+}
+
 std::size_t SimulationWorker::drainInto(void (*fn)(void*, const SampleFrame&), void* ctx)
 {
     std::size_t delivered = 0;
@@ -543,10 +560,8 @@ std::size_t SimulationWorker::drainInto(void (*fn)(void*, const SampleFrame&), v
     });
     if (popped > 0) {
         // The simulation thread may be waiting for room (as fast as possible); taking the mutex
-        // orders this wake-up after its check of the ring, so it cannot be lost.
-        {
-            std::lock_guard lock(impl_->mutex);
-        }
+        // orders this wake-up after its check of the ring, so it cannot be lost (locked, let go).
+        (void)std::lock_guard<std::mutex>{impl_->mutex};
         impl_->cv.notify_one();
     }
     return delivered;

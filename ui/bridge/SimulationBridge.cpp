@@ -167,6 +167,24 @@ bool SimulationBridge::setSimulation(const core::SimulationConfig& config, QStri
     return true;
 }
 
+bool SimulationBridge::setTruePlant(const core::TruePlant& truth, QString* error)
+{
+    if (!loaded_) {
+        if (error) *error = QStringLiteral("no scenario is loaded");
+        return false;
+    }
+    try {
+        // Validates, and checks the erred parameters still make a plant (a mass above zero, …).
+        (void)core::makeTruePlant(core::makePlant(scenario_.plant, scenario_.plantParams), truth);
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+    scenario_.truePlant = truth;
+    worker_->setTruth(truth);
+    return true;
+}
+
 void SimulationBridge::takeReports()
 {
     core::WorkerReports r = worker_->takeReports();
@@ -183,7 +201,7 @@ void SimulationBridge::takeReports()
             // were applied once already, so applyEdit accepts them.
             std::vector<core::ControllerParams> lanes;
             for (const core::Lane& lane : scenario_.lanes) lanes.push_back(lane.params);
-            if (!core::applyEdit(e.event, lanes, scenario_.sim))
+            if (!core::applyEdit(e.event, lanes, scenario_.sim, scenario_.truePlant))
                 for (std::size_t i = 0; i < lanes.size(); ++i) scenario_.lanes[i].params = std::move(lanes[i]);
         }
         emit eventApplied(e.t, e.event);

@@ -18,6 +18,7 @@
 #include "PlotContextMenu.h"
 #include "PlotPanel.h"
 #include "PresentationMode.h"
+#include "RealPlant.h"
 #include "ReferenceRun.h"
 #include "ReplayBar.h"
 #include "RestoreOfferBar.h"
@@ -43,6 +44,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QHBoxLayout>
+#include <QMenu>
 #include <QMenuBar>
 #include <QScreen>
 #include <QScrollArea>
@@ -83,13 +85,18 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     buildDocks();
     toolBar_ = new LabToolBar(*actions_, action(QStringLiteral("actionFuzzyEditor")), this);
     addToolBar(toolBar_);
+    realPlant_ = new RealPlant(this, bridge_, findChild<QDockWidget*>(QStringLiteral("parametersDock")));
+    toolBar_->addDemoAction(realPlant_->realisticAction());
     QList<QAction*> dockToggles;
     for (QDockWidget* d : findChildren<QDockWidget*>()) dockToggles << d->toggleViewAction();
     actions_->buildMenus(menuBar(), plots_, dockToggles);
+    actions_->simulationMenu->insertAction(actions_->reproduce, realPlant_->realisticAction());
+    actions_->simulationMenu->insertSeparator(actions_->reproduce);
     status_ = new LabStatusBar(this);
     setStatusBar(status_);
     edits_ = new EditRouter(bridge_, this);
     tuning_ = new LabTuning({bridge_, edits_, params_, fuzzy_, plots_, this}, [this] { run(); });
+    realPlant_->wire(edits_, tuning_->history(), params_, plots_);
     exporter_ = new LabExporter(prompts_, recorder_, *plots_, *document_, this);
     plotMenus_ = new PlotContextMenu(plots_, actions_->resetZoom, this);
     cursor_ = new DataCursor(plots_, this);
@@ -312,6 +319,7 @@ bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
     plots_->setPlant(plant_, sc.sim.ts, !sc.truePlant.ideal());
     reference_->plantLoaded(sc.plant);
     params_->setScenario(sc, plant_);
+    realPlant_->loaded(plant_);
     params_->showError({});
     fuzzy_->setParams(sc.lanes[EditRouter::kFuzzyLane].params.fuzzy, sc.lanes[EditRouter::kFuzzyLane].params.sScale);
     metrics_->setLanes(*kinds[0], *kinds[1]);

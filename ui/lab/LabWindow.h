@@ -50,6 +50,7 @@ class FuzzyEditor;
 class HelpBrowser;
 class LabActions;
 class ReplayBar;
+class RealPlant;
 class RestoreOfferBar;
 class LabTuning;
 class LabStatusBar;
@@ -126,6 +127,7 @@ public:
     [[nodiscard]] LabTuning* tuning() const { return tuning_; }
     /// The reference run (the pale "ghost" of a run kept for comparison).
     [[nodiscard]] ReferenceRun* reference() const { return reference_; }
+    [[nodiscard]] RealPlant* realPlant() const { return realPlant_; }
     [[nodiscard]] QAction* action(const QString& name) const;
     /// Mean time of the last frames' drain + replot, ms.
     [[nodiscard]] double meanFrameMs() const { return frameMsMean_; }
@@ -161,6 +163,7 @@ private:
     LabStatusBar* status_ = nullptr;
     EditRouter* edits_ = nullptr;
     LabTuning* tuning_ = nullptr;
+    RealPlant* realPlant_ = nullptr;
     AppliedParamsFilter* applied_ = nullptr;
     LabDocument* document_ = nullptr;
     RestoreOfferBar* restoreOffer_ = nullptr;
