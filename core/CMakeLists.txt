@@ -21,6 +21,7 @@ add_library(hsmc_core STATIC
   sim/Signals.h sim/Signals.cpp
   sim/EventLog.h sim/EventLog.cpp
   sim/EventEdits.h sim/EventEdits.cpp
+  sim/KickPulse.h sim/KickPulse.cpp
   sim/RealtimePacer.h sim/RealtimePacer.cpp
   sim/SimulationWorker.h sim/SimulationWorker.cpp sim/WorkerCommand.h
   metrics/Metrics.h metrics/Metrics.cpp metrics/MetricsAccumulator.h metrics/MetricsAccumulator.cpp

@@ -26,6 +26,8 @@
 //     divergence_limit=    |x_j| beyond it is a divergence
 //     angle_limit=<rad>    a link's absolute angle from upright beyond it is a fall (default π/2)
 //     track_limit=<m>      the cart beyond ±track_limit is a fall (default 1 m)
+// A kick (sim/KickPulse.h) pushes every lane's plant with the generalised force size (N·m on a
+// joint, N on the cart) along coordinate x_{2j+1} for round(duration / Ts) whole samples from k.
 // A value the simulator refuses (unknown name, not a number, out of range) stops a replay with
 // a message naming the event; nothing of that event is applied.
 #include <cstdint>

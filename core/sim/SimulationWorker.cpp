@@ -279,6 +279,15 @@ struct SimulationWorker::Impl {
         record(0, diff(before, sim->config()));
     }
 
+    void apply(KickCmd& c)
+    {
+        if (!sim) return;
+        AppliedEdit a{sim->time(), Event{sim->sampleIndex(), EventKind::Kick, 0, {}, c.joint, c.size, c.duration}, {}};
+        // Checked first: a refused kick is reported and the run goes on (a replay refusing it stops).
+        if (auto why = sim->checkKick(a.event)) return refuse(*why);
+        if (sim->apply(a.event)) edits.push_back({a.t, a.event, describeKick(a.event, sim->plant())});
+    }
+
     // An applied change becomes an event stamped with the sample it takes effect before.
     void record(std::uint32_t lanes, std::vector<Assignment> changes)
     {
@@ -304,7 +313,7 @@ struct SimulationWorker::Impl {
         if (edits.empty()) return;
         report([&](WorkerReports& r) {
             for (AppliedEdit& e : edits) {
-                e.text = describe(e.event, laneNames);
+                if (e.event.kind == EventKind::Edit) e.text = describe(e.event, laneNames);
                 r.edits.push_back(std::move(e));
             }
         });
@@ -443,6 +452,11 @@ void SimulationWorker::setParams(std::size_t lane, const ControllerParams& param
 void SimulationWorker::setConfig(const SimulationConfig& config)
 {
     impl_->send(ConfigCmd{config});
+}
+
+void SimulationWorker::kick(int joint, double size, double duration)
+{
+    impl_->send(KickCmd{joint, size, duration});
 }
 
 std::size_t SimulationWorker::drainInto(void (*fn)(void*, const SampleFrame&), void* ctx)

@@ -56,8 +56,8 @@ struct WorkerStatus {
     std::uint64_t produced = 0;   ///< samples produced since load/reset
 };
 
-/// An edit the simulation applied: as an event of the event log (stamped with the index of the
-/// sample it took effect before; only the names and lanes that changed) and in words.
+/// An edit (or a kick) the simulation applied: as an event of the event log (stamped with the index
+/// of the sample it took effect before; only the names and lanes that changed) and in words.
 struct AppliedEdit {
     double t = 0.0;  ///< time of the sample it took effect before, s
     Event event;
@@ -103,6 +103,12 @@ public:
     /// New simulation settings (Ts takes effect at the next sample with t continuous; a new seed
     /// at the next reset or load). Validated by the simulator as setParams.
     void setConfig(const SimulationConfig& config);
+    /// Kicks every lane's plant (sim/KickPulse.h): a generalised force `size` (N·m on a joint, N on
+    /// the cart) along coordinate `joint` for `duration` s, from the next sample on, the same sample
+    /// for every lane. Reported as an applied edit whose event is the kick (stamped with that
+    /// sample) or, when the simulator refuses it (a joint the plant lacks, a bad size or
+    /// duration), in WorkerReports::refused; a refused kick does not stop the run.
+    void kick(int joint, double size, double duration);
 
     /// Moves every waiting frame of the current run into sink(const SampleFrame&); returns how
     /// many. The owner thread is the ring's only consumer.

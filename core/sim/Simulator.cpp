@@ -187,9 +187,25 @@ void Simulator::setInitialState(const State& x0)
     x0_ = x0;
 }
 
+std::optional<std::string> Simulator::checkKick(const Event& e) const
+{
+    return core::checkKick(e, *plant_, config_.ts);
+}
+
 bool Simulator::apply(const Event& e)
 {
     if (state_.status != RunStatus::Running) return false;
+    if (e.kind == EventKind::Kick) {
+        if (auto why = checkKick(e)) {
+            stop(RunStatus::Refused, *why);
+            return false;
+        }
+        // Stamped with the sample it acts from: an event applied live is the next sample's.
+        Event now = e;
+        now.sample = state_.sample;
+        state_.kicks.push_back(startKick(now, config_.ts));
+        return true;
+    }
     std::vector<ControllerParams> params;
     params.reserve(controllers_.size());
     for (const auto& c : controllers_) params.push_back(c->params());
@@ -214,10 +230,26 @@ void Simulator::stop(RunStatus status, std::string message)
     state_.message = std::move(message);
 }
 
-void Simulator::integrate(State& x, double t, double u, const SubVec& d, const Dynamics& fbAtX) const
+void Simulator::integrate(State& x, double t, double u, const SubVec& d, const Dynamics& fbAtX,
+                          const SubVec* kick) const
 {
     const Plant& plant = *plant_;
     const double h = config_.ts / config_.substeps;
+    if (kick) {
+        // A kick's force is constant over the sample (it starts and stops at sample boundaries),
+        // so the step stays smooth in t; M(x) changes with x, so every stage solves with its own.
+        auto pushed = [&plant, u, &d, kick](const State& s, State& dsdt, double) {
+            plant.derivative(s, u, d, dsdt);
+            addGeneralisedForce(plant, *kick, s, dsdt);
+        };
+        if (config_.integrator == Integrator::Rk4) {
+            odeint::runge_kutta4<State> rk4;
+            for (int j = 0; j < config_.substeps; ++j) rk4.do_step(pushed, x, t + j * h, h);
+        } else {
+            stepControlled(pushed, x, t, h, config_);
+        }
+        return;
+    }
     auto system = [&plant, u, &d](const State& s, State& dsdt, double) { plant.derivative(s, u, d, dsdt); };
     if (config_.integrator == Integrator::Rk4) {
         // odeint's classic RK4, stepped by hand: no observer and no step-size logic. The first
@@ -236,7 +268,7 @@ void Simulator::integrate(State& x, double t, double u, const SubVec& d, const D
     }
 }
 
-void Simulator::integrateTrue(State& x, double t, double v, double uAt0, const SubVec& d) const
+void Simulator::integrateTrue(State& x, double t, double v, double uAt0, const SubVec& d, const SubVec* kick) const
 {
     const Plant& plant = *truePlant_;
     const double tau = truth_.lag;
@@ -248,6 +280,7 @@ void Simulator::integrateTrue(State& x, double t, double v, double uAt0, const S
         const double u = tau > 0.0 ? v + (uAt0 - v) * std::exp(-(tt - t) / tau) : v;
         plant.derivative(s, u, d, dsdt);
         if (rubs) addFriction(plant, friction, s, dsdt);
+        if (kick) addGeneralisedForce(plant, *kick, s, dsdt);
     };
     const double h = config_.ts / config_.substeps;
     if (config_.integrator == Integrator::Rk4) {
@@ -258,12 +291,14 @@ void Simulator::integrateTrue(State& x, double t, double v, double uAt0, const S
     stepControlled(system, x, t, h, config_);
 }
 
-double Simulator::missedByModel(const State& x, double u, double uApplied, const SubVec& d, const SubVec& alpha) const
+double Simulator::missedByModel(const State& x, double u, double uApplied, const SubVec& d, const SubVec& alpha,
+                                const SubVec* kick) const
 {
     // The true plant's accelerations at x with the input it receives, against the model's with u.
     State truth{};
     truePlant_->derivative(x, uApplied, d, truth);
     if (truth_.friction.on()) addFriction(*truePlant_, truth_.friction, x, truth);
+    if (kick) addGeneralisedForce(*truePlant_, *kick, x, truth);
     const Dynamics model = plant_->dynamics(x);
     double missed = 0.0;
     for (int i = 0; i < plant_->subsystems(); ++i)
@@ -373,6 +408,8 @@ bool Simulator::step(std::span<Sample> out)
 
     const SubVec d = state_.disturbance.next(n, config_.amplitude, config_.disturbance);
     if (real_) measure();
+    SubVec kickQ{};
+    const SubVec* kick = kickForce(state_.kicks, state_.sample, kickQ) ? &kickQ : nullptr;
 
     for (std::size_t lane = 0; lane < controllers_.size(); ++lane) {
         LaneState& ls = state_.lanes[lane];
@@ -403,17 +440,21 @@ bool Simulator::step(std::span<Sample> out)
             if (!real_) {
                 out[lane].seen = x;
                 out[lane].uApplied = scratch_[lane].u;
-                double missed = 0.0;  // the model is exact: it misses d alone
+                double missed = 0.0;  // the model is exact: it misses d (and a kick) alone
                 for (int i = 0; i < n; ++i) missed += alpha[i] * d[i];
+                if (kick) {
+                    const SubVec a = plant_->forcedAcceleration(x, *kick);
+                    for (int i = 0; i < n; ++i) missed += alpha[i] * a[i];
+                }
                 out[lane].effectiveMismatch = missed;
-                integrate(x, t, scratch_[lane].u, d, fb_[lane]);
+                integrate(x, t, scratch_[lane].u, d, fb_[lane], kick);
             } else {
                 out[lane].seen = seen_[lane];
                 double uAt0 = 0.0;
                 const double v = actuate(state_.lanes[lane], scratch_[lane].u, uAt0);
                 out[lane].uApplied = uAt0;
-                out[lane].effectiveMismatch = missedByModel(x, scratch_[lane].u, uAt0, d, alpha);
-                integrateTrue(x, t, v, uAt0, d);
+                out[lane].effectiveMismatch = missedByModel(x, scratch_[lane].u, uAt0, d, alpha, kick);
+                integrateTrue(x, t, v, uAt0, d, kick);
             }
         } catch (const std::exception& e) {
             // odeint's controlled stepper gives up (throws) when it cannot meet its tolerance

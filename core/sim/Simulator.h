@@ -6,7 +6,8 @@
 //
 // The step order, the same for every sample k (t_k = t of the last reset or Ts change + j·Ts):
 //   1. apply pending edits: the owner's calls between two step()s (setParams, setConfig, apply an
-//      event), or the events of the log that run() was given for sample k;
+//      event), or the events of the log that run() was given for sample k; a kick event starts a
+//      force pulse on every lane's plant at this sample (sim/KickPulse.h);
 //   2. check every lane's x(t_k): non-finite or |x_j| > divergence limit stops the run (Diverged);
 //      a link or the cart outside the plant's envelope stops it (Fell); no sample is published;
 //   3. draw the disturbance d(t_k) once, for all lanes (and, with measurement noise, the noise of
@@ -16,8 +17,8 @@
 //      (zero-order hold); a singular law stops the run;
 //   5. publish sample k of every lane;
 //   6. the actuator turns u into the plant's input (saturation, delay, lag; u itself when ideal)
-//      and every lane's true plant is integrated over [t_k, t_k + Ts) with it and d (RK4 substeps
-//      or controlled).
+//      and every lane's true plant is integrated over [t_k, t_k + Ts) with it, d and the kicks
+//      acting on sample k (generalised forces through M(x)⁻¹; RK4 substeps or controlled).
 //
 // Thread use: a Simulator is a plain object with no internal locking. One thread owns it; other
 // threads talk to that thread (see sim/SimulationWorker.h). The plant is shared const.
@@ -26,6 +27,7 @@
 #include "plants/Plant.h"
 #include "sim/Disturbance.h"
 #include "sim/EventLog.h"
+#include "sim/KickPulse.h"
 #include "sim/Sample.h"
 #include "sim/SimulationConfig.h"
 #include "sim/TruePlant.h"
@@ -70,7 +72,8 @@ struct SimulatorState {
     std::uint64_t sample = 0;  ///< k of the next sample since reset (the event log's index)
     std::vector<LaneState> lanes;
     Disturbance disturbance;
-    GaussianSource noise;  ///< measurement noise (seeded from the run seed, its own stream)
+    GaussianSource noise;          ///< measurement noise (seeded from the run seed, its own stream)
+    std::vector<KickPulse> kicks;  ///< force pulses in progress, on every lane (sim/KickPulse.h)
     RunStatus status = RunStatus::Running;
     std::string message;  ///< why the run stopped, for people
 };
@@ -104,9 +107,12 @@ public:
     /// seed takes effect at the next reset().
     void setConfig(const SimulationConfig& c);
     void setInitialState(const State& x0);
-    /// Applies an edit event (sim/EventLog.h) now, all or nothing. When it cannot be applied the
-    /// run stops (status Refused, message() says why, naming the event) and false is returned.
+    /// Applies an edit event (sim/EventLog.h) now, all or nothing, or starts a kick's force pulse
+    /// on every lane at the next sample. When it cannot be applied the run stops (status Refused,
+    /// message() says why, naming the event) and false is returned.
     bool apply(const Event& e);
+    /// Why kick event e cannot be applied now (sim/KickPulse.h: checkKick), or nullopt.
+    [[nodiscard]] std::optional<std::string> checkKick(const Event& e) const;
 
     /// The whole changing state, to copy; restore() puts a copy back (same lanes; the settings
     /// and parameters are not part of it, so restore into a simulator configured alike).
@@ -132,18 +138,19 @@ public:
 
 private:
     /// fbAtX: the plant's f, b at x (already computed for the controller), RK4's first stage.
-    void integrate(State& x, double t, double u, const SubVec& d, const Dynamics& fbAtX) const;
+    /// kick: the generalised forces of the kicks acting on this sample, or nullptr for none.
+    void integrate(State& x, double t, double u, const SubVec& d, const Dynamics& fbAtX, const SubVec* kick) const;
     /// The true plant's step: input v held from the actuator over the sample (lagged from uAt0, its
-    /// value at t, when the actuator lags), friction as generalised forces.
-    void integrateTrue(State& x, double t, double v, double uAt0, const SubVec& d) const;
+    /// value at t, when the actuator lags), friction and kicks as generalised forces.
+    void integrateTrue(State& x, double t, double v, double uAt0, const SubVec& d, const SubVec* kick) const;
     /// Step 4 for a non-ideal plant: y(t_k) of every lane into seen_.
     void measure();
     /// Step 6's actuator for a non-ideal plant: the input held over the sample from u; sets
     /// uAt0 to the plant's input at t_k and advances the lane's actuator memory to t_{k+1}.
     double actuate(LaneState& ls, double u, double& uAt0) const;
     /// Sample::effectiveMismatch for a non-ideal plant at true state x.
-    [[nodiscard]] double missedByModel(const State& x, double u, double uApplied, const SubVec& d,
-                                       const SubVec& alpha) const;
+    [[nodiscard]] double missedByModel(const State& x, double u, double uApplied, const SubVec& d, const SubVec& alpha,
+                                       const SubVec* kick) const;
     /// A lane's true-plant memory at reset.
     void resetTrueMemory(LaneState& ls) const;
     /// Step 2 of the order: kInside, or which check x fails (a state index < 2n: divergence;

@@ -36,14 +36,22 @@ struct ParamsCmd {
 struct ConfigCmd {
     SimulationConfig config;
 };
+/// A kick (sim/KickPulse.h) of every lane at the next step boundary. Not a value but an event:
+/// two kicks are two pushes, so it is never folded into another.
+struct KickCmd {
+    int joint;
+    double size;
+    double duration;
+};
 using WorkerCommand =
-    std::variant<LoadCmd, RunCmd, PauseCmd, StepCmd, ResetCmd, RateCmd, DurationCmd, ParamsCmd, ConfigCmd>;
+    std::variant<LoadCmd, RunCmd, PauseCmd, StepCmd, ResetCmd, RateCmd, DurationCmd, ParamsCmd, ConfigCmd, KickCmd>;
 
 /// Latest value wins: folds c into a not-yet-drained command of the same kind in pending (for
 /// parameters, lane by lane), as long as no command whose order matters (load, run, pause, step,
-/// reset) lies between them. Returns false when c must be appended instead.
+/// reset) lies between them. A kick is always appended. Returns false when c must be appended instead.
 [[nodiscard]] inline bool coalesce(std::vector<WorkerCommand>& pending, WorkerCommand& c)
 {
+    if (std::holds_alternative<KickCmd>(c)) return false;
     for (auto it = pending.rbegin(); it != pending.rend(); ++it) {
         const bool ordered = std::holds_alternative<LoadCmd>(*it) || std::holds_alternative<RunCmd>(*it) ||
                              std::holds_alternative<PauseCmd>(*it) || std::holds_alternative<StepCmd>(*it) ||

@@ -23,6 +23,7 @@ set(hsmc_core_tests
   runandmeasure          # batch/RunAndMeasure
   fuzzygainfile          # io/FuzzyGainFile (.fis / .fll export and import)
   trueplant              # sim/TruePlant: model errors, friction, actuator, measurement, delays
+  kick                   # sim/KickPulse: force pulses through M⁻¹, both lanes, refusals, state
 )
 foreach(name IN LISTS hsmc_core_tests)
   hsmc_add_test(${name} SOURCES tst_${name}.cpp CoreTestTypes.h LIBS hsmc_core LABELS core TIMEOUT 120)
