@@ -56,12 +56,16 @@ void addGeneralisedForce(const Plant& plant, const SubVec& Q, const State& x, St
     for (int i = 0; i < plant.subsystems(); ++i) dxdt[2 * i + 1] += a[i];
 }
 
+std::string kickText(const Event& e, const Plant& plant)
+{
+    if (e.joint < 0 || e.joint >= plant.subsystems()) return "joint=" + num(e.joint);
+    const bool force = plant.stateUnit(2 * e.joint) == "m";  // a force on a slider, a torque on a joint
+    return jointText(plant, e.joint) + ": " + num(e.size) + (force ? " N" : " N·m") + " for " + num(e.duration) + " s";
+}
+
 std::string describeKick(const Event& e, const Plant& plant)
 {
-    if (e.joint < 0 || e.joint >= plant.subsystems()) return "kick: joint=" + num(e.joint);
-    const bool force = plant.stateUnit(2 * e.joint) == "m";  // a force on a slider, a torque on a joint
-    return "kick on " + jointText(plant, e.joint) + ": " + num(e.size) + (force ? " N" : " N·m") + " for " +
-           num(e.duration) + " s";
+    return "kick on " + kickText(e, plant);
 }
 
 }  // namespace hsmc::core

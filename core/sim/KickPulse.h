@@ -45,6 +45,8 @@ struct KickPulse {
 bool kickForce(std::vector<KickPulse>& pulses, std::uint64_t k, SubVec& Q);
 /// Adds the accelerations M(x)⁻¹ Q of generalised forces Q to dxdt (a plant derivative at x).
 void addGeneralisedForce(const Plant& plant, const SubVec& Q, const State& x, State& dxdt);
+/// Where and how hard, for people: "joint 2: 0.5 N·m for 0.05 s", "the cart: −5 N for 0.05 s".
+[[nodiscard]] std::string kickText(const Event& e, const Plant& plant);
 /// A kick in words, for a mark on a plot: "kick on joint 2: 0.5 N·m for 0.05 s",
 /// "kick on the cart: −5 N for 0.05 s".
 [[nodiscard]] std::string describeKick(const Event& e, const Plant& plant);

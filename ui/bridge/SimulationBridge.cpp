@@ -2,6 +2,7 @@
 #include "SimulationBridge.h"
 
 #include "control/ControllerKind.h"
+#include "sim/KickPulse.h"
 
 #include <QMetaType>
 #include <QTimer>
@@ -144,6 +145,26 @@ bool SimulationBridge::setSimulation(const core::SimulationConfig& config, QStri
     }
     scenario_.sim = config;
     worker_->setConfig(config);
+    return true;
+}
+
+bool SimulationBridge::kick(int joint, double size, double duration, QString* error)
+{
+    if (!loaded_) {
+        if (error) *error = QStringLiteral("no scenario is loaded");
+        return false;
+    }
+    core::Event e;
+    e.kind = core::EventKind::Kick;
+    e.joint = joint;
+    e.size = size;
+    e.duration = duration;
+    if (auto why = core::checkKick(e, *core::makePlant(scenario_.plant, scenario_.plantParams), scenario_.sim.ts)) {
+        // The sample is the simulation thread's to stamp; the message names the kick without it.
+        if (error) *error = QString::fromStdString(*why).replace(QStringLiteral("event @0 kick: "), QString());
+        return false;
+    }
+    worker_->kick(joint, size, duration);
     return true;
 }
 

@@ -83,6 +83,12 @@ public:
     /// Ts, substeps, integrator, disturbance on/amplitude/seed. Validated as above. Ts takes effect
     /// at the next sample (t stays continuous); a new seed at the next reset()/load().
     bool setSimulation(const core::SimulationConfig& config, QString* error = nullptr);
+    /// Kicks both lanes' plants at the next sample, the same sample for both (core/sim/KickPulse.h):
+    /// a generalised force `size` (N·m on a joint, N on the cart) along coordinate `joint` for
+    /// `duration` s. Validated here first: returns false with *error set, sending nothing, when
+    /// the plant has no such joint or the size or duration is not usable. The applied kick comes
+    /// back as eventApplied / editApplied, stamped with the sample it acted from.
+    bool kick(int joint, double size, double duration, QString* error = nullptr);
 
     /// Moves every sample waiting in the ring into sink(const SamplePair&); returns how many.
     /// Call it from the GUI thread (the ring's only consumer), typically once per frame.

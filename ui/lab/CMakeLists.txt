@@ -9,6 +9,7 @@ add_library(hsmc_ui STATIC
   DataCursor.h DataCursor.cpp
   EditLanes.h EditLanes.cpp
   EditMarks.h EditMarks.cpp
+  KickControl.h KickControl.cpp
   CanvasAligner.h CanvasAligner.cpp
   PlotPanel.h PlotPanel.cpp PlotPanelStyle.cpp
   ClampingSpinBox.h ClampingSpinBox.cpp

@@ -4,6 +4,7 @@
 #include "EditLanes.h"
 
 #include "sim/EventEdits.h"
+#include "sim/KickPulse.h"
 
 #include <QElapsedTimer>
 #include <QEvent>
@@ -33,6 +34,14 @@ constexpr double kPad = 3.0;  // text to label border, px
 constexpr double kGap = 3.0;  // line to label, label to label, px
 constexpr int kMaxLevels = 3;
 constexpr int kMaxToolTipLines = 24;
+
+// A kick's mark: where and how hard, as the plant names its joints ("joint 2: 0.1 N·m for 0.05 s").
+QString kickText(const core::Event& e, const std::string& plantId)
+{
+    const auto ids = core::plantIds();
+    if (std::find(ids.begin(), ids.end(), plantId) == ids.end()) return QStringLiteral("joint=%1").arg(e.joint);
+    return QString::fromStdString(core::kickText(e, *core::makePlant(plantId)));
+}
 
 qint64 nowMs()
 {
@@ -175,8 +184,7 @@ EditMarks::Edit EditMarks::makeEdit(double t, const core::Event& e, std::uint32_
     for (int lane = 0; lane < 2; ++lane) {
         if (!(lanes & (1u << lane))) continue;
         if (e.kind == core::EventKind::Kick) {
-            out.changes[lane].push_back(
-                {tr("kick"), {}, tr("joint %1, %2 for %3 s").arg(e.joint + 1).arg(e.size).arg(e.duration)});
+            out.changes[lane].push_back({tr("kick"), {}, kickText(e, baseline_.plant)});
             continue;
         }
         const std::string& controller =

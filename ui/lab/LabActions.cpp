@@ -55,6 +55,9 @@ LabActions::LabActions(QWidget* host) : QObject(host), host_(host)
     reset = make(QStringLiteral("actionReset"), tr("R&eset"), QKeySequence(Qt::Key_R),
                  tr("Back to t = 0 and the initial state, same parameters"));
     reset->setIcon(QIcon(QStringLiteral(":/icons/reset.svg")));
+    kick = make(QStringLiteral("actionKick"), tr("&Kick the plant"), QKeySequence(Qt::Key_K),
+                tr("Push both plants at the same sample: a torque on a joint or a force on the cart, as set in "
+                   "the Kick button's drop-down; Ctrl+drag on an animation pushes the part you drag"));
     duration = make(QStringLiteral("actionDuration"), tr("Stop at a fixed &duration"), QKeySequence(Qt::Key_D),
                     tr("Stop by itself at the duration (otherwise run until paused)"));
     duration->setCheckable(true);
@@ -170,6 +173,7 @@ void LabActions::buildMenus(QMenuBar* bar, const PlotPanel* plots, const QList<Q
     sim->addAction(run);
     sim->addAction(step);
     sim->addAction(reset);
+    sim->addAction(kick);
     sim->addSeparator();
     sim->addAction(duration);
     sim->addSeparator();

@@ -29,6 +29,7 @@ public:
     QAction* run = nullptr;       ///< checkable: Space runs or pauses
     QAction* step = nullptr;      ///< one control sample
     QAction* reset = nullptr;     ///< back to t = 0
+    QAction* kick = nullptr;      ///< K: push both plants with the kick settings (KickControl)
     QAction* duration = nullptr;  ///< checkable: stop at the fixed duration
     QAction* faster = nullptr;
     QAction* slower = nullptr;

@@ -6,6 +6,7 @@
 #include "EditHistory.h"
 #include "EditRouter.h"
 #include "KeyboardHandBack.h"
+#include "KickControl.h"
 #include "LabActions.h"
 #include "LabDocument.h"
 #include "LabExporter.h"
@@ -81,6 +82,8 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     buildDocks();
     toolBar_ = new LabToolBar(*actions_, action(QStringLiteral("actionFuzzyEditor")), this);
     addToolBar(toolBar_);
+    kick_ = new KickControl(actions_->kick, this);
+    toolBar_->addWidget(kick_->button());
     QList<QAction*> dockToggles;
     for (QDockWidget* d : findChildren<QDockWidget*>()) dockToggles << d->toggleViewAction();
     actions_->buildMenus(menuBar(), plots_, dockToggles);
@@ -156,6 +159,12 @@ QAction* LabWindow::action(const QString& name) const
 void LabWindow::wireActions()
 {
     connect(actions_->run, &QAction::triggered, this, [this](bool on) { on ? run() : pause(); });
+    // A kick (the action or Ctrl+drag on an animation) goes to both lanes at one sample.
+    for (PlantView* view : views_) kick_->watch(view);
+    connect(kick_, &KickControl::kickRequested, this, [this](int joint, double size, double duration) {
+        QString why;
+        if (!bridge_->kick(joint, size, duration, &why)) status_->showMessage(tr("Kick refused: %1").arg(why), 10000);
+    });
     connect(actions_->step, &QAction::triggered, this, [this] {
         actions_->showRunning(false);
         bridge_->stepOnce();
@@ -334,6 +343,7 @@ bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
         views_[lane]->setPlant(plant_);
         views_[lane]->setSamplePeriod(sc.sim.ts);
     }
+    kick_->setPlant(plant_);
     showInitialState();
     haveLatest_ = false;
     const QString qid = QString::fromStdString(sc.plant);

@@ -50,6 +50,7 @@ class LabActions;
 class RestoreOfferBar;
 class LabTuning;
 class LabStatusBar;
+class KickControl;
 class LabToolBar;
 class MetricsTable;
 class ParameterPanel;
@@ -150,6 +151,7 @@ private:
     LabPrompts prompts_;
     LabActions* actions_ = nullptr;
     LabToolBar* toolBar_ = nullptr;
+    KickControl* kick_ = nullptr;
     LabStatusBar* status_ = nullptr;
     EditRouter* edits_ = nullptr;
     LabTuning* tuning_ = nullptr;

@@ -6,6 +6,7 @@ add_library(hsmc_widgets STATIC
   LaneLabels.h
   PlotStyle.h PlotStyle.cpp
   PlantView.h PlantView.cpp
+  KickDrag.h KickDrag.cpp
   FuzzyEditor.h FuzzyEditor.cpp
   FuzzyFileActions.h FuzzyFileActions.cpp
   HelpBrowser.h HelpBrowser.cpp

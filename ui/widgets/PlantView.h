@@ -41,6 +41,9 @@ public:
     /// The sample period (s): the time is drawn to its last digit (1 ms: "t = 1.234 s").
     void setSamplePeriod(double ts);
     [[nodiscard]] QString timeText() const;
+    /// The plant drawn (nullptr: none) and the state last given to setState().
+    [[nodiscard]] const std::shared_ptr<const core::Plant>& plant() const { return plant_; }
+    [[nodiscard]] const core::State& state() const { return x_; }
 
     /// |u| that draws at tanh(1) ≈ 76 % of the longest arrow / arc (N or N·m). Defaults: 2 N·m
     /// for the Pendubot, 20 N for the cart. Use the same value in views you compare.
