@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "RunRequest.h"
 
+#include "KickOption.h"
 #include "OptionValues.h"
 
 #include "control/ControllerKind.h"
@@ -276,10 +277,15 @@ Parsed<RunRequest> parseRun(const QStringList& args, const PresetLoader& load)
                                 "Encoders instead of exact positions: counts per revolution, optionally counts per "
                                 "metre for the cart (default 100000); rates by differencing.",
                                 "COUNTS[,PER_M]"};
+    QCommandLineOption kick{"kick",
+                            "Push the plant at TIME s: a torque of SIZE N·m on JOINT (joint1, joint2) or a force of "
+                            "SIZE N on the cart (cart) for DURATION s (default 0.05); repeatable, added to the "
+                            "preset's events.",
+                            "TIME:JOINT:SIZE[:DURATION]"};
     p.addOptions({so.preset, so.plant, controller,  so.gains, k1,         sScale,    mismatch,
                   ts,        substeps, integrator,  duration, seed,       amplitude, noDisturbance,
                   x0,        csv,      maxSamples,  maxBytes, plantError, friction,  uMax,
-                  lag,       delay,    sensorDelay, noise,    quantise});
+                  lag,       delay,    sensorDelay, noise,    quantise,   kick});
     if (!p.parse(QStringList{"hsmc-cli run"} + args)) return refused(p.errorText());
     if (p.isSet("help")) {
         out.help = p.helpText();
@@ -426,6 +432,9 @@ Parsed<RunRequest> parseRun(const QStringList& args, const PresetLoader& load)
     const auto plant = core::makePlant(s.plant, s.plantParams);
     const int columns = static_cast<int>(core::CsvWriter::columns(plant->subsystems(), !s.truePlant.ideal()).size());
     if (auto why = budget.check(s, 2 * columns)) return refused(*why);
+
+    for (const QString& k : p.values(kick))
+        if (!addKick(k, s, events, error)) return refused("--kick " + k + ": " + error);
 
     out.request = RunRequest{std::move(s), std::move(events), *lane, ctl, p.value(csv), budget};
     return out;

@@ -6,3 +6,7 @@ add_dependencies(tst_cli hsmc-cli)
 hsmc_add_test(cli_fuzzy SOURCES tst_cli_fuzzy.cpp LIBS Qt6::Core)
 target_compile_definitions(tst_cli_fuzzy PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>")
 add_dependencies(tst_cli_fuzzy hsmc-cli)
+hsmc_add_test(cli_kick SOURCES tst_cli_kick.cpp LIBS hsmc_core Qt6::Core)
+target_compile_definitions(tst_cli_kick PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>"
+                                                 HSMC_PRESETS_DIR="${CMAKE_SOURCE_DIR}/resources/presets")
+add_dependencies(tst_cli_kick hsmc-cli)

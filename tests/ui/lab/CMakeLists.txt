@@ -19,3 +19,4 @@ hsmc_add_test(presentation SOURCES tst_presentation.cpp LIBS hsmc_ui GUI LABELS 
 hsmc_add_test(safetuning SOURCES tst_safetuning.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
 hsmc_add_test(editmarks SOURCES tst_editmarks.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
 hsmc_add_test(livemetrics SOURCES tst_livemetrics.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
+hsmc_add_test(labkick SOURCES tst_labkick.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
