@@ -34,6 +34,7 @@
 #include "io/TraceExport.h"
 
 #include <QAction>
+#include <QToolButton>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
