@@ -49,9 +49,7 @@ QList<QByteArray> replay(core::Scenario s, const core::EventLog* events, qsizety
         for (std::size_t i = 0; i < lanes.size(); ++i) writer.writeRow(lanes[i], std::span(&names[i], 1));
     };
     if (!core::runAndMeasure(s, options).finished()) return {};
-    QList<QByteArray> lines = QByteArray::fromStdString(out.str()).split('\n');
-    lines.removeFirst();  // the header
-    return lines;
+    return QByteArray::fromStdString(out.str()).split('\n');  // rows only: no header was written
 }
 
 }  // namespace
@@ -89,12 +87,14 @@ void TestLabKick::kickActionHitsBothLanesAtOneSample()
     QCOMPARE(kick.size, 0.1);
     QCOMPARE(kick.duration, 0.05);
     QVERIFY(kick.sample > 0);
-    // Marked in both columns, as a kick.
+    // Marked in both columns, as a kick (the whole run in view: as fast as possible, the kick may
+    // already have scrolled out of the last 10 s).
+    w.plots()->setWindow(0.0);
     QCOMPARE(w.plots()->markCount(0), 1);
     QCOMPARE(w.plots()->markCount(1), 1);
     for (int column = 0; column < 2; ++column) {
+        QTRY_VERIFY(!w.plots()->markViews(column).empty());  // laid out at the next frame's replot
         const auto views = w.plots()->markViews(column);
-        QVERIFY(!views.empty());
         QVERIFY2(views.front().toolTip.contains(QStringLiteral("joint 2")), qPrintable(views.front().toolTip));
     }
 
@@ -111,7 +111,7 @@ void TestLabKick::kickActionHitsBothLanesAtOneSample()
 
     // Against core's run without the kick: every row up to sample k is the same, and both lanes
     // leave it at row k + 1 — the first state after the push — together.
-    const QList<QByteArray> plain = replay(s, nullptr, rows.size());
+    const QList<QByteArray> plain = replay(*preset.scenario, nullptr, rows.size());
     QVERIFY(plain.size() >= rows.size());
     const auto k = static_cast<qsizetype>(kick.sample);
     for (qsizetype i = 0; i < 2 * (k + 1); ++i) QVERIFY2(rows[i] == plain[i], qPrintable(QString::number(i)));
