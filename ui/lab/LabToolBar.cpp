@@ -104,6 +104,11 @@ LabToolBar::LabToolBar(LabActions& actions, QAction* fuzzyEditor, QWidget* paren
     demoIconOnly_ = {actions.step, actions.reset};
 }
 
+void LabToolBar::addExtra(QWidget* widget)
+{
+    extras_ << insertWidget(demoSeparator_, widget);
+}
+
 void LabToolBar::setDemoOnly(bool on)
 {
     // At 1.5 × the font the whole bar is ~1200 px: the demo keeps run with its word, step and

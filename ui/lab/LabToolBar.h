@@ -35,6 +35,9 @@ public:
     /// Selects the listed window equal to seconds (emits windowChanged); false when not listed.
     bool setWindowSeconds(double seconds);
 
+    /// A widget of the window's after the view buttons (e.g. the Kick button), hidden in the demo
+    /// layout like them (its action's shortcut still works there).
+    void addExtra(QWidget* widget);
     /// Only what a demo needs (run, step, reset, plant, rate, presentation), or everything.
     void setDemoOnly(bool on);
 

@@ -34,7 +34,6 @@
 #include "io/TraceExport.h"
 
 #include <QAction>
-#include <QToolButton>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
@@ -48,6 +47,7 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QTimer>
+#include <QToolButton>
 
 #include <algorithm>
 #include <exception>
@@ -84,7 +84,7 @@ LabWindow::LabWindow(const core::Scenario& initial, QWidget* parent) : QMainWind
     toolBar_ = new LabToolBar(*actions_, action(QStringLiteral("actionFuzzyEditor")), this);
     addToolBar(toolBar_);
     kick_ = new KickControl(actions_->kick, this);
-    toolBar_->addWidget(kick_->button());
+    toolBar_->addExtra(kick_->button());
     QList<QAction*> dockToggles;
     for (QDockWidget* d : findChildren<QDockWidget*>()) dockToggles << d->toggleViewAction();
     actions_->buildMenus(menuBar(), plots_, dockToggles);
