@@ -39,6 +39,7 @@ struct Seen {
     std::vector<SampleFrame> frames;
     std::vector<AppliedEdit> edits;
     std::vector<std::string> stops;
+    std::vector<std::pair<double, std::string>> refused;
     std::optional<ControllerParams> params[2];
     WorkerStatus status;
     void take(SimulationWorker& w)
@@ -48,6 +49,7 @@ struct Seen {
         if (r.status) status = *r.status;
         for (auto& e : r.edits) edits.push_back(std::move(e));
         for (auto& s : r.stops) stops.push_back(std::move(s));
+        for (auto& x : r.refused) refused.push_back(std::move(x));
         for (int lane = 0; lane < 2; ++lane)
             if (r.params[lane]) params[lane] = r.params[lane];
     }
@@ -68,12 +70,40 @@ class TestSimulationWorker : public QObject {
 private slots:
     void editsBecomeEventsAtTheirSample();
     void onlyWhatChanged();
+    void kicksAreEventsOfBothLanes();
     void liveEditsReplayBitForBit_data();
     void liveEditsReplayBitForBit();
     void theInjectedClockPacesTheRun();
     void replacedRunsReportNothing();
     void tooManyLanesAreRefused();
 };
+
+void TestSimulationWorker::kicksAreEventsOfBothLanes()
+{
+    // A kick is stamped with the sample it acts from, reported in words, and pushes both lanes
+    // from that sample: their next rows leave the un-kicked run together. A refused kick (a joint
+    // the Pendubot lacks) is reported and the run goes on.
+    const Scenario s = Scenario::paper("pendubot");
+    Simulator reference = makeSimulator(s);
+    std::vector<std::array<Sample, 2>> plain;
+    reference.run(0.01, [&](std::uint64_t, std::span<const Sample> r) { plain.push_back({r[0], r[1]}); });
+    SimulationWorker w;
+    QVERIFY(!w.load(s));
+    Seen seen;
+    for (int i = 0; i < 3; ++i) w.stepOnce();
+    QVERIFY(waitFor([&] { return seen.take(w), seen.frames.size() == 3; }));
+    w.kick(5, 1.0, 0.05);
+    w.kick(1, 0.1, 0.05);
+    for (int i = 0; i < 3; ++i) w.stepOnce();
+    QVERIFY(waitFor([&] { return seen.take(w), seen.frames.size() == 6 && seen.edits.size() == 1; }));
+    QCOMPARE(seen.refused.size(), std::size_t{1});
+    QVERIFY2(seen.refused[0].second.find("joint=5") != std::string::npos, seen.refused[0].second.c_str());
+    QCOMPARE(toText(seen.edits[0].event), std::string("@3 kick joint=1 size=0.1 duration=0.05"));
+    QCOMPARE(seen.edits[0].text, std::string("kick on joint 2: 0.1 N·m for 0.05 s"));
+    QVERIFY(seen.stops.empty());
+    for (std::size_t k = 0; k < 6; ++k)
+        for (int lane = 0; lane < 2; ++lane) QCOMPARE(sameRow(seen.frames[k].lane[lane], plain[k][lane]), k <= 3);
+}
 
 void TestSimulationWorker::editsBecomeEventsAtTheirSample()
 {
