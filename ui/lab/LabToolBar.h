@@ -2,7 +2,8 @@
 #pragma once
 // LabToolBar: the lab's toolbar — run, step and reset; the plant; the simulation rate; "stop at"
 // a fixed duration; the plots' time window; overlay, the fuzzy editor, reset zoom and
-// presentation mode. It owns the choosers and says what the user picked; the window routes it.
+// presentation mode (and the window's extras, e.g. the Kick button). It owns the choosers and says
+// what the user picked; the window routes it.
 // setPlant and setDuration never emit; setRate and setWindowSeconds choose as the user would.
 // GUI thread only.
 #include <QToolBar>
