@@ -36,6 +36,8 @@
 //     measurement=exact|noise|quantised, sigma<j>= (σ of x_j), counts_per_rev=, counts_per_metre=
 //     actuation_delay=, measurement_delay=  (samples, 0..1000) take effect at the next reset: a
 //                          delay line does not change length within a run
+// A kick (sim/KickPulse.h) pushes every lane's plant with the generalised force size (N·m on a
+// joint, N on the cart) along coordinate x_{2j+1} for round(duration / Ts) whole samples from k.
 // A value the simulator refuses (unknown name, not a number, out of range) stops a replay with
 // a message naming the event; nothing of that event is applied.
 #include <cstdint>

@@ -222,7 +222,7 @@ struct SimulationWorker::Impl {
         for (; replayNext < log.size() && log[replayNext].sample <= sim->sampleIndex(); ++replayNext) {
             const Event& e = log[replayNext];
             if (e.sample != sim->sampleIndex()) continue;  // history: before this run's first sample
-            AppliedEdit applied{sim->time(), e, {}};
+            AppliedEdit applied{sim->time(), e, e.kind == EventKind::Kick ? describeKick(e, sim->plant()) : std::string{}};
             if (!sim->apply(e)) {
                 halt(sim->message());
                 return false;
@@ -359,6 +359,15 @@ struct SimulationWorker::Impl {
         record(0, diff(before, sim->truth()));
     }
 
+    void apply(KickCmd& c)
+    {
+        if (!sim) return;
+        AppliedEdit a{sim->time(), Event{sim->sampleIndex(), EventKind::Kick, 0, {}, c.joint, c.size, c.duration}, {}};
+        // Checked first: a refused kick is reported and the run goes on (a replay refusing it stops).
+        if (auto why = sim->checkKick(a.event)) return refuse(*why);
+        if (sim->apply(a.event)) edits.push_back({a.t, a.event, describeKick(a.event, sim->plant())});
+    }
+
     // An applied change becomes an event stamped with the sample it takes effect before.
     void record(std::uint32_t lanes, std::vector<Assignment> changes)
     {
@@ -384,7 +393,7 @@ struct SimulationWorker::Impl {
         if (edits.empty()) return;
         report([&](WorkerReports& r) {
             for (AppliedEdit& e : edits) {
-                e.text = describe(e.event, laneNames);
+                if (e.event.kind == EventKind::Edit) e.text = describe(e.event, laneNames);
                 r.edits.push_back(std::move(e));
             }
         });
@@ -547,6 +556,11 @@ void SimulationWorker::setConfig(const SimulationConfig& config)
 void SimulationWorker::setTruth(const TruePlant& truth)
 {
     impl_->send(TruthCmd{truth});
+}
+
+void SimulationWorker::kick(int joint, double size, double duration)
+{
+    impl_->send(KickCmd{joint, size, duration});
 }
 
 std::size_t SimulationWorker::drainInto(void (*fn)(void*, const SampleFrame&), void* ctx)

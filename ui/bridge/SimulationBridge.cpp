@@ -3,6 +3,7 @@
 
 #include "control/ControllerKind.h"
 #include "sim/EventEdits.h"
+#include "sim/KickPulse.h"
 
 #include <QMetaType>
 #include <QTimer>
@@ -182,6 +183,26 @@ bool SimulationBridge::setTruePlant(const core::TruePlant& truth, QString* error
     }
     scenario_.truePlant = truth;
     worker_->setTruth(truth);
+    return true;
+}
+
+bool SimulationBridge::kick(int joint, double size, double duration, QString* error)
+{
+    if (!loaded_) {
+        if (error) *error = QStringLiteral("no scenario is loaded");
+        return false;
+    }
+    core::Event e;
+    e.kind = core::EventKind::Kick;
+    e.joint = joint;
+    e.size = size;
+    e.duration = duration;
+    if (auto why = core::checkKick(e, *core::makePlant(scenario_.plant, scenario_.plantParams), scenario_.sim.ts)) {
+        // The sample is the simulation thread's to stamp; the message names the kick without it.
+        if (error) *error = QString::fromStdString(*why).replace(QStringLiteral("event @0 kick: "), QString());
+        return false;
+    }
+    worker_->kick(joint, size, duration);
     return true;
 }
 

@@ -2,7 +2,8 @@
 #pragma once
 // LabToolBar: the lab's toolbar — run, step and reset; the plant; the simulation rate; "stop at"
 // a fixed duration; the plots' time window; overlay, the fuzzy editor, reset zoom and
-// presentation mode. It owns the choosers and says what the user picked; the window routes it.
+// presentation mode (and the window's extras, e.g. the Kick button). It owns the choosers and says
+// what the user picked; the window routes it.
 // setPlant and setDuration never emit; setRate and setWindowSeconds choose as the user would.
 // GUI thread only.
 #include <QToolBar>
@@ -35,6 +36,9 @@ public:
     /// Selects the listed window equal to seconds (emits windowChanged); false when not listed.
     bool setWindowSeconds(double seconds);
 
+    /// A widget of the window's after the view buttons (e.g. the Kick button), hidden in the demo
+    /// layout like them (its action's shortcut still works there).
+    void addExtra(QWidget* widget);
     /// Only what a demo needs (run, step, reset, plant, rate, presentation), or everything.
     void setDemoOnly(bool on);
     /// An action kept in the demo too (the Ideal / Realistic switch): beside the plant chooser.

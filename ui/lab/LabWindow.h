@@ -54,6 +54,7 @@ class RealPlant;
 class RestoreOfferBar;
 class LabTuning;
 class LabStatusBar;
+class KickControl;
 class LabToolBar;
 class MetricsTable;
 class ParameterPanel;
@@ -160,6 +161,7 @@ private:
     LabPrompts prompts_;
     LabActions* actions_ = nullptr;
     LabToolBar* toolBar_ = nullptr;
+    KickControl* kick_ = nullptr;
     LabStatusBar* status_ = nullptr;
     EditRouter* edits_ = nullptr;
     LabTuning* tuning_ = nullptr;

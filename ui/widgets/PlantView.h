@@ -41,7 +41,8 @@ public:
     /// The sample period (s): the time is drawn to its last digit (1 ms: "t = 1.234 s").
     void setSamplePeriod(double ts);
     [[nodiscard]] QString timeText() const;
-    /// The state and time drawn now (the last setState()).
+    /// The plant drawn (nullptr: none); the state and time drawn now (the last setState()).
+    [[nodiscard]] const std::shared_ptr<const core::Plant>& plant() const { return plant_; }
     [[nodiscard]] const core::State& state() const { return x_; }
     [[nodiscard]] double time() const { return t_; }
 
