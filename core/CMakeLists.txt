@@ -15,7 +15,7 @@ add_library(hsmc_core STATIC
   control/SlidingModeController.h control/SlidingModeController.cpp control/Hrsmc.h control/Hrfsmc.h
   sim/SimulationConfig.h sim/Disturbance.h sim/Sample.h
   sim/TruePlant.h sim/TruePlant.cpp
-  sim/Simulator.h sim/Simulator.cpp
+  sim/Simulator.h sim/Simulator.cpp sim/SimulatorTruePlant.cpp sim/ControlledStep.h
   sim/Scenario.h sim/Scenario.cpp
   sim/PaperCases.h sim/PaperCases.cpp
   sim/Signals.h sim/Signals.cpp
@@ -23,7 +23,7 @@ add_library(hsmc_core STATIC
   sim/EventEdits.h sim/EventEdits.cpp
   sim/KickPulse.h sim/KickPulse.cpp
   sim/RealtimePacer.h sim/RealtimePacer.cpp
-  sim/SimulationWorker.h sim/SimulationWorker.cpp sim/WorkerCommand.h
+  sim/SimulationWorker.h sim/SimulationWorker.cpp sim/WorkerImpl.h sim/WorkerApply.cpp sim/WorkerCommand.h
   metrics/Metrics.h metrics/Metrics.cpp metrics/MetricsAccumulator.h metrics/MetricsAccumulator.cpp
   batch/RunAndMeasure.h batch/RunAndMeasure.cpp
   batch/Batch.h batch/Batch.cpp
