@@ -120,6 +120,9 @@ LabActions::LabActions(QWidget* host) : QObject(host), host_(host)
     saveAs = file(QStringLiteral("actionSaveAs"), tr("Save preset &as…"), QKeySequence(tr("Ctrl+Shift+S")), {});
     exportCsv = file(QStringLiteral("actionExportCsv"), tr("Export run to &CSV…"), QKeySequence(tr("Ctrl+E")),
                      tr("Both controllers' samples since the last load or reset, with the preset in the comments"));
+    saveRun = file(QStringLiteral("actionSaveRunAsPreset"), tr("Save &run as preset…"), QKeySequence(),
+                   tr("The run since the last load or reset as a preset: its starting values and every edit and kick "
+                      "at its sample, which hsmc-cli run --preset replays exactly"));
     exportDashboard = file(QStringLiteral("actionExportDashboard"), tr("The whole &dashboard…"),
                            QKeySequence(tr("Ctrl+Shift+E")), {});
     quit = file(QStringLiteral("actionQuit"), tr("&Quit"), QKeySequence::Quit, {});
@@ -161,6 +164,7 @@ void LabActions::buildMenus(QMenuBar* bar, const PlotPanel* plots, const QList<Q
     fileMenu->addAction(saveAs);
     fileMenu->addSeparator();
     fileMenu->addAction(exportCsv);
+    fileMenu->addAction(saveRun);
     QMenu* exp = fileMenu->addMenu(tr("E&xport image"));
     exp->setObjectName(QStringLiteral("exportImageMenu"));
     exp->addAction(exportDashboard);

@@ -50,6 +50,7 @@ public:
     QAction* save = nullptr;
     QAction* saveAs = nullptr;
     QAction* exportCsv = nullptr;
+    QAction* saveRun = nullptr;  ///< the run as a preset: its starting values and its events
     QAction* exportDashboard = nullptr;
     QAction* quit = nullptr;
 

@@ -57,7 +57,7 @@ void LabDocument::setScenario(const core::Scenario& s)
 
 QByteArray LabDocument::toJson(const core::Scenario& s) const
 {
-    return io::presetToJson(io::PresetDocument{s, {}, {}, plots_});
+    return io::presetToJson(io::PresetDocument{s, {}, events_, plots_});
 }
 
 void LabDocument::setPlots(std::vector<std::vector<std::string>> rows)
@@ -77,6 +77,7 @@ void LabDocument::takePlots(const std::vector<std::vector<std::string>>& rows)
 void LabDocument::loaded(const core::Scenario& s)
 {
     plots_.clear();  // a new scenario starts on its plant's default rows
+    events_.clear();  // and without the events of another preset
     savedJson_ = toJson(s);
     setScenario(s);
 }
@@ -201,10 +202,17 @@ bool LabDocument::openFile(const QString& path, const LabPrompts& prompts)
                      tr("%1 was not loaded; nothing changed.\n\n%2").arg(QDir::toNativeSeparators(path), error));
         return false;
     }
+    events_ = r.events;  // kept, and saved again with the preset
     takePlots(r.plots);
     const io::PresetInfo info = io::presetInfoFromFile(path);
     setSource(path.startsWith(QLatin1Char(':')) ? QString() : path, info.name, info.description);
-    emit message(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
+    emit message(r.events.empty()
+                     ? tr("Opened %1").arg(QDir::toNativeSeparators(path))
+                     : tr("Opened %1: its %n event(s) (edits, kicks) are kept with it and replayed by hsmc-cli run "
+                          "--preset; the lab runs from its starting values",
+                          nullptr, static_cast<int>(r.events.size()))
+                           .arg(QDir::toNativeSeparators(path)),
+                 r.events.empty() ? 5000 : 12000);
     return true;
 }
 
@@ -228,6 +236,8 @@ void LabDocument::openFromCsvDialog(const LabPrompts& prompts)
             tr("No preset was loaded from %1; nothing changed.\n\n%2").arg(QDir::toNativeSeparators(path), error));
         return;
     }
+    events_ = r.events;  // the run's edits and kicks: kept, and saved with the preset
+    takePlots(r.plots);
     // Not the CSV as the file Save writes to: a preset is JSON.
     setSource({}, tr("%1 (from CSV)").arg(QFileInfo(path).completeBaseName()), {});
 }
@@ -259,7 +269,7 @@ bool LabDocument::writeTo(const QString& path, QString* error)
         info.name = QFileInfo(path).completeBaseName();
         info.description = tr("Saved from HSMC Lab, starting from: %1").arg(from);
     }
-    if (!io::savePreset(path, io::PresetDocument{scenario_, info, {}, plots_}, error)) return false;
+    if (!io::savePreset(path, io::PresetDocument{scenario_, info, events_, plots_}, error)) return false;
     file_ = path;
     name_ = info.name;
     description_ = info.description;
@@ -466,7 +476,7 @@ bool LabDocument::autosave()
     QDir().mkpath(QFileInfo(autosavePath()).absolutePath());
     QString error;
     // With the preset's name and, in the session, its file: a restore puts both back.
-    if (!io::writeFileAtomically(autosavePath(), io::presetToJson(io::PresetDocument{scenario_, info(), {}, plots_}),
+    if (!io::writeFileAtomically(autosavePath(), io::presetToJson(io::PresetDocument{scenario_, info(), events_, plots_}),
                                  &error)) {
         emit autosaveFailed(error);
         return false;

@@ -171,6 +171,7 @@ private:
     Loader loader_;
     core::Scenario scenario_;
     std::vector<std::vector<std::string>> plots_;
+    core::EventLog events_;  // a loaded preset's events: the lab does not play them, saving keeps them
     QByteArray json_;       // presetToJson(scenario_)
     QByteArray savedJson_;  // the JSON last loaded or saved; empty: saved nowhere
     QByteArray autosavedJson_;

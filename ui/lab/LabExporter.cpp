@@ -74,6 +74,46 @@ bool LabExporter::exportRunCsv(const QString& path)
     return true;
 }
 
+void LabExporter::saveRunAsPresetDialog()
+{
+    const QString file = document_.file();
+    const QString base = file.isEmpty() ? QStringLiteral("run") : QFileInfo(file).completeBaseName();
+    const QString path = withSuffix(prompts_.file(tr("Save run as preset"), LabDocument::presetFilter(), true,
+                                                  base + QStringLiteral("-run.json")),
+                                    QStringLiteral("json"));
+    if (!path.isEmpty()) saveRunAsPreset(path);
+}
+
+bool LabExporter::saveRunAsPreset(const QString& path)
+{
+    const QString title = tr("Save run as preset");
+    if (recorder_.count() == 0 && recorder_.events().empty()) {
+        prompts_.warn(title, tr("Nothing to save yet: run or step the simulation first."));
+        return false;
+    }
+    if (!recorder_.eventsComplete()) {
+        prompts_.warn(title, tr("This run has more edits than the recording keeps (%1), so no preset would replay it "
+                                "exactly; nothing was saved.")
+                                 .arg(RunRecorder::kMaxEdits));
+        return false;
+    }
+    io::PresetInfo info{QFileInfo(path).completeBaseName(),
+                        tr("A run recorded in HSMC Lab from %1: its starting values and its %n edit(s) and kick(s)",
+                           nullptr, static_cast<int>(recorder_.events().size()))
+                            .arg(document_.displayName())};
+    QString error;
+    if (!io::savePreset(path, io::PresetDocument{recorder_.scenario(), info, recorder_.events(), document_.plots()},
+                        &error)) {
+        prompts_.warn(title, tr("The run was not saved.\n\n%1").arg(error));
+        return false;
+    }
+    emit message(tr("Saved the run as %1: its starting values and %n event(s); hsmc-cli run --preset replays it", nullptr,
+                    static_cast<int>(recorder_.events().size()))
+                     .arg(native(path)),
+                 8000);
+    return true;
+}
+
 // ---- images -------------------------------------------------------------------------------
 
 void LabExporter::exportPlotDialog(QwtPlot* plot)

@@ -28,12 +28,17 @@ public:
 
     /// The current run as CSV; false (with a warning) on failure or when nothing was recorded.
     bool exportRunCsv(const QString& path);
+    /// The current run as a preset: the values it started from and its events (edits and kicks,
+    /// by sample), so `hsmc-cli run --preset` replays it exactly; false (with a warning) on failure,
+    /// when nothing was recorded or when the run has more events than the recording keeps.
+    bool saveRunAsPreset(const QString& path);
     bool exportPlotImage(QwtPlot* plot, const QString& path, const ImageExportOptions& options);
     /// The visible plots under a title (the document's name and the time) and the lanes' names.
     bool exportDashboardImage(const QString& path, const ImageExportOptions& options);
 
     /// The same, asking for the file (and the size) first.
     void exportRunCsvDialog();
+    void saveRunAsPresetDialog();
     void exportPlotDialog(QwtPlot* plot);
     void exportDashboardDialog();
 

@@ -97,6 +97,8 @@ public:
     bool save() { return document_->save(prompts_); }  ///< to the current file, or asks for one
     /// The current run as CSV; false (with a warning) on failure.
     bool exportRunCsv(const QString& path) { return exporter_->exportRunCsv(path); }
+    /// The current run as a preset (its starting values and its events); false (with a warning) on failure.
+    bool saveRunAsPreset(const QString& path) { return exporter_->saveRunAsPreset(path); }
     bool exportPlotImage(QwtPlot* plot, const QString& path, const ImageExportOptions& options)
     {
         return exporter_->exportPlotImage(plot, path, options);

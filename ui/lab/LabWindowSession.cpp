@@ -70,6 +70,7 @@ void LabWindow::wireFiles()
     connect(actions_->save, &QAction::triggered, this, [this] { document_->save(prompts_); });
     connect(actions_->saveAs, &QAction::triggered, this, [this] { document_->saveAsDialog(prompts_); });
     connect(actions_->exportCsv, &QAction::triggered, exporter_, &LabExporter::exportRunCsvDialog);
+    connect(actions_->saveRun, &QAction::triggered, exporter_, &LabExporter::saveRunAsPresetDialog);
     connect(actions_->exportDashboard, &QAction::triggered, exporter_, &LabExporter::exportDashboardDialog);
     connect(plotMenus_, &PlotContextMenu::exportPlotRequested, exporter_, &LabExporter::exportPlotDialog);
     connect(plotMenus_, &PlotContextMenu::exportDashboardRequested, exporter_, &LabExporter::exportDashboardDialog);

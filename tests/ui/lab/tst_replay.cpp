@@ -11,6 +11,7 @@
 
 #include "batch/RunAndMeasure.h"
 #include "io/Csv.h"
+#include "io/Preset.h"
 #include "sim/EventEdits.h"
 #include "widgets/PlantView.h"
 
@@ -168,6 +169,64 @@ private slots:
             QVERIFY2(sameState(w.findChild<ui::PlantView*>(QStringLiteral("viewHrsmc"))->state(), hrsmc[k].x),
                      qPrintable(QString::number(t)));
         }
+    }
+
+    void aRunSavedAsPresetReplaysItAndKeepsItsEvents()
+    {
+        // Edit and kick during a run, save the run as a preset: the file holds the values the run
+        // started from and both events, and core's batch run of it is the lab's run, bit for bit.
+        // Opened again in the lab and saved under another name, the events stay in the file.
+        const core::Scenario s = core::Scenario::paper("pendubot");
+        LabWindow w(s);
+        show(w);
+        w.setRate(0.0);
+        w.run();
+        QTRY_VERIFY_WITH_TIMEOUT(w.recorder().lastTime() >= 0.3, 30000);
+        QVERIFY(w.bridge()->setParameter(ui::Target::Both, "k", 4.5));
+        QTRY_VERIFY_WITH_TIMEOUT(w.recorder().events().size() == 1, 30000);
+        QString why;
+        QVERIFY2(w.bridge()->kick(1, 0.1, 0.05, &why), qPrintable(why));
+        QTRY_VERIFY_WITH_TIMEOUT(w.recorder().events().size() == 2, 30000);
+        const std::uint64_t kickAt = w.recorder().events().events()[1].sample;
+        QTRY_VERIFY_WITH_TIMEOUT(w.recorder().lastTime() >= static_cast<double>(kickAt) * 1e-3 + 1.0, 30000);
+        w.pause();
+        QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->status().running, 10000);
+        QTest::qWait(100);
+
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("run.json"));
+        QVERIFY(w.saveRunAsPreset(path));
+        const io::PresetResult r = io::loadPreset(path);
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        QCOMPARE(r.events.size(), std::size_t{2});
+        QCOMPARE(r.events.events()[1].kind, core::EventKind::Kick);
+        QCOMPARE(r.scenario->lanes[0].params.k, s.lanes[0].params.k);  // the starting value, not 4.5
+
+        core::Scenario batch = *r.scenario;
+        batch.duration = w.recorder().lastTime();
+        std::vector<std::array<core::Sample, 2>> rows;
+        core::RunOptions options;
+        options.events = &r.events;
+        options.sink = [&](std::uint64_t, std::span<const core::Sample> lanes) { rows.push_back({lanes[0], lanes[1]}); };
+        QVERIFY(core::runAndMeasure(batch, options).finished());
+        ui::ReplayBar* bar = w.replayBar();
+        for (const std::uint64_t k : {std::uint64_t{100}, kickAt, kickAt + 1, kickAt + 60, kickAt + 900}) {
+            QVERIFY(k < rows.size());
+            QVERIFY(bar->scrubTo(static_cast<double>(k) * 1e-3));
+            for (int lane = 0; lane < 2; ++lane)
+                QVERIFY2(sameState(w.findChild<ui::PlantView*>(lane == 0 ? QStringLiteral("viewHrsmc")
+                                                                          : QStringLiteral("viewHrfsmc"))
+                                       ->state(),
+                                   rows[k][static_cast<std::size_t>(lane)].x),
+                         qPrintable(QStringLiteral("sample %1 lane %2").arg(k).arg(lane)));
+        }
+
+        QVERIFY(w.openPresetFile(path));
+        const QString again = dir.filePath(QStringLiteral("again.json"));
+        QVERIFY(w.savePresetAs(again));
+        const io::PresetResult r2 = io::loadPreset(again);
+        QVERIFY2(r2.ok(), qPrintable(r2.error));
+        QCOMPARE(r2.events.events(), r.events.events());
     }
 
     void nothingRecordedNothingToScrub()
