@@ -113,6 +113,7 @@ private slots:
     void handWrittenSeeds();
     void refusesWithTheFieldNamed_data();
     void refusesWithTheFieldNamed();
+    void anIdealPresetMayPlotTheMismatch();
     void missingFileIsRefused();
     void failedSaveLeavesOldFile_data();
     void failedSaveLeavesOldFile();
@@ -526,8 +527,10 @@ void TestPreset::refusesWithTheFieldNamed_data()
         "plots[1][1]: unknown signal \"u_wobble\"");
     row("plots with another plant's signal", edited(base, "plots", rows({{"x5"}})),
         "plots[0][0]: unknown signal \"x5\"");
-    row("plots with the true plant's signal and no true plant", edited(base, "plots", rows({{"u_applied"}})),
-        "unknown signal \"u_applied\"");
+    // What the controller saw, y, exists only for a real plant (u_applied, d_eff and D are recorded
+    // always: an ideal plant's are u, d and Σα d).
+    row("plots with what a real plant's controller saw and no true plant", edited(base, "plots", rows({{"y1"}})),
+        "unknown signal \"y1\"");
     row("plots empty", edited(base, "plots", QJsonArray{}), "plots: must list at least one row");
     row("plots with an empty row", edited(base, "plots", rows({{}})), "plots[0]: must be a non-empty array");
     row("plots with a number", edited(base, "plots", rows({{1}})), "plots[0][0]: must be a signal name");
@@ -694,6 +697,16 @@ void TestPreset::refusesWithTheFieldNamed()
     // Loading is pure: a scenario loaded before is whatever the caller holds, and the same
     // input is refused the same way again.
     QCOMPARE(presetFromJson(json).error, r.error);
+}
+
+void TestPreset::anIdealPresetMayPlotTheMismatch()
+{
+    // The lab records u_applied, d_eff and D on every run (an ideal plant's are u, d and Σα d), so
+    // a row of them chosen on an ideal run is saved and read back.
+    io::PresetDocument doc{Scenario::paper("pendubot"), {}, {}, {{"x1"}, {"d_eff", "D"}, {"u", "u_applied"}}};
+    const auto r = presetFromJson(presetToJson(doc));
+    QVERIFY2(r.ok(), qPrintable(r.error));
+    QCOMPARE(r.plots, doc.plots);
 }
 
 void TestPreset::missingFileIsRefused()

@@ -76,7 +76,7 @@ void LabDocument::takePlots(const std::vector<std::vector<std::string>>& rows)
 
 void LabDocument::loaded(const core::Scenario& s)
 {
-    plots_.clear();  // a new scenario starts on its plant's default rows
+    plots_.clear();   // a new scenario starts on its plant's default rows
     events_.clear();  // and without the events of another preset
     savedJson_ = toJson(s);
     setScenario(s);
@@ -476,8 +476,8 @@ bool LabDocument::autosave()
     QDir().mkpath(QFileInfo(autosavePath()).absolutePath());
     QString error;
     // With the preset's name and, in the session, its file: a restore puts both back.
-    if (!io::writeFileAtomically(autosavePath(), io::presetToJson(io::PresetDocument{scenario_, info(), events_, plots_}),
-                                 &error)) {
+    if (!io::writeFileAtomically(autosavePath(),
+                                 io::presetToJson(io::PresetDocument{scenario_, info(), events_, plots_}), &error)) {
         emit autosaveFailed(error);
         return false;
     }

@@ -172,8 +172,8 @@ private:
     core::Scenario scenario_;
     std::vector<std::vector<std::string>> plots_;
     core::EventLog events_;  // a loaded preset's events: the lab does not play them, saving keeps them
-    QByteArray json_;       // presetToJson(scenario_)
-    QByteArray savedJson_;  // the JSON last loaded or saved; empty: saved nowhere
+    QByteArray json_;        // presetToJson(scenario_)
+    QByteArray savedJson_;   // the JSON last loaded or saved; empty: saved nowhere
     QByteArray autosavedJson_;
     QString autosavedFile_;  // the preset file recorded beside the autosave (<autosave>.source)
     QString offeredPath_;    // the autosave offered back and not answered yet; empty: none

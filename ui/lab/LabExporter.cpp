@@ -78,9 +78,9 @@ void LabExporter::saveRunAsPresetDialog()
 {
     const QString file = document_.file();
     const QString base = file.isEmpty() ? QStringLiteral("run") : QFileInfo(file).completeBaseName();
-    const QString path = withSuffix(prompts_.file(tr("Save run as preset"), LabDocument::presetFilter(), true,
-                                                  base + QStringLiteral("-run.json")),
-                                    QStringLiteral("json"));
+    const QString path = withSuffix(
+        prompts_.file(tr("Save run as preset"), LabDocument::presetFilter(), true, base + QStringLiteral("-run.json")),
+        QStringLiteral("json"));
     if (!path.isEmpty()) saveRunAsPreset(path);
 }
 
@@ -107,8 +107,8 @@ bool LabExporter::saveRunAsPreset(const QString& path)
         prompts_.warn(title, tr("The run was not saved.\n\n%1").arg(error));
         return false;
     }
-    emit message(tr("Saved the run as %1: its starting values and %n event(s); hsmc-cli run --preset replays it", nullptr,
-                    static_cast<int>(recorder_.events().size()))
+    emit message(tr("Saved the run as %1: its starting values and %n event(s); hsmc-cli run --preset replays it",
+                    nullptr, static_cast<int>(recorder_.events().size()))
                      .arg(native(path)),
                  8000);
     return true;

@@ -207,7 +207,9 @@ private slots:
         std::vector<std::array<core::Sample, 2>> rows;
         core::RunOptions options;
         options.events = &r.events;
-        options.sink = [&](std::uint64_t, std::span<const core::Sample> lanes) { rows.push_back({lanes[0], lanes[1]}); };
+        options.sink = [&](std::uint64_t, std::span<const core::Sample> lanes) {
+            rows.push_back({lanes[0], lanes[1]});
+        };
         QVERIFY(core::runAndMeasure(batch, options).finished());
         ui::ReplayBar* bar = w.replayBar();
         for (const std::uint64_t k : {std::uint64_t{100}, kickAt, kickAt + 1, kickAt + 60, kickAt + 900}) {
@@ -215,7 +217,7 @@ private slots:
             QVERIFY(bar->scrubTo(static_cast<double>(k) * 1e-3));
             for (int lane = 0; lane < 2; ++lane)
                 QVERIFY2(sameState(w.findChild<ui::PlantView*>(lane == 0 ? QStringLiteral("viewHrsmc")
-                                                                          : QStringLiteral("viewHrfsmc"))
+                                                                         : QStringLiteral("viewHrfsmc"))
                                        ->state(),
                                    rows[k][static_cast<std::size_t>(lane)].x),
                          qPrintable(QStringLiteral("sample %1 lane %2").arg(k).arg(lane)));
