@@ -164,6 +164,8 @@ bool DataCursor::eventFilter(QObject* watched, QEvent* event)
         QTimer::singleShot(0, this, [this] {
             if (!pinned_) hide();
         });
+    } else if (event->type() == QEvent::ToolTip && label_ && label_->isVisible()) {
+        return true;  // the readout is what the pointer asks for here: the canvas's own tip would cover it
     } else if (event->type() == QEvent::MouseButtonPress) {
         pressedAt_ = static_cast<QMouseEvent*>(event)->position().toPoint();
     } else if (event->type() == QEvent::MouseButtonRelease) {
