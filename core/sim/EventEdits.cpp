@@ -285,4 +285,20 @@ std::vector<Assignment> diff(const SimulationConfig& before, const SimulationCon
     return out;
 }
 
+std::string valueOf(const SimulationConfig& c, std::string_view name)
+{
+    // A config that differs from c in every setting (NaN differs from every number), so diff lists them all.
+    SimulationConfig none;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    none.ts = none.absTol = none.relTol = none.amplitude = nan;
+    none.divergenceLimit = none.angleLimit = none.trackLimit = nan;
+    none.substeps = c.substeps + 1;
+    none.integrator = c.integrator == Integrator::Rk4 ? Integrator::Controlled : Integrator::Rk4;
+    none.disturbance = !c.disturbance;
+    none.seed = c.seed + 1;
+    for (const Assignment& a : diff(none, c))
+        if (a.name == name) return a.value;
+    return "?";
+}
+
 }  // namespace hsmc::core

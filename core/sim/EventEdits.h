@@ -42,6 +42,9 @@ namespace hsmc::core {
 /// The value of a true-plant name (sim/EventLog.h) in t, in an event's text ("0.1", "quantised");
 /// "0" for an error t does not list, "?" for a name that is not one.
 [[nodiscard]] std::string valueOf(const TruePlant& t, std::string_view name);
+/// The same for a simulation setting (ts, substeps, …, in the text diff writes); "?" for a name
+/// that is not one.
+[[nodiscard]] std::string valueOf(const SimulationConfig& c, std::string_view name);
 
 /// An edit in words, for a mark on a plot: "HRSMC: k = 7.25, eta = 1", "HRSMC, HRFSMC: k = 2",
 /// "simulation: ts = 0.002". laneNames[i] names lane i (e.g. the controllers' display names).

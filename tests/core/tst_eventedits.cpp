@@ -59,6 +59,7 @@ private slots:
     void refusedEventStopsTheRun();
     void eventsOfOneSampleApplyInOrder();
     void pastEventsAreHistory();
+    void settingsReadBackAsTheirEventText();
 };
 
 void TestEventEdits::laneParameters()
@@ -346,6 +347,27 @@ void TestEventEdits::pastEventsAreHistory()
     QCOMPARE(seen.back(), std::uint64_t{30});
     QCOMPARE(gains[4], s.lanes[0].params.k);  // sample 24: the event of sample 5 never applied
     QCOMPARE(gains[5], 2.0);                  // sample 25
+}
+
+void TestEventEdits::settingsReadBackAsTheirEventText()
+{
+    // The values the edit marks show as "before": the settings' own text, as an event writes it.
+    SimulationConfig c;
+    c.ts = 2e-3;
+    c.substeps = 4;
+    c.integrator = Integrator::Controlled;
+    c.disturbance = false;
+    c.amplitude = 0.25;
+    c.seed = 7;
+    QCOMPARE(valueOf(c, "ts"), std::string("0.002"));
+    QCOMPARE(valueOf(c, "substeps"), std::string("4"));
+    QCOMPARE(valueOf(c, "integrator"), std::string("controlled"));
+    QCOMPARE(valueOf(c, "disturbance"), std::string("off"));
+    QCOMPARE(valueOf(c, "amplitude"), std::string("0.25"));
+    QCOMPARE(valueOf(c, "seed"), std::string("7"));
+    QCOMPARE(valueOf(c, "angle_limit"), std::string("1.5707963267948966"));  // π/2, the default
+    QCOMPARE(valueOf(c, "err.m1"), std::string("?"));                        // a true-plant name, not a setting
+    QCOMPARE(valueOf(c, "nonsense"), std::string("?"));
 }
 
 QTEST_APPLESS_MAIN(TestEventEdits)

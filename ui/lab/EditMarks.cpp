@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <stdexcept>
 
 namespace hsmc::ui {
 
@@ -34,14 +35,6 @@ constexpr double kPad = 3.0;  // text to label border, px
 constexpr double kGap = 3.0;  // line to label, label to label, px
 constexpr int kMaxLevels = 3;
 constexpr int kMaxToolTipLines = 24;
-
-// A kick's mark: where and how hard, as the plant names its joints ("joint 2: 0.1 N·m for 0.05 s").
-QString kickText(const core::Event& e, const std::string& plantId)
-{
-    const auto ids = core::plantIds();
-    if (std::find(ids.begin(), ids.end(), plantId) == ids.end()) return QStringLiteral("joint=%1").arg(e.joint);
-    return QString::fromStdString(core::kickText(e, *core::makePlant(plantId)));
-}
 
 qint64 nowMs()
 {
@@ -69,20 +62,8 @@ bool sameValue(const QString& a, const QString& b)
 
 QString simValue(const core::SimulationConfig& c, const core::TruePlant& truth, const std::string& name)
 {
-    auto num = [](double v) { return QString::number(v, 'g', QLocale::FloatingPointShortest); };
-    if (name == "ts") return num(c.ts);
-    if (name == "substeps") return QString::number(c.substeps);
-    if (name == "integrator")
-        return c.integrator == core::Integrator::Rk4 ? QStringLiteral("rk4") : QStringLiteral("controlled");
-    if (name == "abs_tol") return num(c.absTol);
-    if (name == "rel_tol") return num(c.relTol);
-    if (name == "disturbance") return c.disturbance ? QStringLiteral("on") : QStringLiteral("off");
-    if (name == "amplitude") return num(c.amplitude);
-    if (name == "seed") return QString::number(c.seed);
-    if (name == "divergence_limit") return num(c.divergenceLimit);
-    if (name == "angle_limit") return num(c.angleLimit);
-    if (name == "track_limit") return num(c.trackLimit);
-    return QString::fromStdString(core::valueOf(truth, name));  // the true plant's settings
+    const std::string v = core::valueOf(c, name);
+    return QString::fromStdString(v != "?" ? v : core::valueOf(truth, name));  // else the true plant's
 }
 
 QString paramValue(const core::ControllerParams& p, const std::string& name)
@@ -161,6 +142,11 @@ void EditMarks::setBaseline(const core::Scenario& s)
     baseline_ = s;
     knownSim_ = s.sim;
     knownTruth_ = s.truePlant;
+    try {  // the kicks' marks name the joints as the plant does
+        plant_ = core::makePlant(s.plant, s.plantParams);
+    } catch (const std::invalid_argument&) {
+        plant_.reset();
+    }
     for (std::size_t i = 0; i < 2; ++i) known_[i] = i < s.lanes.size() ? s.lanes[i].params : core::ControllerParams{};
 }
 
@@ -185,17 +171,21 @@ EditMarks::Edit EditMarks::makeEdit(double t, const core::Event& e, std::uint32_
     for (int lane = 0; lane < 2; ++lane) {
         if (!(lanes & (1u << lane))) continue;
         if (e.kind == core::EventKind::Kick) {
-            out.changes[lane].push_back({tr("kick"), {}, kickText(e, baseline_.plant)});
+            // Where and how hard, as the plant names its joints ("joint 2: 0.1 N·m for 0.05 s").
+            out.changes[lane].push_back({tr("kick"),
+                                         {},
+                                         plant_ ? QString::fromStdString(core::kickText(e, *plant_))
+                                                : QStringLiteral("joint=%1").arg(e.joint)});
             continue;
         }
         const std::string& controller =
             static_cast<std::size_t>(lane) < baseline_.lanes.size() ? baseline_.lanes[lane].controller : std::string();
         for (const core::Assignment& a : e.changes) {
             if (e.lanes != 0 && !core::controllerReads(controller, a.name)) continue;
-            const QString before =
+            const QString was =
                 e.lanes == 0 ? simValue(knownSim_, knownTruth_, a.name) : paramValue(known_[lane], a.name);
             out.changes[lane].push_back(
-                {parameterSymbol(QString::fromStdString(a.name)), before, QString::fromStdString(a.value)});
+                {parameterSymbol(QString::fromStdString(a.name)), was, QString::fromStdString(a.value)});
         }
     }
     // The values from now on: the next edit's old values. (A kick is no edit: it is refused here.)

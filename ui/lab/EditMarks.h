@@ -141,6 +141,7 @@ private:
     core::ControllerParams known_[2];
     core::SimulationConfig knownSim_;
     core::TruePlant knownTruth_;
+    std::shared_ptr<const core::Plant> plant_;  // the baseline's, for the kicks' marks
     QString laneNames_[2];
     Held held_;
     QFont font_;
