@@ -179,8 +179,9 @@ void MetricsTable::edited(double t, const core::Event& e)
         for (const core::Assignment& a : e.changes)
             if (e.lanes == 0 || core::controllerReads(controller, a.name))
                 names << parameterSymbol(QString::fromStdString(a.name));
-        QString what = names.mid(0, 2).join(QStringLiteral(", "));
-        if (names.size() > 2) what += QStringLiteral(" +%1").arg(names.size() - 2);
+        // Two names, or the first and how many more: the header's column is narrow at 1366 px.
+        const QString what = names.size() <= 2 ? names.join(QStringLiteral(", "))
+                                               : QStringLiteral("%1 +%2").arg(names.first()).arg(names.size() - 1);
         restart(lane, t, what.isEmpty() ? tr("settings") : what);
     }
 }

@@ -120,7 +120,7 @@ PlotRow mismatchRow(const core::Plant& plant)
     const std::string& unit = catalog.at(static_cast<std::size_t>(core::findSignal(catalog, "D"))).unit;
     return {{"d_eff", "D"},
             QStringLiteral("d_eff, D (%1)").arg(unit.empty() ? QStringLiteral("SI") : qs(unit)),
-            tr("d_eff, what the model misses, and D")};
+            tr("d_eff against its bound D")};  // short: the legend sits beside it
 }
 
 bool isPositionRow(const PlotRow& row, const std::vector<core::SignalInfo>& catalog)

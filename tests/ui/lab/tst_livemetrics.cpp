@@ -116,6 +116,16 @@ private slots:
         QCOMPARE(table.horizontalHeaderItem(0)->text(), QStringLiteral("HRSMC\nsince t = 3.0 s\nlast edit: k"));
         QVERIFY(table.horizontalHeaderItem(0)->toolTip().contains(QStringLiteral("since t = 3.0 s (last edit: k)")));
         QVERIFY(table.horizontalHeaderItem(0)->text().startsWith(QStringLiteral("HRSMC")));
+
+        // An edit of many names (the Ideal / Realistic switch sets ten) is named by its first and
+        // how many more, so the narrow column's header is not cut; two are both named.
+        core::Event many = edit(3, "k", "4");
+        many.changes.push_back({"eta", "2"});
+        table.edited(4.0, many);
+        QCOMPARE(table.spanText(0), QStringLiteral("since t = 4.0 s (last edit: k, η)"));
+        many.changes.push_back({"c1", "5"});
+        table.edited(5.0, many);
+        QCOMPARE(table.spanText(0), QStringLiteral("since t = 5.0 s (last edit: k +2)"));
     }
 
     void aDisturbingEditSettlesFromTheEdit()
