@@ -380,6 +380,7 @@ void LabWindow::switchPlant(const QString& plantId)
 void LabWindow::run()
 {
     actions_->showRunning(true);
+    replay_->followLive();
     bridge_->run();
 }
 

@@ -89,10 +89,6 @@ ReplayBar::ReplayBar(const Parts& parts, QWidget* parent) : QToolBar(tr("Replay"
         haveScrub_ = false;
         refreshRange();
     });
-    connect(parts_.bridge, &SimulationBridge::statusChanged, this, [this](const BridgeStatus& s) {
-        // The run goes on live: the slider follows its end again.
-        if (s.running && !parts_.bridge->replaying() && !playing()) haveScrub_ = false;
-    });
     connect(parts_.bridge, &SimulationBridge::replayed, this, [this](double t) {
         haveScrub_ = false;
         parts_.plots->resetZoom();  // follow the run again from where it continues
@@ -100,6 +96,13 @@ ReplayBar::ReplayBar(const Parts& parts, QWidget* parent) : QToolBar(tr("Replay"
         emit message(tr("Continued from t = %1 s: the run goes on from there").arg(t, 0, 'f', 3), 6000);
         emit continued(t);
     });
+    refreshRange();
+}
+
+void ReplayBar::followLive()
+{
+    play(0.0);
+    haveScrub_ = false;
     refreshRange();
 }
 

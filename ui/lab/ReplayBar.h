@@ -49,6 +49,10 @@ public:
     /// Continue from the scrubbed time: re-simulate up to it, then run on live (resume) or stay
     /// paused. False (with a message in the bar) when there is nothing to continue from.
     bool continueFromHere(bool resume = true);
+    /// The run goes on live (the lab's Run): the slider follows its end again and the animations
+    /// the newest sample. Called by the run itself, not inferred from a status report, which may
+    /// still say "running" just after a scrub paused the run.
+    void followLive();
     /// Plays the recording back from the scrubbed time at `rate` × real time (0: stop).
     void play(double rate);
     [[nodiscard]] bool playing() const;

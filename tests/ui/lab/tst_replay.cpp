@@ -231,6 +231,30 @@ private slots:
         QCOMPARE(r2.events.events(), r.events.events());
     }
 
+    void aScrubHoldsUntilTheRunGoesOn()
+    {
+        // Scrubbing a running lab pauses it; the pose shown stays the scrubbed one while the last
+        // samples drain and the reports come in, until Run makes the slider follow the run again.
+        LabWindow w(core::Scenario::paper("pendubot"));
+        show(w);
+        w.setRate(1.0);
+        w.run();
+        QTRY_VERIFY_WITH_TIMEOUT(w.recorder().lastTime() >= 1.0, 30000);
+        ui::ReplayBar* bar = w.replayBar();
+        QVERIFY(bar->scrubTo(0.5));
+        auto* view = w.findChild<ui::PlantView*>(QStringLiteral("viewHrsmc"));
+        const core::State x = view->state();
+        QTest::qWait(400);  // frames, status reports, the pause taking effect
+        QVERIFY(!w.bridge()->status().running);
+        QVERIFY(bar->scrubbed());
+        QVERIFY(sameState(view->state(), x));
+        QCOMPARE(view->time(), bar->scrubbedTime());
+        w.run();
+        QVERIFY(!bar->scrubbed());
+        QTRY_VERIFY_WITH_TIMEOUT(view->time() > w.recorder().lastTime() - 0.2 && view->time() > 1.0, 10000);
+        w.pause();
+    }
+
     void nothingRecordedNothingToScrub()
     {
         LabWindow w(core::Scenario::paper("cart-double-pendulum"));
