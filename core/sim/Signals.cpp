@@ -53,6 +53,13 @@ std::vector<SignalInfo> signalCatalog(const Plant& plant, bool truePlant)
     return c;
 }
 
+std::vector<SignalInfo> plotSignals(const Plant& plant, bool truePlant)
+{
+    std::vector<SignalInfo> c = signalCatalog(plant, true);
+    if (!truePlant) std::erase_if(c, [](const SignalInfo& s) { return s.kind == SignalKind::SeenState; });
+    return c;
+}
+
 double signalValue(const Sample& s, SignalKind kind, int index)
 {
     const ControlOutput& c = s.control;

@@ -46,6 +46,10 @@ struct SignalInfo {
 /// Every signal of a sample of this plant, in the order above; with truePlant, also the signals
 /// of the true plant (u_applied, y1..y2n, d_eff, D) after them.
 [[nodiscard]] std::vector<SignalInfo> signalCatalog(const Plant& plant, bool truePlant = false);
+/// What the lab's plots record, and so what a preset's "plots" may name: the catalogue with the
+/// true plant's u_applied, d_eff and D always (an ideal plant's are u, Σα d and the bound, and an
+/// Ideal → Realistic switch may come mid-run); what the controller saw, y, only with truePlant.
+[[nodiscard]] std::vector<SignalInfo> plotSignals(const Plant& plant, bool truePlant);
 /// The value of a signal in a sample.
 [[nodiscard]] double signalValue(const Sample& s, SignalKind kind, int index);
 [[nodiscard]] inline double signalValue(const Sample& s, const SignalInfo& info)

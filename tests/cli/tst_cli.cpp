@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // hsmc-cli end to end: the real executable through QProcess.
+#include "CsvFile.h"
 #include "Near.h"
 #include "io/Csv.h"
 
@@ -15,6 +16,8 @@
 #include <numbers>
 #include <sstream>
 
+using hsmc::test::readTable;
+
 namespace {
 
 using Result = hsmc::test::CliResult;
@@ -22,15 +25,6 @@ using Result = hsmc::test::CliResult;
 Result runCli(const QStringList& args)
 {
     return hsmc::test::runCli(args);
-}
-
-hsmc::core::CsvTable readTable(const QString& path)
-{
-    std::ifstream in(path.toStdString());
-    std::string error;
-    auto t = hsmc::core::readCsv(in, error);
-    if (!t) qFatal("CSV did not parse: %s", error.c_str());
-    return *t;
 }
 
 }  // namespace

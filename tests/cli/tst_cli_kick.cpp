@@ -2,6 +2,7 @@
 // hsmc-cli run replays kicks (core/sim/KickPulse.h) from a preset's events and from --kick: bit
 // for bit on every run, and a push cannot change the past — the rows before it are the un-kicked
 // run's, the first state after it (row k + 1) differs.
+#include "CsvFile.h"
 #include "io/Csv.h"
 
 #include "CliRun.h"
@@ -12,18 +13,11 @@
 
 #include <fstream>
 
+using hsmc::test::readTable;
+
 namespace {
 
 using hsmc::test::runCli;
-
-hsmc::core::CsvTable readTable(const QString& path)
-{
-    std::ifstream in(path.toStdString());
-    std::string error;
-    auto t = hsmc::core::readCsv(in, error);
-    if (!t) qFatal("CSV did not parse: %s", error.c_str());
-    return *t;
-}
 
 QByteArray bytes(const QString& path)
 {

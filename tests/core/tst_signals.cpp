@@ -6,6 +6,8 @@
 
 #include <QtTest>
 
+#include <algorithm>
+
 using namespace hsmc::core;
 
 class TestSignals : public QObject {
@@ -47,6 +49,33 @@ private slots:
         const auto pendubot = signalCatalog(*makePlant("pendubot"));
         QCOMPARE(QString::fromStdString(pendubot[findSignal(pendubot, "u")].unit), QString("N·m"));
         QCOMPARE(QString::fromStdString(pendubot[findSignal(pendubot, "Sn")].unit), QString("rad/s"));
+    }
+
+    void thePlotsRecordTheMismatchAlwaysAndYOnlyForARealPlant()
+    {
+        // The Pendubot (n = 2): what the controller saw is y1..y4, one per state; d_eff, D and
+        // u_applied are plotted whether or not the run starts on a real plant.
+        const auto plant = makePlant("pendubot");
+        const auto ids = [](const std::vector<SignalInfo>& c) {
+            std::vector<std::string> out;
+            for (const SignalInfo& s : c) out.push_back(s.id);
+            return out;
+        };
+        const auto has = [](const std::vector<std::string>& v, const char* id) {
+            return std::find(v.begin(), v.end(), id) != v.end();
+        };
+        const auto ideal = ids(plotSignals(*plant, false));
+        const auto real = ids(plotSignals(*plant, true));
+        for (const char* id : {"x1", "u", "Sn", "u_applied", "d_eff", "D"}) {
+            QVERIFY2(has(ideal, id), id);
+            QVERIFY2(has(real, id), id);
+        }
+        for (const char* id : {"y1", "y2", "y3", "y4"}) {
+            QVERIFY2(!has(ideal, id), id);
+            QVERIFY2(has(real, id), id);
+        }
+        QCOMPARE(real.size(), ideal.size() + 4);
+        QCOMPARE(real, ids(signalCatalog(*plant, true)));
     }
 
     void valuesComeFromTheirFields()

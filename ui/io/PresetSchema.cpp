@@ -291,11 +291,7 @@ core::EventLog readEvents(const R& root, std::size_t laneCount)
 std::vector<std::vector<std::string>> readPlots(const R& root, const core::Plant& plant, bool truePlant)
 {
     const QJsonArray rows = root.array(QStringLiteral("plots"));
-    // What the lab's plots record (PlotPanel::setPlant): the true plant's u_applied, d_eff and D
-    // always; what the controller saw, y, only for a preset with a true plant.
-    std::vector<core::SignalInfo> catalog;
-    for (core::SignalInfo& s : core::signalCatalog(plant, true))
-        if (truePlant || s.kind != core::SignalKind::SeenState) catalog.push_back(std::move(s));
+    const std::vector<core::SignalInfo> catalog = core::plotSignals(plant, truePlant);  // what the plots record
     QStringList known;
     for (const core::SignalInfo& s : catalog) known << qs(s.id);
     if (rows.isEmpty())

@@ -175,10 +175,7 @@ void PlotPanel::setPlant(std::shared_ptr<const core::Plant> plant, double ts, bo
     ts_ = ts;
     marks_.clear();  // a new plant's run starts without marks
     for (TraceBuffer& b : buffers_) {
-        // Always the true plant's u_applied, d_eff and D (an Ideal → Realistic switch may come
-        // mid-run); what the controller saw, y, too when the run starts on a real plant.
-        b.setSignals(plant_ ? (truePlant ? core::signalCatalog(*plant_, true) : plotCatalog(*plant_))
-                            : std::vector<core::SignalInfo>{});
+        b.setSignals(plant_ ? core::plotSignals(*plant_, truePlant) : std::vector<core::SignalInfo>{});
         b.configure(windowSeconds_ > 0 ? windowSeconds_ : 10.0, ts_);
     }
     setRows(plant_ ? defaultPlotRows(*plant_) : std::vector<PlotRow>{});

@@ -106,17 +106,9 @@ PlotRow plotRowFor(const std::vector<std::string>& ids, const core::Plant& plant
     return row;
 }
 
-std::vector<core::SignalInfo> plotCatalog(const core::Plant& plant)
-{
-    std::vector<core::SignalInfo> out;
-    for (core::SignalInfo& s : core::signalCatalog(plant, true))
-        if (s.kind != core::SignalKind::SeenState) out.push_back(std::move(s));
-    return out;
-}
-
 PlotRow mismatchRow(const core::Plant& plant)
 {
-    const std::vector<core::SignalInfo> catalog = plotCatalog(plant);
+    const std::vector<core::SignalInfo> catalog = core::plotSignals(plant, false);
     const std::string& unit = catalog.at(static_cast<std::size_t>(core::findSignal(catalog, "D"))).unit;
     return {{"d_eff", "D"},
             QStringLiteral("d_eff, D (%1)").arg(unit.empty() ? QStringLiteral("SI") : qs(unit)),

@@ -28,9 +28,6 @@ struct PlotRow {
 /// unit when they share one ("u, u_eq (N·m)"), "SI" when they do not.
 [[nodiscard]] PlotRow plotRowFor(const std::vector<std::string>& ids, const core::Plant& plant,
                                  const std::vector<core::SignalInfo>& catalog);
-/// The signals the plots record: the plant's catalogue with the true plant's u_applied, d_eff and
-/// D (what the controller saw, y, is left to the CSV).
-[[nodiscard]] std::vector<core::SignalInfo> plotCatalog(const core::Plant& plant);
 /// The row that shows the effective mismatch d_eff against the bound D the law assumes (the
 /// lab adds it under the default rows when a scenario's plant is not its model).
 [[nodiscard]] PlotRow mismatchRow(const core::Plant& plant);

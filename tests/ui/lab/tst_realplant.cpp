@@ -113,7 +113,7 @@ private slots:
 
         const QList<QByteArray> lab = dataRows(readAll(csv), "HRSMC");
         QVERIFY(lab.size() > static_cast<qsizetype>(e->sample) + 200);
-        io::PresetDocument doc{*run.scenario, {}, run.events};
+        io::PresetDocument doc{*run.scenario, {}, run.events, {}};
         doc.scenario.duration = doc.scenario.sim.ts * static_cast<double>(lab.size() - 1);
         const QString preset = dir.filePath(QStringLiteral("run.json"));
         QVERIFY(io::savePreset(preset, doc));

@@ -4,6 +4,7 @@
 // here" simulates the run again from t = 0 with the recorded edits up to t, and the run that then
 // goes on is the one core's batch run of the preset with those events is — bit for bit — while
 // the edits recorded after t are gone from it.
+#include "CsvFile.h"
 #include "DataCursor.h"
 #include "LabWindow.h"
 #include "PlotPanel.h"
@@ -87,16 +88,10 @@ private slots:
             QCOMPARE(v->time(), bar->scrubbedTime());
         }
         // The CSV's HRSMC row at that time has the same x1, bit for bit (17 digits).
-        std::ifstream in(csv.toStdString());
         std::string why;
-        const auto table = core::readCsv(in, why, {"controller"});
+        const auto table = test::readCsvFile(csv, why, {"controller"});
         QVERIFY2(table, why.c_str());
-        // rows hold the numeric columns: the header without its leading "controller".
-        const auto numeric = [&](const std::string& name) {
-            const auto it = std::find(table->header.begin(), table->header.end(), name);
-            return it == table->header.end() ? -1 : static_cast<int>(it - table->header.begin()) - 1;
-        };
-        const int tCol = numeric("t"), x1Col = numeric("x1");
+        const int tCol = test::numericColumn(*table, "t"), x1Col = test::numericColumn(*table, "x1");
         QVERIFY(tCol >= 0 && x1Col >= 0);
         bool found = false;
         for (std::size_t r = 0; r < table->rows.size(); ++r) {
