@@ -13,6 +13,14 @@ namespace hsmc::core {
 
 namespace {
 
+// The value `name` is set to in a list of assignments, or `otherwise`.
+std::string valueIn(const std::vector<Assignment>& list, std::string_view name, std::string otherwise)
+{
+    for (const Assignment& a : list)
+        if (a.name == name) return a.value;
+    return otherwise;
+}
+
 // Bit-exact inequality: -0.0 and 0.0 differ, so an edit between them is recorded too.
 bool differs(double a, double b)
 {
@@ -236,9 +244,7 @@ std::string valueOf(const TruePlant& t, std::string_view name)
     none.friction.smoothing = none.uMax = none.lag = none.countsPerRev = none.countsPerMetre = nan;
     none.actuationDelay = none.measurementDelay = -1;
     none.measurement = static_cast<Measurement>(-1);
-    for (const Assignment& a : diff(none, t))
-        if (a.name == name) return a.value;
-    return name.substr(0, 4) == "err." ? "0" : "?";
+    return valueIn(diff(none, t), name, name.substr(0, 4) == "err." ? "0" : "?");
 }
 
 std::string describe(const Event& e, std::span<const std::string> laneNames)
@@ -296,9 +302,7 @@ std::string valueOf(const SimulationConfig& c, std::string_view name)
     none.integrator = c.integrator == Integrator::Rk4 ? Integrator::Controlled : Integrator::Rk4;
     none.disturbance = !c.disturbance;
     none.seed = c.seed + 1;
-    for (const Assignment& a : diff(none, c))
-        if (a.name == name) return a.value;
-    return "?";
+    return valueIn(diff(none, c), name, "?");
 }
 
 }  // namespace hsmc::core

@@ -151,14 +151,13 @@ bool RunRecorder::pairAt(double t, SamplePair* out)
         else
             hi = mid;
     }
-    const std::uint64_t first = total_ - count();
-    std::uint64_t best = std::min(lo, total_ - 1);
-    if (best > first) {
-        SamplePair before, after;
-        if (!read(best - 1, before) || !read(best, after)) return false;
-        if (std::abs(t - before.lane[0].t) <= std::abs(after.lane[0].t - t)) --best;
-    }
-    return read(best, *out);
+    const std::uint64_t at = std::min(lo, total_ - 1);
+    if (!read(at, *out)) return false;
+    if (at == total_ - count()) return true;
+    SamplePair before;
+    if (!read(at - 1, before)) return false;
+    if (std::abs(t - before.lane[0].t) <= std::abs(out->lane[0].t - t)) *out = before;
+    return true;
 }
 
 void RunRecorder::addEdit(double t, const QString& what)
