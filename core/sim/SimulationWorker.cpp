@@ -72,9 +72,11 @@ void SimulationWorker::Impl::loop()
                 continue;
             }
         }
-        // Backpressure: when no sample may be lost (as fast as possible, or a manual step),
-        // wait for the owner to drain rather than drop. drainInto() notifies after it pops.
-        if ((manual || replaying || pacer.asFastAsPossible()) && ring.write_available() == 0) {
+        // Backpressure: when no sample may be lost (as fast as possible, a manual step, a replay,
+        // or the backlog those leave in the ring), wait for the owner to drain rather than drop.
+        // drainInto() notifies after it pops.
+        if (backlog && ring.write_available() >= ringCapacity / 2) backlog = false;
+        if ((manual || replaying || backlog || pacer.asFastAsPossible()) && ring.write_available() == 0) {
             lock.lock();
             cv.wait(lock, [&] { return commandOrQuit() || ring.write_available() > 0; });
             lock.unlock();

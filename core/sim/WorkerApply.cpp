@@ -58,6 +58,7 @@ bool SimulationWorker::Impl::replayStep()
 {
     if (sim->time() > replayUntil + 0.5 * sim->config().ts) {
         replaying = false;
+        backlog = true;  // the replay filled the ring
         running = replayResume;
         pacer.resync();
         pacer.resetMeter();
@@ -161,6 +162,7 @@ void SimulationWorker::Impl::apply(ResetCmd& c)
 
 void SimulationWorker::Impl::apply(RateCmd& c)
 {
+    if (pacer.asFastAsPossible()) backlog = true;  // the ring may be full: let the owner take it first
     pacer.setRate(c.rate);
     reportStatus();
 }

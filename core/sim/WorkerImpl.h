@@ -44,7 +44,8 @@ inline constexpr auto kStatusPeriod = 250ms;  // "a few times a second"
 }  // namespace worker
 
 struct SimulationWorker::Impl {
-    Impl(std::size_t capacity, RealtimePacer::Clock clock) : ring(capacity), pacer(std::move(clock))
+    Impl(std::size_t capacity, RealtimePacer::Clock clock)
+        : ring(capacity), ringCapacity(capacity), pacer(std::move(clock))
     {
         pending.reserve(64);
         inbox.reserve(64);
@@ -130,6 +131,7 @@ struct SimulationWorker::Impl {
     bool quit = false;
     std::atomic<bool> hasPending{false};  // lets the simulation thread skip the mutex when nothing arrived
     boost::lockfree::spsc_queue<worker::Slot> ring;
+    std::size_t ringCapacity;
     std::mutex reportMutex;
     worker::Mailbox mailbox;
 
@@ -146,6 +148,9 @@ struct SimulationWorker::Impl {
     bool running = false;
     bool stepRequested = false;
     // A replay in progress ("continue from here"): its events, the next one, where it ends.
+    // Samples left in the ring by a run as fast as possible or a replay: when the rate becomes a
+    // real-time one, the owner takes them before any new sample may be dropped for want of room.
+    bool backlog = false;
     bool replaying = false;
     EventLog replayEvents;
     std::size_t replayNext = 0;

@@ -76,6 +76,7 @@ private slots:
     void kicksAreEventsOfBothLanes();
     void liveEditsReplayBitForBit_data();
     void liveEditsReplayBitForBit();
+    void fullSpeedToRealTimeDropsNothing();
     void continueFromHereIsTheSameRun();
     void aBadReplayIsRefused();
     void theInjectedClockPacesTheRun();
@@ -231,6 +232,32 @@ void TestSimulationWorker::liveEditsReplayBitForBit()
         for (int lane = 0; lane < 2; ++lane)
             QVERIFY2(sameRow(rows[k][lane], seen.frames[k].lane[lane]),
                      qPrintable(QString("row %1 lane %2 (t = %3)").arg(k).arg(lane).arg(rows[k][lane].t)));
+}
+
+void TestSimulationWorker::fullSpeedToRealTimeDropsNothing()
+{
+    // As fast as possible the ring fills (the owner drains nothing); switched to 1× with the ring
+    // still full, the worker waits for the owner to take that backlog instead of dropping the
+    // samples it makes meanwhile. Later, at 1×, a full ring would drop: that is the owner's lag.
+    SimulationWorker w(64);
+    QVERIFY(!w.load(Scenario::paper("pendubot")));
+    w.setRate(0.0);
+    w.run();
+    Seen seen;
+    std::this_thread::sleep_for(200ms);  // 64 samples take microseconds: the ring is full, the worker waits
+    w.setRate(1.0);
+    std::this_thread::sleep_for(100ms);  // 1× for 0.1 s before the owner looks: ~100 samples due
+    const auto end = std::chrono::steady_clock::now() + 300ms;
+    while (std::chrono::steady_clock::now() < end) {
+        seen.take(w);
+        std::this_thread::sleep_for(5ms);
+    }
+    w.pause();
+    QVERIFY(waitFor([&] { return seen.take(w), !seen.status.running; }));
+    QCOMPARE(seen.status.dropped, std::uint64_t{0});
+    QVERIFY(seen.frames.size() > 64 + 100);               // the backlog, then the real-time samples
+    for (std::size_t k = 1; k < seen.frames.size(); ++k)  // every sample, in order
+        QCOMPARE(seen.frames[k].lane[0].t, static_cast<double>(k) * 1e-3);
 }
 
 void TestSimulationWorker::continueFromHereIsTheSameRun()
