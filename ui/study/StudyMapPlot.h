@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// One robustness map: a QwtPlot with a QwtPlotSpectrogram of one metric of one lane (or the paired
+// difference lane 1 − lane 0) over a study's 2-D grid (a 1-D grid is drawn as one row), cells not
+// yet computed left transparent; the paper's nominal point marked; the study's guides
+// (core::studyGuides: c_i0, the singular lambda_1) drawn as dashed lines; a colour bar with the
+// metric's unit. Used live by the lab's Robustness window and offscreen by `hsmc-cli study` to
+// write maps (FigureRenderer-style, through QwtPlotRenderer: PNG and SVG).
+#include "study/StudyRunner.h"
+
+#include <qwt_plot.h>
+
+#include <QPointF>
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace hsmc::ui {
+
+class StudyMapPlot : public QwtPlot {
+    Q_OBJECT
+public:
+    /// lane: which lane to show, or -1 for the difference lane 1 − lane 0.
+    explicit StudyMapPlot(QWidget* parent = nullptr);
+    void setStudy(const core::StudySpec& spec, int lane, core::StudyMetric metric);
+    void setMetric(core::StudyMetric metric);
+    /// Adds (or replaces) a cell's result; the map repaints at most at the frame rate.
+    void addResult(const core::CellResult& cell);
+    void addResults(const std::vector<core::CellResult>& cells);
+    void clearResults();
+    /// The colour range; shared by side-by-side maps so one colour means one value. Unset: from the data.
+    void setColourRange(std::optional<std::pair<double, double>> range);
+    [[nodiscard]] std::pair<double, double> dataRange() const;
+    /// The cell under a point in canvas pixels, or nullopt.
+    [[nodiscard]] std::optional<std::size_t> cellAt(const QPointF& canvasPos) const;
+
+signals:
+    /// A click on a computed cell.
+    void cellClicked(std::size_t index);
+};
+
+}  // namespace hsmc::ui
