@@ -13,7 +13,9 @@
 #include <QPointF>
 
 #include <cstddef>
+#include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace hsmc::ui {
@@ -23,6 +25,7 @@ class StudyMapPlot : public QwtPlot {
 public:
     /// lane: which lane to show, or -1 for the difference lane 1 − lane 0.
     explicit StudyMapPlot(QWidget* parent = nullptr);
+    ~StudyMapPlot() override;
     void setStudy(const core::StudySpec& spec, int lane, core::StudyMetric metric);
     void setMetric(core::StudyMetric metric);
     /// Adds (or replaces) a cell's result; the map repaints at most at the frame rate.
@@ -34,10 +37,23 @@ public:
     [[nodiscard]] std::pair<double, double> dataRange() const;
     /// The cell under a point in canvas pixels, or nullopt.
     [[nodiscard]] std::optional<std::size_t> cellAt(const QPointF& canvasPos) const;
+    /// Repaints now instead of at the next frame (an offscreen figure renders right after this).
+    void refreshNow();
+    /// The lane shown (-1: the difference) and the metric.
+    [[nodiscard]] int lane() const;
+    [[nodiscard]] core::StudyMetric metric() const;
 
 signals:
     /// A click on a computed cell.
     void cellClicked(std::size_t index);
+
+private:
+    void rebuild();
+    void refresh();
+    void clickedAt(const QPointF& plotPos);
+
+    struct Private;
+    std::unique_ptr<Private> d;
 };
 
 }  // namespace hsmc::ui

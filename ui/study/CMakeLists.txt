@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: MIT
+# hsmc_studyplot: a robustness study's map (StudyMapPlot: a spectrogram of one metric over the
+# grid, live in the lab and offscreen in `hsmc-cli study`) and its figures for files
+# (StudyFigures: the three maps side by side, the Monte-Carlo histograms; PNG and SVG).
+add_library(hsmc_studyplot STATIC
+  StudyRaster.h StudyRaster.cpp
+  StudyMapPlot.h StudyMapPlot.cpp
+)
+add_library(hsmc::studyplot ALIAS hsmc_studyplot)
+target_include_directories(hsmc_studyplot PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(hsmc_studyplot PUBLIC hsmc_core Qt6::Widgets Qwt::Qwt PRIVATE hsmc_widgets Qt6::Svg)
+set_target_properties(hsmc_studyplot PROPERTIES AUTOMOC ON)
+hsmc_warnings(hsmc_studyplot)
