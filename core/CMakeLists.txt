@@ -27,6 +27,9 @@ add_library(hsmc_core STATIC
   metrics/Metrics.h metrics/Metrics.cpp metrics/MetricsAccumulator.h metrics/MetricsAccumulator.cpp
   batch/RunAndMeasure.h batch/RunAndMeasure.cpp
   batch/Batch.h batch/Batch.cpp
+  study/StudySpec.h study/StudySpec.cpp study/StudyVariables.cpp
+  study/StudyRunner.h study/StudyRunner.cpp
+  study/StudyStats.h study/StudyStats.cpp
   io/Csv.h io/Csv.cpp io/CsvWriter.h io/CsvWriter.cpp
   io/ParseList.h io/ParseList.cpp
   io/FuzzySystemModel.h

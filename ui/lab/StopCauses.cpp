@@ -3,6 +3,7 @@
 
 #include "control/HierarchicalSurfaces.h"
 #include "sim/PaperCases.h"
+#include "study/StudySpec.h"
 #include "widgets/LaneLabels.h"
 
 #include "io/TextFormat.h"
@@ -45,14 +46,7 @@ int StopCauses::lane(const QString& message, const core::Scenario& s)
 
 double StopCauses::singularLambda1(const core::Plant& plant, const core::ControllerParams& p)
 {
-    if (p.n < 2) return std::numeric_limits<double>::quiet_NaN();
-    core::ControllerParams q = p;
-    q.lambda[0] = 0.0;
-    const double d0 = denominator(plant, q);
-    q.lambda[0] = 1.0;
-    const double slope = denominator(plant, q) - d0;
-    if (slope == 0.0) return std::numeric_limits<double>::quiet_NaN();
-    return -d0 / slope;
+    return core::singularLambda1(plant, p);
 }
 
 QStringList StopCauses::causes(const core::Plant& plant, const core::ControllerParams& p,
