@@ -10,12 +10,16 @@ hsmc_warnings(hsmc_clirequest)
 
 qt_add_executable(hsmc-cli cli/main.cpp cli/CliCommands.h cli/CliCommands.cpp cli/DeviceStreamBuf.h
                           cli/Console.h cli/Console.cpp
-                          cli/Reproduce.h cli/Reproduce.cpp cli/FuzzyCommand.h cli/FuzzyCommand.cpp)
+                          cli/Reproduce.h cli/Reproduce.cpp cli/FuzzyCommand.h cli/FuzzyCommand.cpp
+                          cli/TraceRun.h cli/TraceRun.cpp
+                          cli/StudyCommand.h cli/StudyCommand.cpp cli/StudyPartialFile.h cli/StudyPartialFile.cpp
+                          cli/StudyProgress.h cli/StudyProgress.cpp cli/StudyRunsCsv.h cli/StudyRunsCsv.cpp
+                          cli/StudySummaryFiles.h cli/StudySummaryFiles.cpp)
 target_link_libraries(hsmc-cli PRIVATE hsmc_clirequest hsmc_core hsmc_io Qt6::Core)
 if(HSMC_BUILD_GUI)
   # reproduce draws its figures with offscreen Qwt plots; without the GUI it says it needs it.
-  target_link_libraries(hsmc-cli PRIVATE hsmc_report Qt6::Widgets)
-  target_compile_definitions(hsmc-cli PRIVATE HSMC_CLI_HAVE_REPORT=1)
+  target_link_libraries(hsmc-cli PRIVATE hsmc_report hsmc_studyplot Qt6::Widgets)
+  target_compile_definitions(hsmc-cli PRIVATE HSMC_CLI_HAVE_REPORT=1 HSMC_CLI_HAVE_STUDYPLOT=1)
 endif()
 target_compile_definitions(hsmc-cli PRIVATE HSMC_VERSION="${PROJECT_VERSION}")
 hsmc_warnings(hsmc-cli)

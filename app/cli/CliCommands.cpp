@@ -2,11 +2,12 @@
 #include "CliCommands.h"
 
 #include "Console.h"
-#include "DeviceStreamBuf.h"
 #include "FuzzyCommand.h"
 #include "OptionValues.h"
 #include "Reproduce.h"
 #include "RunRequest.h"
+#include "StudyCommand.h"
+#include "TraceRun.h"
 
 #include "batch/RunAndMeasure.h"
 #include "control/ControllerKind.h"
@@ -57,7 +58,9 @@ const char* kOverview =
     "  presets  list the built-in presets (use them with --preset :/presets/NAME.json)\n"
     "  reproduce  run the paper's cases; write its figures (PNG, SVG), the traces and a report\n"
     "           judging each claim of the paper (--out DIR [--short | --duration-scale X])\n"
-    "  fuzzy    export HRFSMC's fuzzy gain as a MATLAB .fis or fuzzylite .fll file, or import one\n\n"
+    "  fuzzy    export HRFSMC's fuzzy gain as a MATLAB .fis or fuzzylite .fll file, or import one\n"
+    "  study    run a robustness study (a grid of one or two parameters, or Monte-Carlo draws) and\n"
+    "           write every cell's metrics, a summary with statistics and the maps (--out DIR)\n\n"
     "Run 'hsmc-cli <command> --help' for a command's options.\n"
     "Exit codes: 0 success, 1 a file (or standard output) could not be written, 2 bad input or a\n"
     "run over its budget (nothing written), 3 the run diverged, the plant fell (a link or the cart\n"
@@ -94,9 +97,6 @@ void printMetrics(QTextStream& out, const core::Plant& plant, const core::Metric
         << "RMS of u over the last second                  " << fixed(m.rmsULastSecond) << ' ' << u << '\n'
         << "sign changes of u over the last second         " << m.signChangesLastSecond << '\n';
 }
-
-// Thrown from the row sink when the CSV can no longer be written: the run stops there.
-struct WriteStopped {};
 
 // What the true plant adds to the model, for the run's summary line.
 QString describeTruePlant(const core::TruePlant& t)
@@ -153,28 +153,8 @@ int cmdRun(const QStringList& args)
     }
 
     core::RunResult result;
-    bool stopped = false;
-    {
-        DeviceStreamBuf buf(*out);
-        std::ostream os(&buf);
-        core::CsvWriter writer(os, plant.subsystems(), {}, truePlantColumns);
-        writer.writeHeader();
-        core::RunOptions run;
-        run.lanes = 1u << lane;
-        run.events = &events;
-        run.sink = [&](std::uint64_t, std::span<const core::Sample> rows) {
-            writer.writeRow(rows[0]);
-            if (!buf.good()) throw WriteStopped{};  // not a std::exception: runAndMeasure lets it through
-        };
-        try {
-            result = core::runAndMeasure(s, run);
-        } catch (const WriteStopped&) {
-            stopped = true;
-        }
-        os.flush();
-        stopped = stopped || !buf.good();
-    }
-    if (stopped || !out->commit()) {
+    const bool written = runTraceCsv(s, events, lane, *out, &result);
+    if (!written) {
         Console::err("hsmc-cli: " + out->errorString() + '\n');
         return kExitIo;
     }
@@ -276,7 +256,8 @@ int runCli(const QStringList& args)
     if (command == "reproduce") return cmdReproduce(rest);
     if (command == "presets") return cmdPresets(rest);
     if (command == "fuzzy") return cmdFuzzy(rest);
-    return usageError("unknown command '" + command + "' (known: run, bounds, presets, reproduce, fuzzy)");
+    if (command == "study") return cmdStudy(rest);
+    return usageError("unknown command '" + command + "' (known: run, bounds, presets, reproduce, fuzzy, study)");
 }
 
 }  // namespace hsmc::app

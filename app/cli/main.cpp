@@ -2,6 +2,7 @@
 // hsmc-cli: HSMC Lab's headless tool. All the work is in CliCommands.
 #include "CliCommands.h"
 #include "Reproduce.h"
+#include "StudyCommand.h"
 
 #include <QCoreApplication>
 #include <QStringList>
@@ -17,10 +18,10 @@ int main(int argc, char* argv[])
 {
     std::unique_ptr<QCoreApplication> app;
 #ifdef HSMC_CLI_HAVE_REPORT
-    // reproduce renders Qwt widgets, which need a QApplication; with no display, offscreen.
+    // reproduce and study render Qwt widgets, which need a QApplication; with no display, offscreen.
     QStringList raw;
     for (int i = 1; i < argc; ++i) raw << QString::fromLocal8Bit(argv[i]);
-    if (hsmc::app::wantsReproduce(raw)) {
+    if (hsmc::app::wantsReproduce(raw) || hsmc::app::wantsStudy(raw)) {
         if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
             qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
             qputenv("QT_QPA_PLATFORM", "offscreen");

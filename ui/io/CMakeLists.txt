@@ -2,6 +2,7 @@
 # hsmc_io: presets (JSON), trace export (CSV), safe file writing and bounded reading.
 # QtCore only: the headless CLI links it.
 add_library(hsmc_io STATIC
+  StudyFile.h StudyFile.cpp
   Preset.h Preset.cpp
   PresetDocument.h
   PresetSchema.h PresetSchema.cpp
@@ -42,4 +43,15 @@ qt_add_resources(hsmc_io "presets"
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-paper-like-k1-5.json
     ${CMAKE_SOURCE_DIR}/resources/presets/pendubot-realistic-k1-0.01.json
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-realistic-k1-0.01.json
+)
+
+# The example studies (resources/studies/README.md: the schema), ":/studies/<name>.json".
+qt_add_resources(hsmc_io "studies"
+  PREFIX "/studies"
+  BASE ${CMAKE_SOURCE_DIR}/resources/studies
+  FILES
+    ${CMAKE_SOURCE_DIR}/resources/studies/pendubot-map-16x16.json
+    ${CMAKE_SOURCE_DIR}/resources/studies/pendubot-roa-32x32.json
+    ${CMAKE_SOURCE_DIR}/resources/studies/pendubot-model-errors-mc.json
+    ${CMAKE_SOURCE_DIR}/resources/studies/cart-double-pendulum-map-16x16.json
 )

@@ -21,6 +21,7 @@
 //     "success": { "settle_within": 5 },                 (optional)
 //     "colour_by": "settling_time"                       (optional: the map's default metric id)
 //   }
+#include "study/StudyRunner.h"
 #include "study/StudySpec.h"
 
 #include <QByteArray>

@@ -5,6 +5,7 @@
 add_library(hsmc_studyplot STATIC
   StudyRaster.h StudyRaster.cpp
   StudyMapPlot.h StudyMapPlot.cpp
+  StudyFigures.h StudyFigures.cpp
 )
 add_library(hsmc::studyplot ALIAS hsmc_studyplot)
 target_include_directories(hsmc_studyplot PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/..")
