@@ -7,3 +7,4 @@ hsmc_add_test(trace_export SOURCES tst_trace_export.cpp ScenarioCompare.h TestFi
 hsmc_add_test(fuzzygainfiles SOURCES tst_fuzzygainfiles.cpp LIBS hsmc_io LABELS io)
 # The exports checked by Debian's fuzzylite command line (skipped where it is not installed).
 hsmc_add_test(fuzzylite SOURCES tst_fuzzylite.cpp LIBS hsmc_core Qt6::Core LABELS io)
+hsmc_add_test(studyfile SOURCES tst_studyfile.cpp LIBS hsmc_io LABELS io)

@@ -14,10 +14,13 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QJsonParseError>
+#include <QRegularExpression>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
+#include <utility>
 
 namespace hsmc::io {
 
@@ -145,6 +148,26 @@ JsonFieldReader element(const QJsonArray& array, qsizetype i, const QString& whe
     return JsonFieldReader(array.at(i).toObject(), path);
 }
 
+// The core names a study's parts in words ("x axis (c9): …"); a file's reader names its fields.
+QString inFileTerms(QString why)
+{
+    static const QRegularExpression variable(QStringLiteral("^random variable (\\d+)"));
+    if (const auto m = variable.match(why); m.hasMatch())
+        return why.replace(0, m.capturedLength(),
+                           QStringLiteral("monte_carlo.vary[%1]").arg(m.captured(1).toInt() - 1));
+    const std::pair<const char*, const char*> words[] = {
+        {"x axis", "grid.axes[0]"},
+        {"y axis", "grid.axes[1]"},
+        {"base scenario:", "base:"},
+        {"success:", "success.settle_within:"},
+        {"a grid study", "grid.axes: a grid study"},
+        {"a Monte-Carlo study", "monte_carlo.runs: a Monte-Carlo study"}};
+    for (const auto& [core, file] : words)
+        if (why.startsWith(QLatin1String(core)))
+            return why.replace(0, qsizetype(std::strlen(core)), QLatin1String(file));
+    return why;
+}
+
 StudyDocument readStudy(const JsonFieldReader& r, const QString& baseDir)
 {
     r.onlyKnownKeys({"schema", "schema_version", "name", "description", "base", "duration", "grid", "monte_carlo",
@@ -221,7 +244,7 @@ StudyDocument readStudy(const JsonFieldReader& r, const QString& baseDir)
                                         .arg(ids.join(QStringLiteral(", ")), doc.colourBy));
         }
     }
-    if (auto why = core::validate(s)) JsonFieldReader::refuse(qs(*why));
+    if (auto why = core::validate(s)) JsonFieldReader::refuse(inFileTerms(qs(*why)));
     return doc;
 }
 
