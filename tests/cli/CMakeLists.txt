@@ -10,3 +10,6 @@ hsmc_add_test(cli_kick SOURCES tst_cli_kick.cpp LIBS hsmc_core Qt6::Core)
 target_compile_definitions(tst_cli_kick PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>"
                                                  HSMC_PRESETS_DIR="${CMAKE_SOURCE_DIR}/resources/presets")
 add_dependencies(tst_cli_kick hsmc-cli)
+hsmc_add_test(cli_study SOURCES tst_cli_study.cpp LIBS hsmc_core Qt6::Core)
+target_compile_definitions(tst_cli_study PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>")
+add_dependencies(tst_cli_study hsmc-cli)
