@@ -74,16 +74,12 @@ QString variableTitle(const core::StudySpec& spec, const std::string& name)
     return info->unit.empty() ? label : label + " [" + qs(info->unit) + "]";
 }
 
-std::vector<double> axisPoints(const core::GridAxis& a)
+// The points of axis a as the cells have them (core::cellValues), so a cell is drawn where it was run.
+std::vector<double> axisPoints(const core::StudySpec& s, std::size_t a)
 {
-    std::vector<double> v(static_cast<std::size_t>(std::max(a.points, 1)));
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        const double t = v.size() > 1 ? static_cast<double>(i) / static_cast<double>(v.size() - 1) : 0.0;
-        v[i] = a.spacing == core::Spacing::Log ? a.lo * std::pow(a.hi / a.lo, t) : a.lo + t * (a.hi - a.lo);
-    }
-    // The ends exactly as written, not as the formula rounds them.
-    v.front() = a.lo;
-    if (v.size() > 1) v.back() = a.hi;
+    const std::size_t nx = static_cast<std::size_t>(std::max(s.axes[0].points, 1));
+    std::vector<double> v(static_cast<std::size_t>(std::max(s.axes[a].points, 1)));
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = core::cellValues(s, a == 0 ? i : i * nx).at(a);
     return v;
 }
 
@@ -126,7 +122,11 @@ StudyMapPlot::StudyMapPlot(QWidget* parent) : QwtPlot(parent), d(std::make_uniqu
 
     d->nominal = new QwtPlotMarker(tr("paper's case"));
     d->nominal->setSymbol(new QwtSymbol(QwtSymbol::Cross, QBrush(), QPen(palette::ink(), 2.0), QSize(13, 13)));
-    d->nominal->setLabel(QwtText(tr("paper")));
+    // Marker labels take an explicit font: without one Qwt draws them in whatever font the painter
+    // holds, which in an offscreen figure is the (large, bold) title's.
+    QwtText paper(tr("paper"));
+    paper.setFont(labelFont());
+    d->nominal->setLabel(paper);
     d->nominal->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
     d->nominal->setZ(30.0);
     d->nominal->attach(this);
@@ -145,6 +145,14 @@ StudyMapPlot::StudyMapPlot(QWidget* parent) : QwtPlot(parent), d(std::make_uniqu
 }
 
 StudyMapPlot::~StudyMapPlot() = default;
+
+QFont StudyMapPlot::labelFont() const
+{
+    QFont f = font();
+    f.setBold(false);
+    f.setPointSizeF(f.pointSizeF() * 0.9);
+    return f;
+}
 
 void StudyMapPlot::setStudy(const core::StudySpec& spec, int lane, core::StudyMetric metric)
 {
@@ -178,8 +186,8 @@ void StudyMapPlot::rebuild()
     const auto& axes = spec.axes;
     d->oneD = axes.size() < 2;
     std::vector<double> x, y;
-    if (!axes.empty()) x = axisPoints(axes[0]);
-    if (axes.size() > 1) y = axisPoints(axes[1]);
+    if (!axes.empty()) x = axisPoints(spec, 0);
+    if (axes.size() > 1) y = axisPoints(spec, 1);
     const bool xLog = !axes.empty() && axes[0].spacing == core::Spacing::Log;
     const bool yLog = axes.size() > 1 && axes[1].spacing == core::Spacing::Log;
     d->raster->setAxes(x, y, xLog, yLog);
@@ -222,10 +230,12 @@ void StudyMapPlot::rebuild()
             m->setLinePen(palette::ink(), 1.5, Qt::DashLine);
             m->setValue(guide.axis == 0 ? guide.value : 0.0, guide.axis == 0 ? 0.0 : guide.value);
             QwtText label(qs(guide.label));
+            label.setFont(labelFont());
             label.setColor(palette::ink());
             label.setBackgroundBrush(QColor(255, 255, 255, 200));
             m->setLabel(label);
-            m->setLabelAlignment(guide.axis == 0 ? (Qt::AlignRight | Qt::AlignTop) : (Qt::AlignLeft | Qt::AlignTop));
+            m->setLabelAlignment(guide.axis == 0 ? (Qt::AlignRight | Qt::AlignTop)
+                                                 : (Qt::AlignRight | Qt::AlignBottom));
             m->setLabelOrientation(guide.axis == 0 ? Qt::Vertical : Qt::Horizontal);
             m->setZ(25.0);
             m->attach(this);

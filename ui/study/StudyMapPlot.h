@@ -10,6 +10,7 @@
 
 #include <qwt_plot.h>
 
+#include <QFont>
 #include <QPointF>
 
 #include <cstddef>
@@ -49,6 +50,7 @@ signals:
 
 private:
     void rebuild();
+    [[nodiscard]] QFont labelFont() const;
     void refresh();
     void clickedAt(const QPointF& plotPos);
 
