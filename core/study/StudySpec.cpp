@@ -274,7 +274,8 @@ std::optional<std::string> validate(const StudySpec& s)
     } else {
         std::vector<double> lo, hi;
         for (const RandomVariable& r : s.random) {
-            lo.push_back(r.kind == DistributionKind::Uniform ? r.a : r.a);
+            // A normal has no ends: its mean stands for it.
+            lo.push_back(r.a);
             hi.push_back(r.kind == DistributionKind::Uniform ? r.b : r.a);
         }
         corners = {lo, hi};
