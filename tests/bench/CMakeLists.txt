@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # hsmc-bench: benchmarks (Google Benchmark), never run by ctest: timing is not a test.
 find_package(benchmark REQUIRED)
-set(bench_sources bench_main.cpp BenchCommon.h bench_core.cpp)
+set(bench_sources bench_main.cpp BenchCommon.h bench_core.cpp bench_study.cpp)
 # The dashboard cases need the widgets; without the GUI they are simply not there.
 if(HSMC_BUILD_GUI)
   list(APPEND bench_sources bench_gui.cpp)
