@@ -115,11 +115,11 @@ struct CellScenario {
 
 /// A study variable in words, for an axis picker and an axis title.
 struct StudyVariableInfo {
-    std::string name;   ///< "c1", "err.m1", "x0.1", "amplitude", …
-    std::string label;  ///< "c₁ (slope of s₁)", "error of m1", "x₁(0)", …
-    std::string unit;   ///< "1/s", "rad", "", …
-    double paper = 0.0; ///< its value in the paper's case (Scenario::paper) — the nominal point
-    double lo = 0.0;    ///< a sensible default range around it
+    std::string name;    ///< "c1", "err.m1", "x0.1", "amplitude", …
+    std::string label;   ///< "c₁ (slope of s₁)", "error of m1", "x₁(0)", …
+    std::string unit;    ///< "1/s", "rad", "", …
+    double paper = 0.0;  ///< its value in the paper's case (Scenario::paper) — the nominal point
+    double lo = 0.0;     ///< a sensible default range around it (c_i: 0.7 … 1.3 × paper, capped at c_i0)
     double hi = 1.0;
 };
 /// Every variable a study of this plant may vary. Throws std::invalid_argument for an unknown plant.
@@ -127,8 +127,9 @@ struct StudyVariableInfo {
 /// The entry of name, or nullopt when it is not a study variable of the plant.
 [[nodiscard]] std::optional<StudyVariableInfo> studyVariable(std::string_view plantId, std::string_view name);
 
-/// A line a map draws across one axis: the bound c_i0 of a slope axis c_i ("c₁₀ = 6.70"), the
-/// singular weight of a lambda_1 axis (≈ 1.896 on the Pendubot with the base's other gains).
+/// A line a map draws across one axis: the bound c_i0 of a slope axis c_i ("c₁₀ = 66.97" on the
+/// Pendubot), the singular weight of a lambda_1 axis (≈ 1.896 on the Pendubot with the base's
+/// other gains).
 struct StudyGuide {
     std::size_t axis = 0;  ///< which axis (0 = x, 1 = y) the line is a value of
     double value = 0.0;

@@ -73,10 +73,12 @@ void controllerVariables(const Plant& plant, const ControllerParams& p, std::vec
         } else if (stem == 'c') {
             v.label = "c" + subscript(index) + " (slope of s" + subscript(index) + ")";
             v.unit = "1/s";
-            // From well inside the stable range up to the bound c_i0 (SPEC eq. 4), where it ends.
+            // Around the paper's slope, up to its bound c_i0 (SPEC eq. 4) when that is near: the
+            // Pendubot's c_10 = 66.97 is eleven times the paper's c1, and its runs already fail
+            // from c1 ≈ 7.5, so a range up to the bound would be almost all failure.
             const double bound = bounds[index - 1];
             v.lo = 0.7 * paper;
-            v.hi = bound > v.lo ? bound : 1.3 * paper;
+            v.hi = bound > v.lo ? std::min(bound, 1.3 * paper) : 1.3 * paper;
         } else if (stem == 'p') {
             v.label = "p" + subscript(index) + " (fuzzy peak " + std::to_string(index) + ")";
             v.lo = paper - 0.15;

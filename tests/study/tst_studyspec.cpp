@@ -318,12 +318,14 @@ void TestStudySpec::variablesOfThePendubot()
         QVERIFY2(find(name), name);
     QVERIFY(!find("x0.5"));
     QVERIFY(!find("fric.v3"));
-    // The paper's values (Vu, Huang & Tran 2019, section 5.1) and a default c1 range up to c_10.
+    // The paper's values (Vu, Huang & Tran 2019, section 5.1) and a default c1 range around it.
     const auto c1 = find("c1");
     QCOMPARE(c1->paper, 5.807);
     QCOMPARE(c1->unit, std::string("1/s"));
     HSMC_COMPARE_NEAR(c1->lo, 0.7 * 5.807, 1e-12);
-    QCOMPARE(c1->hi, plant->slopeBounds()[0]);
+    // Up to 1.3 × the paper's (where the Pendubot's runs fail, c1 ≈ 7.5), not to c_10 = 66.97.
+    HSMC_COMPARE_NEAR(c1->hi, 1.3 * 5.807, 1e-12);
+    QVERIFY(c1->hi < plant->slopeBounds()[0]);
     const auto x1 = find("x0.1");
     QCOMPARE(x1->paper, 0.1);
     QCOMPARE(x1->unit, std::string("rad"));
