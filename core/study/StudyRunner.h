@@ -3,9 +3,15 @@
 // Running a study's cells (StudySpec.h) through the batch runner (batch/Batch.h) and measuring each
 // lane of each cell. Used by `hsmc-cli study`, the lab's Robustness window and the tuner.
 //
+// Each lane of a cell runs on its own (the cell's scenario with that lane alone): the simulator
+// stops every lane when one falls, and a study compares the lanes pairwise, so one controller's
+// fall must not end the other's run. Alone, a lane meets the same disturbance and noise as side
+// by side (both are drawn once per sample for every lane), so its trace is its side-by-side one.
+//
 // Thread use: runCells blocks its caller; it spreads the cells over `threads` workers (the caller
-// works too). progress is called from worker threads one call at a time; cancel may be set from any
-// thread. Results depend only on the spec and the cell indices (any thread count, any order).
+// works too). progress is called one call at a time (on the caller's thread, as each batch of
+// cells completes); cancel may be set from any thread. Results depend only on the spec and the
+// cell indices (any thread count, any order).
 #include "study/StudySpec.h"
 
 #include <atomic>
@@ -22,11 +28,11 @@ struct LaneOutcome {
     RunStatus status = RunStatus::Running;  ///< Running = reached the duration
     bool success = false;                   ///< SuccessCriteria
     double tEnd = 0.0;                      ///< s, where the run stopped
-    double settlingTime = 0.0;  ///< Metrics::settlingTimeAll, s; NaN when it never settled
-    double iae = 0.0;           ///< Σ_i ∫|x_{2i−1}| dt over the positions (state units · s)
-    double peakAbsU = 0.0;      ///< max |u|
-    double rmsULastSecond = 0.0;    ///< NaN unless the run reached its duration
-    double chatteringIndex = 0.0;   ///< Σ|Δu| / duration, per s
+    double settlingTime = 0.0;              ///< Metrics::settlingTimeAll, s; NaN when it never settled
+    double iae = 0.0;                       ///< Σ_i ∫|x_{2i−1}| dt over the positions (state units · s)
+    double peakAbsU = 0.0;                  ///< max |u|
+    double rmsULastSecond = 0.0;            ///< NaN unless the run reached its duration
+    double chatteringIndex = 0.0;           ///< Σ|Δu| / duration, per s
 };
 
 struct CellResult {
@@ -38,10 +44,11 @@ struct CellResult {
 
 /// The metrics a study reports and a map may be coloured by, in column order.
 enum class StudyMetric { Success, SettlingTime, Iae, PeakAbsU, RmsULastSecond, ChatteringIndex };
-inline constexpr StudyMetric kStudyMetrics[] = {StudyMetric::Success, StudyMetric::SettlingTime, StudyMetric::Iae,
-                                                StudyMetric::PeakAbsU, StudyMetric::RmsULastSecond,
-                                                StudyMetric::ChatteringIndex};
-[[nodiscard]] std::string_view metricId(StudyMetric m);     ///< "success", "settling_time", "iae", "peak_u", "rms_u_last_s", "chattering"
+inline constexpr StudyMetric kStudyMetrics[] = {
+    StudyMetric::Success,  StudyMetric::SettlingTime,   StudyMetric::Iae,
+    StudyMetric::PeakAbsU, StudyMetric::RmsULastSecond, StudyMetric::ChatteringIndex};
+/// "success", "settling_time", "iae", "peak_u", "rms_u_last_s", "chattering"
+[[nodiscard]] std::string_view metricId(StudyMetric m);
 [[nodiscard]] std::string_view metricLabel(StudyMetric m);  ///< "settling time", …
 [[nodiscard]] std::string_view metricUnit(StudyMetric m);   ///< "s", …
 [[nodiscard]] std::optional<StudyMetric> metricFromId(std::string_view id);

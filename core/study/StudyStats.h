@@ -64,8 +64,8 @@ struct StudySummary {
         std::size_t n = 0;
         Interval wilson95;
     };
-    std::vector<LaneRate> success;  ///< per lane
-    McNemarTest successTest;        ///< lane 0 vs lane 1
+    std::vector<LaneRate> success;       ///< per lane
+    McNemarTest successTest;             ///< lane 0 vs lane 1
     std::vector<MetricSummary> metrics;  ///< every StudyMetric but Success, in kStudyMetrics order
 };
 /// The summary of results (any order; lanes = the first result's lane count).
