@@ -291,8 +291,9 @@ std::vector<std::size_t> coarseToFine(const StudySpec& s)
 {
     const std::size_t n = cellCount(s);
     std::vector<std::size_t> out;
+    if (n > kMaxStudyCells) return out;  // validate refuses the study: there is no order to give
     out.reserve(n);
-    if (s.form == StudyForm::MonteCarlo || n == 0 || n > kMaxStudyCells) {
+    if (s.form == StudyForm::MonteCarlo || n == 0) {
         for (std::size_t i = 0; i < n; ++i) out.push_back(i);
         return out;
     }

@@ -110,7 +110,8 @@ struct CellScenario {
 
 /// Every cell index once, coarse to fine: for a grid, the cells on the subgrid of stride 2^m come
 /// before those of stride 2^(m−1), … 1 (so the first quarter of a 64×64 grid is an even 32×32
-/// picture, the first 1/16 an even 16×16); for Monte-Carlo, 0, 1, … N − 1.
+/// picture, the first 1/16 an even 16×16); for Monte-Carlo, 0, 1, … N − 1. Empty for a study
+/// with more than kMaxStudyCells cells (validate refuses it).
 [[nodiscard]] std::vector<std::size_t> coarseToFine(const StudySpec& s);
 
 /// A study variable in words, for an axis picker and an axis title.

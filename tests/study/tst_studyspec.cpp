@@ -242,6 +242,13 @@ void TestStudySpec::coarseToFineOrder()
     for (std::size_t k = 0; k < 1024; ++k) QVERIFY(onStride(order[k], 2));
     for (std::size_t k = 1024; k < 4096; ++k) QVERIFY(!onStride(order[k], 2));
     QCOMPARE(order[0], std::size_t{0});
+    // 5 × 3, worked by hand: stride 4 gives (0,0), (4,0); stride 2 adds (2,0), (0,2), (2,2), (4,2);
+    // stride 1 the rest in index order (index = iy·5 + ix).
+    const core::StudySpec odd = grid({{"c1", 4.5, 7.0, 5}, {"k", 1.0, 8.0, 3}});
+    QCOMPARE(core::coarseToFine(odd), (std::vector<std::size_t>{0, 4, 2, 10, 12, 14, 1, 3, 5, 6, 7, 8, 9, 11, 13}));
+    // Too many cells (validate refuses them): no order rather than a huge allocation.
+    core::StudySpec huge = monteCarlo(std::size_t{1} << 40, {});
+    QVERIFY(core::coarseToFine(huge).empty());
     // Monte-Carlo: in index order.
     const core::StudySpec mc = monteCarlo(5, {});
     QCOMPARE(core::coarseToFine(mc), (std::vector<std::size_t>{0, 1, 2, 3, 4}));
