@@ -274,7 +274,8 @@ std::optional<std::string> validate(const StudySpec& s)
     } else {
         std::vector<double> lo, hi;
         for (const RandomVariable& r : s.random) {
-            lo.push_back(r.kind == DistributionKind::Uniform ? r.a : r.a);
+            // A normal has no ends: its mean stands for it.
+            lo.push_back(r.a);
             hi.push_back(r.kind == DistributionKind::Uniform ? r.b : r.a);
         }
         corners = {lo, hi};
@@ -290,8 +291,9 @@ std::vector<std::size_t> coarseToFine(const StudySpec& s)
 {
     const std::size_t n = cellCount(s);
     std::vector<std::size_t> out;
+    if (n > kMaxStudyCells) return out;  // validate refuses the study: there is no order to give
     out.reserve(n);
-    if (s.form == StudyForm::MonteCarlo || n == 0 || n > kMaxStudyCells) {
+    if (s.form == StudyForm::MonteCarlo || n == 0) {
         for (std::size_t i = 0; i < n; ++i) out.push_back(i);
         return out;
     }
