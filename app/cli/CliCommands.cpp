@@ -64,7 +64,8 @@ const char* kOverview =
     "Run 'hsmc-cli <command> --help' for a command's options.\n"
     "Exit codes: 0 success, 1 a file (or standard output) could not be written, 2 bad input or a\n"
     "run over its budget (nothing written), 3 the run diverged, the plant fell (a link or the cart\n"
-    "left its envelope) or the control law became singular (the trace up to then is written).";
+    "left its envelope) or the control law became singular (the trace up to then is written), 130 a\n"
+    "study stopped by Ctrl+C (the cells done are kept; the same command continues).";
 
 QString fixed(double v, int decimals = 4)
 {

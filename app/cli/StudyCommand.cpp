@@ -4,6 +4,7 @@
 #include "CliCommands.h"
 #include "Console.h"
 #include "OptionValues.h"
+#include "StopSignals.h"
 #include "StudyPartialFile.h"
 #include "StudyProgress.h"
 #include "StudyRunsCsv.h"
@@ -27,48 +28,12 @@
 #include <QDir>
 #include <QFileInfo>
 
-#include <atomic>
-#include <csignal>
 #include <map>
 #include <vector>
 
 namespace hsmc::app {
 
 namespace {
-
-// Set by the signal handler, read by the runner: a lock-free atomic store is all a handler may do.
-std::atomic<bool> gCancel{false};
-static_assert(std::atomic<bool>::is_always_lock_free);
-
-extern "C" void onStopSignal(int)
-{
-    gCancel.store(true);
-}
-
-// SIGINT and SIGTERM set gCancel while the study runs; the old handlers come back afterwards.
-class StopSignals {
-public:
-    StopSignals()
-    {
-        gCancel.store(false);
-        struct sigaction sa {};
-        sa.sa_handler = onStopSignal;
-        sigemptyset(&sa.sa_mask);
-        sigaction(SIGINT, &sa, &oldInt_);
-        sigaction(SIGTERM, &sa, &oldTerm_);
-    }
-    ~StopSignals()
-    {
-        sigaction(SIGINT, &oldInt_, nullptr);
-        sigaction(SIGTERM, &oldTerm_, nullptr);
-    }
-    StopSignals(const StopSignals&) = delete;
-    StopSignals& operator=(const StopSignals&) = delete;
-
-private:
-    struct sigaction oldInt_ {};
-    struct sigaction oldTerm_ {};
-};
 
 QString qs(std::string_view s)
 {
@@ -203,14 +168,15 @@ int runStudy(const io::StudyDocument& doc, const QString& dirPath, int threads, 
     std::vector<core::CellResult> fresh;
     {
         StopSignals stopSignals;
+        std::atomic<bool>& stop = StopSignals::flag();
         StudyProgress progress(total, all.size());
         core::StudyRunOptions options;
         options.threads = threads;
-        options.cancel = &gCancel;
+        options.cancel = &stop;
         options.progress = [&](std::size_t done, std::size_t, const core::CellResult& cell) {
             if (!writeFailed && !partial.append(cell)) {
                 writeFailed = true;
-                gCancel.store(true);  // nothing more is worth computing if it cannot be kept
+                stop.store(true);  // nothing more is worth computing if it cannot be kept
             }
             progress.update(done);
         };
@@ -266,8 +232,8 @@ int cmdStudy(const QStringList& args)
         "and of the paired difference with the Wilcoxon signed-rank test), map-success and map-METRIC\n"
         "(grid) or distributions (Monte-Carlo) as PNG and SVG, and study.json (the study as run).\n\n"
         "Ctrl+C stops after the cells in progress; what is done is kept in DIR/runs.partial.csv and the\n"
-        "same command continues from there (exit code 130 when stopped). Built-in studies: resources\n"
-        "':/studies/NAME.json', listed by 'hsmc-cli study --list'.");
+        "same command continues from there (exit code 130 when stopped). The built-in studies are\n"
+        "':/studies/NAME.json'; 'hsmc-cli study --list' lists them.");
     p.addHelpOption();
     p.addPositionalArgument("SPEC", "The study file (a path or :/studies/NAME.json).");
     QCommandLineOption outOpt{"out", "Output folder (required; created if missing).", "DIR"};

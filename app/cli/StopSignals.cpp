@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#include "StopSignals.h"
+
+namespace hsmc::app {
+
+namespace {
+
+std::atomic<bool> gStop{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void onStopSignal(int)
+{
+    gStop.store(true);
+}
+
+}  // namespace
+
+std::atomic<bool>& StopSignals::flag()
+{
+    return gStop;
+}
+
+StopSignals::StopSignals()
+{
+    gStop.store(false);
+    struct sigaction sa {};
+    sa.sa_handler = onStopSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &oldInt_);
+    sigaction(SIGTERM, &sa, &oldTerm_);
+}
+
+StopSignals::~StopSignals()
+{
+    sigaction(SIGINT, &oldInt_, nullptr);
+    sigaction(SIGTERM, &oldTerm_, nullptr);
+}
+
+}  // namespace hsmc::app
