@@ -4,6 +4,8 @@
 // cell as they finish, so an interrupted `hsmc-cli study` loses nothing it computed and the same
 // command resumes. Its first line carries the SHA-256 of the study's canonical JSON: the rows of
 // another study are never mixed in. A last row cut short (the process killed mid-write) is dropped.
+// Appended in place, not through SafeFile: a log that must keep every row written before an
+// interruption is what a temporary file renamed at the end cannot be. The final files are SafeFile's.
 #include "study/StudyRunner.h"
 
 #include <QByteArray>
