@@ -2,7 +2,8 @@
 // Robustness studies through the study runner on every core: a 64 × 64 map of the Pendubot's
 // gains (c1 × k) and one of its initial states (x1(0) × x3(0)), each cell both controllers for
 // the paper's 5 s. Names are fixed so results compare over time; the "lane_runs" counter is the
-// number of single-lane runs and "success" the fraction of them that succeeded.
+// number of single-lane runs, "success" the fraction of them that succeeded and "sim_s" the
+// simulated seconds (runs that stop early count up to their stop).
 #include "BenchCommon.h"
 
 #include "study/StudyRunner.h"
@@ -17,20 +18,21 @@ void runStudy(benchmark::State& st, const core::StudySpec& s)
 {
     std::vector<std::size_t> cells(core::cellCount(s));
     std::iota(cells.begin(), cells.end(), std::size_t{0});
-    double successes = 0.0, lanes = 0.0;
+    double successes = 0.0, lanes = 0.0, simulated = 0.0;
     for (auto _ : st) {
         const std::vector<core::CellResult> r = core::runCells(s, cells, {});
-        successes = lanes = 0.0;
+        successes = lanes = simulated = 0.0;
         for (const core::CellResult& c : r)
             for (const core::LaneOutcome& o : c.lanes) {
                 successes += o.success;
                 lanes += 1.0;
+                simulated += o.tEnd;
             }
         benchmark::DoNotOptimize(successes);
     }
     st.counters["lane_runs"] = lanes;
     st.counters["success"] = lanes > 0.0 ? successes / lanes : 0.0;
-    st.counters["sim_s"] = lanes * s.base.duration;
+    st.counters["sim_s"] = simulated;  // a lane that fell or diverged stopped at its tEnd
 }
 
 void BM_StudyGains(benchmark::State& st)

@@ -92,10 +92,23 @@ void TestStudyStats::mcnemarNoDiscordantPairs()
 
 void TestStudyStats::wilcoxonExactHandWorked()
 {
+    // Hollander & Wolfe (1973), p. 29 (Hamilton depression scale before x and after y; the example
+    // of R's wilcox.test): d = x − y has two negative entries, of ranks 2 and 3 among the nine |d|
+    // (no ties). Published: V = W+ = 40, one-sided p = 0.01953, so two-sided 0.03906. By hand:
+    // W− = 5; the subsets of {1..9} with sum ≤ 5 are {}, {1}, …, {5}, {1,2}, {1,3}, {1,4}, {2,3}:
+    // 10 of 2^9 = 512 sign patterns, p = 2·10/512 = 0.0390625.
+    const double x[] = {1.83, 0.50, 1.62, 2.48, 1.68, 1.88, 1.55, 3.06, 1.30};
+    const double y[] = {0.878, 0.647, 0.598, 2.05, 1.06, 1.29, 1.06, 3.14, 1.29};
+    std::vector<double> hw;
+    for (std::size_t i = 0; i < 9; ++i) hw.push_back(x[i] - y[i]);
+    const core::WilcoxonTest h = core::wilcoxonSignedRank(hw);
+    QCOMPARE(h.n, std::size_t{9});
+    QCOMPARE(h.wPlus, 40.0);
+    HSMC_COMPARE_NEAR(h.pValue, 0.03906, 5e-6);
+    HSMC_COMPARE_NEAR(h.pValue, 20.0 / 512.0, 1e-15);
     // d = +1, −2, +3, +4, +5, +6: ranks 1..6, W+ = 1 + 3 + 4 + 5 + 6 = 19 (W− = 2). Under H0 every
     // one of the 2^6 = 64 sign patterns is equally likely; W− ≤ 2 for the subsets {}, {1}, {2} of
-    // the ranks: P(W+ ≥ 19) = 3/64, two-sided p = 6/64 = 0.09375 (the table value of Wilcoxon
-    // (1945) for n = 6, T = 2).
+    // the ranks: P(W+ ≥ 19) = 3/64, two-sided p = 6/64 = 0.09375.
     const double d[] = {1.0, -2.0, 3.0, 4.0, 5.0, 6.0};
     const core::WilcoxonTest t = core::wilcoxonSignedRank(d);
     QCOMPARE(t.n, std::size_t{6});
