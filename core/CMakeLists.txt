@@ -27,6 +27,10 @@ add_library(hsmc_core STATIC
   metrics/Metrics.h metrics/Metrics.cpp metrics/MetricsAccumulator.h metrics/MetricsAccumulator.cpp
   batch/RunAndMeasure.h batch/RunAndMeasure.cpp
   batch/Batch.h batch/Batch.cpp
+  batch/BatchPath.h batch/BatchPath.cpp
+  batch/PackRunner.h batch/PackRunner.cpp
+  batch/StopText.h batch/StopText.cpp
+  batch/PendubotPack.h batch/PendubotPackKernel.h batch/PendubotPackSse2.cpp batch/PendubotPackAvx2.cpp
   io/Csv.h io/Csv.cpp io/CsvWriter.h io/CsvWriter.cpp
   io/ParseList.h io/ParseList.cpp
   io/FuzzySystemModel.h
@@ -41,3 +45,11 @@ target_include_directories(hsmc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hsmc_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)
 set_target_properties(hsmc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 hsmc_warnings(hsmc_core)
+# The batch kernel (batch/PendubotPackKernel.h): one translation unit per instruction set, chosen at
+# run time (batch/BatchPath.cpp), never -march=native. No contraction into FMA anywhere in them: a
+# fused multiply-add rounds once where the scalar code rounds twice, and every lane must compute
+# what the scalar simulator computes, bit for bit.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(batch/PendubotPackSse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  set_source_files_properties(batch/PendubotPackAvx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+endif()
