@@ -97,7 +97,8 @@ std::vector<RunResult> runBatchOn(std::span<const Scenario> scenarios, const Bat
                     pending = i;
                 }
                 if (runner.lanesOf(scenarios[*pending]) > runner.freeSlots()) break;
-                if (!runner.start(*pending, scenarios[*pending])) scalarItem(*pending);
+                // Pulled before the cancel perhaps: look again now that it starts.
+                if (cancelled() || !runner.start(*pending, scenarios[*pending])) scalarItem(*pending);
                 pending.reset();
             }
             if (runner.empty()) {

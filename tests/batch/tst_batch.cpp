@@ -4,6 +4,7 @@
 // invalid items.
 #include "Near.h"
 #include "batch/Batch.h"
+#include "batch/BatchPath.h"
 #include "metrics/MetricsAccumulator.h"
 #include "sim/Scenario.h"
 
@@ -166,7 +167,9 @@ private slots:
         options.progress = [&](std::size_t done, std::size_t) {
             if (done == 2) cancel = true;
         };
-        const auto results = core::runBatch(items, options);
+        // The scalar path runs one item at a time; the kernel's pack runs several at once (its
+        // cancel: tst_batchkernel).
+        const auto results = core::runBatchOn(items, options, core::BatchPath::Scalar);
         QVERIFY(results[0].finished() && results[1].finished());
         for (std::size_t i = 2; i < results.size(); ++i) {
             QCOMPARE(results[i].status, core::RunStatus::Cancelled);
