@@ -43,55 +43,14 @@ struct Lanes {
         V t1, t2, t3, t4, t5, g;
     };
 
-    // sin and cos of every lane of a, with exactly rounded operations only, the same ones in every
-    // lane: a Cody–Waite reduction by π/2 (three parts of 33, 33 and 53 bits, so k·part is exact
-    // for |k| < 2^20) and fdlibm's kernels on [−π/4, π/4] (within 1 ulp). Lanes past 10^5 rad
-    // (only a diverging run's intermediate stages get there) take the C library's.
-    static void sinCos(V a, V& sn, V& cs)
-    {
-        const V shifter = splat(0x1.8p52);  // adding and subtracting it rounds to an integer
-        const V kd = (a * splat(6.36619772367581382433e-01) + shifter) - shifter;
-        V r = a - kd * splat(1.57079632673412561417e+00);
-        r = r - kd * splat(6.07710050630396597660e-11);
-        r = r - kd * splat(2.02226624871116645580e-21);
-        const V z = r * r;
-        const V v = z * r;
-        const V ps = splat(8.33333333332248946124e-03) +
-                     z * (splat(-1.98412698298579493134e-04) +
-                          z * (splat(2.75573137070700676789e-06) +
-                               z * (splat(-2.50507602534068634195e-08) + z * splat(1.58969099521155010221e-10))));
-        const V s = r + v * (splat(-1.66666666666666324348e-01) + z * ps);
-        const V pc =
-            z * (splat(4.16666666666666019037e-02) +
-                 z * (splat(-1.38888888888741095749e-03) +
-                      z * (splat(2.48015872894767294178e-05) +
-                           z * (splat(-2.75573143513906633035e-07) +
-                                z * (splat(2.08757232129817482790e-09) + z * splat(-1.13596475577881948265e-11))))));
-        const V hz = splat(0.5) * z;
-        const V w = splat(1.0) - hz;
-        const V c = w + (((splat(1.0) - w) - hz) + z * pc);
-        const I q = __builtin_convertvector(kd, I) & 3;
-        const I odd = (q & 1) != 0;
-        const I neg = (q & 2) != 0;
-        const V sinv = odd ? c : s;
-        const V cosv = odd ? s : c;
-        sn = neg ? -sinv : sinv;
-        cs = (neg != odd) ? -cosv : cosv;
-        for (int l = 0; l < W; ++l)
-            if (!(a[l] <= 1e5 && a[l] >= -1e5)) {
-                double sl, cl;
-                __builtin_sincos(a[l], &sl, &cl);
-                sn[l] = sl;
-                cs[l] = cl;
-            }
-    }
-
     // Pendubot::dynamics, the same expressions in the same order (the parentheses C++ implies
-    // are written out where a reader might miss them).
+    // are written out where a reader might miss them). sin and cos are the C library's, lane by
+    // lane, through sincos as the compiler calls it for the scalar code: a vector sine would
+    // differ from it in the last bit, and the sliding law's sign term turns last bits into
+    // different trajectories.
     static void dynamics(const V (&x)[4], const Params& p, V& f0, V& f1, V& b0, V& b1)
     {
         V sin0, cos0, sin2, cos2;
-#if HSMC_PACK_TRIG_LIBM
         for (int l = 0; l < W; ++l) {
             double s, c;
             __builtin_sincos(x[0][l], &s, &c);
@@ -101,10 +60,6 @@ struct Lanes {
             sin2[l] = s;
             cos2[l] = c;
         }
-#else
-        sinCos(x[0], sin0, cos0);
-        sinCos(x[2], sin2, cos2);
-#endif
         const V sq1 = cos0;
         const V cq1 = -sin0;
         const V s2 = sin2;
