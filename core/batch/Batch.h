@@ -8,10 +8,16 @@
 // sim.seed), and results come back in input order, so the same list gives the same results for
 // any thread count.
 //
+// The items the SIMD kernel can do exactly (the Pendubot with an ideal plant, RK4 and HRSMC/HRFSMC
+// lanes: batch/BatchPath.h) run several at once on each worker, their lanes integrated side by
+// side; their results are bit for bit runAndMeasure's, whatever the vector width, the other runs
+// beside them or the thread count. Every other item runs through runAndMeasure.
+//
 // Thread use: runBatch blocks its caller until every item is done or cancelled; the caller's
 // thread works too. The items share nothing but the const input. progress is called from the
 // worker threads, one call at a time (under a lock), with done rising 1, 2, …, total; cancel is
-// read by every worker between items and every 1024 samples within one, and may be set from any
+// read by every worker before it starts an item and every 1024 samples within one (a worker's
+// kernel runs started before the cancel stop at their next such poll), and may be set from any
 // thread.
 #include "batch/RunAndMeasure.h"
 #include "sim/Scenario.h"
