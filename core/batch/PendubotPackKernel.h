@@ -50,20 +50,18 @@ struct Lanes {
     // different trajectories.
     static void dynamics(const V (&x)[4], const Params& p, V& f0, V& f1, V& b0, V& b1)
     {
-        V sin0, cos0, sin2, cos2;
+        // Through memory rather than lane inserts: the calls clobber every vector register anyway.
+        alignas(32) double a0[W], a2[W], sin0[W], cos0[W], sin2[W], cos2[W];
+        store(a0, x[0]);
+        store(a2, x[2]);
         for (int l = 0; l < W; ++l) {
-            double s, c;
-            __builtin_sincos(x[0][l], &s, &c);
-            sin0[l] = s;
-            cos0[l] = c;
-            __builtin_sincos(x[2][l], &s, &c);
-            sin2[l] = s;
-            cos2[l] = c;
+            __builtin_sincos(a0[l], &sin0[l], &cos0[l]);
+            __builtin_sincos(a2[l], &sin2[l], &cos2[l]);
         }
-        const V sq1 = cos0;
-        const V cq1 = -sin0;
-        const V s2 = sin2;
-        const V c2 = cos2;
+        const V sq1 = load(cos0);
+        const V cq1 = -load(sin0);
+        const V s2 = load(sin2);
+        const V c2 = load(cos2);
         const V cq12 = cq1 * c2 - sq1 * s2;
         const V dq1 = x[1];
         const V dq2 = x[3];
