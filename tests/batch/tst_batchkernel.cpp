@@ -71,6 +71,12 @@ std::vector<core::Scenario> mixedItems()
         items.push_back(roa[i]);
     }
     for (auto& s : items) s.duration = 1.0;
+    // Runs that share a pack need not share their settings: other substeps, Ts and plant.
+    items[1].sim.substeps = 1;
+    items[2].sim.substeps = 7;
+    items[3].sim.ts = 2e-3;
+    items[4].plantParams["theta1"] = 0.033;
+    items[6].sim.disturbance = false;
     return items;
 }
 
