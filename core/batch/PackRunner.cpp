@@ -8,6 +8,7 @@
 #include "plants/Pendubot.h"
 #include "sim/Disturbance.h"
 
+#include <array>
 #include <cmath>
 #include <exception>
 
@@ -18,10 +19,21 @@ constexpr std::uint64_t kCancelPoll = 1024;  // as runAndMeasure: samples betwee
 constexpr int kStates = 4;                   // the Pendubot's 2n
 constexpr int kSubsystems = 2;
 
+// runAndMeasure's lane selection: bit i of the mask selects lane i; lanes past 32 always run.
 bool selected(std::uint32_t lanes, std::size_t i)
 {
     return !(i < 32 && !(lanes & (1u << i)));
 }
+
+// A limit of the envelope as the simulator checks it (Simulator::Limit): its non-zero weights only,
+// summed in the same order.
+struct Limit {
+    double bound = 0.0;
+    int terms = 0;
+    std::array<int, kMaxStates> index{};
+    std::array<double, kMaxStates> weight{};
+    const EnvelopeLimit* source = nullptr;
+};
 }  // namespace
 
 bool packable(const Scenario& s, std::uint32_t lanes)
@@ -36,15 +48,6 @@ bool packable(const Scenario& s, std::uint32_t lanes)
     if (count == 0 || count > kPackSlots) return false;
     return !validate(s).has_value();
 }
-
-// A limit of the envelope as the simulator checks it (Simulator::Limit).
-struct Limit {
-    double bound = 0.0;
-    int terms = 0;
-    std::array<int, kMaxStates> index{};
-    std::array<double, kMaxStates> weight{};
-    const EnvelopeLimit* source = nullptr;
-};
 
 struct PackRunner::Run {
     std::size_t item = 0;
