@@ -55,12 +55,12 @@ void BM_StudyRegionOfAttraction(benchmark::State& st)
 }  // namespace
 
 BENCHMARK(BM_StudyGains)
-    ->Name("BM_Study/pendubot/gains-64x64")
+    ->Name("BM_StudyRunner/pendubot/gains-64x64")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->UseRealTime();
 BENCHMARK(BM_StudyRegionOfAttraction)
-    ->Name("BM_Study/pendubot/roa-64x64")
+    ->Name("BM_StudyRunner/pendubot/roa-64x64")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->UseRealTime();
