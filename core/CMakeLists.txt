@@ -44,3 +44,5 @@ target_include_directories(hsmc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hsmc_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)
 set_target_properties(hsmc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 hsmc_warnings(hsmc_core)
+# hsmc_tune: gain optimisation with pagmo2, a library of its own so hsmc_core does not depend on pagmo.
+add_subdirectory(tune)

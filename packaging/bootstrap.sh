@@ -50,7 +50,7 @@ as_root() {
 packages=(
   build-essential cmake ninja-build pkg-config git ca-certificates bzip2 xz-utils file gzip
   qt6-base-dev qt6-base-dev-tools qmake6 qt6-svg-dev libqt6opengl6-dev libqt6svg6 qt6-qpa-plugins
-  libgl-dev libeigen3-dev libboost-dev libbenchmark-dev
+  libgl-dev libeigen3-dev libboost-dev libbenchmark-dev libpagmo-dev
   xvfb xauth fonts-dejavu-core dpkg-dev desktop-file-utils appstream
 )
 # The package test (and the package verb) run lintian; the style tests run clang-format-14

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+#include "tune/TuneEvaluator.h"
+
+#include "batch/Batch.h"
+#include "plants/Plant.h"
+
+namespace hsmc::core {
+
+TuneEvaluator::TuneEvaluator(Scenario base, CostSpec cost, const StudySpec* draws, int threads,
+                             const std::atomic<bool>* cancel)
+    : base_(std::move(base)), cost_(std::move(cost)), threads_(threads), cancel_(cancel)
+{
+    if (!draws) {
+        scenarios_.push_back(base_);
+        refused_.emplace_back();
+        return;
+    }
+    for (std::size_t d = 0; d < cellCount(*draws); ++d) {
+        CellScenario cs = cellScenario(*draws, d);
+        refused_.push_back(cs.refused.value_or(std::string()));
+        scenarios_.push_back(std::move(cs.scenario));
+    }
+}
+
+std::vector<CandidateCost> TuneEvaluator::evaluate(std::span<const ControllerParams> candidates) const
+{
+    if (cancel_ && cancel_->load()) throw TuneCancelled{};
+    const std::size_t draws = scenarios_.size();
+    std::vector<Scenario> items;
+    items.reserve(candidates.size() * draws);
+    for (const ControllerParams& p : candidates)
+        for (const Scenario& s : scenarios_) {
+            items.push_back(s);
+            items.back().lanes.resize(1);
+            items.back().lanes[0].params = p;
+        }
+    BatchOptions options;
+    options.threads = threads_;
+    options.cancel = cancel_;
+    std::vector<RunResult> results = runBatch(items, options);
+    for (const RunResult& r : results)
+        if (r.status == RunStatus::Cancelled) throw TuneCancelled{};
+    std::vector<CandidateCost> out;
+    out.reserve(candidates.size());
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+        std::span<RunResult> runs(results.data() + c * draws, draws);
+        for (std::size_t d = 0; d < draws; ++d)
+            if (!refused_[d].empty()) {
+                runs[d] = RunResult{};
+                runs[d].status = RunStatus::Refused;
+                runs[d].message = refused_[d];
+            }
+        out.push_back(candidateCost(runs, cost_, base_.duration));
+    }
+    return out;
+}
+
+std::vector<RandomVariable> defaultDraws(const Scenario& base)
+{
+    const auto plant = makePlant(base.plant, base.plantParams);
+    std::vector<RandomVariable> out;
+    for (const PlantParameter& p : plant->parameters())
+        out.push_back({"err." + p.name, DistributionKind::Uniform, -0.1, 0.1});
+    return out;
+}
+
+StudySpec drawStudy(const Scenario& base, std::vector<RandomVariable> random, std::size_t runs, std::uint64_t seed)
+{
+    StudySpec s;
+    s.name = "tuning draws";
+    s.base = base;
+    s.form = StudyForm::MonteCarlo;
+    s.random = std::move(random);
+    s.runs = runs;
+    s.seed = seed;
+    s.perCellSeed = true;
+    return s;
+}
+
+std::uint64_t heldOutSeed(std::uint64_t seed)
+{
+    // Any fixed bijection away from the identity will do; the study mixes the seed again.
+    return seed ^ 0x5bd1e9955bd1e995ULL;
+}
+
+}  // namespace hsmc::core

@@ -1,0 +1,198 @@
+// SPDX-License-Identifier: MIT
+// The tuning loop: pagmo's algorithms over a TuneProblem. The initial population (the base
+// gains first, when they lie in the box, then uniform points) is evaluated as one batch; the
+// algorithms whose pagmo implementation takes a batch evaluator (NSGA-II, generational PSO) get
+// the problem's batch_fitness, the others evaluate candidate by candidate, each over all its
+// draws in one batch.
+#include "tune/Tuner.h"
+
+#include "model/Format.h"
+#include "tune/TuneProblem.h"
+
+#include <pagmo/algorithm.hpp>
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/algorithms/de.hpp>
+#include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/algorithms/pso_gen.hpp>
+#include <pagmo/algorithms/sade.hpp>
+#include <pagmo/algorithms/sga.hpp>
+#include <pagmo/algorithms/xnes.hpp>
+#include <pagmo/batch_evaluators/member_bfe.hpp>
+#include <pagmo/bfe.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <pagmo/utils/generic.hpp>
+#include <pagmo/utils/multi_objective.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hsmc::core {
+
+namespace {
+
+struct AlgorithmName {
+    TuneAlgorithm algorithm;
+    std::string_view id;
+};
+constexpr AlgorithmName kAlgorithms[] = {
+    {TuneAlgorithm::Cmaes, "cmaes"}, {TuneAlgorithm::Xnes, "xnes"}, {TuneAlgorithm::De, "de"},
+    {TuneAlgorithm::Sade, "sade"},   {TuneAlgorithm::Pso, "pso"},   {TuneAlgorithm::Sga, "sga"},
+    {TuneAlgorithm::Nsga2, "nsga2"},
+};
+
+pagmo::algorithm makeAlgorithm(TuneAlgorithm a, unsigned gens, unsigned seed)
+{
+    switch (a) {
+        case TuneAlgorithm::Cmaes:
+            // sigma0 on the unit box; force_bounds keeps every sample inside it.
+            return pagmo::algorithm{pagmo::cmaes(gens, -1, -1, -1, -1, 0.3, 1e-9, 1e-9, false, true, seed)};
+        case TuneAlgorithm::Xnes:
+            return pagmo::algorithm{pagmo::xnes(gens, -1, -1, -1, 0.3, 1e-9, 1e-9, false, true, seed)};
+        case TuneAlgorithm::De:
+            return pagmo::algorithm{pagmo::de(gens, 0.8, 0.9, 2u, 1e-9, 1e-9, seed)};
+        case TuneAlgorithm::Sade:
+            return pagmo::algorithm{pagmo::sade(gens, 2u, 1u, 1e-9, 1e-9, false, seed)};
+        case TuneAlgorithm::Pso: {
+            pagmo::pso_gen pso(gens, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, false, seed);
+            pso.set_bfe(pagmo::bfe{pagmo::member_bfe{}});
+            return pagmo::algorithm{pso};
+        }
+        case TuneAlgorithm::Sga:
+            return pagmo::algorithm{
+                pagmo::sga(gens, 0.9, 1.0, 0.1, 1.0, 2u, "exponential", "polynomial", "tournament", seed)};
+        case TuneAlgorithm::Nsga2: {
+            pagmo::nsga2 nsga2(gens, 0.95, 10.0, 0.1, 20.0, seed);
+            nsga2.set_bfe(pagmo::bfe{pagmo::member_bfe{}});
+            return pagmo::algorithm{nsga2};
+        }
+    }
+    return pagmo::algorithm{};
+}
+
+}  // namespace
+
+std::string_view toString(TuneAlgorithm a)
+{
+    for (const AlgorithmName& n : kAlgorithms)
+        if (n.algorithm == a) return n.id;
+    return "?";
+}
+
+std::optional<TuneAlgorithm> tuneAlgorithmFromString(std::string_view s)
+{
+    for (const AlgorithmName& n : kAlgorithms)
+        if (n.id == s) return n.algorithm;
+    return std::nullopt;
+}
+
+std::string tuneAlgorithmIds()
+{
+    std::string out;
+    for (const AlgorithmName& n : kAlgorithms) out += (out.empty() ? "" : ", ") + std::string(n.id);
+    return out;
+}
+
+std::optional<TuneSchedule> schedule(TuneAlgorithm a, std::size_t budget)
+{
+    // About √budget individuals (generations ≈ population), at least 8 (DE's and SADE's variants
+    // draw several distinct partners) and at most 40; NSGA-II needs a multiple of 4.
+    std::size_t pop = std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(std::sqrt(double(budget)))), 8, 40);
+    if (a == TuneAlgorithm::Nsga2) pop = (pop + 3) / 4 * 4;
+    if (budget < 2 * pop) return std::nullopt;
+    return TuneSchedule{pop, budget / pop - 1};
+}
+
+std::optional<std::string> validate(const TuneSetup& s)
+{
+    if (auto why = validate(s.base)) return "the scenario: " + *why;
+    if (s.lane >= s.base.lanes.size()) return std::string("the scenario has no such lane");
+    if (s.cost.terms.empty()) return std::string("the cost has no term");
+    for (const CostTerm& t : s.cost.terms)
+        if (!std::isfinite(t.weight) || t.weight <= 0.0)
+            return "cost weight of " + std::string(metricId(t.metric)) + " must be a finite number > 0";
+    if (s.algorithm == TuneAlgorithm::Nsga2 && s.cost.terms.size() != 2)
+        return "nsga2 tunes two objectives: give --cost exactly two terms (it has " +
+               num(static_cast<int>(s.cost.terms.size())) + ")";
+    if (s.algorithm != TuneAlgorithm::Nsga2 && s.cost.terms.size() > 1) {
+        // fine: a weighted sum
+    }
+    if (!schedule(s.algorithm, s.budget)) {
+        const std::size_t need = 2 * (s.algorithm == TuneAlgorithm::Nsga2 ? 8 : 8);
+        return "a budget of " + num(static_cast<double>(s.budget)) + " evaluations is too small for " +
+               std::string(toString(s.algorithm)) + " (at least " + num(static_cast<double>(need)) + ")";
+    }
+    if (s.robust > kMaxStudyCells) return std::string("too many draws");
+    return std::nullopt;
+}
+
+std::variant<TuneResult, std::string> tune(const TuneSetup& setup, const TuneHooks& hooks)
+{
+    if (auto why = validate(setup)) return *why;
+    Scenario lone = setup.base;
+    lone.lanes = {setup.base.lanes[setup.lane]};
+    auto space = TuneSpace::make(lone, 0, setup.free);
+    if (auto* why = std::get_if<std::string>(&space)) return *why;
+    std::optional<StudySpec> draws;
+    if (setup.robust > 0) {
+        draws = drawStudy(lone, setup.random.empty() ? defaultDraws(lone) : setup.random, setup.robust, setup.seed);
+        if (auto why = validate(*draws)) return "the draws: " + *why;
+    }
+    const bool multi = setup.algorithm == TuneAlgorithm::Nsga2;
+    auto state = std::make_shared<TuneProblem::State>(
+        std::get<TuneSpace>(std::move(space)),
+        TuneEvaluator(lone, setup.cost, draws ? &*draws : nullptr, setup.threads, hooks.cancel), multi);
+    if (hooks.progress)
+        state->progress = [&](std::size_t done, double best) { hooks.progress(done, setup.budget, best); };
+    const TuneSchedule plan = *schedule(setup.algorithm, setup.budget);
+    const TuneProblem udp(state);
+    const pagmo::problem prob{udp};
+    const auto seed = static_cast<unsigned>(setup.seed ^ (setup.seed >> 32));
+
+    TuneResult result;
+    result.parameters = state->space.parameterNames();
+    result.population = plan.population;
+    result.generations = plan.generations;
+    try {
+        // The initial population in one batch: the base gains (when inside the box), then uniform points.
+        std::vector<pagmo::vector_double> xs;
+        if (auto base = state->space.encodeBase()) xs.push_back(*base);
+        pagmo::detail::random_engine_type rng(seed);
+        while (xs.size() < plan.population) xs.push_back(pagmo::random_decision_vector(prob, rng));
+        const std::vector<pagmo::vector_double> fs = udp.evaluate(xs);
+        pagmo::population pop(prob, 0u, seed);
+        for (std::size_t i = 0; i < xs.size(); ++i) pop.push_back(xs[i], fs[i]);
+        if (plan.generations > 0) {
+            pagmo::algorithm algo = makeAlgorithm(setup.algorithm, static_cast<unsigned>(plan.generations), seed);
+            (void)algo.evolve(pop);
+        }
+    } catch (const TuneCancelled&) {
+        result.cancelled = true;
+    }
+    if (state->records.empty()) return std::string("stopped before any evaluation finished");
+
+    for (std::size_t i = 0; i < state->records.size(); ++i) {
+        TuneProblem::Record& r = state->records[i];
+        result.evaluations.push_back({i, std::move(r.values), std::move(r.cost)});
+    }
+    const auto& ev = result.evaluations;
+    // The lowest cost; the earliest of equals (a stable choice).
+    for (std::size_t i = 1; i < ev.size(); ++i)
+        if (ev[i].cost.cost < ev[result.best].cost.cost) result.best = i;
+    if (multi) {
+        std::vector<pagmo::vector_double> points;
+        for (const TuneEvaluation& e : ev) points.push_back(e.cost.objectives);
+        const auto fronts = std::get<0>(pagmo::fast_non_dominated_sorting(points));
+        for (const auto i : fronts.front()) result.pareto.push_back(static_cast<std::size_t>(i));
+        std::sort(result.pareto.begin(), result.pareto.end(), [&](std::size_t a, std::size_t b) {
+            return ev[a].cost.objectives[0] != ev[b].cost.objectives[0]
+                       ? ev[a].cost.objectives[0] < ev[b].cost.objectives[0]
+                       : a < b;
+        });
+    }
+    result.tuned = setup.base;
+    result.tuned.lanes[setup.lane].params = state->space.apply(state->records[result.best].unit);
+    return result;
+}
+
+}  // namespace hsmc::core
