@@ -10,8 +10,9 @@ hsmc_warnings(hsmc_clirequest)
 
 qt_add_executable(hsmc-cli cli/main.cpp cli/CliCommands.h cli/CliCommands.cpp cli/DeviceStreamBuf.h
                           cli/Console.h cli/Console.cpp
-                          cli/Reproduce.h cli/Reproduce.cpp cli/FuzzyCommand.h cli/FuzzyCommand.cpp)
-target_link_libraries(hsmc-cli PRIVATE hsmc_clirequest hsmc_core hsmc_io Qt6::Core)
+                          cli/Reproduce.h cli/Reproduce.cpp cli/FuzzyCommand.h cli/FuzzyCommand.cpp
+                          cli/TuneCommand.h cli/TuneCommand.cpp cli/TuneOutput.h cli/TuneOutput.cpp)
+target_link_libraries(hsmc-cli PRIVATE hsmc_clirequest hsmc_core hsmc_tune hsmc_io Qt6::Core)
 if(HSMC_BUILD_GUI)
   # reproduce draws its figures with offscreen Qwt plots; without the GUI it says it needs it.
   target_link_libraries(hsmc-cli PRIVATE hsmc_report Qt6::Widgets)

@@ -7,6 +7,7 @@
 #include "OptionValues.h"
 #include "Reproduce.h"
 #include "RunRequest.h"
+#include "TuneCommand.h"
 
 #include "batch/RunAndMeasure.h"
 #include "control/ControllerKind.h"
@@ -57,7 +58,9 @@ const char* kOverview =
     "  presets  list the built-in presets (use them with --preset :/presets/NAME.json)\n"
     "  reproduce  run the paper's cases; write its figures (PNG, SVG), the traces and a report\n"
     "           judging each claim of the paper (--out DIR [--short | --duration-scale X])\n"
-    "  fuzzy    export HRFSMC's fuzzy gain as a MATLAB .fis or fuzzylite .fll file, or import one\n\n"
+    "  fuzzy    export HRFSMC's fuzzy gain as a MATLAB .fis or fuzzylite .fll file, or import one\n"
+    "  tune     tune a controller's gains with an optimiser, on the nominal case or over random draws\n"
+    "           (--out DIR: the tuned preset, every evaluation and a report)\n\n"
     "Run 'hsmc-cli <command> --help' for a command's options.\n"
     "Exit codes: 0 success, 1 a file (or standard output) could not be written, 2 bad input or a\n"
     "run over its budget (nothing written), 3 the run diverged, the plant fell (a link or the cart\n"
@@ -276,7 +279,8 @@ int runCli(const QStringList& args)
     if (command == "reproduce") return cmdReproduce(rest);
     if (command == "presets") return cmdPresets(rest);
     if (command == "fuzzy") return cmdFuzzy(rest);
-    return usageError("unknown command '" + command + "' (known: run, bounds, presets, reproduce, fuzzy)");
+    if (command == "tune") return cmdTune(rest);
+    return usageError("unknown command '" + command + "' (known: run, bounds, presets, reproduce, fuzzy, tune)");
 }
 
 }  // namespace hsmc::app

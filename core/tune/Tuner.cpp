@@ -151,6 +151,7 @@ std::variant<TuneResult, std::string> tune(const TuneSetup& setup, const TuneHoo
 
     TuneResult result;
     result.parameters = state->space.parameterNames();
+    for (const std::string& name : result.parameters) result.bounds.push_back(state->space.parameterBounds(name));
     result.population = plan.population;
     result.generations = plan.generations;
     try {

@@ -59,11 +59,12 @@ struct TuneHooks {
 };
 
 struct TuneResult {
-    std::vector<std::string> parameters;      ///< TuneSpace::parameterNames
-    std::vector<TuneEvaluation> evaluations;  ///< every evaluation, in order
-    std::size_t best = 0;                     ///< index of the lowest cost (nsga2: lowest weighted sum)
-    std::vector<std::size_t> pareto;          ///< nsga2: the non-dominated evaluations, by objective 1
-    Scenario tuned;                           ///< the base with the best parameters in the tuned lane
+    std::vector<std::string> parameters;            ///< TuneSpace::parameterNames
+    std::vector<std::pair<double, double>> bounds;  ///< per parameter: its range in the search box
+    std::vector<TuneEvaluation> evaluations;        ///< every evaluation, in order
+    std::size_t best = 0;                           ///< index of the lowest cost (nsga2: lowest weighted sum)
+    std::vector<std::size_t> pareto;                ///< nsga2: the non-dominated evaluations, by objective 1
+    Scenario tuned;                                 ///< the base with the best parameters in the tuned lane
     std::size_t population = 0;
     std::size_t generations = 0;
     bool cancelled = false;

@@ -1,0 +1,319 @@
+// SPDX-License-Identifier: MIT
+// `hsmc-cli tune`: the options into a core::TuneSetup (every one checked before anything runs),
+// the tuning with progress on standard error and Ctrl+C as a clean stop, then the files.
+#include "TuneCommand.h"
+
+#include "CliCommands.h"  // exit codes
+#include "Console.h"
+#include "OptionValues.h"
+#include "TuneOutput.h"
+
+#include "io/ParseList.h"
+#include "model/Format.h"
+#include "plants/Plant.h"
+
+#include "Preset.h"
+
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <optional>
+
+namespace hsmc::app {
+
+namespace {
+
+std::atomic<bool> gInterrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
+
+extern "C" void onInterrupt(int)
+{
+    gInterrupted.store(true);
+}
+
+int usage(const QString& message)
+{
+    Console::err("hsmc-cli tune: " + message + "\nTry 'hsmc-cli tune --help'.\n");
+    return kExitUsage;
+}
+
+QString qs(const std::string& s)
+{
+    return QString::fromStdString(s);
+}
+
+const char* kHelp =
+    "Usage: hsmc-cli tune [options] --out DIR\n\n"
+    "Tunes the gains of HRSMC or HRFSMC with an optimiser (pagmo2) on the nominal case or robustly\n"
+    "over N random draws (each draw: every nominal plant parameter off by up to ±10 %, its own\n"
+    "disturbance sequence). Every candidate respects the theory: slopes c_i below their bounds\n"
+    "c_i0 (hsmc-cli bounds), lambda1 on the preset's side of the weight where the law turns\n"
+    "singular (with a 2 % margin), gains ≥ 0, fuzzy peaks ordered and centres ≥ 0.\n\n"
+    "Writes into DIR: tuned.json (a preset with the tuned gains), evaluations.csv (every evaluation:\n"
+    "its parameters, cost and metrics), pareto.csv (nsga2: the non-dominated evaluations) and\n"
+    "report.md (the tuned gains against the paper's on the same cost, over the tuning draws and over\n"
+    "held-out draws of another seed). Progress goes to standard error; Ctrl+C stops the tuning and\n"
+    "writes the best found so far.\n\n"
+    "Free parameters: c1.., lambda1.., k, eta, dbar1.., k1, s_scale, p1..p7, y1..y7 (one peak at a\n"
+    "time, between its neighbours), or peaks (all seven, encoded as p1 and six gaps ≥ 0.02).\n"
+    "Cost metrics: settling_time (s; never settled counts as the run's duration), iae (Σ ∫|position|),\n"
+    "iae_x1 (∫|x1| alone), peak_u, u2 (∫u²), chattering (Σ|Δu|/T); fail=W sets the penalty of a run\n"
+    "that falls, diverges or turns singular (default 10000, times 2 − t_end/T).\n\n"
+    "Exit codes: 0 success (also after Ctrl+C, with the best so far), 1 a file could not be written,\n"
+    "2 bad input (nothing written).\n";
+
+struct Options {
+    QCommandLineOption preset{"preset", "Start from this preset (default: the lab's default preset).", "FILE"};
+    QCommandLineOption plant{"plant", "Start from the paper's case of this plant: pendubot or cart-double-pendulum.",
+                             "P"};
+    QCommandLineOption controller{"controller", "hrsmc or hrfsmc (default hrfsmc).", "C", "hrfsmc"};
+    QCommandLineOption free{"free",
+                            "Free parameters NAME[:LO:HI],… (default: the slopes, lambda1, k and k1 for "
+                            "HRFSMC or eta for HRSMC).",
+                            "LIST"};
+    QCommandLineOption cost{"cost",
+                            "Cost NAME=WEIGHT,… (default iae=1,chattering=0.001; nsga2: "
+                            "settling_time=1,chattering=1, one objective each).",
+                            "LIST"};
+    QCommandLineOption robust{"robust", "Tune over N random draws (default 0: the nominal case).", "N", "0"};
+    QCommandLineOption aggregate{"aggregate", "Over the draws: mean (default), worst or qNN (e.g. q90).", "A", "mean"};
+    QCommandLineOption algorithm{"algorithm", "cmaes (default), xnes, de, sade, pso, sga or nsga2.", "A", "cmaes"};
+    QCommandLineOption budget{"budget", "Evaluations at most (default 200).", "N", "200"};
+    QCommandLineOption seed{"seed", "Seed of the optimiser and of the draws (default 1).", "S", "1"};
+    QCommandLineOption threads{"threads", "Worker threads (default 0: one per core).", "N", "0"};
+    QCommandLineOption duration{"duration", "Length of each run in s (default: the preset's).", "S"};
+    QCommandLineOption out{"out", "Output directory.", "DIR"};
+};
+
+std::optional<std::vector<core::FreeRequest>> parseFree(const QString& text, QString& error)
+{
+    std::vector<core::FreeRequest> out;
+    for (const QString& item : text.split(',')) {
+        const QStringList parts = item.split(':');
+        if (parts[0].isEmpty() || (parts.size() != 1 && parts.size() != 3)) {
+            error = "--free: '" + item + "' is not NAME or NAME:LO:HI";
+            return std::nullopt;
+        }
+        core::FreeRequest r{parts[0].toStdString(), std::nullopt, std::nullopt};
+        if (parts.size() == 3) {
+            r.lo = OptionValues::number(parts[1]);
+            r.hi = OptionValues::number(parts[2]);
+            if (!r.lo || !r.hi) {
+                error = "--free: the range of '" + item + "' needs two finite numbers LO:HI";
+                return std::nullopt;
+            }
+        }
+        out.push_back(std::move(r));
+    }
+    return out;
+}
+
+std::optional<core::CostSpec> parseCost(const QString& text, QString& error)
+{
+    std::string why;
+    const auto list = core::parseAssignments(text.toStdString(), why);
+    if (!list) {
+        error = "--cost: " + qs(why);
+        return std::nullopt;
+    }
+    core::CostSpec c;
+    for (const auto& [name, weight] : *list) {
+        if (name == "fail") {
+            if (!(weight > 0.0)) {
+                error = "--cost: the penalty fail must be > 0";
+                return std::nullopt;
+            }
+            c.penalty = weight;
+            continue;
+        }
+        const auto m = core::tuneMetricFromId(name);
+        if (!m) {
+            error = "--cost: unknown metric '" + qs(name) + "' (known: " + qs(core::tuneMetricIds()) + ", fail)";
+            return std::nullopt;
+        }
+        for (const core::CostTerm& t : c.terms)
+            if (t.metric == *m) {
+                error = "--cost: " + qs(name) + " is given twice";
+                return std::nullopt;
+            }
+        if (!(weight > 0.0)) {
+            error = "--cost: the weight of " + qs(name) + " must be > 0";
+            return std::nullopt;
+        }
+        c.terms.push_back({*m, weight});
+    }
+    return c;
+}
+
+std::optional<TuneRun> parse(const QCommandLineParser& p, const Options& o, QString& error)
+{
+    TuneRun run;
+    core::TuneSetup& t = run.setup;
+    if (p.isSet(o.preset) && p.isSet(o.plant)) {
+        error = "--plant and --preset together: the preset names its plant";
+        return std::nullopt;
+    }
+    if (p.isSet(o.plant)) {
+        try {
+            t.base = core::Scenario::paper(p.value(o.plant).toStdString());
+        } catch (const std::invalid_argument& e) {
+            error = "--plant: " + QString::fromUtf8(e.what());
+            return std::nullopt;
+        }
+    } else {
+        const QString path = p.isSet(o.preset) ? p.value(o.preset) : io::defaultPresetPath();
+        const auto loaded = io::loadPreset(path);
+        if (!loaded.ok()) {
+            error = "--preset " + path + ": " + loaded.error;
+            return std::nullopt;
+        }
+        if (!loaded.events.empty())
+            Console::err("hsmc-cli tune: note: the preset's events are left out of the tuning runs\n");
+        t.base = *loaded.scenario;
+    }
+    run.controller = p.value(o.controller);
+    if (run.controller != "hrsmc" && run.controller != "hrfsmc") {
+        error = "--controller: '" + run.controller + "' is not hrsmc or hrfsmc";
+        return std::nullopt;
+    }
+    const auto lane = core::findLane(t.base, run.controller.toStdString());
+    if (!lane) {
+        error = "--controller: the scenario has no " + run.controller + " lane";
+        return std::nullopt;
+    }
+    t.lane = *lane;
+    if (p.isSet(o.duration)) {
+        const auto d = OptionValues::number(p.value(o.duration));
+        if (!d || *d <= 0.0) {
+            error = "--duration: '" + p.value(o.duration) + "' is not a number of seconds > 0";
+            return std::nullopt;
+        }
+        t.base.duration = *d;
+    }
+    const auto algorithm = core::tuneAlgorithmFromString(p.value(o.algorithm).toStdString());
+    if (!algorithm) {
+        error = "--algorithm: '" + p.value(o.algorithm) + "' is not one of " + qs(core::tuneAlgorithmIds());
+        return std::nullopt;
+    }
+    t.algorithm = *algorithm;
+    const int n = t.base.lanes[t.lane].params.n;
+    QString freeText = p.value(o.free);
+    if (!p.isSet(o.free)) {
+        QStringList names;
+        for (int i = 1; i <= n; ++i) names << QString("c%1").arg(i);
+        names << "lambda1"
+              << "k" << (run.controller == "hrfsmc" ? "k1" : "eta");
+        freeText = names.join(',');
+    }
+    const auto free = parseFree(freeText, error);
+    if (!free) return std::nullopt;
+    t.free = *free;
+    const bool multi = t.algorithm == core::TuneAlgorithm::Nsga2;
+    const QString costText =
+        p.isSet(o.cost) ? p.value(o.cost) : (multi ? "settling_time=1,chattering=1" : "iae=1,chattering=0.001");
+    const auto cost = parseCost(costText, error);
+    if (!cost) return std::nullopt;
+    t.cost = *cost;
+    const auto over = core::aggregateFromString(p.value(o.aggregate).toStdString());
+    if (!over) {
+        error = "--aggregate: '" + p.value(o.aggregate) + "' is not mean, worst or qNN (0 < NN < 100)";
+        return std::nullopt;
+    }
+    t.cost.over = *over;
+    const auto robust = OptionValues::whole(p.value(o.robust), 0, 100000);
+    const auto budget = OptionValues::whole(p.value(o.budget), 1, 10000000);
+    const auto seed = OptionValues::unsignedWhole(p.value(o.seed));
+    const auto threads = OptionValues::whole(p.value(o.threads), 0, 1024);
+    if (!robust) error = "--robust: '" + p.value(o.robust) + "' is not a whole number of draws 0 … 100000";
+    if (!budget) error = "--budget: '" + p.value(o.budget) + "' is not a whole number of evaluations ≥ 1";
+    if (!seed) error = "--seed: '" + p.value(o.seed) + "' is not a whole number ≥ 0";
+    if (!threads) error = "--threads: '" + p.value(o.threads) + "' is not a whole number 0 … 1024";
+    if (!error.isEmpty()) return std::nullopt;
+    t.robust = static_cast<std::size_t>(*robust);
+    t.budget = static_cast<std::size_t>(*budget);
+    t.seed = *seed;
+    t.threads = static_cast<int>(*threads);
+    if (t.robust == 0 && !p.value(o.aggregate).isEmpty() && p.isSet(o.aggregate))
+        Console::err("hsmc-cli tune: note: --aggregate has no effect on the nominal case (--robust 0)\n");
+    if (auto why = core::validate(t)) {
+        error = qs(*why);
+        return std::nullopt;
+    }
+    // The search box, checked now so that a bad range is refused before anything runs.
+    core::Scenario lone = t.base;
+    lone.lanes = {t.base.lanes[t.lane]};
+    auto space = core::TuneSpace::make(lone, 0, t.free);
+    if (auto* why = std::get_if<std::string>(&space)) {
+        error = "--free: " + qs(*why);
+        return std::nullopt;
+    }
+    return run;
+}
+
+}  // namespace
+
+int cmdTune(const QStringList& args)
+{
+    QCommandLineParser p;
+    p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+    const Options o;
+    p.addOptions({o.preset, o.plant, o.controller, o.free, o.cost, o.robust, o.aggregate, o.algorithm, o.budget, o.seed,
+                  o.threads, o.duration, o.out});
+    const QCommandLineOption help{{"h", "help"}, "Show this help."};
+    p.addOption(help);
+    if (!p.parse(QStringList{"hsmc-cli tune"} + args)) return usage(p.errorText());
+    if (p.isSet(help)) {
+        const QString options = p.helpText();
+        return Console::out(QString(kHelp) + '\n' + options.mid(std::max<qsizetype>(0, options.indexOf("Options:"))))
+                   ? kExitOk
+                   : kExitIo;
+    }
+    if (!p.positionalArguments().isEmpty()) return usage("unexpected argument '" + p.positionalArguments()[0] + "'");
+    if (!p.isSet(o.out) || p.value(o.out).isEmpty()) return usage("--out DIR is required");
+    QString error;
+    auto run = parse(p, o, error);
+    if (!run) return usage(error);
+
+    gInterrupted.store(false);
+    const auto previous = std::signal(SIGINT, onInterrupt);
+    core::TuneHooks hooks;
+    hooks.cancel = &gInterrupted;
+    int lastPercent = -1;
+    hooks.progress = [&](std::size_t done, std::size_t budget, double best) {
+        const int percent = static_cast<int>(100 * done / std::max<std::size_t>(budget, 1));
+        if (percent / 5 == lastPercent / 5) return;
+        lastPercent = percent;
+        Console::err(
+            QString("hsmc-cli tune: %1/%2 evaluations, best cost %3\n").arg(done).arg(budget).arg(best, 0, 'g', 6));
+    };
+    QElapsedTimer timer;
+    timer.start();
+    auto outcome = core::tune(run->setup, hooks);
+    run->wallSeconds = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
+    std::signal(SIGINT, previous);
+    if (auto* why = std::get_if<std::string>(&outcome)) {
+        Console::err("hsmc-cli tune: " + qs(*why) + '\n');
+        return gInterrupted.load() ? kExitOk : kExitUsage;
+    }
+    run->result = std::get<core::TuneResult>(std::move(outcome));
+    if (run->result.cancelled)
+        Console::err(QString("hsmc-cli tune: stopped after %1 evaluations; writing the best so far\n")
+                         .arg(run->result.evaluations.size()));
+    if (!writeTuneOutputs(p.value(o.out), *run, &error)) {
+        Console::err("hsmc-cli tune: " + error + '\n');
+        return kExitIo;
+    }
+    const core::TuneEvaluation& best = run->result.evaluations[run->result.best];
+    QString summary = QString("tuned in %1 s (%2 evaluations): cost %3;")
+                          .arg(run->wallSeconds, 0, 'f', 2)
+                          .arg(run->result.evaluations.size())
+                          .arg(best.cost.cost, 0, 'g', 6);
+    for (std::size_t i = 0; i < run->result.parameters.size(); ++i)
+        summary += QString(" %1 = %2").arg(qs(run->result.parameters[i])).arg(best.values[i], 0, 'g', 6);
+    return Console::out(summary + "\nwritten to " + p.value(o.out) + '\n') ? kExitOk : kExitIo;
+}
+
+}  // namespace hsmc::app

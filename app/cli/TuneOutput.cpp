@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: MIT
+// The tuning's files. The report evaluates the paper's gains (and the preset's, when they differ)
+// and the tuned gains with the same cost on the tuning draws and on held-out draws of another seed,
+// so the comparison is on runs the tuner did not choose its gains from.
+#include "TuneOutput.h"
+
+#include "control/ControllerKind.h"
+#include "model/Format.h"
+#include "plants/Plant.h"
+
+#include "Preset.h"
+#include "SafeFile.h"
+
+#include <QDir>
+#include <QTextStream>
+
+#include <algorithm>
+
+namespace hsmc::app {
+
+namespace {
+
+QString qs(std::string_view s)
+{
+    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
+}
+
+QString exact(double v)
+{
+    return QString::number(v, 'g', 17);
+}
+
+QString shortNum(double v)
+{
+    return QString::number(v, 'g', 6);
+}
+
+bool writeFile(const QString& path, const QString& text, QString* error)
+{
+    io::SafeFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write(text.toUtf8()) < 0 || !f.commit()) {
+        if (error) *error = f.errorString();
+        return false;
+    }
+    return true;
+}
+
+QString metricsHeader(const core::CostSpec& c)
+{
+    QString h;
+    for (const core::CostTerm& t : c.terms) h += "," + qs(core::metricId(t.metric));
+    return h;
+}
+
+QString evaluationsCsv(const TuneRun& run, const std::vector<std::size_t>* only)
+{
+    const core::TuneResult& r = run.result;
+    const core::CostSpec& c = run.setup.cost;
+    QString text = only ? "rank,evaluation" : "evaluation";
+    for (const std::string& p : r.parameters) text += "," + qs(p);
+    text += ",cost" + metricsHeader(c);
+    for (const core::CostTerm& t : c.terms) text += ",objective_" + qs(core::metricId(t.metric));
+    text += ",failures\n";
+    const std::size_t rows = only ? only->size() : r.evaluations.size();
+    for (std::size_t k = 0; k < rows; ++k) {
+        const core::TuneEvaluation& e = r.evaluations[only ? (*only)[k] : k];
+        text += only ? QString("%1,%2").arg(k + 1).arg(e.index) : QString::number(e.index);
+        for (const double v : e.values) text += "," + exact(v);
+        text += "," + exact(e.cost.cost);
+        for (const double v : e.cost.metrics) text += "," + exact(v);
+        for (const double v : e.cost.objectives) text += "," + exact(v);
+        text += "," + QString::number(e.cost.failures) + '\n';
+    }
+    return text;
+}
+
+struct Row {
+    QString label;
+    core::CandidateCost cost;
+};
+
+QString table(const core::CostSpec& c, const std::vector<Row>& rows, std::size_t draws)
+{
+    QString t = "| gains | cost |";
+    QString line = "|---|---:|";
+    for (const core::CostTerm& term : c.terms) {
+        t += " " + qs(core::metricId(term.metric)) + " (" + qs(core::toString(c.over)) + ") |";
+        line += "---:|";
+    }
+    t += " failed draws |\n" + line + "---:|\n";
+    for (const Row& r : rows) {
+        t += "| " + r.label + " | " + shortNum(r.cost.cost) + " |";
+        for (const double v : r.cost.metrics) t += " " + shortNum(v) + " |";
+        t += QString(" %1 of %2 |\n").arg(r.cost.failures).arg(draws);
+    }
+    return t;
+}
+
+QString report(const TuneRun& run)
+{
+    const core::TuneSetup& s = run.setup;
+    const core::TuneResult& r = run.result;
+    const auto plant = core::makePlant(s.base.plant, s.base.plantParams);
+    core::Scenario lone = s.base;
+    lone.lanes = {s.base.lanes[s.lane]};
+    const core::ControllerParams preset = lone.lanes[0].params;
+    const core::ControllerParams paper = core::Scenario::paper(s.base.plant, preset.fuzzy.k1).lanes[0].params;
+    const core::ControllerParams tuned = r.tuned.lanes[s.lane].params;
+    const bool presetIsPaper = core::differencesFromPaper(lone).empty();
+
+    const auto random = s.random.empty() ? core::defaultDraws(lone) : s.random;
+    const std::size_t heldOut = std::max<std::size_t>(s.robust, 16);
+    const core::StudySpec tuning = core::drawStudy(lone, random, std::max<std::size_t>(s.robust, 1), s.seed);
+    const core::StudySpec held = core::drawStudy(lone, random, heldOut, core::heldOutSeed(s.seed));
+    const core::TuneEvaluator onTuning(lone, s.cost, s.robust > 0 ? &tuning : nullptr, s.threads);
+    const core::TuneEvaluator onHeld(lone, s.cost, &held, s.threads);
+    std::vector<core::ControllerParams> gains{paper, tuned};
+    std::vector<QString> labels{"the paper's", "tuned"};
+    if (!presetIsPaper) {
+        gains.insert(gains.begin() + 1, preset);
+        labels.insert(labels.begin() + 1, "the preset's");
+    }
+    const auto a = onTuning.evaluate(gains);
+    const auto b = onHeld.evaluate(gains);
+    std::vector<Row> rowsA, rowsB;
+    for (std::size_t i = 0; i < gains.size(); ++i) {
+        rowsA.push_back({labels[i], a[i]});
+        rowsB.push_back({labels[i], b[i]});
+    }
+
+    QString m;
+    QTextStream out(&m);
+    const core::ControllerKind& kind = core::controllerKind(run.controller.toStdString());
+    out << "# Tuning " << qs(kind.displayName) << " on the " << qs(plant->displayName()) << "\n\n"
+        << "- algorithm: " << qs(core::toString(s.algorithm)) << ", population " << r.population << " × "
+        << r.generations << " generations, budget " << s.budget << " evaluations, seed " << s.seed << '\n'
+        << "- evaluations done: " << r.evaluations.size() << (r.cancelled ? " (stopped by the user)" : "") << ", in "
+        << QString::number(run.wallSeconds, 'f', 2) << " s\n"
+        << "- runs of " << s.base.duration << " s, "
+        << (s.robust > 0 ? QString("robust over %1 draws (every nominal plant parameter off by up to ±10 %, its own "
+                                   "disturbance sequence), aggregated by %2")
+                               .arg(s.robust)
+                               .arg(qs(core::toString(s.cost.over)))
+                         : QString("on the nominal case"))
+        << '\n'
+        << "- cost:";
+    for (std::size_t i = 0; i < s.cost.terms.size(); ++i)
+        out << (i ? " + " : " ") << shortNum(s.cost.terms[i].weight) << " × "
+            << qs(core::metricId(s.cost.terms[i].metric));
+    out << (s.algorithm == core::TuneAlgorithm::Nsga2 ? " (two objectives; the tuned point is the front's lowest sum)"
+                                                      : " (summed)")
+        << "; a run that falls, diverges or turns singular costs " << shortNum(s.cost.penalty) << " × (2 − t_end/T)\n\n"
+        << "## Gains\n\n| parameter | paper | tuned | search range |\n|---|---:|---:|---|\n";
+    for (std::size_t i = 0; i < r.parameters.size(); ++i) {
+        const std::string& name = r.parameters[i];
+        out << "| " << qs(name) << " | " << shortNum(*core::getParameter(paper, name)) << " | "
+            << shortNum(*core::getParameter(tuned, name)) << " | [" << shortNum(r.bounds[i].first) << ", "
+            << shortNum(r.bounds[i].second) << "] |\n";
+    }
+    out << "\n## On the tuning draws\n\n"
+        << table(s.cost, rowsA, onTuning.drawCount()) << "\n## On held-out draws (" << heldOut
+        << " draws of another seed, not tuned on)\n\n"
+        << table(s.cost, rowsB, onHeld.drawCount()) << '\n'
+        << "Check with the lab's own runs: `hsmc-cli run --preset tuned.json --controller " << run.controller << "`.\n";
+    out.flush();
+    return m;
+}
+
+}  // namespace
+
+bool writeTuneOutputs(const QString& dir, const TuneRun& run, QString* error)
+{
+    if (!QDir().mkpath(dir)) {
+        if (error) *error = "cannot create the directory " + dir;
+        return false;
+    }
+    const QDir d(dir);
+    io::PresetInfo info;
+    const core::TuneEvaluation& best = run.result.evaluations[run.result.best];
+    info.name = "Tuned " + qs(core::controllerKind(run.controller.toStdString()).displayName);
+    info.description = QString("Gains tuned by hsmc-cli tune (%1, seed %2, %3 evaluations): cost %4.")
+                           .arg(qs(core::toString(run.setup.algorithm)))
+                           .arg(run.setup.seed)
+                           .arg(run.result.evaluations.size())
+                           .arg(best.cost.cost, 0, 'g', 6);
+    if (!io::savePreset(d.filePath("tuned.json"), run.result.tuned, info, error)) return false;
+    if (!writeFile(d.filePath("evaluations.csv"), evaluationsCsv(run, nullptr), error)) return false;
+    if (run.setup.algorithm == core::TuneAlgorithm::Nsga2 &&
+        !writeFile(d.filePath("pareto.csv"), evaluationsCsv(run, &run.result.pareto), error))
+        return false;
+    return writeFile(d.filePath("report.md"), report(run), error);
+}
+
+}  // namespace hsmc::app

@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The files `hsmc-cli tune` writes into its output directory, each through io::SafeFile.
+#include "tune/Tuner.h"
+
+#include <QString>
+
+namespace hsmc::app {
+
+struct TuneRun {
+    core::TuneSetup setup;
+    core::TuneResult result;
+    QString controller;  ///< the tuned lane's controller id
+    double wallSeconds = 0.0;
+};
+
+/// Writes tuned.json, evaluations.csv, pareto.csv (nsga2) and report.md into dir (created when
+/// missing). False with *error on the first failure.
+bool writeTuneOutputs(const QString& dir, const TuneRun& run, QString* error);
+
+}  // namespace hsmc::app
