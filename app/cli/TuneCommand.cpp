@@ -281,11 +281,14 @@ int cmdTune(const QStringList& args)
     const auto previous = std::signal(SIGINT, onInterrupt);
     core::TuneHooks hooks;
     hooks.cancel = &gInterrupted;
-    int lastPercent = -1;
+    // A line after the first batch, then at every 5 % of the budget.
+    std::size_t lastStep = 0;
+    bool first = true;
     hooks.progress = [&](std::size_t done, std::size_t budget, double best) {
-        const int percent = static_cast<int>(100 * done / std::max<std::size_t>(budget, 1));
-        if (percent / 5 == lastPercent / 5) return;
-        lastPercent = percent;
+        const std::size_t step = 20 * done / std::max<std::size_t>(budget, 1);
+        if (!first && step == lastStep) return;
+        first = false;
+        lastStep = step;
         Console::err(
             QString("hsmc-cli tune: %1/%2 evaluations, best cost %3\n").arg(done).arg(budget).arg(best, 0, 'g', 6));
     };

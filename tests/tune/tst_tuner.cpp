@@ -128,8 +128,9 @@ private slots:
         t.cost.terms = {{core::TuneMetric::Iae, 1.0}, {core::TuneMetric::Chattering, 1e-3}};
         const double singular = core::singularLambda1(*core::makePlant("pendubot"), t.base.lanes[0].params);
         QVERIFY(std::abs(singular - 1.896) < 5e-3);  // the value the lab's help quotes
-        for (const auto a : {core::TuneAlgorithm::Cmaes, core::TuneAlgorithm::Xnes, core::TuneAlgorithm::De,
-                             core::TuneAlgorithm::Pso, core::TuneAlgorithm::Sga}) {
+        for (const auto a :
+             {core::TuneAlgorithm::Cmaes, core::TuneAlgorithm::Xnes, core::TuneAlgorithm::De, core::TuneAlgorithm::Sade,
+              core::TuneAlgorithm::Pso, core::TuneAlgorithm::Sga, core::TuneAlgorithm::Nsga2}) {
             t.algorithm = a;
             const core::TuneResult r = run(t);
             QCOMPARE(r.parameters, (std::vector<std::string>{"c1", "c2", "lambda1", "k", "eta"}));
