@@ -15,6 +15,7 @@
 #include <QTextStream>
 
 #include <algorithm>
+#include <cmath>
 
 namespace hsmc::app {
 
@@ -58,15 +59,18 @@ QString evaluationsCsv(const TuneRun& run, const std::vector<std::size_t>* only)
     const core::CostSpec& c = run.setup.cost;
     QString text = only ? "rank,evaluation" : "evaluation";
     for (const std::string& p : r.parameters) text += "," + qs(p);
-    text += ",cost" + metricsHeader(c);
+    text += only ? ",cost" + metricsHeader(c) : ",cost,best_cost" + metricsHeader(c);
     for (const core::CostTerm& t : c.terms) text += ",objective_" + qs(core::metricId(t.metric));
     text += ",failures\n";
     const std::size_t rows = only ? only->size() : r.evaluations.size();
+    double best = INFINITY;  // the best cost so far: the convergence curve
     for (std::size_t k = 0; k < rows; ++k) {
         const core::TuneEvaluation& e = r.evaluations[only ? (*only)[k] : k];
         text += only ? QString("%1,%2").arg(k + 1).arg(e.index) : QString::number(e.index);
         for (const double v : e.values) text += "," + exact(v);
         text += "," + exact(e.cost.cost);
+        best = std::min(best, e.cost.cost);
+        if (!only) text += "," + exact(best);
         for (const double v : e.cost.metrics) text += "," + exact(v);
         for (const double v : e.cost.objectives) text += "," + exact(v);
         text += "," + QString::number(e.cost.failures) + '\n';
