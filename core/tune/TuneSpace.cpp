@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 namespace hsmc::core {
@@ -46,9 +47,17 @@ std::string join(const std::vector<std::string>& names)
     return out;
 }
 
+// Six significant digits: a message names a bound, it does not reproduce it bit for bit.
+std::string g6(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
 std::string range(double lo, double hi)
 {
-    return "[" + num(lo) + ", " + num(hi) + "]";
+    return "[" + g6(lo) + ", " + g6(hi) + "]";
 }
 
 }  // namespace
@@ -104,9 +113,9 @@ std::variant<TuneSpace, std::string> TuneSpace::make(const Scenario& base, std::
             if (!r.hi) hi = std::min(hi, bound * (1.0 - 1e-3));
             if (!(lo > 0.0)) return what + ": a slope must stay > 0";
             if (!(hi < bound))
-                return what + ": the theory needs " + r.name + " < " + r.name + "0 = " + num(bound) +
+                return what + ": the theory needs " + r.name + " < " + r.name + "0 = " + g6(bound) +
                        " (hsmc-cli bounds); lower HI";
-            if (!(lo < hi)) return what + ": the range lies past the bound " + r.name + "0 = " + num(bound);
+            if (!(lo < hi)) return what + ": the range lies past the bound " + r.name + "0 = " + g6(bound);
         } else if (r.name == "k1" || r.name == "s_scale") {
             if (!(lo > 0.0)) return what + ": " + r.name + " must stay > 0";
         } else if (startsWith(r.name, "p")) {
@@ -146,10 +155,10 @@ std::variant<TuneSpace, std::string> TuneSpace::make(const Scenario& base, std::
             const double lo = above ? std::max(v.lo, singular + margin) : v.lo;
             const double hi = above ? v.hi : std::min(v.hi, singular - margin);
             if (lambda1FromUser && (lo != v.lo || hi != v.hi))
-                return "lambda1 " + range(v.lo, v.hi) + ": the law is singular at lambda1 = " + num(singular) +
+                return "lambda1 " + range(v.lo, v.hi) + ": the law is singular at lambda1 = " + g6(singular) +
                        "; keep the range " +
-                       (above ? "above " + num(singular + margin) : "below " + num(singular - margin));
-            if (!(lo < hi)) return "lambda1: no room on the base value's side of the singular weight " + num(singular);
+                       (above ? "above " + g6(singular + margin) : "below " + g6(singular - margin));
+            if (!(lo < hi)) return "lambda1: no room on the base value's side of the singular weight " + g6(singular);
             v.lo = lo;
             v.hi = hi;
             s.parameterBounds_[static_cast<std::size_t>(lambdaVariable)] = {lo, hi};
