@@ -48,8 +48,9 @@ QString qs(const std::string& s)
 const char* kHelp =
     "Usage: hsmc-cli tune [options] --out DIR\n\n"
     "Tunes the gains of HRSMC or HRFSMC with an optimiser (pagmo2) on the nominal case or robustly\n"
-    "over N random draws (each draw: every nominal plant parameter off by up to ±10 %, its own\n"
-    "disturbance sequence). Every candidate respects the theory: slopes c_i below their bounds\n"
+    "over N random draws (each draw: every nominal plant parameter but g off by up to ±10 %, or\n"
+    "the --vary ranges, and its own disturbance sequence). Every candidate respects the theory: slopes c_i below their "
+    "bounds\n"
     "c_i0 (hsmc-cli bounds), lambda1 on the preset's side of the weight where the law turns\n"
     "singular (with a 2 % margin), gains ≥ 0, fuzzy peaks ordered and centres ≥ 0.\n\n"
     "Writes into DIR: tuned.json (a preset with the tuned gains), evaluations.csv (every evaluation:\n"
@@ -79,6 +80,10 @@ struct Options {
                             "settling_time=1,chattering=1, one objective each).",
                             "LIST"};
     QCommandLineOption robust{"robust", "Tune over N random draws (default 0: the nominal case).", "N", "0"};
+    QCommandLineOption vary{"vary",
+                            "What the draws vary, uniformly: NAME:LO:HI,… over the study variables (err.<parameter>, "
+                            "x0.<j>, amplitude, fric.v<i>, lag, …; default: err.<every parameter but g>:-0.1:0.1).",
+                            "LIST"};
     QCommandLineOption aggregate{"aggregate", "Over the draws: mean (default), worst or qNN (e.g. q90).", "A", "mean"};
     QCommandLineOption algorithm{"algorithm", "cmaes (default), xnes, de, sade, pso, sga or nsga2.", "A", "cmaes"};
     QCommandLineOption budget{"budget", "Evaluations at most (default 200).", "N", "200"};
@@ -107,6 +112,22 @@ std::optional<std::vector<core::FreeRequest>> parseFree(const QString& text, QSt
             }
         }
         out.push_back(std::move(r));
+    }
+    return out;
+}
+
+std::optional<std::vector<core::RandomVariable>> parseVary(const QString& text, QString& error)
+{
+    std::vector<core::RandomVariable> out;
+    for (const QString& item : text.split(',')) {
+        const QStringList parts = item.split(':');
+        const auto lo = parts.size() == 3 ? OptionValues::number(parts[1]) : std::nullopt;
+        const auto hi = parts.size() == 3 ? OptionValues::number(parts[2]) : std::nullopt;
+        if (parts[0].isEmpty() || !lo || !hi) {
+            error = "--vary: '" + item + "' is not NAME:LO:HI with two finite numbers";
+            return std::nullopt;
+        }
+        out.push_back({parts[0].toStdString(), core::DistributionKind::Uniform, *lo, *hi});
     }
     return out;
 }
@@ -236,8 +257,17 @@ std::optional<TuneRun> parse(const QCommandLineParser& p, const Options& o, QStr
     t.budget = static_cast<std::size_t>(*budget);
     t.seed = *seed;
     t.threads = static_cast<int>(*threads);
-    if (t.robust == 0 && !p.value(o.aggregate).isEmpty() && p.isSet(o.aggregate))
+    if (t.robust == 0 && p.isSet(o.aggregate))
         Console::err("hsmc-cli tune: note: --aggregate has no effect on the nominal case (--robust 0)\n");
+    if (p.isSet(o.vary)) {
+        if (t.robust == 0) {
+            error = "--vary needs --robust N (the number of draws)";
+            return std::nullopt;
+        }
+        const auto vary = parseVary(p.value(o.vary), error);
+        if (!vary) return std::nullopt;
+        t.random = *vary;
+    }
     if (auto why = core::validate(t)) {
         error = qs(*why);
         return std::nullopt;
@@ -250,6 +280,14 @@ std::optional<TuneRun> parse(const QCommandLineParser& p, const Options& o, QStr
         error = "--free: " + qs(*why);
         return std::nullopt;
     }
+    if (t.robust > 0) {
+        const core::StudySpec draws =
+            core::drawStudy(lone, t.random.empty() ? core::defaultDraws(lone) : t.random, t.robust, t.seed);
+        if (auto why = core::validate(draws)) {
+            error = "--vary: " + qs(*why);
+            return std::nullopt;
+        }
+    }
     return run;
 }
 
@@ -260,8 +298,8 @@ int cmdTune(const QStringList& args)
     QCommandLineParser p;
     p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
     const Options o;
-    p.addOptions({o.preset, o.plant, o.controller, o.free, o.cost, o.robust, o.aggregate, o.algorithm, o.budget, o.seed,
-                  o.threads, o.duration, o.out});
+    p.addOptions({o.preset, o.plant, o.controller, o.free, o.cost, o.robust, o.vary, o.aggregate, o.algorithm, o.budget,
+                  o.seed, o.threads, o.duration, o.out});
     const QCommandLineOption help{{"h", "help"}, "Show this help."};
     p.addOption(help);
     if (!p.parse(QStringList{"hsmc-cli tune"} + args)) return usage(p.errorText());

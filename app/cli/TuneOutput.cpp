@@ -78,6 +78,15 @@ QString evaluationsCsv(const TuneRun& run, const std::vector<std::size_t>* only)
     return text;
 }
 
+// "err.m1 uniform in [-0.1, 0.1], …"
+QString describeDraws(const std::vector<core::RandomVariable>& random)
+{
+    QStringList parts;
+    for (const core::RandomVariable& v : random)
+        parts << QString("%1 uniform in [%2, %3]").arg(qs(v.name), shortNum(v.a), shortNum(v.b));
+    return parts.isEmpty() ? QString("only the disturbance varies") : parts.join(", ");
+}
+
 struct Row {
     QString label;
     core::CandidateCost cost;
@@ -113,6 +122,7 @@ QString report(const TuneRun& run)
     const bool presetIsPaper = core::differencesFromPaper(lone).empty();
 
     const auto random = s.random.empty() ? core::defaultDraws(lone) : s.random;
+    // Held out: as many draws as the tuning had (16 at least, also for a nominal tuning), of another seed.
     const std::size_t heldOut = std::max<std::size_t>(s.robust, 16);
     const core::StudySpec tuning = core::drawStudy(lone, random, std::max<std::size_t>(s.robust, 1), s.seed);
     const core::StudySpec held = core::drawStudy(lone, random, heldOut, core::heldOutSeed(s.seed));
@@ -141,11 +151,12 @@ QString report(const TuneRun& run)
         << "- evaluations done: " << r.evaluations.size() << (r.cancelled ? " (stopped by the user)" : "") << ", in "
         << QString::number(run.wallSeconds, 'f', 2) << " s\n"
         << "- runs of " << s.base.duration << " s, "
-        << (s.robust > 0 ? QString("robust over %1 draws (every nominal plant parameter off by up to ±10 %, its own "
-                                   "disturbance sequence), aggregated by %2")
-                               .arg(s.robust)
-                               .arg(qs(core::toString(s.cost.over)))
-                         : QString("on the nominal case"))
+        << (s.robust > 0
+                ? QString("robust over %1 draws (%2; each with its own disturbance sequence), aggregated by %3")
+                      .arg(s.robust)
+                      .arg(describeDraws(random))
+                      .arg(qs(core::toString(s.cost.over)))
+                : QString("on the nominal case"))
         << '\n'
         << "- cost:";
     for (std::size_t i = 0; i < s.cost.terms.size(); ++i)

@@ -60,7 +60,8 @@ std::vector<RandomVariable> defaultDraws(const Scenario& base)
     const auto plant = makePlant(base.plant, base.plantParams);
     std::vector<RandomVariable> out;
     for (const PlantParameter& p : plant->parameters())
-        out.push_back({"err." + p.name, DistributionKind::Uniform, -0.1, 0.1});
+        if (p.name != "g")  // gravity is known; the model's error is in the masses and lengths
+            out.push_back({"err." + p.name, DistributionKind::Uniform, -0.1, 0.1});
     return out;
 }
 

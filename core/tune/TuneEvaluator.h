@@ -39,8 +39,8 @@ private:
     const std::atomic<bool>* cancel_ = nullptr;
 };
 
-/// The default draws of a robust tuning: every nominal parameter of the plant off by up to ±10 %
-/// (uniform), and a disturbance sequence of each draw's own.
+/// The default draws of a robust tuning: every nominal parameter of the plant but g off by up to
+/// ±10 % (uniform), and a disturbance sequence of each draw's own.
 [[nodiscard]] std::vector<RandomVariable> defaultDraws(const Scenario& base);
 /// A Monte-Carlo study of `runs` draws of `random` around base, with its seed.
 [[nodiscard]] StudySpec drawStudy(const Scenario& base, std::vector<RandomVariable> random, std::size_t runs,

@@ -57,6 +57,9 @@ private slots:
         QTest::newRow("robust") << QStringList{"--robust", "-1"} << "--robust";
         QTest::newRow("aggregate") << QStringList{"--aggregate", "median"} << "--aggregate";
         QTest::newRow("both bases") << QStringList{"--plant", "pendubot", "--preset", "x.json"} << "together";
+        QTest::newRow("vary name") << QStringList{"--robust", "2", "--vary", "err.zz:-0.1:0.1"} << "--vary";
+        QTest::newRow("vary range") << QStringList{"--robust", "2", "--vary", "err.theta1:0.1:-0.1"} << "uniform range";
+        QTest::newRow("vary nominal") << QStringList{"--vary", "err.theta1:-0.1:0.1"} << "--robust";
         QTest::newRow("no out") << QStringList{"--no-out"} << "--out";
     }
     void badOptionsAreExit2()
