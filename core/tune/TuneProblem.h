@@ -10,6 +10,7 @@
 #include <pagmo/types.hpp>
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>

@@ -10,6 +10,7 @@
 #include "study/StudySpec.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -195,6 +196,8 @@ std::vector<std::pair<std::string, double>> TuneSpace::decode(const std::vector<
 {
     std::vector<std::pair<std::string, double>> out;
     auto value = [&](std::size_t v) {
+        // pagmo's algorithms keep to the unit box (CMA-ES and xNES with force_bounds); the clamp
+        // only guards the last bit of a rounding at its edges.
         const double t = std::clamp(u.at(v), 0.0, 1.0);
         return variables_[v].lo + t * (variables_[v].hi - variables_[v].lo);
     };

@@ -114,15 +114,14 @@ std::optional<std::string> validate(const TuneSetup& s)
     if (s.algorithm == TuneAlgorithm::Nsga2 && s.cost.terms.size() != 2)
         return "nsga2 tunes two objectives: give --cost exactly two terms (it has " +
                num(static_cast<int>(s.cost.terms.size())) + ")";
-    if (s.algorithm != TuneAlgorithm::Nsga2 && s.cost.terms.size() > 1) {
-        // fine: a weighted sum
-    }
     if (!schedule(s.algorithm, s.budget)) {
-        const std::size_t need = 2 * (s.algorithm == TuneAlgorithm::Nsga2 ? 8 : 8);
+        const std::size_t need = 2 * 8;  // two populations of the smallest size schedule gives
         return "a budget of " + num(static_cast<double>(s.budget)) + " evaluations is too small for " +
                std::string(toString(s.algorithm)) + " (at least " + num(static_cast<double>(need)) + ")";
     }
-    if (s.robust > kMaxStudyCells) return std::string("too many draws");
+    if (s.robust > kMaxStudyCells)
+        return "at most " + num(static_cast<double>(kMaxStudyCells)) + " draws (it has " +
+               num(static_cast<double>(s.robust)) + ")";
     return std::nullopt;
 }
 
