@@ -2,7 +2,8 @@
 // The tuner: on a cost whose minimiser the test finds itself (IAE of x1 alone over c1, everything
 // else fixed, by a fine 1-D scan of single runs) every single-objective algorithm gets close; every
 // candidate lies in its bounds; the same seed gives the same record, bit for bit, on 1 and 2
-// threads; NSGA-II's front is non-dominated and dominates the rest; a cancel keeps the best so far.
+// threads; NSGA-II's front is non-dominated and dominates the rest; a cancel keeps the best so far;
+// a robust tuning beats the paper's gains on held-out draws measured by plain runs.
 #include "batch/RunAndMeasure.h"
 #include "plants/Plant.h"
 #include "tune/Tuner.h"
@@ -205,6 +206,44 @@ private slots:
         QVERIFY(r.cancelled);
         QVERIFY(r.evaluations.size() < 100);
         for (const core::TuneEvaluation& e : r.evaluations) QVERIFY(r.evaluations[r.best].cost.cost <= e.cost.cost);
+    }
+
+    void robustTuningBeatsThePapersGainsOnHeldOutDraws()
+    {
+        // HRFSMC's five gains over 4 draws of 2 s runs; then both gain sets on 8 other draws, each
+        // run on its own (runAndMeasure of the study's cell scenario), not through the tuner.
+        core::TuneSetup t;
+        t.base = core::Scenario::paper("pendubot");
+        t.base.duration = 2.0;
+        t.lane = 1;  // HRFSMC
+        t.free = {{"c1", {}, {}}, {"c2", {}, {}}, {"lambda1", {}, {}}, {"k", {}, {}}, {"k1", {}, {}}};
+        t.cost.terms = {{core::TuneMetric::Iae, 1.0}, {core::TuneMetric::Chattering, 1e-3}};
+        t.robust = 4;
+        t.budget = 64;
+        t.seed = 3;
+        t.threads = 2;
+        const core::TuneResult r = run(t);
+        core::Scenario lone = t.base;
+        lone.lanes = {t.base.lanes[1]};
+        const core::StudySpec held = core::drawStudy(lone, core::defaultDraws(lone), 8, core::heldOutSeed(t.seed));
+        auto heldOutCost = [&](const core::ControllerParams& p) -> double {
+            double sum = 0.0;
+            for (std::size_t d = 0; d < 8; ++d) {
+                core::CellScenario cs = core::cellScenario(held, d);
+                if (cs.refused) return INFINITY;
+                cs.scenario.lanes[0].params = p;
+                const core::RunResult run = core::runAndMeasure(cs.scenario);
+                if (!run.finished()) return INFINITY;
+                const core::Metrics& m = run.lanes[0];
+                sum += m.iae[0] + m.iae[2] + 1e-3 * m.chatteringIndex;
+            }
+            return sum / 8;
+        };
+        const double paper = heldOutCost(t.base.lanes[1].params);
+        const double tuned = heldOutCost(r.tuned.lanes[1].params);
+        qInfo("held-out mean cost: paper's gains %.6g, tuned %.6g", paper, tuned);
+        QVERIFY(std::isfinite(paper));
+        QVERIFY(tuned < paper);
     }
 
     void badSetupsAreRefused()
