@@ -56,3 +56,5 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
   set_source_files_properties(batch/PendubotPackSse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
   set_source_files_properties(batch/PendubotPackAvx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
 endif()
+# hsmc_tune: gain optimisation with pagmo2, a library of its own so hsmc_core does not depend on pagmo.
+add_subdirectory(tune)

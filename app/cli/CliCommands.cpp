@@ -8,6 +8,7 @@
 #include "RunRequest.h"
 #include "StudyCommand.h"
 #include "TraceRun.h"
+#include "TuneCommand.h"
 
 #include "batch/RunAndMeasure.h"
 #include "control/ControllerKind.h"
@@ -60,7 +61,9 @@ const char* kOverview =
     "           judging each claim of the paper (--out DIR [--short | --duration-scale X])\n"
     "  fuzzy    export HRFSMC's fuzzy gain as a MATLAB .fis or fuzzylite .fll file, or import one\n"
     "  study    run a robustness study (a grid of one or two parameters, or Monte-Carlo draws) and\n"
-    "           write every cell's metrics, a summary with statistics and the maps (--out DIR)\n\n"
+    "           write every cell's metrics, a summary with statistics and the maps (--out DIR)\n"
+    "  tune     tune a controller's gains with an optimiser, on the nominal case or over random draws\n"
+    "           (--out DIR: the tuned preset, every evaluation and a report)\n\n"
     "Run 'hsmc-cli <command> --help' for a command's options.\n"
     "Exit codes: 0 success, 1 a file (or standard output) could not be written, 2 bad input or a\n"
     "run over its budget (nothing written), 3 the run diverged, the plant fell (a link or the cart\n"
@@ -258,7 +261,8 @@ int runCli(const QStringList& args)
     if (command == "presets") return cmdPresets(rest);
     if (command == "fuzzy") return cmdFuzzy(rest);
     if (command == "study") return cmdStudy(rest);
-    return usageError("unknown command '" + command + "' (known: run, bounds, presets, reproduce, fuzzy, study)");
+    if (command == "tune") return cmdTune(rest);
+    return usageError("unknown command '" + command + "' (known: run, bounds, presets, reproduce, fuzzy, study, tune)");
 }
 
 }  // namespace hsmc::app
