@@ -6,5 +6,6 @@ if(NOT HSMC_BUILD_GUI)
 endif()
 add_subdirectory(widgets)     # hsmc_widgets: plant animation, fuzzy editor, help browser, resources
 add_subdirectory(bridge)      # hsmc_bridge: Qt signals around core's SimulationWorker
+add_subdirectory(study)       # hsmc_studyplot (robustness maps) and hsmc_robustness (the lab's Robustness window)
 add_subdirectory(lab)         # hsmc_ui: plots, parameter panel, main window
 add_subdirectory(report)      # hsmc_report: reproduce the paper (figures, traces, report with verdicts)

@@ -104,6 +104,13 @@ LabActions::LabActions(QWidget* host) : QObject(host), host_(host)
     reproduce->setObjectName(QStringLiteral("actionReproduce"));
     reproduce->setStatusTip(tr("Run the paper's eight cases in the background and write figures, traces and a report"));
 
+    robustness = new QAction(tr("R&obustness study…"), this);
+    robustness->setObjectName(QStringLiteral("actionRobustness"));
+    robustness->setShortcut(QKeySequence(tr("Ctrl+Shift+R")));
+    robustness->setStatusTip(tr("Vary parameters, errors or the initial state over a grid or random draws and map "
+                                "where each controller succeeds, while the lab keeps running"));
+    host_->addAction(robustness);
+
     // File actions: menu entries first, with a shortcut where there is one.
     auto file = [this](const QString& name, const QString& text, const QKeySequence& key, const QString& status) {
         auto* a = new QAction(text, this);
@@ -214,6 +221,9 @@ void LabActions::buildMenus(QMenuBar* bar, const PlotPanel* plots, const QList<Q
     view->addSeparator();
     view->addActions(viewToggles);
 
+    QMenu* tools = bar->addMenu(tr("&Tools"));
+    tools->addAction(robustness);
+
     QMenu* help = bar->addMenu(tr("&Help"));
     const core::Scenario lanes;  // the default pair names the method
     struct Page {
@@ -229,6 +239,7 @@ void LabActions::buildMenus(QMenuBar* bar, const PlotPanel* plots, const QList<Q
         {QStringLiteral("figures"), tr("Reproducing the paper's &figures"), QKeySequence(tr("Alt+F1"))},
         {QStringLiteral("plants"), tr("The p&lants"), QKeySequence()},
         {QStringLiteral("real-plant"), tr("The &real plant: errors, friction, limits, noise, delay"), QKeySequence()},
+        {QStringLiteral("robustness"), tr("R&obustness studies: maps, success and the statistics"), QKeySequence()},
         {QStringLiteral("conventions"), tr("&Conventions: signs, angles and units"), QKeySequence()},
         {QStringLiteral("design"), tr("How the lab is &built"), QKeySequence()}};
     for (const Page& p : pages) {

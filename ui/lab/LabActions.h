@@ -36,6 +36,7 @@ public:
     QAction* slower = nullptr;
     QAction* fastest = nullptr;
     QAction* reproduce = nullptr;    ///< the paper's figures in the background
+    QAction* robustness = nullptr;   ///< Tools ▸ Robustness study…: the Robustness window
     QActionGroup* plants = nullptr;  ///< one checkable action per plant, data() = its id
     // View
     QAction* overlay = nullptr;  ///< checkable: both controllers in one plot per row
@@ -60,7 +61,7 @@ public:
     void checkPlant(const QString& plantId);
 
     /// The menus: File (with the built-in presets and the image export of each visible plot of
-    /// plots), Simulation, View (with viewToggles, e.g. the docks'), Help.
+    /// plots), Simulation, View (with viewToggles, e.g. the docks'), Tools, Help.
     void buildMenus(QMenuBar* bar, const PlotPanel* plots, const QList<QAction*>& viewToggles);
     /// The Simulation menu, once buildMenus() made it (the window adds the Ideal / Realistic switch).
     QMenu* simulationMenu = nullptr;

@@ -61,6 +61,7 @@ class ParameterPanel;
 class PlantView;
 class PresentationMode;
 class ReferenceRun;
+class RobustnessWindow;
 
 class LabWindow : public QMainWindow {
     Q_OBJECT
@@ -132,6 +133,8 @@ public:
     [[nodiscard]] ReferenceRun* reference() const { return reference_; }
     [[nodiscard]] RealPlant* realPlant() const { return realPlant_; }
     [[nodiscard]] QAction* action(const QString& name) const;
+    /// Tools ▸ Robustness study…: shows the Robustness window (made on first use, non-modal).
+    RobustnessWindow* showRobustness();
     /// Mean time of the last frames' drain + replot, ms.
     [[nodiscard]] double meanFrameMs() const { return frameMsMean_; }
 
@@ -158,6 +161,7 @@ private:
     MetricsTable* metrics_ = nullptr;
     PlantView* views_[2] = {nullptr, nullptr};
     QPointer<HelpBrowser> help_;
+    QPointer<RobustnessWindow> robustness_;
     QTimer* frame_ = nullptr;
 
     LabPrompts prompts_;
