@@ -4,18 +4,16 @@
 #include "StudyText.h"
 #include "study/StudyMapPlot.h"
 
-#include "widgets/LaneLabels.h"
-
 #include <qwt_plot_canvas.h>
 
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QHelpEvent>
-#include <QLabel>
 #include <QToolTip>
-#include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
 namespace hsmc::ui {
 
@@ -25,32 +23,21 @@ RobustnessMaps::RobustnessMaps(QWidget* parent) : QWidget(parent)
     h->setContentsMargins(0, 0, 0, 0);
     h->setSpacing(6);
     for (int i = 0; i < 3; ++i) {
-        auto* column = new QVBoxLayout;
-        titles_[i] = new QLabel;
-        titles_[i]->setAlignment(Qt::AlignCenter);
-        QFont f = titles_[i]->font();
-        f.setBold(true);
-        titles_[i]->setFont(f);
-        maps_[i] = new StudyMapPlot;
+        maps_[i] = new StudyMapPlot;  // titled by the plot itself: the lane's name, or "B − A"
         maps_[i]->setObjectName(QStringLiteral("studyMap%1").arg(i));
         maps_[i]->setMinimumSize(220, 200);
         maps_[i]->canvas()->installEventFilter(this);
         connect(maps_[i], &StudyMapPlot::cellClicked, this, &RobustnessMaps::cellClicked);
-        column->addWidget(titles_[i]);
-        column->addWidget(maps_[i], 1);
-        h->addLayout(column, 1);
+        h->addWidget(maps_[i], 1);
     }
 }
 
 void RobustnessMaps::setStudy(const core::StudySpec& spec, core::StudyMetric metric)
 {
     spec_ = spec;
+    metric_ = metric;
+    haveStudy_ = true;
     results_.clear();
-    const QString a = laneName(laneKind(spec.base, 0));
-    const QString b = laneName(laneKind(spec.base, 1));
-    titles_[0]->setText(a);
-    titles_[1]->setText(b);
-    titles_[2]->setText(tr("%1 − %2").arg(b, a));
     for (int i = 0; i < 3; ++i) {
         maps_[i]->setStudy(spec, i < 2 ? i : -1, metric);
         maps_[i]->setColourRange(std::nullopt);
@@ -59,6 +46,8 @@ void RobustnessMaps::setStudy(const core::StudySpec& spec, core::StudyMetric met
 
 void RobustnessMaps::setMetric(core::StudyMetric metric)
 {
+    metric_ = metric;
+    if (!haveStudy_) return;  // a map has no grid to recolour before its first study
     for (StudyMapPlot* m : maps_) m->setMetric(metric);
     shareRange();
 }
@@ -81,21 +70,19 @@ void RobustnessMaps::clearResults()
 
 void RobustnessMaps::shareRange()
 {
-    // From the data of both lanes: unset first, so each map reports its own data's range.
-    maps_[0]->setColourRange(std::nullopt);
-    maps_[1]->setColourRange(std::nullopt);
-    const auto r0 = maps_[0]->dataRange();
-    const auto r1 = maps_[1]->dataRange();
-    const std::pair<double, double> shared{std::min(r0.first, r1.first), std::max(r0.second, r1.second)};
-    maps_[0]->setColourRange(shared);
-    maps_[1]->setColourRange(shared);
-}
-
-QStringList RobustnessMaps::titles() const
-{
-    QStringList t;
-    for (const QLabel* l : titles_) t << l->text();
-    return t;
+    // Success has its fixed 0 … 1 scale; any other metric: one range over both lanes' values.
+    std::optional<std::pair<double, double>> range;
+    if (metric_ != core::StudyMetric::Success) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (const auto& [index, cell] : results_)
+            for (std::size_t l = 0; l < 2 && l < cell.lanes.size(); ++l) {
+                const double v = core::metricValue(cell.lanes[l], metric_);
+                if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+            }
+        if (lo <= hi) range = std::pair{lo, hi};
+    }
+    maps_[0]->setColourRange(range);
+    maps_[1]->setColourRange(range);
 }
 
 QString RobustnessMaps::cellText(std::size_t index) const

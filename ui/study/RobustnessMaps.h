@@ -7,15 +7,12 @@
 // cellClicked. GUI thread only.
 #include "study/StudyRunner.h"
 
-#include <QStringList>
 #include <QWidget>
 
 #include <array>
 #include <cstddef>
 #include <map>
 #include <vector>
-
-class QLabel;
 
 namespace hsmc::ui {
 
@@ -33,8 +30,6 @@ public:
     void clearResults();
     /// The three maps, left to right.
     [[nodiscard]] const std::array<StudyMapPlot*, 3>& maps() const { return maps_; }
-    /// The maps' column titles ("HRSMC", "HRFSMC", "HRFSMC − HRSMC").
-    [[nodiscard]] QStringList titles() const;
     /// The tool tip text of cell index ("" when it is not computed).
     [[nodiscard]] QString cellText(std::size_t index) const;
 
@@ -49,7 +44,8 @@ private:
 
     core::StudySpec spec_;
     std::array<StudyMapPlot*, 3> maps_{};
-    std::array<QLabel*, 3> titles_{};
+    core::StudyMetric metric_ = core::StudyMetric::SettlingTime;
+    bool haveStudy_ = false;
     std::map<std::size_t, core::CellResult> results_;
 };
 

@@ -5,15 +5,16 @@
 #include "RobustnessMaps.h"
 #include "StudyForm.h"
 #include "StudyJob.h"
-#include "StudyMapsExport.h"
 #include "StudySummaryPanel.h"
 #include "StudyTableCsv.h"
 #include "StudyText.h"
 
 #include <QStringList>
 
+#include "io/SafeFile.h"
 #include "io/StudyFile.h"
 #include "plants/Plant.h"
+#include "study/StudyFigures.h"
 #include "study/StudyMapPlot.h"
 
 #include <QCloseEvent>
@@ -347,18 +348,27 @@ bool RobustnessWindow::saveStudy(const QString& path)
 
 bool RobustnessWindow::exportMaps(const QString& path)
 {
-    QList<QwtPlot*> plots;
-    QStringList titles;
-    if (running_.form == core::StudyForm::Grid) {
-        for (StudyMapPlot* m : maps_->maps()) plots << m;
-        titles = maps_->titles();
-    } else {
-        plots << distributions_->plot(0) << distributions_->plot(1);
-        titles << QString() << QString();
-    }
-    const QString heading = running_.name.empty() ? tr("Robustness study") : QString::fromStdString(running_.name);
+    const QString suffix = QFileInfo(path).suffix().toLower();
     QString error;
-    if (!exportStudyPlots(plots, titles, heading, path, &error)) {
+    if (suffix != QLatin1String("png") && suffix != QLatin1String("svg")) {
+        error = tr("%1 was NOT saved: the name must end in .png or .svg").arg(QDir::toNativeSeparators(path));
+    } else if (results_.empty()) {
+        error = tr("%1 was NOT saved: no cell has run yet").arg(QDir::toNativeSeparators(path));
+    } else {
+        // The same figures as hsmc-cli study writes, drawn offscreen through QwtPlotRenderer.
+        const bool svg = suffix == QLatin1String("svg");
+        const bool grid = running_.form == core::StudyForm::Grid;
+        const core::StudyMetric m = form_->metric();
+        const QByteArray bytes =
+            grid ? (svg ? StudyFigures::mapSvg(running_, results_, m) : StudyFigures::mapPng(running_, results_, m))
+                 : (svg ? StudyFigures::distributionsSvg(running_, results_)
+                        : StudyFigures::distributionsPng(running_, results_));
+        if (bytes.isEmpty())
+            error = tr("%1 was NOT saved: the figure could not be drawn").arg(QDir::toNativeSeparators(path));
+        else
+            io::writeFileAtomically(path, bytes, &error);
+    }
+    if (!error.isEmpty()) {
         if (host_.warn) host_.warn(tr("Export maps"), error);
         showMessage(error, true);
         return false;

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <set>
+#include <string>
 
 namespace hsmc::ui {
 
@@ -26,17 +28,22 @@ QByteArray studyRunsCsv(const core::StudySpec& spec, std::vector<core::CellResul
 {
     std::sort(results.begin(), results.end(),
               [](const core::CellResult& a, const core::CellResult& b) { return a.index < b.index; });
+    // A lane's columns are prefixed with its controller id, or "lane<i>" when two lanes share one.
+    std::vector<QByteArray> prefixes;
+    std::set<std::string> seen;
+    bool shared = false;
+    for (const core::Lane& lane : spec.base.lanes) {
+        shared = shared || !seen.insert(lane.controller).second;
+        prefixes.push_back(QByteArray::fromStdString(lane.controller));
+    }
+    if (shared)
+        for (std::size_t i = 0; i < prefixes.size(); ++i) prefixes[i] = "lane" + QByteArray::number(i + 1);
     QByteArray out = "index";
     for (const std::string& name : core::variableNames(spec)) out += ',' + QByteArray::fromStdString(name);
-    for (const core::Lane& lane : spec.base.lanes) {
-        const QByteArray p = QByteArray::fromStdString(lane.controller) + '_';
-        for (const char* col : {"status", "success"}) out += ',' + p + col;
-        for (core::StudyMetric m : core::kStudyMetrics) {
-            if (m == core::StudyMetric::Success) continue;
-            if (m == core::StudyMetric::SettlingTime) out += ',' + p + "t_end";
-            out += ',' + p + QByteArray(core::metricId(m).data(), static_cast<qsizetype>(core::metricId(m).size()));
-        }
-    }
+    for (const QByteArray& p : prefixes)
+        for (const char* col :
+             {"status", "success", "t_end", "settling_time", "iae", "peak_u", "rms_u_last_s", "chattering"})
+            out += ',' + p + '.' + col;
     out += '\n';
     for (const core::CellResult& c : results) {
         out += QByteArray::number(static_cast<qulonglong>(c.index));
@@ -44,9 +51,8 @@ QByteArray studyRunsCsv(const core::StudySpec& spec, std::vector<core::CellResul
         for (const core::LaneOutcome& o : c.lanes) {
             out += ',' + statusId(o.status).toUtf8();
             out += o.success ? ",1" : ",0";
-            out += ',' + number(o.tEnd);
-            for (core::StudyMetric m : core::kStudyMetrics)
-                if (m != core::StudyMetric::Success) out += ',' + number(core::metricValue(o, m));
+            for (double v : {o.tEnd, o.settlingTime, o.iae, o.peakAbsU, o.rmsULastSecond, o.chatteringIndex})
+                out += ',' + number(v);
         }
         out += '\n';
     }

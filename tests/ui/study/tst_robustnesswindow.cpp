@@ -230,7 +230,7 @@ void TestRobustnessWindow::exportedTableHasOneRowPerCellWithTheGridValues()
     QCOMPARE(header.size(), 3 + 2 * 8);
     for (int l = 0; l < 2; ++l)
         for (int c = 0; c < 8; ++c)
-            QCOMPARE(header[3 + l * 8 + c], QByteArray(l == 0 ? "hrsmc_" : "hrfsmc_") + perLane[c]);
+            QCOMPARE(header[3 + l * 8 + c], QByteArray(l == 0 ? "hrsmc." : "hrfsmc.") + perLane[c]);
     // From 5 to 7 in 3 points: 5, 6, 7 (x, fastest); from 2 to 4 in 3 points: 2, 3, 4 (y).
     const double c1[] = {5, 6, 7};
     const double k[] = {2, 3, 4};
