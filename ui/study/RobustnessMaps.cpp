@@ -9,6 +9,7 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QHelpEvent>
+#include <QLabel>
 #include <QToolTip>
 
 #include <algorithm>
@@ -22,14 +23,12 @@ RobustnessMaps::RobustnessMaps(QWidget* parent) : QWidget(parent)
     auto* h = new QHBoxLayout(this);
     h->setContentsMargins(0, 0, 0, 0);
     h->setSpacing(6);
-    for (int i = 0; i < 3; ++i) {
-        maps_[i] = new StudyMapPlot;  // titled by the plot itself: the lane's name, or "B − A"
-        maps_[i]->setObjectName(QStringLiteral("studyMap%1").arg(i));
-        maps_[i]->setMinimumSize(220, 200);
-        maps_[i]->canvas()->installEventFilter(this);
-        connect(maps_[i], &StudyMapPlot::cellClicked, this, &RobustnessMaps::cellClicked);
-        h->addWidget(maps_[i], 1);
-    }
+    placeholder_ =
+        new QLabel(tr("Choose what to vary and press Run study: the maps of both controllers and their "
+                      "difference fill in here, coarse first."));
+    placeholder_->setAlignment(Qt::AlignCenter);
+    placeholder_->setWordWrap(true);
+    h->addWidget(placeholder_, 1);
 }
 
 void RobustnessMaps::setStudy(const core::StudySpec& spec, core::StudyMetric metric)
@@ -38,7 +37,20 @@ void RobustnessMaps::setStudy(const core::StudySpec& spec, core::StudyMetric met
     metric_ = metric;
     haveStudy_ = true;
     results_.clear();
+    delete placeholder_;
+    placeholder_ = nullptr;
     for (int i = 0; i < 3; ++i) {
+        if (!maps_[i]) {
+            maps_[i] = new StudyMapPlot;  // titled by the plot itself: the lane's name, or "B − A"
+            maps_[i]->setObjectName(QStringLiteral("studyMap%1").arg(i));
+            maps_[i]->setMinimumSize(220, 200);
+            // A map has no grid to lay out or repaint before its first study: shown only after it.
+            maps_[i]->setStudy(spec, i < 2 ? i : -1, metric);
+            maps_[i]->canvas()->installEventFilter(this);
+            connect(maps_[i], &StudyMapPlot::cellClicked, this, &RobustnessMaps::cellClicked);
+            layout()->addWidget(maps_[i]);
+            static_cast<QHBoxLayout*>(layout())->setStretchFactor(maps_[i], 1);
+        }
         maps_[i]->setStudy(spec, i < 2 ? i : -1, metric);
         maps_[i]->setColourRange(std::nullopt);
     }
@@ -54,6 +66,7 @@ void RobustnessMaps::setMetric(core::StudyMetric metric)
 
 void RobustnessMaps::addResults(const std::vector<core::CellResult>& cells)
 {
+    if (!haveStudy_) return;
     for (const core::CellResult& c : cells) results_[c.index] = c;
     for (StudyMapPlot* m : maps_) m->addResults(cells);
     shareRange();
@@ -62,6 +75,7 @@ void RobustnessMaps::addResults(const std::vector<core::CellResult>& cells)
 void RobustnessMaps::clearResults()
 {
     results_.clear();
+    if (!haveStudy_) return;
     for (StudyMapPlot* m : maps_) {
         m->clearResults();
         m->setColourRange(std::nullopt);
@@ -96,7 +110,7 @@ bool RobustnessMaps::eventFilter(QObject* watched, QEvent* event)
 {
     if (event->type() == QEvent::ToolTip) {
         for (StudyMapPlot* m : maps_) {
-            if (watched != m->canvas()) continue;
+            if (!m || watched != m->canvas()) continue;
             auto* help = static_cast<QHelpEvent*>(event);
             const auto cell = m->cellAt(help->pos());
             const QString text = cell ? cellText(*cell) : QString();

@@ -14,6 +14,8 @@
 #include <map>
 #include <vector>
 
+class QLabel;
+
 namespace hsmc::ui {
 
 class StudyMapPlot;
@@ -28,7 +30,7 @@ public:
     /// A batch of finished cells (any order); the maps repaint once for the batch.
     void addResults(const std::vector<core::CellResult>& cells);
     void clearResults();
-    /// The three maps, left to right.
+    /// The three maps, left to right (null before the first setStudy).
     [[nodiscard]] const std::array<StudyMapPlot*, 3>& maps() const { return maps_; }
     /// The tool tip text of cell index ("" when it is not computed).
     [[nodiscard]] QString cellText(std::size_t index) const;
@@ -46,6 +48,7 @@ private:
     std::array<StudyMapPlot*, 3> maps_{};
     core::StudyMetric metric_ = core::StudyMetric::SettlingTime;
     bool haveStudy_ = false;
+    QLabel* placeholder_ = nullptr;  // until the first study
     std::map<std::size_t, core::CellResult> results_;
 };
 

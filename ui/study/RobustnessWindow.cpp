@@ -26,11 +26,13 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <utility>
@@ -71,7 +73,9 @@ RobustnessWindow::RobustnessWindow(Host host, QWidget* parent) : QWidget(parent)
     scroll->setWidget(form_);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    // Wide enough for the pickers at 1366 px (the maps take the rest); a narrower splitter scrolls
+    // the form rather than cutting it.
+    scroll->setMinimumWidth(std::min(380, form_->sizeHint().width() + scroll->verticalScrollBar()->sizeHint().width()));
     lv->addWidget(scroll, 1);
     auto* buttons = new QHBoxLayout;
     run_ = new QPushButton(tr("&Run study"));
@@ -101,7 +105,7 @@ RobustnessWindow::RobustnessWindow(Host host, QWidget* parent) : QWidget(parent)
     split->addWidget(right);
     split->setStretchFactor(0, 0);
     split->setStretchFactor(1, 1);
-    split->setSizes({320, 1000});
+    split->setSizes({380, 1000});
     top->addWidget(split, 1);
 
     auto* bottom = new QHBoxLayout;

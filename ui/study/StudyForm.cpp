@@ -32,7 +32,9 @@ QDoubleSpinBox* valueBox()
     b->setRange(-1e9, 1e9);
     b->setDecimals(4);
     b->setAccelerated(true);
-    b->setMinimumWidth(90);
+    // Sized for everyday values, not for the range's ends (which would make the form very wide).
+    b->setMinimumWidth(80);
+    b->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     return b;
 }
 

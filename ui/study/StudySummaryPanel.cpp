@@ -14,7 +14,7 @@ namespace hsmc::ui {
 namespace {
 QString pText(double p)
 {
-    return p < 0.001 ? QStringLiteral("&lt; 0.001") : QString::number(p, 'f', 3);
+    return p < 0.001 ? QStringLiteral("p &lt; 0.001") : QStringLiteral("p = ") + QString::number(p, 'f', 3);
 }
 QString pct(double x)
 {
@@ -97,14 +97,14 @@ void StudySummaryPanel::show()
     html += QStringLiteral("</table>");
     const QString a = laneName(laneKind(spec_.base, 0));
     const QString b = laneName(laneKind(spec_.base, 1));
-    html += tr("<p>Only %1 succeeded: %2 cells, only %3: %4 — McNemar p = %5</p>")
+    html += tr("<p>Only %1 succeeded: %2 cells, only %3: %4 — McNemar %5</p>")
                 .arg(a)
                 .arg(s.successTest.onlyA)
                 .arg(b)
                 .arg(s.successTest.onlyB)
                 .arg(pText(s.successTest.pValue));
     if (m)
-        html += tr("<p>Median %1 − %2 of %3: %4 over %5 pairs — Wilcoxon p = %6</p>")
+        html += tr("<p>Median %1 − %2 of %3: %4 over %5 pairs — Wilcoxon %6</p>")
                     .arg(b, a, label)
                     .arg(m->difference.n > 0 ? metricText(metric_, m->difference.median) : QStringLiteral("—"))
                     .arg(m->difference.n)
