@@ -107,8 +107,9 @@ LabActions::LabActions(QWidget* host) : QObject(host), host_(host)
     robustness = new QAction(tr("R&obustness study…"), this);
     robustness->setObjectName(QStringLiteral("actionRobustness"));
     robustness->setShortcut(QKeySequence(tr("Ctrl+Shift+R")));
-    robustness->setStatusTip(tr("Vary parameters, errors or the initial state over a grid or random draws and map "
-                                "where each controller succeeds, while the lab keeps running"));
+    robustness->setStatusTip(
+        tr("Vary parameters, errors or the initial state over a grid or random draws and map "
+           "where each controller succeeds, while the lab keeps running"));
     host_->addAction(robustness);
 
     // File actions: menu entries first, with a shortcut where there is one.
