@@ -107,14 +107,15 @@ void DistributionsView::setResults(const std::vector<core::CellResult>& results)
             }
             hist_[w][lane]->setSamples(bins);
         }
-        QString title = toQString(core::metricLabel(kMetrics[w]));
+        QString footer;
         if (missing[0] + missing[1] > 0 && spec_.base.lanes.size() >= 2)
-            title += tr(" — no value: %1 %2, %3 %4")
+            footer = tr("no value (never settled, or stopped early): %1 %2, %3 %4")
                          .arg(laneName(laneKind(spec_.base, 0)))
                          .arg(missing[0])
                          .arg(laneName(laneKind(spec_.base, 1)))
                          .arg(missing[1]);
-        plots_[w]->setTitle(title);
+        plots_[w]->setFooter(footer);
+        plots_[w]->setTitle(toQString(core::metricLabel(kMetrics[w])));
         plots_[w]->replot();
     }
 }

@@ -3,7 +3,7 @@
 // DistributionsView: a Monte-Carlo study's results as distributions — histograms of the settling
 // time and of the RMS of u over the last second, one plot each, the two controllers overlaid in
 // their colours (palette::laneColour). Runs that never settled or did not reach their duration
-// have no value and are counted in the plot's title instead. GUI thread only.
+// have no value and are counted under the plot instead. GUI thread only.
 #include "study/StudyRunner.h"
 
 #include <QWidget>

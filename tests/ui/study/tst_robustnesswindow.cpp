@@ -4,6 +4,7 @@
 // while the GUI's event loop keeps turning; a click on a map cell loads exactly that cell's
 // scenario into the lab as one undoable step; the exported table has one row per cell with the
 // grid's axis values (worked out by hand from from/to/points).
+#include "DistributionsView.h"
 #include "EditHistory.h"
 #include "LabTuning.h"
 #include "LabWindow.h"
@@ -11,6 +12,7 @@
 #include "RobustnessWindow.h"
 #include "StudyForm.h"
 #include "StudyJob.h"
+#include "StudySummaryPanel.h"
 
 #include "control/ControllerParams.h"
 #include "io/Csv.h"
@@ -30,6 +32,9 @@
 #include <QtTest>
 
 #include <qwt_plot_canvas.h>
+#include <qwt_plot_histogram.h>
+
+#include <cmath>
 
 #include <set>
 
@@ -86,6 +91,7 @@ private slots:
     void clickingACellLoadsItsScenarioIntoTheLab();
     void exportedTableHasOneRowPerCellWithTheGridValues();
     void invalidStudyIsRefusedWithAMessage();
+    void monteCarloShowsEveryRunInTheDistributions();
 };
 
 void TestRobustnessWindow::opensFromTheMenuWithTheLabsScenario()
@@ -259,6 +265,37 @@ void TestRobustnessWindow::invalidStudyIsRefusedWithAMessage()
     QVERIFY(!w->isRunning());
     QVERIFY(w->messageLabel()->text().startsWith(QStringLiteral("Not run:")));
     QVERIFY(w->results().empty());
+}
+
+void TestRobustnessWindow::monteCarloShowsEveryRunInTheDistributions()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    RobustnessWindow* w = openWindow(lab);
+    core::StudySpec spec;
+    spec.base = lab.bridge()->scenario();
+    spec.base.duration = 3.0;
+    spec.form = core::StudyForm::MonteCarlo;
+    spec.runs = 12;
+    spec.random = {{"x0.1", core::DistributionKind::Uniform, -0.05, 0.05}};
+    w->setStudy(spec, core::StudyMetric::SettlingTime);
+    QCOMPARE(w->form()->formBox()->currentIndex(), 1);  // the form shows Monte-Carlo
+    QVERIFY(runToEnd(w));
+    QCOMPARE(w->results().size(), std::size_t{12});
+    // Each controller's histograms hold every run that has a value; the runs without one are the
+    // rest of the 12 (never settled, or stopped early).
+    for (int which = 0; which < 2; ++which) {
+        const core::StudyMetric m = which == 0 ? core::StudyMetric::SettlingTime : core::StudyMetric::RmsULastSecond;
+        for (int lane = 0; lane < 2; ++lane) {
+            const QwtPlotHistogram* h = w->distributions()->histogram(which, lane);
+            double counted = 0.0;
+            for (std::size_t i = 0; i < h->dataSize(); ++i) counted += h->sample(static_cast<int>(i)).value;
+            std::size_t without = 0;
+            for (const core::CellResult& c : w->results())
+                if (!std::isfinite(core::metricValue(c.lanes[static_cast<std::size_t>(lane)], m))) ++without;
+            QCOMPARE(counted + static_cast<double>(without), 12.0);
+        }
+    }
+    QVERIFY(w->summary()->text().contains(QStringLiteral("/12")));  // success counted over all 12 runs
 }
 
 QTEST_MAIN(TestRobustnessWindow)
