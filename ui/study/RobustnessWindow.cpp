@@ -17,6 +17,11 @@
 #include "study/StudyFigures.h"
 #include "study/StudyMapPlot.h"
 
+#include <qwt_abstract_legend.h>
+#include <qwt_plot.h>
+#include <qwt_scale_widget.h>
+#include <qwt_text_label.h>
+
 #include <QCloseEvent>
 #include <QDir>
 #include <QFileInfo>
@@ -130,6 +135,7 @@ RobustnessWindow::RobustnessWindow(Host host, QWidget* parent) : QWidget(parent)
     connect(maps_, &RobustnessMaps::cellClicked, this, &RobustnessWindow::loadCell);
 
     useLabScenario();
+    followFont();
     resize(1280, 720);
 }
 
@@ -260,6 +266,7 @@ bool RobustnessWindow::runStudy()
         maps_->setStudy(spec, form_->metric());
     else
         distributions_->setStudy(spec);
+    followFont();  // the maps are made at the first study
     summary_->setStudy(spec);
     summary_->setMetric(form_->metric());
     const std::size_t total = core::cellCount(spec);
@@ -397,6 +404,29 @@ void RobustnessWindow::showMessage(const QString& text, bool error)
 {
     message_->setText(text);
     message_->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
+}
+
+void RobustnessWindow::followFont()
+{
+    // QwtPlot gives its scales and title fixed fonts, which an application font change (the lab's
+    // presentation mode makes every text 1.5 × larger) would not reach: they follow the window's.
+    const QFont base = font();
+    QFont title = base;
+    title.setBold(true);
+    title.setPointSizeF(base.pointSizeF() * 1.5);
+    for (QwtPlot* p : findChildren<QwtPlot*>()) {
+        for (int a = 0; a < QwtAxis::AxisPositions; ++a)
+            if (QwtScaleWidget* w = p->axisWidget(a)) w->setFont(base);
+        p->titleLabel()->setFont(title);
+        p->footerLabel()->setFont(base);
+        if (QwtAbstractLegend* legend = p->legend()) legend->setFont(base);
+    }
+}
+
+void RobustnessWindow::changeEvent(QEvent* event)
+{
+    if (event->type() == QEvent::FontChange) followFont();
+    QWidget::changeEvent(event);
 }
 
 void RobustnessWindow::closeEvent(QCloseEvent* event)

@@ -89,6 +89,7 @@ signals:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void changeEvent(QEvent* event) override;
 
 private:
     QWidget* buildToolBar();
@@ -99,6 +100,7 @@ private:
     void loadCell(std::size_t index);
     void openDialog();
     void showMessage(const QString& text, bool error = false);
+    void followFont();
 
     Host host_;
     core::Scenario base_;
