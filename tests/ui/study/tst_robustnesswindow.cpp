@@ -22,6 +22,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QFile>
+#include <QImage>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
@@ -92,6 +93,7 @@ private slots:
     void exportedTableHasOneRowPerCellWithTheGridValues();
     void invalidStudyIsRefusedWithAMessage();
     void monteCarloShowsEveryRunInTheDistributions();
+    void savedStudyOpensAgainAndMapsExport();
 };
 
 void TestRobustnessWindow::opensFromTheMenuWithTheLabsScenario()
@@ -296,6 +298,57 @@ void TestRobustnessWindow::monteCarloShowsEveryRunInTheDistributions()
         }
     }
     QVERIFY(w->summary()->text().contains(QStringLiteral("/12")));  // success counted over all 12 runs
+}
+
+void TestRobustnessWindow::savedStudyOpensAgainAndMapsExport()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    QStringList warnings;  // answered here: a real message box would wait for a click
+    lab.prompts().warn = [&warnings](const QString&, const QString& text) { warnings << text; };
+    RobustnessWindow* w = openWindow(lab);
+    core::StudySpec spec = smallGrid(lab.bridge()->scenario());
+    spec.axes[1].spacing = core::Spacing::Log;  // k from 2 to 4, log: 2, 2√2, 4
+    spec.perCellSeed = false;
+    spec.success.settleWithin = 2.5;
+    w->setStudy(spec, core::StudyMetric::PeakAbsU);
+    QTemporaryDir dir;
+    const QString study = dir.filePath(QStringLiteral("study.json"));
+    QVERIFY(w->saveStudy(study));
+
+    RobustnessWindow::Host host;  // a second window, not tied to the lab
+    RobustnessWindow again(host);
+    QVERIFY(again.openStudy(study));
+    const core::StudySpec back = again.form()->spec(again.study().base);
+    QCOMPARE(back.axes.size(), std::size_t{2});
+    QCOMPARE(back.axes[0].name, std::string("c1"));
+    QCOMPARE(back.axes[1].name, std::string("k"));
+    QCOMPARE(back.axes[1].spacing, core::Spacing::Log);
+    QCOMPARE(back.axes[1].points, 3);
+    QCOMPARE(back.perCellSeed, false);
+    QCOMPARE(back.success.settleWithin, 2.5);
+    QCOMPARE(back.seed, std::uint64_t{7});
+    QCOMPARE(again.form()->metric(), core::StudyMetric::PeakAbsU);
+    QCOMPARE(back.base.duration, 0.5);
+    // The log axis's middle point is the geometric mean of its ends: √(2 · 4) = 2√2.
+    QCOMPARE(core::cellValues(back, 3)[1], 2.0 * std::sqrt(2.0));
+
+    QVERIFY(!w->exportMaps(dir.filePath(QStringLiteral("maps.png"))));  // nothing has run yet
+    QCOMPARE(warnings.size(), 1);
+    QVERIFY(runToEnd(w));
+    QVERIFY(!w->maps()->cellText(5).isEmpty());
+    const QString png = dir.filePath(QStringLiteral("maps.png"));
+    QVERIFY(w->exportMaps(png));
+    const QImage image(png);
+    QVERIFY(!image.isNull());
+    QVERIFY(image.width() > image.height());  // three maps side by side
+    const QString svg = dir.filePath(QStringLiteral("maps.svg"));
+    QVERIFY(w->exportMaps(svg));
+    QFile f(svg);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QVERIFY(f.readAll().contains("<svg"));
+    QVERIFY(!w->exportMaps(dir.filePath(QStringLiteral("maps.bmp"))));  // only PNG and SVG
+    QVERIFY(w->messageLabel()->text().contains(QStringLiteral("NOT saved")));
+    QCOMPARE(warnings.size(), 2);
 }
 
 QTEST_MAIN(TestRobustnessWindow)
