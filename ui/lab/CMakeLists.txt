@@ -48,7 +48,7 @@ add_library(hsmc_ui STATIC
   PlotContextMenu.h PlotContextMenu.cpp
   ParameterTuner.h ParameterTuner.cpp
   PresentationMode.h PresentationMode.cpp
-  LabWindow.h LabWindow.cpp LabWindowSession.cpp
+  LabWindow.h LabWindow.cpp LabWindowSession.cpp LabWindowTools.cpp
 )
 set_target_properties(hsmc_ui PROPERTIES AUTOMOC ON)
 target_include_directories(hsmc_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/..")

@@ -24,8 +24,6 @@
 #include "ReplayBar.h"
 #include "RestoreOfferBar.h"
 
-#include "RobustnessWindow.h"
-
 #include "control/HierarchicalSurfaces.h"
 #include "widgets/FuzzyEditor.h"
 #include "widgets/HelpBrowser.h"
@@ -466,33 +464,6 @@ void LabWindow::onFrame()
         const double ms = static_cast<double>(t.nsecsElapsed()) * 1e-6;
         frameMsMean_ = frameMsMean_ <= 0.0 ? ms : 0.9 * frameMsMean_ + 0.1 * ms;
     }
-}
-
-RobustnessWindow* LabWindow::showRobustness()
-{
-    if (!robustness_) {
-        RobustnessWindow::Host host;
-        host.scenario = [this] { return bridge_->scenario(); };
-        // A cell is loaded like a preset: one undoable step (Undo brings the scenario before back).
-        host.loadAndRun = [this](const core::Scenario& s, const QString& what, QString* error) {
-            if (!loadScenario(s, error)) return false;
-            document_->setSource({}, what, tr("A cell of a robustness study"));
-            run();
-            return true;
-        };
-        // Through prompts_ at the time of asking, so a test's answers reach this window too.
-        host.file = [this](const QString& title, const QString& filter, bool save, const QString& suggestion) {
-            return prompts_.file(title, filter, save, suggestion);
-        };
-        host.warn = [this](const QString& title, const QString& text) { prompts_.warn(title, text); };
-        host.help = [this](const QString& page) { showHelp(page); };
-        robustness_ = new RobustnessWindow(std::move(host));
-        robustness_->setParent(this, Qt::Window);  // its own window, closed with the lab
-    }
-    robustness_->show();
-    robustness_->raise();
-    robustness_->activateWindow();
-    return robustness_;
 }
 
 void LabWindow::showHelp(const QString& page)
