@@ -242,6 +242,13 @@ void TestStudySpec::coarseToFineOrder()
     for (std::size_t k = 0; k < 1024; ++k) QVERIFY(onStride(order[k], 2));
     for (std::size_t k = 1024; k < 4096; ++k) QVERIFY(!onStride(order[k], 2));
     QCOMPARE(order[0], std::size_t{0});
+    // 5 × 3, worked by hand: stride 4 gives (0,0), (4,0); stride 2 adds (2,0), (0,2), (2,2), (4,2);
+    // stride 1 the rest in index order (index = iy·5 + ix).
+    const core::StudySpec odd = grid({{"c1", 4.5, 7.0, 5}, {"k", 1.0, 8.0, 3}});
+    QCOMPARE(core::coarseToFine(odd), (std::vector<std::size_t>{0, 4, 2, 10, 12, 14, 1, 3, 5, 6, 7, 8, 9, 11, 13}));
+    // Too many cells (validate refuses them): no order rather than a huge allocation.
+    core::StudySpec huge = monteCarlo(std::size_t{1} << 40, {});
+    QVERIFY(core::coarseToFine(huge).empty());
     // Monte-Carlo: in index order.
     const core::StudySpec mc = monteCarlo(5, {});
     QCOMPARE(core::coarseToFine(mc), (std::vector<std::size_t>{0, 1, 2, 3, 4}));
@@ -318,12 +325,14 @@ void TestStudySpec::variablesOfThePendubot()
         QVERIFY2(find(name), name);
     QVERIFY(!find("x0.5"));
     QVERIFY(!find("fric.v3"));
-    // The paper's values (Vu, Huang & Tran 2019, section 5.1) and a default c1 range up to c_10.
+    // The paper's values (Vu, Huang & Tran 2019, section 5.1) and a default c1 range around it.
     const auto c1 = find("c1");
     QCOMPARE(c1->paper, 5.807);
     QCOMPARE(c1->unit, std::string("1/s"));
     HSMC_COMPARE_NEAR(c1->lo, 0.7 * 5.807, 1e-12);
-    QCOMPARE(c1->hi, plant->slopeBounds()[0]);
+    // Up to 1.3 × the paper's (where the Pendubot's runs fail, c1 ≈ 7.5), not to c_10 = 66.97.
+    HSMC_COMPARE_NEAR(c1->hi, 1.3 * 5.807, 1e-12);
+    QVERIFY(c1->hi < plant->slopeBounds()[0]);
     const auto x1 = find("x0.1");
     QCOMPARE(x1->paper, 0.1);
     QCOMPARE(x1->unit, std::string("rad"));
