@@ -29,6 +29,7 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QToolTip>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -94,6 +95,8 @@ private slots:
     void invalidStudyIsRefusedWithAMessage();
     void monteCarloShowsEveryRunInTheDistributions();
     void savedStudyOpensAgainAndMapsExport();
+    void pickersListEveryStudyVariableWithItsRange();
+    void hoverShowsTheCellsValues();
 };
 
 void TestRobustnessWindow::opensFromTheMenuWithTheLabsScenario()
@@ -349,6 +352,51 @@ void TestRobustnessWindow::savedStudyOpensAgainAndMapsExport()
     QVERIFY(!w->exportMaps(dir.filePath(QStringLiteral("maps.bmp"))));  // only PNG and SVG
     QVERIFY(w->messageLabel()->text().contains(QStringLiteral("NOT saved")));
     QCOMPARE(warnings.size(), 2);
+}
+
+void TestRobustnessWindow::pickersListEveryStudyVariableWithItsRange()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    RobustnessWindow* w = openWindow(lab);
+    const std::vector<core::StudyVariableInfo> vars = core::studyVariables("pendubot");
+    auto* x = w->form()->findChild<QComboBox*>(QStringLiteral("studyAxisName1"));
+    QVERIFY(x);
+    QCOMPARE(x->count(), static_cast<int>(vars.size()));
+    for (std::size_t i = 0; i < vars.size(); ++i) {
+        QCOMPARE(x->itemData(static_cast<int>(i)).toString(), QString::fromStdString(vars[i].name));
+        QVERIFY(x->itemText(static_cast<int>(i)).startsWith(QString::fromStdString(vars[i].label)));
+        if (!vars[i].unit.empty())
+            QVERIFY(x->itemText(static_cast<int>(i)).contains(QString::fromStdString(vars[i].unit)));
+    }
+    // Choosing a variable puts its default range in the fields.
+    x->setFocus();
+    const int before = x->currentIndex();
+    QTest::keyClick(x, Qt::Key_Down);
+    QCOMPARE(x->currentIndex(), before + 1);
+    const core::StudyVariableInfo& v = vars[static_cast<std::size_t>(before + 1)];
+    const core::StudySpec s = w->form()->spec(lab.bridge()->scenario());
+    QCOMPARE(s.axes[0].name, v.name);
+    QCOMPARE(s.axes[0].lo, std::round(v.lo * 1e4) / 1e4);  // the field shows four decimals
+    QCOMPARE(s.axes[0].hi, std::round(v.hi * 1e4) / 1e4);
+}
+
+void TestRobustnessWindow::hoverShowsTheCellsValues()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    RobustnessWindow* w = openWindow(lab);
+    w->setStudy(smallGrid(lab.bridge()->scenario()), core::StudyMetric::SettlingTime);
+    QVERIFY(runToEnd(w));
+    ui::StudyMapPlot* map = w->maps()->maps()[0];
+    const auto at = pointOf(map, 7);  // ix = 1, iy = 2: c1 = 6, k = 4
+    QVERIFY(at);
+    QHelpEvent help(QEvent::ToolTip, *at, map->canvas()->mapToGlobal(*at));
+    QCoreApplication::sendEvent(map->canvas(), &help);
+    QTRY_VERIFY(QToolTip::isVisible());
+    const QString text = QToolTip::text();
+    QVERIFY2(text.contains(QStringLiteral("Cell 7")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral(" = 6<")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral(" = 4<")), qPrintable(text));
+    QVERIFY(text.contains(QStringLiteral("HRSMC")) && text.contains(QStringLiteral("HRFSMC")));
 }
 
 QTEST_MAIN(TestRobustnessWindow)
