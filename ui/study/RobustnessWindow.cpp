@@ -202,7 +202,6 @@ void RobustnessWindow::useLabScenario()
     name_.clear();
     description_.clear();
     form_->setPlant(base_.plant);
-    running_ = form_->spec(base_);
     showBase();
 }
 
@@ -224,7 +223,6 @@ void RobustnessWindow::setStudy(const core::StudySpec& spec, core::StudyMetric m
     description_ = spec.description;
     baseName_ = spec.name.empty() ? tr("a study file") : QString::fromStdString(spec.name);
     form_->setSpec(spec, metric);
-    running_ = spec;
     showBase();
     if (!spec.description.empty()) showMessage(QString::fromStdString(spec.description));
 }
@@ -254,6 +252,10 @@ bool RobustnessWindow::runStudy()
     core::StudySpec spec = form_->spec(base_);
     spec.name = name_;
     spec.description = description_;
+    if (const auto why = form_->problem()) {
+        showMessage(tr("Not run: %1").arg(*why), true);
+        return false;
+    }
     if (const auto why = core::validate(spec)) {
         showMessage(tr("Not run: %1").arg(QString::fromStdString(*why)), true);
         return false;
@@ -343,6 +345,10 @@ bool RobustnessWindow::saveStudy(const QString& path)
     doc.spec.name = name_.empty() ? QFileInfo(path).completeBaseName().toStdString() : name_;
     doc.spec.description = description_;
     doc.colourBy = toQString(core::metricId(form_->metric()));
+    if (const auto why = form_->problem()) {
+        showMessage(tr("Not saved: %1").arg(*why), true);
+        return false;
+    }
     if (const auto why = core::validate(doc.spec)) {
         showMessage(tr("Not saved: %1").arg(QString::fromStdString(*why)), true);
         return false;

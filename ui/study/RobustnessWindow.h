@@ -68,8 +68,11 @@ public:
     bool exportMaps(const QString& path);
     bool exportTable(const QString& path);
 
-    /// The study of the last run (or the one shown, before a run).
+    /// The study of the last run: what the maps, the table and a clicked cell refer to (the form
+    /// may show another one meanwhile).
     [[nodiscard]] const core::StudySpec& study() const { return running_; }
+    /// The base the form's study starts from (the lab's scenario or a study file's).
+    [[nodiscard]] const core::Scenario& base() const { return base_; }
     [[nodiscard]] const std::vector<core::CellResult>& results() const { return results_; }
     [[nodiscard]] bool isRunning() const;
     // The parts, for the tests.

@@ -8,6 +8,9 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
+#include <QRegularExpression>
+#include <QRegularExpressionValidator>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QStackedWidget>
@@ -66,9 +69,10 @@ StudyForm::StudyForm(QWidget* parent) : QWidget(parent)
     connect(form_, &QComboBox::currentIndexChanged, pages_, &QStackedWidget::setCurrentIndex);
 
     auto* common = new QFormLayout;
-    seed_ = new QSpinBox;
+    // Any 64-bit seed a study file may hold, typed as digits (a spin box stops at 2^31 − 1).
+    seed_ = new QLineEdit;
     seed_->setObjectName(QStringLiteral("studySeed"));
-    seed_->setRange(1, std::numeric_limits<int>::max());
+    seed_->setValidator(new QRegularExpressionValidator(QRegularExpression(QStringLiteral("[0-9]{1,20}")), seed_));
     seed_->setToolTip(tr("The study's seed: the random draws and, with the box below, each cell's disturbance"));
     common->addRow(tr("Seed"), seed_);
     perCellSeed_ = new QCheckBox(tr("Each cell its own disturbance"));
@@ -100,7 +104,7 @@ StudyForm::StudyForm(QWidget* parent) : QWidget(parent)
     top->addLayout(common);
 
     core::StudySpec defaults;
-    seed_->setValue(static_cast<int>(defaults.seed));
+    seed_->setText(QString::number(defaults.seed));
     perCellSeed_->setChecked(defaults.perCellSeed);
     settle_->setValue(defaults.success.settleWithin);
 }
@@ -294,7 +298,7 @@ void StudyForm::setSpec(const core::StudySpec& s, core::StudyMetric metric)
             random_[i].b->setValue(v.b);
         }
     }
-    seed_->setValue(static_cast<int>(std::min<std::uint64_t>(s.seed, std::numeric_limits<int>::max())));
+    seed_->setText(QString::number(s.seed));
     perCellSeed_->setChecked(s.perCellSeed);
     settle_->setValue(s.success.settleWithin);
     metric_->setCurrentIndex(metric_->findData(static_cast<int>(metric)));
@@ -325,10 +329,18 @@ core::StudySpec StudyForm::spec(const core::Scenario& base) const
                                 r.a->value(), r.b->value()});
         }
     }
-    s.seed = static_cast<std::uint64_t>(seed_->value());
+    s.seed = seed_->text().toULongLong();  // problem() says when the text is not a seed
     s.perCellSeed = perCellSeed_->isChecked();
     s.success.settleWithin = settle_->value();
     return s;
+}
+
+std::optional<QString> StudyForm::problem() const
+{
+    bool ok = false;
+    seed_->text().toULongLong(&ok);
+    if (!ok) return tr("the seed must be a whole number from 0 to 18446744073709551615, not '%1'").arg(seed_->text());
+    return std::nullopt;
 }
 
 core::StudyMetric StudyForm::metric() const

@@ -11,7 +11,10 @@
 // reports core::validate's message. GUI thread only.
 #include "study/StudyRunner.h"
 
+#include <QString>
 #include <QWidget>
+
+#include <optional>
 
 #include <array>
 #include <string>
@@ -20,6 +23,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QLineEdit;
 class QSpinBox;
 class QStackedWidget;
 
@@ -39,6 +43,9 @@ public:
     /// The study the form shows, on base.
     [[nodiscard]] core::StudySpec spec(const core::Scenario& base) const;
     [[nodiscard]] core::StudyMetric metric() const;
+    /// What the form cannot turn into a study (a seed that is not a number); nullopt when spec() is
+    /// what the form shows. core::validate judges the rest.
+    [[nodiscard]] std::optional<QString> problem() const;
 
     // The controls, for the tests.
     [[nodiscard]] QComboBox* formBox() const { return form_; }
@@ -78,7 +85,7 @@ private:
     std::array<AxisRow, 2> axes_{};
     QSpinBox* runs_ = nullptr;
     std::array<RandomRow, kRandomRows> random_{};
-    QSpinBox* seed_ = nullptr;
+    QLineEdit* seed_ = nullptr;
     QCheckBox* perCellSeed_ = nullptr;
     QDoubleSpinBox* settle_ = nullptr;
     QComboBox* metric_ = nullptr;

@@ -24,6 +24,7 @@
 #include <QFile>
 #include <QImage>
 #include <QLabel>
+#include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -270,6 +271,16 @@ void TestRobustnessWindow::invalidStudyIsRefusedWithAMessage()
     QVERIFY(!w->isRunning());
     QVERIFY(w->messageLabel()->text().startsWith(QStringLiteral("Not run:")));
     QVERIFY(w->results().empty());
+
+    // A seed field left empty is not a seed: said so, nothing runs.
+    w->setStudy(smallGrid(lab.bridge()->scenario()), core::StudyMetric::SettlingTime);
+    auto* seed = w->form()->findChild<QLineEdit*>(QStringLiteral("studySeed"));
+    QVERIFY(seed);
+    seed->clear();
+    QVERIFY(!w->runStudy());
+    QVERIFY(w->messageLabel()->text().contains(QStringLiteral("seed")));
+    QTest::keyClicks(seed, QStringLiteral("x42"));  // letters are not taken
+    QCOMPARE(seed->text(), QStringLiteral("42"));
 }
 
 void TestRobustnessWindow::monteCarloShowsEveryRunInTheDistributions()
@@ -313,6 +324,7 @@ void TestRobustnessWindow::savedStudyOpensAgainAndMapsExport()
     spec.axes[1].spacing = core::Spacing::Log;  // k from 2 to 4, log: 2, 2√2, 4
     spec.perCellSeed = false;
     spec.success.settleWithin = 2.5;
+    spec.seed = (std::uint64_t{1} << 40) + 3;  // past a spin box's 2^31 − 1: kept, not clamped
     w->setStudy(spec, core::StudyMetric::PeakAbsU);
     QTemporaryDir dir;
     const QString study = dir.filePath(QStringLiteral("study.json"));
@@ -321,7 +333,7 @@ void TestRobustnessWindow::savedStudyOpensAgainAndMapsExport()
     RobustnessWindow::Host host;  // a second window, not tied to the lab
     RobustnessWindow again(host);
     QVERIFY(again.openStudy(study));
-    const core::StudySpec back = again.form()->spec(again.study().base);
+    const core::StudySpec back = again.form()->spec(again.base());
     QCOMPARE(back.axes.size(), std::size_t{2});
     QCOMPARE(back.axes[0].name, std::string("c1"));
     QCOMPARE(back.axes[1].name, std::string("k"));
@@ -329,7 +341,7 @@ void TestRobustnessWindow::savedStudyOpensAgainAndMapsExport()
     QCOMPARE(back.axes[1].points, 3);
     QCOMPARE(back.perCellSeed, false);
     QCOMPARE(back.success.settleWithin, 2.5);
-    QCOMPARE(back.seed, std::uint64_t{7});
+    QCOMPARE(back.seed, std::uint64_t{1099511627779});
     QCOMPARE(again.form()->metric(), core::StudyMetric::PeakAbsU);
     QCOMPARE(back.base.duration, 0.5);
     // The log axis's middle point is the geometric mean of its ends: √(2 · 4) = 2√2.
