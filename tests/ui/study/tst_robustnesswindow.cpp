@@ -20,6 +20,7 @@
 #include "study/StudyMapPlot.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFile>
 #include <QImage>
@@ -98,6 +99,7 @@ private slots:
     void savedStudyOpensAgainAndMapsExport();
     void pickersListEveryStudyVariableWithItsRange();
     void hoverShowsTheCellsValues();
+    void oneAxisGridIsOneRowOfCells();
 };
 
 void TestRobustnessWindow::opensFromTheMenuWithTheLabsScenario()
@@ -409,6 +411,27 @@ void TestRobustnessWindow::hoverShowsTheCellsValues()
     QVERIFY2(text.contains(QStringLiteral(" = 6<")), qPrintable(text));
     QVERIFY2(text.contains(QStringLiteral(" = 4<")), qPrintable(text));
     QVERIFY(text.contains(QStringLiteral("HRSMC")) && text.contains(QStringLiteral("HRFSMC")));
+}
+
+void TestRobustnessWindow::oneAxisGridIsOneRowOfCells()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    RobustnessWindow* w = openWindow(lab);
+    core::StudySpec spec = smallGrid(lab.bridge()->scenario());
+    spec.axes.resize(1);  // c1 only: 5, 6, 7
+    w->setStudy(spec, core::StudyMetric::Success);
+    auto* second = w->form()->findChild<QCheckBox*>(QStringLiteral("studyAxis2"));
+    QVERIFY(second);
+    QVERIFY(!second->isChecked());  // the form shows a one-axis study
+    QVERIFY(runToEnd(w));
+    QCOMPARE(w->results().size(), std::size_t{3});
+    for (const ui::StudyMapPlot* map : w->maps()->maps())
+        for (std::size_t i = 0; i < 3; ++i) QVERIFY2(pointOf(map, i).has_value(), qPrintable(QString::number(i)));
+    const double c1[] = {5, 6, 7};
+    for (const core::CellResult& c : w->results()) {
+        QCOMPARE(c.values.size(), std::size_t{1});
+        QCOMPARE(c.values[0], c1[c.index]);
+    }
 }
 
 QTEST_MAIN(TestRobustnessWindow)
