@@ -17,6 +17,7 @@
 #include "control/ControllerParams.h"
 #include "io/Csv.h"
 #include "io/Preset.h"
+#include "io/StudyFile.h"
 #include "study/StudyMapPlot.h"
 
 #include <QAction>
@@ -26,11 +27,13 @@
 #include <QImage>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QToolButton>
 #include <QToolTip>
 #include <QUndoStack>
 #include <QtTest>
@@ -100,6 +103,7 @@ private slots:
     void pickersListEveryStudyVariableWithItsRange();
     void hoverShowsTheCellsValues();
     void oneAxisGridIsOneRowOfCells();
+    void builtInStudiesOpenFromTheOpenButton();
 };
 
 void TestRobustnessWindow::opensFromTheMenuWithTheLabsScenario()
@@ -432,6 +436,27 @@ void TestRobustnessWindow::oneAxisGridIsOneRowOfCells()
         QCOMPARE(c.values.size(), std::size_t{1});
         QCOMPARE(c.values[0], c1[c.index]);
     }
+}
+
+void TestRobustnessWindow::builtInStudiesOpenFromTheOpenButton()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    RobustnessWindow* w = openWindow(lab);
+    auto* open = w->findChild<QToolButton*>(QStringLiteral("studyOpen"));
+    QVERIFY(open && open->menu());
+    const QStringList builtIn = io::builtInStudies();
+    QVERIFY(builtIn.contains(QStringLiteral(":/studies/pendubot-map-16x16.json")));
+    QCOMPARE(open->menu()->actions().size(), builtIn.size());
+    QAction* map = nullptr;
+    for (QAction* a : open->menu()->actions())
+        if (a->text() == QStringLiteral("pendubot-map-16x16")) map = a;
+    QVERIFY(map);
+    map->trigger();
+    const core::StudySpec s = w->form()->spec(w->base());
+    QCOMPARE(s.form, core::StudyForm::Grid);
+    QCOMPARE(s.axes.size(), std::size_t{2});
+    QCOMPARE(core::cellCount(s), std::size_t{16 * 16});
+    QCOMPARE(w->base().plant, std::string("pendubot"));
 }
 
 QTEST_MAIN(TestRobustnessWindow)
