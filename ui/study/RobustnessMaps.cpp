@@ -68,8 +68,35 @@ void RobustnessMaps::addResults(const std::vector<core::CellResult>& cells)
 {
     if (!haveStudy_) return;
     for (const core::CellResult& c : cells) results_[c.index] = c;
-    for (StudyMapPlot* m : maps_) m->addResults(cells);
+    std::vector<core::CellResult> shown = cells;
+    fillGaps(shown);
+    for (StudyMapPlot* m : maps_) m->addResults(shown);
     shareRange();
+}
+
+void RobustnessMaps::fillGaps(std::vector<core::CellResult>& shown) const
+{
+    // The cells come coarse to fine (core::coarseToFine): those on the subgrid of stride 2^m
+    // first. Until its own result comes, a cell shows the one at the corner of its 2^m block
+    // (the finest stride whose corner has run), so the first cells give a whole coarse picture
+    // that sharpens, rather than scattered dots. Tool tips and the table know only real results.
+    if (spec_.form != core::StudyForm::Grid || spec_.axes.empty()) return;
+    const std::size_t nx = static_cast<std::size_t>(spec_.axes[0].points);
+    const std::size_t ny = spec_.axes.size() > 1 ? static_cast<std::size_t>(spec_.axes[1].points) : 1;
+    if (nx * ny > kMaxFilledCells || results_.size() == nx * ny) return;
+    for (std::size_t iy = 0; iy < ny; ++iy)
+        for (std::size_t ix = 0; ix < nx; ++ix) {
+            const std::size_t index = iy * nx + ix;
+            if (results_.count(index)) continue;
+            for (std::size_t stride = 2; stride < 2 * std::max(nx, ny); stride *= 2) {
+                const auto corner = results_.find((iy - iy % stride) * nx + (ix - ix % stride));
+                if (corner == results_.end()) continue;
+                core::CellResult stand = corner->second;
+                stand.index = index;
+                shown.push_back(std::move(stand));
+                break;
+            }
+        }
 }
 
 void RobustnessMaps::clearResults()

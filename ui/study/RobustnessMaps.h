@@ -4,7 +4,8 @@
 // difference lane 1 − lane 0 (HRSMC | HRFSMC | difference by default). The two lane maps share
 // one colour range, so one colour means one value on both; the difference has its own. Hovering
 // a computed cell shows its values and every lane's metrics in a tool tip; clicking one emits
-// cellClicked. GUI thread only.
+// cellClicked. While a grid runs, a cell not run yet shows the coarse cell at the corner of its
+// block, so the whole picture is there from the first cells on and sharpens. GUI thread only.
 #include "study/StudyRunner.h"
 
 #include <QWidget>
@@ -43,6 +44,10 @@ protected:
 
 private:
     void shareRange();
+    /// Adds to shown a stand-in for every cell not run yet (see the definition).
+    void fillGaps(std::vector<core::CellResult>& shown) const;
+    /// Larger grids skip the stand-ins (their cost per batch would grow with the grid).
+    static constexpr std::size_t kMaxFilledCells = 128 * 128;
 
     core::StudySpec spec_;
     std::array<StudyMapPlot*, 3> maps_{};

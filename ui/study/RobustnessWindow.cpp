@@ -9,7 +9,7 @@
 #include "StudyTableCsv.h"
 #include "StudyText.h"
 
-#include <QStringList>
+#include <QStringList>  // before io/StudyFile.h, which uses it without including it
 
 #include "io/SafeFile.h"
 #include "io/StudyFile.h"
