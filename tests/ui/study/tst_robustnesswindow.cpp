@@ -176,6 +176,19 @@ void TestRobustnessWindow::cancelStopsTheStudyWhileTheGuiRuns()
         QCOMPARE(c.index % 64 % 2, std::size_t{0});
         QCOMPARE(c.index / 64 % 2, std::size_t{0});
     }
+    // Cell 0 is the first of every coarse subgrid; cell 1 (an odd column) comes in the last quarter.
+    std::set<std::size_t> run;
+    for (const core::CellResult& c : w->results()) run.insert(c.index);
+    QVERIFY(run.count(0));
+    QVERIFY(!run.count(1));
+    // The map shows the coarse picture where cells have not run: cell 1 shows cell 0's block,
+    // and a click on it still loads cell 1's own scenario.
+    ui::StudyMapPlot* map = w->maps()->maps()[0];
+    const auto at = pointOf(map, 1);
+    QVERIFY(at);
+    QVERIFY(w->maps()->cellText(1).isEmpty());  // no tool tip: it has not run
+    QTest::mouseClick(map->canvas(), Qt::LeftButton, {}, *at);
+    QCOMPARE(io::presetToJson(lab.bridge()->scenario()), io::presetToJson(core::cellScenario(spec, 1).scenario));
 }
 
 void TestRobustnessWindow::clickingACellLoadsItsScenarioIntoTheLab()
