@@ -198,6 +198,7 @@ void LabWindow::wireActions()
         connect(a, &QAction::triggered, this, [this, id = a->data().toString()] { switchPlant(id); });
     connect(actions_->reproduce, &QAction::triggered, this,
             [this] { startPaperReproduction(this, prompts_, status_); });
+    connect(actions_->robustness, &QAction::triggered, this, [this] { showRobustness(); });
     connect(actions_, &LabActions::helpRequested, this, &LabWindow::showHelp);
     connect(actions_, &LabActions::exportPlotRequested, exporter_, &LabExporter::exportPlotDialog);
 
