@@ -3,7 +3,7 @@
 # simulation worker thread and its pacer, and batch runs over many threads.
 find_package(Threads REQUIRED)
 add_library(hsmc_core STATIC
-  model/Types.h model/Format.h
+  model/Types.h model/Format.h model/SinCos.h model/SinCos.cpp
   plants/Plant.h plants/Plant.cpp
   plants/Pendubot.h plants/Pendubot.cpp
   plants/CartDoublePendulum.h plants/CartDoublePendulum.cpp
@@ -51,8 +51,10 @@ hsmc_warnings(hsmc_core)
 # The batch kernel (batch/PendubotPackKernel.h): one translation unit per instruction set, chosen at
 # run time (batch/BatchPath.cpp), never -march=native. No contraction into FMA anywhere in them: a
 # fused multiply-add rounds once where the scalar code rounds twice, and every lane must compute
-# what the scalar simulator computes, bit for bit.
+# what the scalar simulator computes, bit for bit (plants/Pendubot.cpp and model/SinCos.cpp are that
+# scalar side).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(batch/PendubotPackSse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  set_source_files_properties(batch/PendubotPackSse2.cpp plants/Pendubot.cpp model/SinCos.cpp
+                              PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
   set_source_files_properties(batch/PendubotPackAvx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
 endif()

@@ -11,6 +11,7 @@
 // Eigen is not used here on purpose: its inline functions, compiled once with -mavx2 and once
 // without, would be one symbol in two versions and the linker may keep the AVX2 one for both.
 #include "batch/PendubotPack.h"
+#include "model/SinCos.h"
 
 #if !defined(HSMC_PACK_ISA) || !defined(HSMC_PACK_WIDTH)
 #error "define HSMC_PACK_ISA (the translation unit's namespace) and HSMC_PACK_WIDTH before including this header"
@@ -44,24 +45,15 @@ struct Lanes {
     };
 
     // Pendubot::dynamics, the same expressions in the same order (the parentheses C++ implies
-    // are written out where a reader might miss them). sin and cos are the C library's, lane by
-    // lane, through sincos as the compiler calls it for the scalar code: a vector sine would
-    // differ from it in the last bit, and the sliding law's sign term turns last bits into
-    // different trajectories.
+    // are written out where a reader might miss them), with its sin and cos: core::sinCos, whose
+    // vector form gives each lane the scalar form's value bit for bit.
     static void dynamics(const V (&x)[4], const Params& p, V& f0, V& f1, V& b0, V& b1)
     {
-        // Through memory rather than lane inserts: the calls clobber every vector register anyway.
-        alignas(32) double a0[W], a2[W], sin0[W], cos0[W], sin2[W], cos2[W];
-        store(a0, x[0]);
-        store(a2, x[2]);
-        for (int l = 0; l < W; ++l) {
-            __builtin_sincos(a0[l], &sin0[l], &cos0[l]);
-            __builtin_sincos(a2[l], &sin2[l], &cos2[l]);
-        }
-        const V sq1 = load(cos0);
-        const V cq1 = -load(sin0);
-        const V s2 = load(sin2);
-        const V c2 = load(cos2);
+        V sin0, cos0, s2, c2;
+        sinCos<V, I>(x[0], sin0, cos0);
+        sinCos<V, I>(x[2], s2, c2);
+        const V sq1 = cos0;
+        const V cq1 = -sin0;
         const V cq12 = cq1 * c2 - sq1 * s2;
         const V dq1 = x[1];
         const V dq2 = x[3];

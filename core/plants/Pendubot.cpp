@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "plants/Pendubot.h"
 
+#include "model/SinCos.h"
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -12,11 +14,13 @@ Pendubot::Pendubot(const Parameters& p) : p_(p) {}
 Dynamics Pendubot::dynamics(const State& x) const
 {
     const auto& [t1, t2, t3, t4, t5, g] = p_;
-    // q1 = x1 + π/2, so sin q1 = cos x1 and cos q1 = −sin x1: two sin/cos pairs per call.
-    const double sq1 = std::cos(x[0]);
-    const double cq1 = -std::sin(x[0]);
-    const double s2 = std::sin(x[2]);
-    const double c2 = std::cos(x[2]);
+    // q1 = x1 + π/2, so sin q1 = cos x1 and cos q1 = −sin x1: two sin/cos pairs per call, through
+    // core::sinCos, the one the batch kernel computes in its lanes (bit-identical runs).
+    double sx1, cx1, s2, c2;
+    sinCos(x[0], sx1, cx1);
+    sinCos(x[2], s2, c2);
+    const double sq1 = cx1;
+    const double cq1 = -sx1;
     const double cq12 = cq1 * c2 - sq1 * s2;  // cos(q1 + q2)
     const double dq1 = x[1];
     const double dq2 = x[3];
@@ -41,8 +45,10 @@ Dynamics Pendubot::dynamics(const State& x) const
 std::array<double, kMaxSubsystems * kMaxSubsystems> Pendubot::massMatrix(const State& x) const
 {
     // The controller's positions are q1 − π/2 and q2: M in them is M in (q1, q2).
+    // cos through core::sinCos like dynamics: a kick pulse on a run must act alike on both paths.
     const auto& [t1, t2, t3, t4, t5, g] = p_;
-    const double c2 = std::cos(x[2]);
+    double s2, c2;
+    sinCos(x[2], s2, c2);
     const double m12 = t2 + t3 * c2;
     return {t1 + t2 + 2.0 * t3 * c2, m12, m12, t2, 0.0, 0.0, 0.0, 0.0, 0.0};
 }
