@@ -12,16 +12,18 @@
 // use it are built with -ffp-contract=off), in one fixed order, the same in every lane, at every
 // vector width and in the scalar code, so all of them round alike.
 //
-// How: a Cody–Waite reduction by π/2 (π/2 split into three 33-bit parts and a 53-bit tail, so
-// k·part is exact for |k| < 2^20 and the three first subtractions are exact near a multiple of
-// π/2) and fdlibm's kernels on [−π/4, π/4]. Arguments of magnitude beyond kReduceLimit (a run
-// that blows up), infinities and NaN go, lane by lane, to sinCosLarge (SinCos.cpp, compiled once),
-// which reduces them the C library's careful way (Payne–Hanek); both paths call that same function.
+// How: a Cody–Waite reduction by π/2 into two doubles r + y (π/2 split into three 33-bit parts and
+// a 53-bit tail, so k·part is exact for |k| < 2^20 and the leading subtractions are exact near a
+// multiple of π/2) and fdlibm's kernels __kernel_sin/__kernel_cos(r, y) on [−π/4, π/4]. Arguments
+// of magnitude beyond kReduceLimit (only a run that blows up gets there), infinities and NaN go,
+// lane by lane, to sinCosLarge (SinCos.cpp, compiled once), the C library's sin and cos with their
+// careful (Payne–Hanek) reduction; both paths call that same function.
 //
-// Accuracy, measured against long double sinl/cosl (tests/core/tst_sincos.cpp states the bound it
-// checks): within 1 ulp of the true value over 10^7 arguments uniform in [−50, 50] (largest 0.84
-// ulp for sin, 0.80 for cos) and in [−kReduceLimit, kReduceLimit]; sin(±0) = ±0, sin x = x for
-// |x| < 2^-27 (subnormals included), cos 0 = 1.
+// Accuracy, measured against long double sinl/cosl: largest error 0.78 ulp for sin and 0.79 for cos
+// over 10^7 arguments uniform in [−50, 50] and as many in [−2^19, 2^19]; 0.94 ulp at the doubles
+// within 2 ulps of every multiple of π/2 up to 2^19; within 1 ulp for every finite argument is the
+// bound tests/core/tst_sincos.cpp checks. sin(±0) = ±0, sin x = x for |x| < 2^-27 (subnormals
+// included), cos of those is 1; NaN for ±∞ and NaN.
 #include <cstring>
 #include <type_traits>
 
@@ -72,8 +74,9 @@ template <typename V, typename I>
         z * (-1.98412698298579493134e-04 +
              z * (2.75573137070700676789e-06 + z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)));
     V s = r - ((z * (0.5 * y - v * ps) - y) - v * -1.66666666666666324348e-01);
-    // sin r = r exactly rounded for |r| < 2^-27; also keeps the sign of −0 (r + (+0) would drop it).
-    s = ((r > -0x1p-27) & (r < 0x1p-27)) ? r : s;
+    // sin x = x exactly rounded for |x| < 2^-27 (k = 0 there); taken from x itself, as the sums
+    // above turn −0 into +0.
+    s = ((x > -0x1p-27) & (x < 0x1p-27)) ? x : s;
     // fdlibm __kernel_cos(r, y) for |r| ≤ π/4 (< 0.78125, its w = 1 − z/2 branch).
     const V pc = z * (4.16666666666666019037e-02 +
                       z * (-1.38888888888741095749e-03 +

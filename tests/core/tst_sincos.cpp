@@ -53,6 +53,8 @@ private slots:
         QTest::newRow("pi") << pi;
         QTest::newRow("-pi") << -pi;
         QTest::newRow("3pi/2") << 3.0 * pi / 2.0;
+        QTest::newRow("next above pi/2") << std::nextafter(pi / 2.0, 4.0);
+        QTest::newRow("near 263205 pi/2") << 413441.44719405076;  // |x − kπ/2| ≈ 1e-11: cancellation
         QTest::newRow("1") << 1.0;
         QTest::newRow("-7.5") << -7.5;
         QTest::newRow("50") << 50.0;
