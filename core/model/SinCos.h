@@ -22,9 +22,9 @@
 // Accuracy, measured against long double sinl/cosl: largest error 0.78 ulp for sin and 0.79 for cos
 // over 10^7 arguments uniform in [−50, 50] and as many in [−2^19, 2^19]; 0.94 ulp at the doubles
 // within 2 ulps of every multiple of π/2 up to 2^19; 0.52 ulp over 10^6 in [−1e300, 1e300] (the C
-// library's path); within 1 ulp for every finite argument is the
-// bound tests/core/tst_sincos.cpp checks. sin(±0) = ±0, sin x = x for |x| < 2^-27 (subnormals
-// included), cos of those is 1; NaN for ±∞ and NaN.
+// library's path); within 1 ulp for every finite argument is the bound tests/core/tst_sincos.cpp
+// checks. sin(±0) = ±0, sin x = x for |x| < 2^-27 (subnormals included), cos of those is 1; NaN
+// for ±∞ and NaN.
 #include <cstring>
 #include <type_traits>
 
