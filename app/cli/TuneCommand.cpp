@@ -54,7 +54,8 @@ const char* kHelp =
     "c_i0 (hsmc-cli bounds), lambda1 on the preset's side of the weight where the law turns\n"
     "singular (with a 2 % margin), gains ≥ 0, fuzzy peaks ordered and centres ≥ 0.\n\n"
     "Writes into DIR: tuned.json (a preset with the tuned gains), evaluations.csv (every evaluation:\n"
-    "its parameters, cost and metrics), pareto.csv (nsga2: the non-dominated evaluations) and\n"
+    "its parameters, cost and metrics), pareto.csv (nsga2: the non-dominated evaluations),\n"
+    "convergence.png/.svg (the best cost so far), pareto.png/.svg (nsga2: the front) and\n"
     "report.md (the tuned gains against the paper's on the same cost, over the tuning draws and over\n"
     "held-out draws of another seed). Progress goes to standard error; Ctrl+C stops the tuning and\n"
     "writes the best found so far.\n\n"
@@ -292,6 +293,11 @@ std::optional<TuneRun> parse(const QCommandLineParser& p, const Options& o, QStr
 }
 
 }  // namespace
+
+bool wantsTune(const QStringList& args)
+{
+    return !args.isEmpty() && args.first() == QLatin1String("tune");
+}
 
 int cmdTune(const QStringList& args)
 {

@@ -11,6 +11,10 @@
 #include "Preset.h"
 #include "SafeFile.h"
 
+#ifdef HSMC_CLI_HAVE_STUDYPLOT
+#include "study/TuneFigures.h"
+#endif
+
 #include <QDir>
 #include <QTextStream>
 
@@ -36,10 +40,10 @@ QString shortNum(double v)
     return QString::number(v, 'g', 6);
 }
 
-bool writeFile(const QString& path, const QString& text, QString* error)
+bool writeFile(const QString& path, const QByteArray& bytes, QString* error)
 {
     io::SafeFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(text.toUtf8()) < 0 || !f.commit()) {
+    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) < 0 || !f.commit()) {
         if (error) *error = f.errorString();
         return false;
     }
@@ -109,7 +113,8 @@ QString table(const core::CostSpec& c, const std::vector<Row>& rows, std::size_t
     return t;
 }
 
-QString report(const TuneRun& run)
+// The report; *paper gets the paper's gains' objectives on the tuning draws (for the Pareto plot).
+QString report(const TuneRun& run, bool figures, std::vector<double>* paperObjectives)
 {
     const core::TuneSetup& s = run.setup;
     const core::TuneResult& r = run.result;
@@ -136,6 +141,7 @@ QString report(const TuneRun& run)
     }
     const auto a = onTuning.evaluate(gains);
     const auto b = onHeld.evaluate(gains);
+    *paperObjectives = a[0].objectives;
     std::vector<Row> rowsA, rowsB;
     for (std::size_t i = 0; i < gains.size(); ++i) {
         rowsA.push_back({labels[i], a[i]});
@@ -172,6 +178,12 @@ QString report(const TuneRun& run)
             << shortNum(*core::getParameter(tuned, name)) << " | [" << shortNum(r.bounds[i].first) << ", "
             << shortNum(r.bounds[i].second) << "] |\n";
     }
+    if (figures) {
+        out << "\n## Convergence\n\n![The best cost so far against the evaluation](convergence.png)\n";
+        if (!r.pareto.empty())
+            out << "\n## Pareto front\n\n![Every evaluation's two objectives, the non-dominated front and the "
+                   "paper's gains](pareto.png)\n";
+    }
     out << "\n## On the tuning draws\n\n"
         << table(s.cost, rowsA, onTuning.drawCount()) << "\n## On held-out draws (" << heldOut
         << " draws of another seed, not tuned on)\n\n"
@@ -199,11 +211,39 @@ bool writeTuneOutputs(const QString& dir, const TuneRun& run, QString* error)
                            .arg(run.result.evaluations.size())
                            .arg(best.cost.cost, 0, 'g', 6);
     if (!io::savePreset(d.filePath("tuned.json"), run.result.tuned, info, error)) return false;
-    if (!writeFile(d.filePath("evaluations.csv"), evaluationsCsv(run, nullptr), error)) return false;
-    if (run.setup.algorithm == core::TuneAlgorithm::Nsga2 &&
-        !writeFile(d.filePath("pareto.csv"), evaluationsCsv(run, &run.result.pareto), error))
+    if (!writeFile(d.filePath("evaluations.csv"), evaluationsCsv(run, nullptr).toUtf8(), error)) return false;
+    const bool multi = run.setup.algorithm == core::TuneAlgorithm::Nsga2;
+    if (multi && !writeFile(d.filePath("pareto.csv"), evaluationsCsv(run, &run.result.pareto).toUtf8(), error))
         return false;
-    return writeFile(d.filePath("report.md"), report(run), error);
+#ifdef HSMC_CLI_HAVE_STUDYPLOT
+    constexpr bool figures = true;
+#else
+    constexpr bool figures = false;
+#endif
+    std::vector<double> paper;
+    const QString text = report(run, figures, &paper);
+#ifdef HSMC_CLI_HAVE_STUDYPLOT
+    const QString what = QString("%1 on the %2: %3, %4 evaluations")
+                             .arg(qs(core::controllerKind(run.controller.toStdString()).displayName),
+                                  qs(core::makePlant(run.setup.base.plant, run.setup.base.plantParams)->displayName()),
+                                  qs(core::toString(run.setup.algorithm)))
+                             .arg(run.result.evaluations.size());
+    if (!writeFile(d.filePath("convergence.png"), ui::TuneFigures::convergencePng(run.result, what), error) ||
+        !writeFile(d.filePath("convergence.svg"), ui::TuneFigures::convergenceSvg(run.result, what), error))
+        return false;
+    if (multi && !run.result.pareto.empty()) {
+        ui::TuneParetoAxes axes;
+        const auto& terms = run.setup.cost.terms;
+        axes.x = shortNum(terms[0].weight) + " × " + qs(core::metricId(terms[0].metric));
+        axes.y = shortNum(terms[1].weight) + " × " + qs(core::metricId(terms[1].metric));
+        if (paper.size() == 2 && std::isfinite(paper[0]) && std::isfinite(paper[1]))
+            axes.paper = std::pair{paper[0], paper[1]};
+        if (!writeFile(d.filePath("pareto.png"), ui::TuneFigures::paretoPng(run.result, axes, what), error) ||
+            !writeFile(d.filePath("pareto.svg"), ui::TuneFigures::paretoSvg(run.result, axes, what), error))
+            return false;
+    }
+#endif
+    return writeFile(d.filePath("report.md"), text.toUtf8(), error);
 }
 
 }  // namespace hsmc::app

@@ -14,7 +14,8 @@ struct TuneRun {
     double wallSeconds = 0.0;
 };
 
-/// Writes tuned.json, evaluations.csv, pareto.csv (nsga2) and report.md into dir (created when
+/// Writes tuned.json, evaluations.csv, pareto.csv (nsga2), convergence.png/.svg and pareto.png/.svg
+/// (nsga2; with the GUI built) and report.md into dir (created when
 /// missing). False with *error on the first failure.
 bool writeTuneOutputs(const QString& dir, const TuneRun& run, QString* error);
 

@@ -3,6 +3,7 @@
 #include "CliCommands.h"
 #include "Reproduce.h"
 #include "StudyCommand.h"
+#include "TuneCommand.h"
 
 #include <QCoreApplication>
 #include <QStringList>
@@ -18,10 +19,10 @@ int main(int argc, char* argv[])
 {
     std::unique_ptr<QCoreApplication> app;
 #ifdef HSMC_CLI_HAVE_REPORT
-    // reproduce and study render Qwt widgets, which need a QApplication; with no display, offscreen.
+    // reproduce, study and tune render Qwt widgets, which need a QApplication; with no display, offscreen.
     QStringList raw;
     for (int i = 1; i < argc; ++i) raw << QString::fromLocal8Bit(argv[i]);
-    if (hsmc::app::wantsReproduce(raw) || hsmc::app::wantsStudy(raw)) {
+    if (hsmc::app::wantsReproduce(raw) || hsmc::app::wantsStudy(raw) || hsmc::app::wantsTune(raw)) {
         if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
             qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
             qputenv("QT_QPA_PLATFORM", "offscreen");

@@ -7,6 +7,7 @@ add_library(hsmc_tune STATIC
   TuneCost.h TuneCost.cpp
   TuneEvaluator.h TuneEvaluator.cpp
   TuneProblem.h TuneProblem.cpp
+  TuneAlgorithmRun.h TuneAlgorithmRun.cpp
   Tuner.h Tuner.cpp
 )
 add_library(hsmc::tune ALIAS hsmc_tune)

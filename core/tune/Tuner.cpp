@@ -7,21 +7,10 @@
 #include "tune/Tuner.h"
 
 #include "model/Format.h"
+#include "tune/TuneAlgorithmRun.h"
 #include "tune/TuneProblem.h"
 
-#include <pagmo/algorithm.hpp>
-#include <pagmo/algorithms/cmaes.hpp>
-#include <pagmo/algorithms/de.hpp>
-#include <pagmo/algorithms/nsga2.hpp>
-#include <pagmo/algorithms/pso_gen.hpp>
-#include <pagmo/algorithms/sade.hpp>
-#include <pagmo/algorithms/sga.hpp>
-#include <pagmo/algorithms/xnes.hpp>
-#include <pagmo/batch_evaluators/member_bfe.hpp>
-#include <pagmo/bfe.hpp>
-#include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
-#include <pagmo/utils/generic.hpp>
 #include <pagmo/utils/multi_objective.hpp>
 
 #include <algorithm>
@@ -40,35 +29,6 @@ constexpr AlgorithmName kAlgorithms[] = {
     {TuneAlgorithm::Sade, "sade"},   {TuneAlgorithm::Pso, "pso"},   {TuneAlgorithm::Sga, "sga"},
     {TuneAlgorithm::Nsga2, "nsga2"},
 };
-
-pagmo::algorithm makeAlgorithm(TuneAlgorithm a, unsigned gens, unsigned seed)
-{
-    switch (a) {
-        case TuneAlgorithm::Cmaes:
-            // sigma0 on the unit box; force_bounds keeps every sample inside it.
-            return pagmo::algorithm{pagmo::cmaes(gens, -1, -1, -1, -1, 0.3, 1e-9, 1e-9, false, true, seed)};
-        case TuneAlgorithm::Xnes:
-            return pagmo::algorithm{pagmo::xnes(gens, -1, -1, -1, 0.3, 1e-9, 1e-9, false, true, seed)};
-        case TuneAlgorithm::De:
-            return pagmo::algorithm{pagmo::de(gens, 0.8, 0.9, 2u, 1e-9, 1e-9, seed)};
-        case TuneAlgorithm::Sade:
-            return pagmo::algorithm{pagmo::sade(gens, 2u, 1u, 1e-9, 1e-9, false, seed)};
-        case TuneAlgorithm::Pso: {
-            pagmo::pso_gen pso(gens, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, false, seed);
-            pso.set_bfe(pagmo::bfe{pagmo::member_bfe{}});
-            return pagmo::algorithm{pso};
-        }
-        case TuneAlgorithm::Sga:
-            return pagmo::algorithm{
-                pagmo::sga(gens, 0.9, 1.0, 0.1, 1.0, 2u, "exponential", "polynomial", "tournament", seed)};
-        case TuneAlgorithm::Nsga2: {
-            pagmo::nsga2 nsga2(gens, 0.95, 10.0, 0.1, 20.0, seed);
-            nsga2.set_bfe(pagmo::bfe{pagmo::member_bfe{}});
-            return pagmo::algorithm{nsga2};
-        }
-    }
-    return pagmo::algorithm{};
-}
 
 }  // namespace
 
@@ -146,7 +106,6 @@ std::variant<TuneResult, std::string> tune(const TuneSetup& setup, const TuneHoo
     const TuneSchedule plan = *schedule(setup.algorithm, setup.budget);
     const TuneProblem udp(state);
     const pagmo::problem prob{udp};
-    const auto seed = static_cast<unsigned>(setup.seed ^ (setup.seed >> 32));
 
     TuneResult result;
     result.parameters = state->space.parameterNames();
@@ -155,17 +114,10 @@ std::variant<TuneResult, std::string> tune(const TuneSetup& setup, const TuneHoo
     result.generations = plan.generations;
     try {
         // The initial population in one batch: the base gains (when inside the box), then uniform points.
-        std::vector<pagmo::vector_double> xs;
-        if (auto base = state->space.encodeBase()) xs.push_back(*base);
-        pagmo::detail::random_engine_type rng(seed);
-        while (xs.size() < plan.population) xs.push_back(pagmo::random_decision_vector(prob, rng));
-        const std::vector<pagmo::vector_double> fs = udp.evaluate(xs);
-        pagmo::population pop(prob, 0u, seed);
-        for (std::size_t i = 0; i < xs.size(); ++i) pop.push_back(xs[i], fs[i]);
-        if (plan.generations > 0) {
-            pagmo::algorithm algo = makeAlgorithm(setup.algorithm, static_cast<unsigned>(plan.generations), seed);
-            (void)algo.evolve(pop);
-        }
+        std::vector<pagmo::vector_double> first;
+        if (auto base = state->space.encodeBase()) first.push_back(*base);
+        (void)runAlgorithm(prob, setup.algorithm, setup.budget, setup.seed, std::move(first),
+                           [&](const std::vector<pagmo::vector_double>& xs) { return udp.evaluate(xs); });
     } catch (const TuneCancelled&) {
         result.cancelled = true;
     }

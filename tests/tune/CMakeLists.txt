@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
 hsmc_add_test(tunespace SOURCES tst_tunespace.cpp LIBS hsmc_tune LABELS tune)
+hsmc_add_test(tunealgorithms SOURCES tst_tunealgorithms.cpp LIBS hsmc_tune LABELS tune)
 hsmc_add_test(tuner SOURCES tst_tuner.cpp LIBS hsmc_tune LABELS tune threads)
 hsmc_add_test(cli_tune SOURCES tst_cli_tune.cpp LIBS Qt6::Core LABELS tune cli)
 target_compile_definitions(tst_cli_tune PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>")

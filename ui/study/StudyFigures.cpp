@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "StudyFigures.h"
 
+#include "FigureFiles.h"
 #include "StudyMapPlot.h"
 
 #include "Palette.h"
@@ -16,9 +17,7 @@
 #include <qwt_samples.h>
 #include <qwt_text.h>
 
-#include <QBuffer>
 #include <QPainter>
-#include <QSvgGenerator>
 
 #include <algorithm>
 #include <cmath>
@@ -30,92 +29,12 @@ namespace hsmc::ui {
 
 namespace {
 
-using Painter = std::function<void(QPainter&, const QRectF&)>;
+using figure::font;
+using figure::text;
 
 QString qs(std::string_view s)
 {
     return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
-
-QFont font(double pt, bool bold = false)
-{
-    QFont f(QStringLiteral("DejaVu Sans"));
-    f.setPointSizeF(pt);
-    f.setBold(bold);
-    return f;
-}
-
-QwtText text(const QString& s, double pt)
-{
-    QwtText t(s);
-    t.setFont(font(pt));
-    return t;
-}
-
-void styleForPrint(QwtPlot& plot)
-{
-    for (const auto axis : {QwtAxis::XBottom, QwtAxis::YLeft, QwtAxis::YRight}) {
-        plot.setAxisFont(axis, font(9));
-        QwtText t = plot.axisTitle(axis);
-        t.setFont(font(9.5));
-        plot.setAxisTitle(axis, t);
-    }
-    QwtText t = plot.title();
-    t.setFont(font(10.5));
-    plot.setTitle(t);
-}
-
-QImage image(const StudyFigureSize& size, const Painter& paint)
-{
-    QImage img(size.widthPx, size.heightPx, QImage::Format_ARGB32);
-    const int dotsPerMeter = static_cast<int>(std::lround(size.dpi / 0.0254));
-    img.setDotsPerMeterX(dotsPerMeter);
-    img.setDotsPerMeterY(dotsPerMeter);
-    img.fill(Qt::white);
-    QPainter painter(&img);
-    painter.setRenderHint(QPainter::Antialiasing, true);
-    painter.setRenderHint(QPainter::TextAntialiasing, true);
-    paint(painter, QRectF(0, 0, size.widthPx, size.heightPx));
-    painter.end();
-    return img;
-}
-
-QByteArray png(const StudyFigureSize& size, const Painter& paint)
-{
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    image(size, paint).save(&buffer, "PNG");
-    return bytes;
-}
-
-QByteArray svg(const StudyFigureSize& size, const QString& title, const Painter& paint)
-{
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    QSvgGenerator generator;
-    generator.setOutputDevice(&buffer);
-    generator.setTitle(title);
-    generator.setDescription(QStringLiteral("HSMC Lab, hsmc-cli study"));
-    generator.setResolution(static_cast<int>(std::lround(size.dpi)));
-    generator.setSize(QSize(size.widthPx, size.heightPx));
-    generator.setViewBox(QRectF(0, 0, size.widthPx, size.heightPx));
-    QPainter painter(&generator);
-    paint(painter, QRectF(0, 0, size.widthPx, size.heightPx));
-    painter.end();
-    return bytes;
-}
-
-// Title across the top; returns the rest of rect.
-QRectF titled(QPainter& painter, const QRectF& rect, const QString& title)
-{
-    const double h = rect.height() * 0.08;
-    painter.fillRect(rect, Qt::white);
-    painter.setFont(font(12, true));
-    painter.setPen(Qt::black);
-    painter.drawText(QRectF(rect.left(), rect.top(), rect.width(), h), Qt::AlignCenter, title);
-    return QRectF(rect.left(), rect.top() + h, rect.width(), rect.height() - h);
 }
 
 QString studyTitle(const core::StudySpec& s, const QString& what)
@@ -132,7 +51,7 @@ QString metricTitle(core::StudyMetric m)
 void paintMaps(QPainter& painter, const QRectF& rect, const core::StudySpec& s,
                const std::vector<core::CellResult>& results, core::StudyMetric m)
 {
-    const QRectF area = titled(painter, rect, studyTitle(s, metricTitle(m)));
+    const QRectF area = figure::titled(painter, rect, studyTitle(s, metricTitle(m)));
     StudyMapPlot plots[3];
     const int lanes[3] = {0, 1, -1};
     for (int i = 0; i < 3; ++i) {
@@ -152,7 +71,7 @@ void paintMaps(QPainter& painter, const QRectF& rect, const core::StudySpec& s,
     const double w = area.width() / 3.0;
     for (int i = 0; i < 3; ++i) {
         plots[i].refreshNow();
-        styleForPrint(plots[i]);
+        figure::styleForPrint(plots[i]);
         renderer.render(&plots[i], &painter,
                         QRectF(area.left() + i * w, area.top(), w, area.height()).adjusted(6, 0, -6, -6));
     }
@@ -241,7 +160,7 @@ void paintDistributions(QPainter& painter, const QRectF& rect, const core::Study
                         const std::vector<core::CellResult>& results)
 {
     const QRectF area =
-        titled(painter, rect, studyTitle(s, QStringLiteral("distributions over %1 draws").arg(results.size())));
+        figure::titled(painter, rect, studyTitle(s, QStringLiteral("distributions over %1 draws").arg(results.size())));
     const core::StudyMetric metrics[2] = {core::StudyMetric::SettlingTime, core::StudyMetric::RmsULastSecond};
     QwtPlotRenderer renderer;
     renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, true);
@@ -259,33 +178,33 @@ void paintDistributions(QPainter& painter, const QRectF& rect, const core::Study
 QImage StudyFigures::mapImage(const core::StudySpec& s, const std::vector<core::CellResult>& results,
                               core::StudyMetric m, const StudyFigureSize& size)
 {
-    return image(size, [&](QPainter& p, const QRectF& r) { paintMaps(p, r, s, results, m); });
+    return figure::image(size, [&](QPainter& p, const QRectF& r) { paintMaps(p, r, s, results, m); });
 }
 
 QByteArray StudyFigures::mapPng(const core::StudySpec& s, const std::vector<core::CellResult>& results,
                                 core::StudyMetric m, const StudyFigureSize& size)
 {
-    return png(size, [&](QPainter& p, const QRectF& r) { paintMaps(p, r, s, results, m); });
+    return figure::png(size, [&](QPainter& p, const QRectF& r) { paintMaps(p, r, s, results, m); });
 }
 
 QByteArray StudyFigures::mapSvg(const core::StudySpec& s, const std::vector<core::CellResult>& results,
                                 core::StudyMetric m, const StudyFigureSize& size)
 {
-    return svg(size, studyTitle(s, metricTitle(m)),
-               [&](QPainter& p, const QRectF& r) { paintMaps(p, r, s, results, m); });
+    return figure::svg(size, studyTitle(s, metricTitle(m)), QStringLiteral("HSMC Lab, hsmc-cli study"),
+                       [&](QPainter& p, const QRectF& r) { paintMaps(p, r, s, results, m); });
 }
 
 QByteArray StudyFigures::distributionsPng(const core::StudySpec& s, const std::vector<core::CellResult>& results,
                                           const StudyFigureSize& size)
 {
-    return png(size, [&](QPainter& p, const QRectF& r) { paintDistributions(p, r, s, results); });
+    return figure::png(size, [&](QPainter& p, const QRectF& r) { paintDistributions(p, r, s, results); });
 }
 
 QByteArray StudyFigures::distributionsSvg(const core::StudySpec& s, const std::vector<core::CellResult>& results,
                                           const StudyFigureSize& size)
 {
-    return svg(size, studyTitle(s, QStringLiteral("distributions")),
-               [&](QPainter& p, const QRectF& r) { paintDistributions(p, r, s, results); });
+    return figure::svg(size, studyTitle(s, QStringLiteral("distributions")), QStringLiteral("HSMC Lab, hsmc-cli study"),
+                       [&](QPainter& p, const QRectF& r) { paintDistributions(p, r, s, results); });
 }
 
 }  // namespace hsmc::ui

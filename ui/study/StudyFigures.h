@@ -5,6 +5,7 @@
 // lane 0 | lane 1 | lane 1 − lane 0 (HRSMC | HRFSMC | HRFSMC − HRSMC), the first two on one colour
 // scale; for Monte-Carlo, histograms of settling time and RMS u over the last second, the lanes
 // overlaid. GUI thread only (QwtPlot is a widget); needs a QApplication (offscreen will do).
+#include "FigureFiles.h"
 #include "study/StudyRunner.h"
 
 #include <QByteArray>
@@ -13,12 +14,6 @@
 #include <vector>
 
 namespace hsmc::ui {
-
-struct StudyFigureSize {
-    int widthPx = 1800;
-    int heightPx = 600;
-    double dpi = 150.0;
-};
 
 class StudyFigures {
 public:
