@@ -2,12 +2,15 @@
 // `hsmc-cli tune` end to end through QProcess: bad options are exit 2 with a message naming the
 // option and write nothing; a small tuning writes its four files, and the tuned preset, run by
 // `hsmc-cli run`, measures the cost the tuner reported; the same seed gives the same record on 1
-// and 2 threads; nsga2 writes its front; Ctrl+C stops the tuning and keeps the best so far.
+// and 2 threads; nsga2 writes its front; Ctrl+C stops the tuning and keeps the best so far; with
+// the GUI built, the convergence plot (and for nsga2 the Pareto plot) as PNG and SVG, linked from
+// the report.
 #include "CliRun.h"
 
 #include <QDir>
 #include <QFile>
 #include <QProcess>
+#include <QSize>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -34,6 +37,20 @@ QStringList quick(const QString& out)
     return {"tune",     "--plant",    "pendubot", "--controller", "hrsmc", "--free", "c1:3:7", "--cost",
             "iae_x1=1", "--duration", "1.5",      "--budget",     "32",    "--out",  out};
 }
+
+#ifdef HSMC_CLI_HAS_FIGURES
+// A PNG's signature and its IHDR chunk's width × height (big-endian, bytes 16–23).
+QSize pngSize(const QByteArray& png)
+{
+    if (png.size() < 24 || !png.startsWith("\x89PNG\r\n\x1a\n") || png.mid(12, 4) != "IHDR") return {};
+    const auto be = [&](int at) {
+        quint32 v = 0;
+        for (int i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(png[at + i]);
+        return static_cast<int>(v);
+    };
+    return {be(16), be(20)};
+}
+#endif
 
 }  // namespace
 
@@ -139,6 +156,32 @@ private slots:
         QVERIFY(lines.size() >= 2);
         QVERIFY(lines[0].startsWith("rank,evaluation,c1,cost"));
     }
+
+#ifdef HSMC_CLI_HAS_FIGURES
+    void figuresAreWrittenAndLinked()
+    {
+        QTemporaryDir dir;
+        const QString single = dir.filePath("single");
+        QCOMPARE(runCli(quick(single)).exitCode, 0);
+        QCOMPARE(pngSize(readAll(single + "/convergence.png")), QSize(1800, 650));
+        const QByteArray svg = readAll(single + "/convergence.svg");
+        QVERIFY(svg.contains("<svg") && svg.contains("</svg>"));
+        QVERIFY(!QFile::exists(single + "/pareto.png"));  // one objective: no front
+        const QByteArray report = readAll(single + "/report.md");
+        QVERIFY(report.contains("](convergence.png)"));
+        QVERIFY(!report.contains("](pareto.png)"));
+
+        const QString multi = dir.filePath("multi");
+        QStringList args = quick(multi);
+        args[args.indexOf("iae_x1=1")] = "settling_time=1,chattering=1";
+        args << "--algorithm"
+             << "nsga2";
+        QCOMPARE(runCli(args).exitCode, 0);
+        QCOMPARE(pngSize(readAll(multi + "/pareto.png")), QSize(1200, 900));
+        QVERIFY(readAll(multi + "/pareto.svg").contains("</svg>"));
+        QVERIFY(readAll(multi + "/report.md").contains("](pareto.png)"));
+    }
+#endif
 
     void interruptKeepsTheBestSoFar()
     {

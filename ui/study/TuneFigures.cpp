@@ -73,14 +73,27 @@ void render(QwtPlot& plot, QPainter& painter, const QRectF& area)
     renderer.render(&plot, &painter, area.adjusted(8, 0, -8, -8));
 }
 
+QwtPlotCurve* bestCurve(const QPolygonF& best)
+{
+    auto* curve = new QwtPlotCurve(QStringLiteral("best so far"));
+    curve->setPen(QPen(palette::effort(), 2.0));
+    curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+    curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
+    curve->setSamples(best);
+    return curve;
+}
+
+// Two panels: every evaluation with the best so far (log cost when it spans more than two
+// decades, as it does when some candidates fail and pay the penalty), and the best so far from the
+// end of the first population on, zoomed on a linear axis, where the algorithm's refinement shows.
 void paintConvergence(QPainter& painter, const QRectF& rect, const core::TuneResult& r, const QString& title)
 {
     const QRectF area = figure::titled(painter, rect, title);
-    auto plot = emptyPlot(QStringLiteral("evaluation"), QStringLiteral("cost"));
     QPolygonF all, best;
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;
     double sofar = lo;
+    double afterFirst = lo;  // the best of the first population
     for (const core::TuneEvaluation& e : r.evaluations) {
         const double x = double(e.index + 1);
         const double c = e.cost.cost;
@@ -94,20 +107,32 @@ void paintConvergence(QPainter& painter, const QRectF& rect, const core::TuneRes
             sofar = c;
             best << QPointF(x, c);
         }
+        if (e.index < std::max<std::size_t>(r.population, 1)) afterFirst = sofar;
     }
-    if (!best.isEmpty()) best << QPointF(double(r.evaluations.size()), sofar);
-    // Failed runs cost a penalty orders above a good cost: a log axis keeps both readable.
-    if (lo > 0.0 && hi / lo > 100.0) plot->setAxisScaleEngine(QwtAxis::YLeft, new QwtLogScaleEngine);
-    plot->setAxisScale(QwtAxis::XBottom, 0.0, double(std::max<std::size_t>(r.evaluations.size(), 1)));
-    dots(QStringLiteral("every evaluation"), all, QColor(0x1f, 0x77, 0xb4, 70), 4)->attach(plot.get());
-    auto* curve = new QwtPlotCurve(QStringLiteral("best so far"));
-    curve->setPen(QPen(palette::effort(), 2.0));
-    curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
-    curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
-    curve->setSamples(best);
-    curve->attach(plot.get());
-    addLegend(*plot, Qt::AlignTop | Qt::AlignRight);
-    render(*plot, painter, area);
+    const double last = double(std::max<std::size_t>(r.evaluations.size(), 1));
+    if (!best.isEmpty()) best << QPointF(last, sofar);
+
+    auto overview = emptyPlot(QStringLiteral("evaluation"), QStringLiteral("cost"));
+    overview->setTitle(figure::text(QStringLiteral("every evaluation"), 10.5));
+    if (lo > 0.0 && hi / lo > 100.0) overview->setAxisScaleEngine(QwtAxis::YLeft, new QwtLogScaleEngine);
+    overview->setAxisScale(QwtAxis::XBottom, 0.0, last);
+    dots(QStringLiteral("one evaluation"), all, QColor(0x1f, 0x77, 0xb4, 70), 4)->attach(overview.get());
+    bestCurve(best)->attach(overview.get());
+    addLegend(*overview, Qt::AlignTop | Qt::AlignRight);
+
+    auto zoom = emptyPlot(QStringLiteral("evaluation"), QStringLiteral("best cost so far"));
+    zoom->setTitle(figure::text(QStringLiteral("after the first population (zoomed)"), 10.5));
+    zoom->setAxisScale(QwtAxis::XBottom, 0.0, last);
+    if (std::isfinite(sofar) && std::isfinite(afterFirst)) {
+        const double span = std::max(afterFirst - sofar, 1e-9 * std::max(1.0, std::abs(sofar)));
+        zoom->setAxisScale(QwtAxis::YLeft, sofar - 0.08 * span, afterFirst + 0.08 * span);
+    }
+    dots(QStringLiteral("one evaluation"), all, QColor(0x1f, 0x77, 0xb4, 70), 4)->attach(zoom.get());
+    bestCurve(best)->attach(zoom.get());
+
+    const double w = area.width() / 2.0;
+    render(*overview, painter, QRectF(area.left(), area.top(), w, area.height()));
+    render(*zoom, painter, QRectF(area.left() + w, area.top(), w, area.height()));
 }
 
 // The q-quantile of v (v not empty).
