@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The tuning loop: pagmo's algorithms over a TuneProblem. The initial population (the base
+// The tuning loop: pagmo's algorithms over a TuneProblem, through runAlgorithm
+// (TuneAlgorithmRun.h, where the algorithms' settings live). The initial population (the base
 // gains first, when they lie in the box, then uniform points) is evaluated as one batch; the
 // algorithms whose pagmo implementation takes a batch evaluator (NSGA-II, generational PSO) get
 // the problem's batch_fitness, the others evaluate candidate by candidate, each over all its

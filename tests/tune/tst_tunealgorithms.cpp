@@ -121,6 +121,7 @@ private slots:
         QVERIFY(f.size() >= 20);  // of a population of 40
         // Every point within 0.01 of the curve (t², (t − 2)²), t ∈ [0, 2] (the front spans 4 × 4):
         // the distance by a scan of t in steps of 1e-4, fine against the tolerance.
+        double worst = 0.0;
         for (const auto& p : f) {
             double d = INFINITY;
             for (int i = 0; i <= 20000; ++i) {
@@ -128,7 +129,10 @@ private slots:
                 d = std::min(d, std::hypot(p[0] - t * t, p[1] - (t - 2.0) * (t - 2.0)));
             }
             QVERIFY2(d < 0.01, qPrintable(QString("f1 %1 f2 %2: %3 from the front").arg(p[0]).arg(p[1]).arg(d)));
+            worst = std::max(worst, d);
         }
+        qInfo("Schaffer: %zu non-dominated points, at most %.3g from the front, largest gap in f1 %.3g", f.size(),
+              worst, largestGap(f, 0.0, 4.0));
         // Covered: from the end x = 0 (f1 = 0) to the end x = 2 (f1 = 4), no gap wider than 0.4 in f1.
         QVERIFY2(largestGap(f, 0.0, 4.0) < 0.4, qPrintable(QString::number(largestGap(f, 0.0, 4.0))));
     }
@@ -140,11 +144,15 @@ private slots:
         const auto f = front(pop);
         QVERIFY(f.size() >= 20);
         // Above the front f2 = 1 − √f1 by g − 1 at most (times ≤ 1): within 0.02 of it in f2.
+        double worst = 0.0;
         for (const auto& p : f) {
             const double curve = 1.0 - std::sqrt(p[0]);
+            worst = std::max(worst, p[1] - curve);
             QVERIFY2(p[1] >= curve - 1e-12 && p[1] - curve < 0.02,
                      qPrintable(QString("f1 %1 f2 %2 curve %3").arg(p[0]).arg(p[1]).arg(curve)));
         }
+        qInfo("ZDT1: %zu non-dominated points, at most %.3g above the front, largest gap in f1 %.3g", f.size(), worst,
+              largestGap(f, 0.0, 1.0));
         QVERIFY2(largestGap(f, 0.0, 1.0) < 0.1, qPrintable(QString::number(largestGap(f, 0.0, 1.0))));
     }
 
