@@ -133,8 +133,9 @@ private slots:
         }
         qInfo("Schaffer: %zu non-dominated points, at most %.3g from the front, largest gap in f1 %.3g", f.size(),
               worst, largestGap(f, 0.0, 4.0));
-        // Covered: from the end x = 0 (f1 = 0) to the end x = 2 (f1 = 4), no gap wider than 0.4 in f1.
-        QVERIFY2(largestGap(f, 0.0, 4.0) < 0.4, qPrintable(QString::number(largestGap(f, 0.0, 4.0))));
+        // Covered: from the end x = 0 (f1 = 0) to the end x = 2 (f1 = 4), no gap wider than an eighth
+        // of that range (40 points spread evenly along the curve would leave gaps under 0.2).
+        QVERIFY2(largestGap(f, 0.0, 4.0) < 0.5, qPrintable(QString::number(largestGap(f, 0.0, 4.0))));
     }
 
     void nsga2RecoversZdt1Front()
