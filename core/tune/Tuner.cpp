@@ -141,8 +141,17 @@ std::variant<TuneResult, std::string> tune(const TuneSetup& setup, const TuneHoo
     auto state = std::make_shared<TuneProblem::State>(
         std::get<TuneSpace>(std::move(space)),
         TuneEvaluator(lone, setup.cost, draws ? &*draws : nullptr, setup.threads, hooks.cancel), multi);
-    if (hooks.progress)
-        state->progress = [&](std::size_t done, double best) { hooks.progress(done, setup.budget, best); };
+    if (hooks.progress || hooks.evaluated)
+        state->progress = [&, reported = std::size_t{0}](std::size_t done, double best) mutable {
+            if (hooks.evaluated) {
+                std::vector<TuneEvaluation> batch;
+                for (std::size_t i = reported; i < done; ++i)
+                    batch.push_back({i, state->records[i].values, state->records[i].cost});
+                reported = done;
+                hooks.evaluated(batch);
+            }
+            if (hooks.progress) hooks.progress(done, setup.budget, best);
+        };
     const TuneSchedule plan = *schedule(setup.algorithm, setup.budget);
     const TuneProblem udp(state);
     const pagmo::problem prob{udp};

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -55,6 +56,9 @@ struct TuneEvaluation {
 struct TuneHooks {
     /// After each batch: evaluations done, the budget, the best cost so far.
     std::function<void(std::size_t done, std::size_t budget, double best)> progress;
+    /// After each batch, just before progress, on the same thread: the evaluations it finished
+    /// (a live view sees every evaluation without waiting for the result).
+    std::function<void(std::span<const TuneEvaluation> batch)> evaluated;
     const std::atomic<bool>* cancel = nullptr;
 };
 

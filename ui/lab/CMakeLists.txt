@@ -53,6 +53,6 @@ add_library(hsmc_ui STATIC
 set_target_properties(hsmc_ui PROPERTIES AUTOMOC ON)
 target_include_directories(hsmc_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/..")
 # Presets, the run's CSV and the session need hsmc_io (always built: ui/io comes before the GUI).
-target_link_libraries(hsmc_ui PUBLIC hsmc_core hsmc_bridge hsmc_widgets hsmc_io hsmc_report hsmc_robustness Qt6::Widgets Qwt::Qwt
+target_link_libraries(hsmc_ui PUBLIC hsmc_core hsmc_bridge hsmc_widgets hsmc_io hsmc_report hsmc_robustness hsmc_tunewindow Qt6::Widgets Qwt::Qwt
                               PRIVATE Qt6::Svg)
 hsmc_warnings(hsmc_ui)

@@ -112,6 +112,11 @@ LabActions::LabActions(QWidget* host) : QObject(host), host_(host)
            "where each controller succeeds, while the lab keeps running"));
     host_->addAction(robustness);
 
+    tune = new QAction(tr("&Tune gains…"), this);
+    tune->setObjectName(QStringLiteral("actionTune"));
+    tune->setStatusTip(tr("Let an optimiser tune a controller's gains on the lab's scenario, while the lab keeps running"));
+    host_->addAction(tune);
+
     // File actions: menu entries first, with a shortcut where there is one.
     auto file = [this](const QString& name, const QString& text, const QKeySequence& key, const QString& status) {
         auto* a = new QAction(text, this);
@@ -224,6 +229,7 @@ void LabActions::buildMenus(QMenuBar* bar, const PlotPanel* plots, const QList<Q
 
     QMenu* tools = bar->addMenu(tr("&Tools"));
     tools->addAction(robustness);
+    tools->addAction(tune);
 
     QMenu* help = bar->addMenu(tr("&Help"));
     const core::Scenario lanes;  // the default pair names the method
@@ -241,6 +247,7 @@ void LabActions::buildMenus(QMenuBar* bar, const PlotPanel* plots, const QList<Q
         {QStringLiteral("plants"), tr("The p&lants"), QKeySequence()},
         {QStringLiteral("real-plant"), tr("The &real plant: errors, friction, limits, noise, delay"), QKeySequence()},
         {QStringLiteral("robustness"), tr("R&obustness studies: maps, success and the statistics"), QKeySequence()},
+        {QStringLiteral("tuning"), tr("&Tuning the gains: algorithms, costs and the Pareto front"), QKeySequence()},
         {QStringLiteral("conventions"), tr("&Conventions: signs, angles and units"), QKeySequence()},
         {QStringLiteral("design"), tr("How the lab is &built"), QKeySequence()}};
     for (const Page& p : pages) {

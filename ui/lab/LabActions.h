@@ -37,6 +37,7 @@ public:
     QAction* fastest = nullptr;
     QAction* reproduce = nullptr;    ///< the paper's figures in the background
     QAction* robustness = nullptr;   ///< Tools ▸ Robustness study…: the Robustness window
+    QAction* tune = nullptr;         ///< Tools ▸ Tune gains…: the Tune window
     QActionGroup* plants = nullptr;  ///< one checkable action per plant, data() = its id
     // View
     QAction* overlay = nullptr;  ///< checkable: both controllers in one plot per row

@@ -199,6 +199,7 @@ void LabWindow::wireActions()
     connect(actions_->reproduce, &QAction::triggered, this,
             [this] { startPaperReproduction(this, prompts_, status_); });
     connect(actions_->robustness, &QAction::triggered, this, [this] { showRobustness(); });
+    connect(actions_->tune, &QAction::triggered, this, [this] { showTune(); });
     connect(actions_, &LabActions::helpRequested, this, &LabWindow::showHelp);
     connect(actions_, &LabActions::exportPlotRequested, exporter_, &LabExporter::exportPlotDialog);
 

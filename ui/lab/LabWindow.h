@@ -62,6 +62,7 @@ class PlantView;
 class PresentationMode;
 class ReferenceRun;
 class RobustnessWindow;
+class TuneWindow;
 
 class LabWindow : public QMainWindow {
     Q_OBJECT
@@ -135,6 +136,8 @@ public:
     [[nodiscard]] QAction* action(const QString& name) const;
     /// Tools ▸ Robustness study…: shows the Robustness window (made on first use, non-modal).
     RobustnessWindow* showRobustness();
+    /// Tools ▸ Tune gains…: shows the Tune window (made on first use, non-modal).
+    TuneWindow* showTune();
     /// Mean time of the last frames' drain + replot, ms.
     [[nodiscard]] double meanFrameMs() const { return frameMsMean_; }
 
@@ -162,6 +165,7 @@ private:
     PlantView* views_[2] = {nullptr, nullptr};
     QPointer<HelpBrowser> help_;
     QPointer<RobustnessWindow> robustness_;
+    QPointer<TuneWindow> tune_;
     QTimer* frame_ = nullptr;
 
     LabPrompts prompts_;

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
-// LabWindow's Tools menu: the Robustness window, which knows the lab only through its Host.
+// LabWindow's Tools menu: the Robustness and Tune windows, which know the lab only through their Hosts.
 #include "LabDocument.h"
 #include "LabWindow.h"
+#include "EditHistory.h"
+#include "LabTuning.h"
 #include "RobustnessWindow.h"
+#include "TuneWindow.h"
 
 #include <utility>
 
@@ -33,6 +36,30 @@ RobustnessWindow* LabWindow::showRobustness()
     robustness_->raise();
     robustness_->activateWindow();
     return robustness_;
+}
+
+TuneWindow* LabWindow::showTune()
+{
+    if (!tune_) {
+        TuneWindow::Host host;
+        host.scenario = [this] { return bridge_->scenario(); };
+        // The tuned gains as one undoable edit, through the same route as Revert to preset.
+        host.apply = [this](const core::Scenario& target, const QString& text, QString* error) {
+            if (target.plant != bridge_->scenario().plant) {
+                if (error) *error = tr("the lab shows another plant now");
+                return false;
+            }
+            tuning_->history()->applyAsEdit(target, text);
+            return true;
+        };
+        host.help = [this](const QString& page) { showHelp(page); };
+        tune_ = new TuneWindow(std::move(host));
+        tune_->setParent(this, Qt::Window);  // its own window, closed with the lab
+    }
+    tune_->show();
+    tune_->raise();
+    tune_->activateWindow();
+    return tune_;
 }
 
 }  // namespace hsmc::ui

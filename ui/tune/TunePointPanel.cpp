@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+#include "TunePointPanel.h"
+
+#include "control/ControllerParams.h"
+
+#include <QLabel>
+#include <QVBoxLayout>
+
+namespace hsmc::ui {
+
+namespace {
+QString num(double v)
+{
+    return QString::number(v, 'g', 5);
+}
+}  // namespace
+
+TunePointPanel::TunePointPanel(QWidget* parent) : QWidget(parent), label_(new QLabel)
+{
+    setObjectName(QStringLiteral("tunePoint"));
+    label_->setTextFormat(Qt::RichText);
+    label_->setWordWrap(true);
+    label_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(label_, 1);
+    clear();
+}
+
+void TunePointPanel::clear()
+{
+    label_->setText(tr("<i>Run a tuning: the best gains found show here, and Apply loads them into the lane.</i>"));
+}
+
+QString TunePointPanel::text() const
+{
+    return label_->text();
+}
+
+void TunePointPanel::show(const core::TuneResult& result, const core::TuneSetup& setup, std::size_t index,
+                          const QString& what)
+{
+    if (index >= result.evaluations.size()) {
+        clear();
+        return;
+    }
+    const core::TuneEvaluation& e = result.evaluations[index];
+    const core::ControllerParams& base = setup.base.lanes[setup.lane].params;
+    QString html = tr("<b>Evaluation %1</b> (%2)").arg(e.index + 1).arg(what.toHtmlEscaped());
+    html += QStringLiteral("<table cellspacing='0' cellpadding='2'><tr><th align='left'>%1</th>"
+                           "<th align='right'>%2</th><th align='right'>%3</th></tr>")
+                .arg(tr("parameter"), tr("tuned"), tr("now"));
+    for (std::size_t i = 0; i < result.parameters.size() && i < e.values.size(); ++i) {
+        const auto was = core::getParameter(base, result.parameters[i]);
+        html += QStringLiteral("<tr><td>%1</td><td align='right'><b>%2</b></td><td align='right'>%3</td></tr>")
+                    .arg(QString::fromStdString(result.parameters[i]), num(e.values[i]),
+                         was ? num(*was) : QStringLiteral("–"));
+    }
+    html += QStringLiteral("</table><p>");
+    html += tr("cost %1").arg(num(e.cost.cost));
+    for (std::size_t t = 0; t < setup.cost.terms.size() && t < e.cost.metrics.size(); ++t)
+        html += QStringLiteral("<br>%1 = %2").arg(QString::fromUtf8(core::metricId(setup.cost.terms[t].metric).data()),
+                                                  num(e.cost.metrics[t]));
+    const std::size_t draws = setup.robust == 0 ? 1 : setup.robust;
+    if (e.cost.failures > 0)
+        html += QStringLiteral("<br><span style='color:#b00020'>%1</span>")
+                    .arg(tr("%1 of %2 runs fell or diverged").arg(e.cost.failures).arg(draws));
+    html += QStringLiteral("</p>");
+    label_->setText(html);
+}
+
+}  // namespace hsmc::ui
