@@ -1,0 +1,266 @@
+// SPDX-License-Identifier: MIT
+// The lab's Tune window on the offscreen platform, with the lab beside it: a short tuning runs to
+// the end and its best-cost curve has one point per evaluation and never rises; Cancel stops a
+// long tuning early while the GUI's event loop keeps turning; Apply puts exactly the tuned values
+// into the lab's lane as one undoable edit (one Undo restores the values before); NSGA-II's front
+// is non-dominated (checked pairwise here) and a click on a front point chooses that evaluation.
+#include "EditHistory.h"
+#include "LabTuning.h"
+#include "LabWindow.h"
+#include "TuneConvergencePlot.h"
+#include "TuneForm.h"
+#include "TuneJob.h"
+#include "TuneParetoPlot.h"
+#include "TunePointPanel.h"
+#include "TuneWindow.h"
+
+#include "control/ControllerParams.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QDoubleSpinBox>
+#include <QTimer>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <qwt_plot_canvas.h>
+#include <qwt_plot_curve.h>
+
+#include <algorithm>
+#include <set>
+
+using namespace hsmc;
+using hsmc::ui::LabWindow;
+using hsmc::ui::TuneWindow;
+
+namespace {
+constexpr int kTuneTimeoutMs = 240000;  // a generous bound on a slow, shared machine; not a timing test
+
+TuneWindow* openWindow(LabWindow& lab)
+{
+    lab.action(QStringLiteral("actionTune"))->trigger();
+    return lab.findChild<TuneWindow*>(QStringLiteral("tuneWindow"));
+}
+
+/// A tiny CMA-ES tuning of HRFSMC's c1 and k on 1 s runs: 8 candidates × (1 + 1 generation).
+void tinyTuning(TuneWindow* w)
+{
+    ui::TuneForm* f = w->form();
+    f->controllerBox()->setCurrentIndex(f->controllerBox()->findData(QStringLiteral("hrfsmc")));
+    f->setFree({QStringLiteral("c1"), QStringLiteral("k")});
+    f->setCost({{core::TuneMetric::Iae, 1.0}});
+    f->setAlgorithm(core::TuneAlgorithm::Cmaes);
+    f->budgetBox()->setValue(16);
+    f->robustBox()->setValue(0);
+    f->seedBox()->setValue(3);
+    f->durationBox()->setValue(1.0);
+}
+
+bool runToEnd(TuneWindow* w)
+{
+    QSignalSpy done(w, &TuneWindow::tuningFinished);
+    QTest::mouseClick(w->runButton(), Qt::LeftButton);
+    return done.wait(kTuneTimeoutMs) && done.count() == 1 && !done.at(0).at(0).toBool() && w->result();
+}
+
+bool dominates(const std::vector<double>& a, const std::vector<double>& b)
+{
+    return a[0] <= b[0] && a[1] <= b[1] && (a[0] < b[0] || a[1] < b[1]);
+}
+}  // namespace
+
+class TestTuneWindow : public QObject {
+    Q_OBJECT
+private slots:
+    void opensFromTheMenuWithTheLabsScenario();
+    void shortTuningRunsToTheEndWithANonIncreasingCurve();
+    void cancelStopsTheTuningWhileTheGuiRuns();
+    void applySetsTheTunedValuesAsOneUndoableEdit();
+    void clickingAParetoPointChoosesThatEvaluation();
+    void aFormWithNothingFreeIsRefusedWithAMessage();
+};
+
+void TestTuneWindow::opensFromTheMenuWithTheLabsScenario()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    TuneWindow* w = openWindow(lab);
+    QVERIFY(w);
+    QVERIFY(w->isVisible());
+    QVERIFY(w->isWindow());
+    QVERIFY(!w->isModal());
+    // Both of the lab's controllers can be tuned; the Pendubot has two subsystems: c1 and c2 listed.
+    QCOMPARE(w->form()->controllerBox()->count(), 2);
+    QString error;
+    const auto setup = w->form()->setup(&error);
+    QVERIFY2(setup, qPrintable(error));
+    QCOMPARE(setup->base.plant, std::string("pendubot"));
+    QCOMPARE(setup->base.duration, lab.bridge()->scenario().duration);
+    QCOMPARE(openWindow(lab), w);  // the same window again, not a second one
+}
+
+void TestTuneWindow::shortTuningRunsToTheEndWithANonIncreasingCurve()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    TuneWindow* w = openWindow(lab);
+    tinyTuning(w);
+    QVERIFY(runToEnd(w));
+    const core::TuneResult& r = *w->result();
+    QVERIFY(!r.cancelled);
+    // The schedule of a 16-evaluation budget: a population of 8 (the smallest) and one generation.
+    QCOMPARE(r.population, std::size_t{8});
+    QCOMPARE(r.generations, std::size_t{1});
+    QCOMPARE(r.evaluations.size(), std::size_t{16});
+    const QwtPlotCurve* curve = w->convergence()->curve();
+    QCOMPARE(curve->dataSize(), r.evaluations.size());  // one point per evaluation
+    double lowest = r.evaluations[0].cost.cost;
+    for (std::size_t i = 0; i < curve->dataSize(); ++i) {
+        const QPointF p = curve->sample(static_cast<int>(i));
+        QCOMPARE(p.x(), static_cast<double>(i + 1));
+        lowest = std::min(lowest, r.evaluations[i].cost.cost);
+        QCOMPARE(p.y(), lowest);  // the best so far: the running minimum of the costs
+        if (i > 0) QVERIFY(p.y() <= curve->sample(static_cast<int>(i) - 1).y());
+    }
+    QCOMPARE(curve->sample(static_cast<int>(curve->dataSize()) - 1).y(), r.evaluations[r.best].cost.cost);
+    QCOMPARE(w->progressBar()->value(), 16);
+    QVERIFY(w->runButton()->isEnabled());
+    QVERIFY(!w->cancelButton()->isEnabled());
+    QVERIFY(w->applyButton()->isEnabled());
+    QCOMPARE(w->chosen(), std::optional<std::size_t>(r.best));
+}
+
+void TestTuneWindow::cancelStopsTheTuningWhileTheGuiRuns()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    lab.run();  // the lab's live simulation runs meanwhile
+    TuneWindow* w = openWindow(lab);
+    tinyTuning(w);
+    w->form()->budgetBox()->setValue(4000);
+    w->form()->robustBox()->setValue(4);
+    w->form()->durationBox()->setValue(5.0);
+    int ticks = 0;
+    QTimer tick;
+    connect(&tick, &QTimer::timeout, this, [&ticks] { ++ticks; });
+    tick.start(5);
+    QSignalSpy batches(w->job(), &ui::TuneJob::evaluations);
+    QSignalSpy done(w, &TuneWindow::tuningFinished);
+    QTest::mouseClick(w->runButton(), Qt::LeftButton);
+    QVERIFY(w->isRunning());
+    QVERIFY(!w->runButton()->isEnabled());
+    QVERIFY(batches.wait(kTuneTimeoutMs));
+    QVERIFY(ticks > 0);  // the event loop turned while the first batch ran
+    QTest::mouseClick(w->cancelButton(), Qt::LeftButton);
+    QVERIFY(done.wait(kTuneTimeoutMs));
+    QVERIFY(done.at(0).at(0).toBool());  // cancelled
+    QVERIFY(!w->isRunning());
+    QVERIFY(w->result());
+    QVERIFY(w->result()->cancelled);
+    QVERIFY(w->result()->evaluations.size() < std::size_t{4000});
+    QCOMPARE(w->convergence()->curve()->dataSize(), w->result()->evaluations.size());
+    QVERIFY(w->applyButton()->isEnabled());  // the best so far can be applied
+}
+
+void TestTuneWindow::applySetsTheTunedValuesAsOneUndoableEdit()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    TuneWindow* w = openWindow(lab);
+    tinyTuning(w);
+    w->form()->setFree({QStringLiteral("c1"), QStringLiteral("c2"), QStringLiteral("k"), QStringLiteral("k1")});
+    QVERIFY(runToEnd(w));
+    const core::TuneResult& r = *w->result();
+    const core::Scenario before = lab.bridge()->scenario();
+    const std::size_t lane = *core::findLane(before, "hrfsmc");
+    QUndoStack* undo = lab.tuning()->history()->stack();
+    const int steps = undo->count();
+    QTest::mouseClick(w->applyButton(), Qt::LeftButton);
+    QCOMPARE(undo->count(), steps + 1);  // one edit, however many parameters
+    const core::ControllerParams& got = lab.bridge()->scenario().lanes[lane].params;
+    const core::ControllerParams& tuned = r.tuned.lanes[w->running().lane].params;
+    QCOMPARE(r.parameters, (std::vector<std::string>{"c1", "c2", "k", "k1"}));
+    for (std::size_t i = 0; i < r.parameters.size(); ++i) {
+        QCOMPARE(core::getParameter(got, r.parameters[i]), std::optional<double>(r.evaluations[r.best].values[i]));
+        QCOMPARE(core::getParameter(got, r.parameters[i]), core::getParameter(tuned, r.parameters[i]));
+    }
+    QCOMPARE(got.c[0], tuned.c[0]);
+    QCOMPARE(got.c[1], tuned.c[1]);
+    QCOMPARE(got.k, tuned.k);
+    QCOMPARE(got.fuzzy.k1, tuned.fuzzy.k1);
+    // Everything not tuned is as it was: the other lane whole, this lane's other parameters.
+    for (std::size_t l = 0; l < before.lanes.size(); ++l)
+        for (const std::string& name : core::parameterNames(before.lanes[l].params.n)) {
+            if (l == lane && std::find(r.parameters.begin(), r.parameters.end(), name) != r.parameters.end()) continue;
+            QCOMPARE(core::getParameter(lab.bridge()->scenario().lanes[l].params, name),
+                     core::getParameter(before.lanes[l].params, name));
+        }
+    // At least one value moved (else the test below proves nothing): the best of 16 is not the base.
+    bool moved = false;
+    for (const std::string& name : r.parameters)
+        moved = moved || core::getParameter(got, name) != core::getParameter(before.lanes[lane].params, name);
+    QVERIFY(moved);
+    undo->undo();
+    for (std::size_t l = 0; l < before.lanes.size(); ++l)
+        for (const std::string& name : core::parameterNames(before.lanes[l].params.n))
+            QCOMPARE(core::getParameter(lab.bridge()->scenario().lanes[l].params, name),
+                     core::getParameter(before.lanes[l].params, name));
+}
+
+void TestTuneWindow::clickingAParetoPointChoosesThatEvaluation()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    TuneWindow* w = openWindow(lab);
+    tinyTuning(w);
+    w->form()->setAlgorithm(core::TuneAlgorithm::Nsga2);
+    // Two objectives in conflict: tracking error against control energy.
+    w->form()->setCost({{core::TuneMetric::Iae, 1.0}, {core::TuneMetric::IntegralU2, 1.0}});
+    w->form()->budgetBox()->setValue(32);
+    w->form()->durationBox()->setValue(2.0);
+    QVERIFY(runToEnd(w));
+    const core::TuneResult& r = *w->result();
+    ui::TuneParetoPlot* plot = w->pareto();
+    QCOMPARE(plot->allCurve()->dataSize(), r.evaluations.size());  // every evaluation, grey
+    // The live front (pagmo's 2-D front) is the tuner's front, and non-dominated by every evaluation.
+    QCOMPARE(std::set<std::size_t>(plot->front().begin(), plot->front().end()),
+             std::set<std::size_t>(r.pareto.begin(), r.pareto.end()));
+    QCOMPARE(plot->frontCurve()->dataSize(), r.pareto.size());
+    for (const std::size_t i : r.pareto)
+        for (const core::TuneEvaluation& e : r.evaluations)
+            QVERIFY(!dominates(e.cost.objectives, r.evaluations[i].cost.objectives));
+    QVERIFY(!r.pareto.empty());
+    // A front point other than the one chosen at the end (the best), when there is one.
+    std::size_t pick = r.pareto.front();
+    for (const std::size_t i : r.pareto)
+        if (i != r.best) pick = i;
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    QTest::mouseClick(plot->canvas(), Qt::LeftButton, {}, plot->canvasPosition(pick).toPoint());
+    QCOMPARE(w->chosen(), std::optional<std::size_t>(pick));
+    QVERIFY(w->point()->text().contains(QStringLiteral("Evaluation %1").arg(pick + 1)));
+    const core::Scenario before = lab.bridge()->scenario();
+    QVERIFY(w->apply());
+    const core::ControllerParams& got = lab.bridge()->scenario().lanes[*core::findLane(before, "hrfsmc")].params;
+    for (std::size_t i = 0; i < r.parameters.size(); ++i)
+        QCOMPARE(core::getParameter(got, r.parameters[i]), std::optional<double>(r.evaluations[pick].values[i]));
+}
+
+void TestTuneWindow::aFormWithNothingFreeIsRefusedWithAMessage()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    TuneWindow* w = openWindow(lab);
+    tinyTuning(w);
+    w->form()->setFree({});
+    QVERIFY(!w->runTuning());
+    QVERIFY(!w->isRunning());
+    QVERIFY(w->messageLabel()->text().contains(QStringLiteral("free parameter")));
+    // A budget below two populations: core's own reason, shown.
+    tinyTuning(w);
+    w->form()->budgetBox()->setValue(10);
+    QVERIFY(!w->runTuning());
+    QVERIFY(w->messageLabel()->text().contains(QStringLiteral("too small")));
+}
+
+QTEST_MAIN(TestTuneWindow)
+#include "tst_tunewindow.moc"
