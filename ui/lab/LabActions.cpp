@@ -114,7 +114,8 @@ LabActions::LabActions(QWidget* host) : QObject(host), host_(host)
 
     tune = new QAction(tr("&Tune gains…"), this);
     tune->setObjectName(QStringLiteral("actionTune"));
-    tune->setStatusTip(tr("Let an optimiser tune a controller's gains on the lab's scenario, while the lab keeps running"));
+    tune->setStatusTip(
+        tr("Let an optimiser tune a controller's gains on the lab's scenario, while the lab keeps running"));
     host_->addAction(tune);
 
     // File actions: menu entries first, with a shortcut where there is one.

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // LabWindow's Tools menu: the Robustness and Tune windows, which know the lab only through their Hosts.
-#include "LabDocument.h"
-#include "LabWindow.h"
 #include "EditHistory.h"
+#include "LabDocument.h"
 #include "LabTuning.h"
+#include "LabWindow.h"
 #include "RobustnessWindow.h"
 #include "TuneWindow.h"
 

@@ -27,19 +27,28 @@ const std::array<core::TuneAlgorithm, 7> kAlgorithms = {
     core::TuneAlgorithm::Cmaes, core::TuneAlgorithm::Xnes, core::TuneAlgorithm::De,   core::TuneAlgorithm::Sade,
     core::TuneAlgorithm::Pso,   core::TuneAlgorithm::Sga,  core::TuneAlgorithm::Nsga2};
 
-QString metricLabel(core::TuneMetric m)
+}  // namespace
+
+QString TuneForm::metricLabel(core::TuneMetric m)
 {
     switch (m) {
-    case core::TuneMetric::SettlingTime: return QObject::tr("Settling time (s)");
-    case core::TuneMetric::Iae: return QObject::tr("IAE of the positions");
-    case core::TuneMetric::IaeX1: return QObject::tr("IAE of x₁ alone");
-    case core::TuneMetric::PeakAbsU: return QObject::tr("Peak |u|");
-    case core::TuneMetric::IntegralU2: return QObject::tr("Control energy ∫u² dt");
-    case core::TuneMetric::Chattering: return QObject::tr("Chattering Σ|Δu|/T");
+        case core::TuneMetric::SettlingTime:
+            return tr("Settling time (s)");
+        case core::TuneMetric::Iae:
+            return tr("IAE of the positions");
+        case core::TuneMetric::IaeX1:
+            return tr("IAE of x₁ alone");
+        case core::TuneMetric::PeakAbsU:
+            return tr("Peak |u|");
+        case core::TuneMetric::IntegralU2:
+            return tr("Control energy ∫u² dt");
+        case core::TuneMetric::Chattering:
+            return tr("Chattering Σ|Δu|/T");
     }
     return {};
 }
 
+namespace {
 QString num(double v)
 {
     return QString::number(v, 'g', 6);
@@ -60,7 +69,8 @@ QTableWidget* makeTable(const QStringList& headers)
     t->setHorizontalHeaderLabels(headers);
     t->verticalHeader()->hide();
     t->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
-    for (int c = 1; c < headers.size(); ++c) t->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    for (int c = 1; c < headers.size(); ++c)
+        t->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
     t->setSelectionMode(QAbstractItemView::NoSelection);
     return t;
 }
@@ -82,8 +92,9 @@ TuneForm::TuneForm(QWidget* parent) : QWidget(parent)
     controller_->setObjectName(QStringLiteral("tuneController"));
     free_ = makeTable({tr("Free parameter"), tr("From"), tr("To")});
     free_->setObjectName(QStringLiteral("tuneFree"));
-    free_->setToolTip(tr("The gains the tuner may move, each within its range (the default ranges keep "
-                         "every candidate a valid controller)"));
+    free_->setToolTip(
+        tr("The gains the tuner may move, each within its range (the default ranges keep "
+           "every candidate a valid controller)"));
     cost_ = makeTable({tr("Cost term"), tr("Weight")});
     cost_->setObjectName(QStringLiteral("tuneCost"));
     cost_->setRowCount(static_cast<int>(kMetrics.size()));
@@ -106,8 +117,13 @@ TuneForm::TuneForm(QWidget* parent) : QWidget(parent)
     aggregate_->addItem(tr("90 % quantile"), QStringLiteral("q90"));
     algorithm_ = new QComboBox;
     algorithm_->setObjectName(QStringLiteral("tuneAlgorithm"));
-    const QStringList names = {tr("CMA-ES"), tr("xNES"), tr("Differential evolution"), tr("Self-adaptive DE"),
-                               tr("Particle swarm"), tr("Genetic algorithm"), tr("NSGA-II (two objectives)")};
+    const QStringList names = {tr("CMA-ES"),
+                               tr("xNES"),
+                               tr("Differential evolution"),
+                               tr("Self-adaptive DE"),
+                               tr("Particle swarm"),
+                               tr("Genetic algorithm"),
+                               tr("NSGA-II (two objectives)")};
     for (std::size_t i = 0; i < kAlgorithms.size(); ++i)
         algorithm_->addItem(names[static_cast<int>(i)], QString::fromUtf8(core::toString(kAlgorithms[i]).data()));
     budget_ = new QSpinBox;
@@ -151,7 +167,8 @@ void TuneForm::setBase(const core::Scenario& base)
         const QSignalBlocker block(controller_);
         controller_->clear();
         for (const char* id : {"hrsmc", "hrfsmc"})
-            if (core::findLane(base_, id)) controller_->addItem(QString::fromLatin1(id).toUpper(), QString::fromLatin1(id));
+            if (core::findLane(base_, id))
+                controller_->addItem(QString::fromLatin1(id).toUpper(), QString::fromLatin1(id));
         const int keep = controller_->findData(was.isEmpty() ? QStringLiteral("hrfsmc") : was);
         controller_->setCurrentIndex(keep >= 0 ? keep : 0);
     }
@@ -163,7 +180,8 @@ void TuneForm::fillFree()
 {
     std::set<QString> checked;
     for (int r = 0; r < free_->rowCount(); ++r)
-        if (free_->item(r, 0)->checkState() == Qt::Checked) checked.insert(free_->item(r, 0)->data(Qt::UserRole).toString());
+        if (free_->item(r, 0)->checkState() == Qt::Checked)
+            checked.insert(free_->item(r, 0)->data(Qt::UserRole).toString());
     const bool first = free_->rowCount() == 0;
     free_->setRowCount(0);
     const std::string id = controller_->currentData().toString().toStdString();
@@ -205,14 +223,15 @@ void TuneForm::onAlgorithm()
 void TuneForm::setFree(const QStringList& names)
 {
     for (int r = 0; r < free_->rowCount(); ++r)
-        free_->item(r, 0)->setCheckState(names.contains(free_->item(r, 0)->data(Qt::UserRole).toString()) ? Qt::Checked
-                                                                                                            : Qt::Unchecked);
+        free_->item(r, 0)->setCheckState(
+            names.contains(free_->item(r, 0)->data(Qt::UserRole).toString()) ? Qt::Checked : Qt::Unchecked);
 }
 
 void TuneForm::setCost(const std::vector<core::CostTerm>& terms)
 {
     for (int r = 0; r < cost_->rowCount(); ++r) {
-        auto it = std::find_if(terms.begin(), terms.end(), [&](const core::CostTerm& t) { return t.metric == kMetrics[r]; });
+        auto it =
+            std::find_if(terms.begin(), terms.end(), [&](const core::CostTerm& t) { return t.metric == kMetrics[r]; });
         cost_->item(r, 0)->setCheckState(it != terms.end() ? Qt::Checked : Qt::Unchecked);
         if (it != terms.end()) cost_->item(r, 1)->setText(num(it->weight));
     }

@@ -29,6 +29,8 @@ class TuneForm : public QWidget {
     Q_OBJECT
 public:
     explicit TuneForm(QWidget* parent = nullptr);
+    /// A cost term's metric for people, with its unit ("Settling time (s)").
+    [[nodiscard]] static QString metricLabel(core::TuneMetric m);
 
     /// The scenario tuned: its lanes in the controller list, its parameters' default ranges in the
     /// free list (what is checked stays checked where the new base has it), its duration.

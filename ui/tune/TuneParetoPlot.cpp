@@ -56,6 +56,7 @@ void TuneParetoPlot::clear(const QString& first, const QString& second)
     setAxisTitle(QwtPlot::xBottom, first);
     setAxisTitle(QwtPlot::yLeft, second);
     points_.clear();
+    failed_.clear();
     front_.clear();
     selected_.reset();
     refresh();
@@ -67,6 +68,7 @@ void TuneParetoPlot::addEvaluations(const std::vector<core::TuneEvaluation>& bat
         if (e.index != points_.size()) continue;  // out of order: never happens, but keep indices true
         const auto& o = e.cost.objectives;
         points_.push_back({o.size() > 0 ? o[0] : 0.0, o.size() > 1 ? o[1] : 0.0});
+        failed_.push_back(e.cost.failures > 0);
     }
     front_.clear();
     if (!points_.empty()) {
@@ -93,6 +95,34 @@ void TuneParetoPlot::refresh()
     all_->setSamples(all);
     frontCurve_->setSamples(front);
     chosen_->setSamples(chosen);
+    // The scales fit the evaluations whose runs all finished: a fall's penalty (thousands) would
+    // squeeze every real trade-off into a corner. The falls lie off the canvas; the footer counts them.
+    double lo[2] = {0.0, 0.0}, hi[2] = {0.0, 0.0};
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+        if (failed_[i]) continue;
+        for (int a = 0; a < 2; ++a) {
+            lo[a] = kept == 0 ? points_[i][a] : std::min(lo[a], points_[i][a]);
+            hi[a] = kept == 0 ? points_[i][a] : std::max(hi[a], points_[i][a]);
+        }
+        ++kept;
+    }
+    const std::size_t fell = points_.size() - kept;
+    if (kept > 0 && fell > 0) {
+        const int axes[2] = {QwtPlot::xBottom, QwtPlot::yLeft};
+        for (int a = 0; a < 2; ++a) {
+            const double pad = hi[a] > lo[a] ? 0.05 * (hi[a] - lo[a]) : std::max(std::abs(hi[a]) * 0.05, 1e-9);
+            setAxisScale(axes[a], lo[a] - pad, hi[a] + pad);
+        }
+    } else {
+        setAxisAutoScale(QwtPlot::xBottom);
+        setAxisAutoScale(QwtPlot::yLeft);
+    }
+    QString footer;
+    if (fell > 0 && kept > 0)
+        footer = fell == 1 ? tr("1 evaluation fell or diverged: off the plot")
+                           : tr("%1 evaluations fell or diverged: off the plot").arg(fell);
+    setFooter(footer);
     replot();
 }
 

@@ -3,7 +3,7 @@
 // TuneParetoPlot: NSGA-II's two objectives, one dot per evaluation (grey), the non-dominated ones
 // so far highlighted and joined (pagmo's non_dominated_front_2d over what has been evaluated), and
 // the point chosen ringed. A click on the canvas picks the nearest front point within a few pixels
-// (pointClicked). GUI thread only.
+// (pointClicked). The scales fit the evaluations that did not fall. GUI thread only.
 #include "tune/Tuner.h"
 
 #include <qwt_plot.h>
@@ -50,6 +50,7 @@ private:
     QwtPlotCurve* frontCurve_ = nullptr;
     QwtPlotCurve* chosen_ = nullptr;
     std::vector<std::vector<double>> points_;  // per evaluation: its two objectives
+    std::vector<bool> failed_;                 // per evaluation: a run of it fell or diverged
     std::vector<std::size_t> front_;
     std::optional<std::size_t> selected_;
 };

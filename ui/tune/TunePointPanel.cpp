@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "TunePointPanel.h"
 
+#include "TuneForm.h"
+
 #include "control/ControllerParams.h"
 
 #include <QLabel>
@@ -48,9 +50,10 @@ void TunePointPanel::show(const core::TuneResult& result, const core::TuneSetup&
     const core::TuneEvaluation& e = result.evaluations[index];
     const core::ControllerParams& base = setup.base.lanes[setup.lane].params;
     QString html = tr("<b>Evaluation %1</b> (%2)").arg(e.index + 1).arg(what.toHtmlEscaped());
-    html += QStringLiteral("<table cellspacing='0' cellpadding='2'><tr><th align='left'>%1</th>"
-                           "<th align='right'>%2</th><th align='right'>%3</th></tr>")
-                .arg(tr("parameter"), tr("tuned"), tr("now"));
+    html += QStringLiteral(
+                "<table cellspacing='0' cellpadding='2'><tr><th align='left'>%1</th>"
+                "<th align='right'>%2</th><th align='right'>%3</th></tr>")
+                .arg(tr("parameter"), tr("tuned"), tr("before"));
     for (std::size_t i = 0; i < result.parameters.size() && i < e.values.size(); ++i) {
         const auto was = core::getParameter(base, result.parameters[i]);
         html += QStringLiteral("<tr><td>%1</td><td align='right'><b>%2</b></td><td align='right'>%3</td></tr>")
@@ -60,8 +63,8 @@ void TunePointPanel::show(const core::TuneResult& result, const core::TuneSetup&
     html += QStringLiteral("</table><p>");
     html += tr("cost %1").arg(num(e.cost.cost));
     for (std::size_t t = 0; t < setup.cost.terms.size() && t < e.cost.metrics.size(); ++t)
-        html += QStringLiteral("<br>%1 = %2").arg(QString::fromUtf8(core::metricId(setup.cost.terms[t].metric).data()),
-                                                  num(e.cost.metrics[t]));
+        html += QStringLiteral("<br>%1: %2")
+                    .arg(TuneForm::metricLabel(setup.cost.terms[t].metric).toHtmlEscaped(), num(e.cost.metrics[t]));
     const std::size_t draws = setup.robust == 0 ? 1 : setup.robust;
     if (e.cost.failures > 0)
         html += QStringLiteral("<br><span style='color:#b00020'>%1</span>")

@@ -30,8 +30,8 @@ namespace hsmc::ui {
 namespace {
 QString objectiveTitle(const core::CostTerm& t)
 {
-    const QString id = QString::fromUtf8(core::metricId(t.metric).data());
-    return t.weight == 1.0 ? id : QStringLiteral("%1 × %2").arg(QString::number(t.weight, 'g', 4), id);
+    const QString label = TuneForm::metricLabel(t.metric);
+    return t.weight == 1.0 ? label : QStringLiteral("%1 × %2").arg(QString::number(t.weight, 'g', 4), label);
 }
 }  // namespace
 
@@ -150,7 +150,9 @@ void TuneWindow::useLabScenario()
     if (!host_.scenario) return;
     const core::Scenario base = host_.scenario();
     form_->setBase(base);
-    baseLabel_->setText(tr("Base: the lab's %1 scenario as it is now").arg(QString::fromStdString(base.plant)));
+    QString plant = QString::fromStdString(base.plant);
+    if (!plant.isEmpty()) plant[0] = plant[0].toUpper();
+    baseLabel_->setText(tr("Base: the lab's %1 scenario as it is now").arg(plant));
 }
 
 bool TuneWindow::isRunning() const
@@ -189,6 +191,7 @@ bool TuneWindow::runTuning()
     pareto_->clear(objectiveTitle(running_.cost.terms[0]),
                    multi ? objectiveTitle(running_.cost.terms[1]) : tr("objective 2"));
     pareto_->setEnabled(multi);
+    convergence_->setTitle(multi ? tr("Best sum of the objectives so far") : tr("Best cost so far"));
     progress_->setRange(0, static_cast<int>(running_.budget));
     progress_->setValue(0);
     progress_->setFormat(tr("0 / %1 evaluations").arg(running_.budget));
@@ -262,7 +265,8 @@ bool TuneWindow::apply()
         return false;
     }
     QString error;
-    const QString text = tr("%1: tuned gains (evaluation %2)").arg(QString::fromStdString(controller).toUpper()).arg(e.index + 1);
+    const QString text =
+        tr("%1: tuned gains (evaluation %2)").arg(QString::fromStdString(controller).toUpper()).arg(e.index + 1);
     if (!host_.apply(target, text, &error)) {
         showMessage(tr("The lab refused the gains: %1").arg(error), true);
         return false;

@@ -18,12 +18,12 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
-#include <QDoubleSpinBox>
 #include <QTimer>
 #include <QUndoStack>
 #include <QtTest>
@@ -83,6 +83,7 @@ private slots:
     void applySetsTheTunedValuesAsOneUndoableEdit();
     void clickingAParetoPointChoosesThatEvaluation();
     void aFormWithNothingFreeIsRefusedWithAMessage();
+    void screenshot();
 };
 
 void TestTuneWindow::opensFromTheMenuWithTheLabsScenario()
@@ -260,6 +261,32 @@ void TestTuneWindow::aFormWithNothingFreeIsRefusedWithAMessage()
     w->form()->budgetBox()->setValue(10);
     QVERIFY(!w->runTuning());
     QVERIFY(w->messageLabel()->text().contains(QStringLiteral("too small")));
+}
+
+// Not a check: with HSMC_SCREENSHOT=file.png (and HSMC_SCREENSHOT_SIZE=WxH, default 1366x768), the
+// Tune window after an NSGA-II tuning of HRFSMC on the Pendubot, a front point chosen, for people.
+void TestTuneWindow::screenshot()
+{
+    const QString path = qEnvironmentVariable("HSMC_SCREENSHOT");
+    if (path.isEmpty()) QSKIP("HSMC_SCREENSHOT is not set");
+    const QStringList size = qEnvironmentVariable("HSMC_SCREENSHOT_SIZE", QStringLiteral("1366x768")).split('x');
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    TuneWindow* w = openWindow(lab);
+    w->resize(size.value(0).toInt(), size.value(1).toInt());
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    ui::TuneForm* f = w->form();
+    f->controllerBox()->setCurrentIndex(f->controllerBox()->findData(QStringLiteral("hrfsmc")));
+    f->setAlgorithm(core::TuneAlgorithm::Nsga2);
+    f->setCost({{core::TuneMetric::SettlingTime, 1.0}, {core::TuneMetric::Chattering, 1.0}});
+    f->budgetBox()->setValue(qEnvironmentVariableIntValue("HSMC_SCREENSHOT_BUDGET") > 0
+                                 ? qEnvironmentVariableIntValue("HSMC_SCREENSHOT_BUDGET")
+                                 : 400);
+    f->robustBox()->setValue(qEnvironmentVariableIntValue("HSMC_SCREENSHOT_DRAWS"));
+    QVERIFY(runToEnd(w));
+    const core::TuneResult& r = *w->result();
+    if (r.pareto.size() > 2) w->choose(r.pareto[r.pareto.size() / 2]);
+    QTest::qWait(300);
+    QVERIFY(w->grab().save(path));
 }
 
 QTEST_MAIN(TestTuneWindow)
