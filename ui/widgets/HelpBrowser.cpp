@@ -120,8 +120,8 @@ QStringList HelpBrowser::pages()
 {
     return {QStringLiteral("index"),      QStringLiteral("method"),     QStringLiteral("conventions"),
             QStringLiteral("plants"),     QStringLiteral("parameters"), QStringLiteral("real-plant"),
-            QStringLiteral("robustness"), QStringLiteral("class-demo"), QStringLiteral("figures"),
-            QStringLiteral("design")};
+            QStringLiteral("robustness"), QStringLiteral("tuning"),     QStringLiteral("class-demo"),
+            QStringLiteral("figures"),    QStringLiteral("design")};
 }
 
 QUrl HelpBrowser::pageUrl(const QString& page)

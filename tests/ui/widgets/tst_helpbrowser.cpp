@@ -95,8 +95,8 @@ private slots:
 void TestHelpBrowser::contractPagesExist()
 {
     // The pages named in WidgetsApi.md (the lab window's Help menu uses them).
-    for (const char* p : {"index", "method", "conventions", "parameters", "real-plant", "robustness", "class-demo",
-                          "figures", "plants", "design"}) {
+    for (const char* p : {"index", "method", "conventions", "parameters", "real-plant", "robustness", "tuning",
+                          "class-demo", "figures", "plants", "design"}) {
         QVERIFY2(HelpBrowser::pages().contains(QString::fromLatin1(p)), p);
         QVERIFY2(QFile::exists(QStringLiteral(":/help/%1.md").arg(QLatin1String(p))), p);
     }
