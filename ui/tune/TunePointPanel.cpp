@@ -40,25 +40,20 @@ QString TunePointPanel::text() const
     return label_->text();
 }
 
-void TunePointPanel::show(const core::TuneResult& result, const core::TuneSetup& setup, std::size_t index,
-                          const QString& what)
+void TunePointPanel::show(const std::vector<std::string>& parameters, const core::TuneEvaluation& e,
+                          const core::TuneSetup& setup, const QString& what)
 {
-    if (index >= result.evaluations.size()) {
-        clear();
-        return;
-    }
-    const core::TuneEvaluation& e = result.evaluations[index];
     const core::ControllerParams& base = setup.base.lanes[setup.lane].params;
     QString html = tr("<b>Evaluation %1</b> (%2)").arg(e.index + 1).arg(what.toHtmlEscaped());
     html += QStringLiteral(
                 "<table cellspacing='0' cellpadding='2'><tr><th align='left'>%1</th>"
                 "<th align='right'>%2</th><th align='right'>%3</th></tr>")
                 .arg(tr("parameter"), tr("tuned"), tr("before"));
-    for (std::size_t i = 0; i < result.parameters.size() && i < e.values.size(); ++i) {
-        const auto was = core::getParameter(base, result.parameters[i]);
-        html += QStringLiteral("<tr><td>%1</td><td align='right'><b>%2</b></td><td align='right'>%3</td></tr>")
-                    .arg(QString::fromStdString(result.parameters[i]), num(e.values[i]),
-                         was ? num(*was) : QStringLiteral("–"));
+    for (std::size_t i = 0; i < parameters.size() && i < e.values.size(); ++i) {
+        const auto was = core::getParameter(base, parameters[i]);
+        html +=
+            QStringLiteral("<tr><td>%1</td><td align='right'><b>%2</b></td><td align='right'>%3</td></tr>")
+                .arg(QString::fromStdString(parameters[i]), num(e.values[i]), was ? num(*was) : QStringLiteral("–"));
     }
     html += QStringLiteral("</table><p>");
     html += tr("cost %1").arg(num(e.cost.cost));

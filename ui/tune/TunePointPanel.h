@@ -7,6 +7,9 @@
 
 #include <QWidget>
 
+#include <string>
+#include <vector>
+
 class QLabel;
 
 namespace hsmc::ui {
@@ -18,9 +21,10 @@ public:
 
     /// Nothing chosen yet.
     void clear();
-    /// Shows evaluation e of result (what: "best", "Pareto point 3 of 12"); base: the lane's
-    /// parameters the tuning started from.
-    void show(const core::TuneResult& result, const core::TuneSetup& setup, std::size_t index, const QString& what);
+    /// Shows evaluation e of the tuning setup (parameters: its TuneSpace::parameterNames; what:
+    /// "the best cost", "Pareto point 3 of 12") beside the lane's parameters it started from.
+    void show(const std::vector<std::string>& parameters, const core::TuneEvaluation& e, const core::TuneSetup& setup,
+              const QString& what);
     [[nodiscard]] QString text() const;
 
 private:

@@ -127,6 +127,7 @@ TuneWindow::TuneWindow(Host host, QWidget* parent) : QWidget(parent), host_(std:
         if (host_.help) host_.help(QStringLiteral("tuning"));
     });
     connect(job_, &TuneJob::evaluations, this, [this](const std::vector<core::TuneEvaluation>& batch) {
+        live_.insert(live_.end(), batch.begin(), batch.end());
         convergence_->addEvaluations(batch);
         if (running_.algorithm == core::TuneAlgorithm::Nsga2) pareto_->addEvaluations(batch);
     });
@@ -177,13 +178,17 @@ bool TuneWindow::runTuning()
         core::Scenario lone = setup->base;
         lone.lanes = {setup->base.lanes[setup->lane]};
         auto space = core::TuneSpace::make(lone, 0, setup->free);
-        if (auto* why = std::get_if<std::string>(&space)) error = QString::fromStdString(*why);
+        if (auto* why = std::get_if<std::string>(&space))
+            error = QString::fromStdString(*why);
+        else
+            parameters_ = std::get<core::TuneSpace>(space).parameterNames();
     }
     if (!error.isEmpty()) {
         showMessage(tr("Cannot tune: %1").arg(error), true);
         return false;
     }
     running_ = *setup;
+    live_.clear();
     chosen_.reset();
     point_->clear();
     convergence_->clear();
@@ -220,9 +225,7 @@ void TuneWindow::onFinished(bool cancelled, const QString& error)
         emit tuningFinished(true);
         return;
     }
-    if (running_.algorithm == core::TuneAlgorithm::Nsga2) pareto_->setSelected(r->best);
     choose(r->best);
-    apply_->setEnabled(true);
     showMessage(cancelled ? tr("Cancelled after %1 evaluations: the best so far is shown.").arg(r->evaluations.size())
                           : tr("Done: %1 evaluations (population %2, %3 generations).")
                                 .arg(r->evaluations.size())
@@ -231,25 +234,38 @@ void TuneWindow::onFinished(bool cancelled, const QString& error)
     emit tuningFinished(cancelled);
 }
 
+const std::vector<core::TuneEvaluation>& TuneWindow::evaluations() const
+{
+    return job_->result() ? job_->result()->evaluations : live_;
+}
+
 void TuneWindow::choose(std::size_t index)
 {
-    const auto& r = job_->result();
-    if (!r || index >= r->evaluations.size()) return;  // while running a click previews nothing yet
+    const std::vector<core::TuneEvaluation>& all = evaluations();
+    if (index >= all.size()) return;
     chosen_ = index;
     if (running_.algorithm == core::TuneAlgorithm::Nsga2) pareto_->setSelected(index);
-    QString what = index == r->best ? tr("the best cost") : tr("a point of the front");
-    const auto at = std::find(r->pareto.begin(), r->pareto.end(), index);
-    if (at != r->pareto.end())
-        what = tr("Pareto point %1 of %2").arg(at - r->pareto.begin() + 1).arg(r->pareto.size()) +
-               (index == r->best ? tr(", lowest weighted sum") : QString());
-    point_->show(*r, running_, index, what);
+    // While the tuning runs the front is the plot's (of what has been evaluated); at the end, the result's.
+    const auto& r = job_->result();
+    const std::vector<std::size_t>& front = r ? r->pareto : pareto_->front();
+    QString what;
+    if (r && index == r->best) what = tr("the best cost");
+    const auto at = std::find(front.begin(), front.end(), index);
+    if (at != front.end()) {
+        what = tr("Pareto point %1 of %2").arg(at - front.begin() + 1).arg(front.size()) +
+               (r && index == r->best ? tr(", lowest weighted sum") : QString());
+        if (!r) what += tr(", so far");
+    }
+    if (what.isEmpty()) what = tr("chosen");
+    point_->show(parameters_, all[index], running_, what);
+    apply_->setEnabled(true);
 }
 
 bool TuneWindow::apply()
 {
-    const auto& r = job_->result();
-    if (!r || !chosen_ || !host_.scenario || !host_.apply) return false;
-    const core::TuneEvaluation& e = r->evaluations[*chosen_];
+    const std::vector<core::TuneEvaluation>& all = evaluations();
+    if (!chosen_ || *chosen_ >= all.size() || !host_.scenario || !host_.apply) return false;
+    const core::TuneEvaluation& e = all[*chosen_];
     core::Scenario target = host_.scenario();
     const std::string controller = running_.base.lanes[running_.lane].controller;
     const auto lane = core::findLane(target, controller);
@@ -258,8 +274,8 @@ bool TuneWindow::apply()
         return false;
     }
     std::vector<std::pair<std::string, double>> values;
-    for (std::size_t i = 0; i < r->parameters.size() && i < e.values.size(); ++i)
-        values.emplace_back(r->parameters[i], e.values[i]);
+    for (std::size_t i = 0; i < parameters_.size() && i < e.values.size(); ++i)
+        values.emplace_back(parameters_[i], e.values[i]);
     if (auto why = core::setParameters(target.lanes[*lane].params, values)) {
         showMessage(tr("Cannot apply: %1").arg(QString::fromStdString(*why)), true);
         return false;

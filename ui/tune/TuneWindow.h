@@ -6,9 +6,9 @@
 // window opens or "From the lab" is pressed. Run tunes on a worker thread (TuneJob) while the lab's
 // live simulation goes on: a progress bar, Cancel, the best cost so far against the evaluation
 // number (TuneConvergencePlot) and, for NSGA-II, every evaluation's two objectives with the front
-// highlighted (TuneParetoPlot). The chosen point — the best at the end, or a front point clicked —
-// shows in the panel (TunePointPanel); Apply loads its gains into the lab's lane of that
-// controller as one undoable edit (Host::apply), the lane's other parameters as they are.
+// highlighted (TuneParetoPlot). The chosen point — the best at the end, or a front point clicked,
+// while it runs too — shows in the panel (TunePointPanel); Apply loads its gains into the lab's
+// lane of that controller as one undoable edit (Host::apply), the lane's other parameters as they are.
 //
 // The window knows the lab only through Host, so it builds (and is tested) without it. GUI thread only.
 #include "tune/Tuner.h"
@@ -52,7 +52,8 @@ public:
     /// Runs the tuning the form shows; false (with the reason in the window) when it is not valid.
     bool runTuning();
     void cancel();
-    /// Chooses evaluation index of the last result (the panel shows it; Apply applies it).
+    /// Chooses evaluation index of the last tuning, finished or still running (the panel shows
+    /// it; Apply applies it).
     void choose(std::size_t index);
     /// Loads the chosen evaluation's gains into the lab's lane; false (with the reason) when refused.
     bool apply();
@@ -63,6 +64,8 @@ public:
     /// The setup of the last run (what result refers to).
     [[nodiscard]] const core::TuneSetup& running() const { return running_; }
     [[nodiscard]] std::optional<std::size_t> chosen() const { return chosen_; }
+    /// The last tuning's evaluations: the result's, or those delivered so far while it runs.
+    [[nodiscard]] const std::vector<core::TuneEvaluation>& evaluations() const;
     // The parts, for the tests.
     [[nodiscard]] TuneForm* form() const { return form_; }
     [[nodiscard]] TuneJob* job() const { return job_; }
@@ -90,6 +93,8 @@ private:
 
     Host host_;
     core::TuneSetup running_;
+    std::vector<std::string> parameters_;     // the running setup's TuneSpace::parameterNames
+    std::vector<core::TuneEvaluation> live_;  // delivered so far (the result's once it ended)
     std::optional<std::size_t> chosen_;
     TuneForm* form_ = nullptr;
     TuneJob* job_ = nullptr;

@@ -82,6 +82,7 @@ private slots:
     void cancelStopsTheTuningWhileTheGuiRuns();
     void applySetsTheTunedValuesAsOneUndoableEdit();
     void clickingAParetoPointChoosesThatEvaluation();
+    void aFrontPointClickedWhileRunningIsPreviewed();
     void aFormWithNothingFreeIsRefusedWithAMessage();
     void screenshot();
 };
@@ -230,11 +231,13 @@ void TestTuneWindow::clickingAParetoPointChoosesThatEvaluation()
     for (const std::size_t i : r.pareto)
         for (const core::TuneEvaluation& e : r.evaluations)
             QVERIFY(!dominates(e.cost.objectives, r.evaluations[i].cost.objectives));
-    QVERIFY(!r.pareto.empty());
-    // A front point other than the one chosen at the end (the best), when there is one.
+    QVERIFY(r.pareto.size() >= 2);  // two objectives in conflict: more than one compromise
+    // A front point other than the one chosen at the end (the best).
     std::size_t pick = r.pareto.front();
     for (const std::size_t i : r.pareto)
         if (i != r.best) pick = i;
+    QVERIFY(pick != r.best);
+    QCOMPARE(w->chosen(), std::optional<std::size_t>(r.best));
     w->show();
     QVERIFY(QTest::qWaitForWindowExposed(w));
     QTest::mouseClick(plot->canvas(), Qt::LeftButton, {}, plot->canvasPosition(pick).toPoint());
@@ -245,6 +248,37 @@ void TestTuneWindow::clickingAParetoPointChoosesThatEvaluation()
     const core::ControllerParams& got = lab.bridge()->scenario().lanes[*core::findLane(before, "hrfsmc")].params;
     for (std::size_t i = 0; i < r.parameters.size(); ++i)
         QCOMPARE(core::getParameter(got, r.parameters[i]), std::optional<double>(r.evaluations[pick].values[i]));
+}
+
+void TestTuneWindow::aFrontPointClickedWhileRunningIsPreviewed()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    TuneWindow* w = openWindow(lab);
+    tinyTuning(w);
+    w->form()->setAlgorithm(core::TuneAlgorithm::Nsga2);
+    w->form()->setCost({{core::TuneMetric::Iae, 1.0}, {core::TuneMetric::IntegralU2, 1.0}});
+    w->form()->budgetBox()->setValue(100000);
+    w->form()->durationBox()->setValue(2.0);
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    QSignalSpy batches(w->job(), &ui::TuneJob::evaluations);
+    QSignalSpy done(w, &TuneWindow::tuningFinished);
+    QVERIFY(w->runTuning());
+    QVERIFY(batches.wait(kTuneTimeoutMs));
+    QVERIFY(w->isRunning());
+    ui::TuneParetoPlot* plot = w->pareto();
+    QVERIFY(!plot->front().empty());
+    const std::size_t pick = plot->front().back();
+    const std::vector<double> values = w->evaluations()[pick].values;  // copied: the tuning goes on
+    QTest::mouseClick(plot->canvas(), Qt::LeftButton, {}, plot->canvasPosition(pick).toPoint());
+    QCOMPARE(w->chosen(), std::optional<std::size_t>(pick));
+    QVERIFY(w->point()->text().contains(QStringLiteral("Evaluation %1").arg(pick + 1)));
+    QVERIFY(w->applyButton()->isEnabled());
+    w->cancel();
+    QVERIFY(done.wait(kTuneTimeoutMs));
+    // The evaluation delivered live is the result's.
+    QVERIFY(w->result());
+    QCOMPARE(w->result()->evaluations[pick].values, values);
 }
 
 void TestTuneWindow::aFormWithNothingFreeIsRefusedWithAMessage()
