@@ -75,6 +75,20 @@ QTableWidget* makeTable(const QStringList& headers)
     return t;
 }
 
+// A from/to cell: it remembers the default it was filled with, so an untouched cell means "the
+// tuner's default range" exactly (the text shows it rounded to six digits).
+QTableWidgetItem* rangeItem(const QString& text)
+{
+    auto* item = new QTableWidgetItem(text);
+    item->setData(Qt::UserRole, text);
+    return item;
+}
+
+bool untouched(const QTableWidgetItem* item)
+{
+    return item && item->text() == item->data(Qt::UserRole).toString();
+}
+
 std::optional<double> readNumber(const QTableWidgetItem* item)
 {
     if (!item) return std::nullopt;
@@ -203,8 +217,22 @@ void TuneForm::fillFree()
         const int r = free_->rowCount();
         free_->insertRow(r);
         free_->setItem(r, 0, checkItem(q, q, first ? byDefault : checked.count(q) > 0));
-        free_->setItem(r, 1, new QTableWidgetItem(num(lo)));
-        free_->setItem(r, 2, new QTableWidgetItem(num(hi)));
+        free_->setItem(r, 1, rangeItem(num(lo)));
+        free_->setItem(r, 2, rangeItem(num(hi)));
+        if (name == "p1" && id == "hrfsmc") {
+            // All seven peaks at once, encoded so they stay ordered: the tuner sets their ranges.
+            const int p = free_->rowCount();
+            free_->insertRow(p);
+            auto* all = checkItem(tr("peaks (p1 … p7, kept in order)"), QStringLiteral("peaks"),
+                                  !first && checked.count(QStringLiteral("peaks")) > 0);
+            all->setToolTip(tr("Frees the seven fuzzy peaks together; they never pass each other"));
+            free_->setItem(p, 0, all);
+            for (int c = 1; c <= 2; ++c) {
+                auto* auto_ = new QTableWidgetItem(tr("auto"));
+                auto_->setFlags(Qt::ItemIsEnabled);
+                free_->setItem(p, c, auto_);
+            }
+        }
     }
 }
 
@@ -258,13 +286,19 @@ std::optional<core::TuneSetup> TuneForm::setup(QString* error) const
         const QTableWidgetItem* item = free_->item(r, 0);
         if (item->checkState() != Qt::Checked) continue;
         const QString name = item->data(Qt::UserRole).toString();
-        const auto lo = readNumber(free_->item(r, 1));
-        const auto hi = readNumber(free_->item(r, 2));
+        if (name == QStringLiteral("peaks")) {
+            s.free.push_back({"peaks", std::nullopt, std::nullopt});
+            continue;
+        }
+        const QTableWidgetItem* from = free_->item(r, 1);
+        const QTableWidgetItem* to = free_->item(r, 2);
+        const auto lo = readNumber(from);
+        const auto hi = readNumber(to);
         if (!lo || !hi) {
             *error = tr("%1: from and to must be numbers").arg(name);
             return std::nullopt;
         }
-        s.free.push_back({name.toStdString(), *lo, *hi});
+        s.free.push_back({name.toStdString(), untouched(from) ? std::nullopt : lo, untouched(to) ? std::nullopt : hi});
     }
     if (s.free.empty()) {
         *error = tr("Check at least one free parameter.");

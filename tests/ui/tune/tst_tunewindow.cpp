@@ -24,6 +24,7 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QTableWidget>
 #include <QTimer>
 #include <QUndoStack>
 #include <QtTest>
@@ -84,6 +85,8 @@ private slots:
     void clickingAParetoPointChoosesThatEvaluation();
     void aFrontPointClickedWhileRunningIsPreviewed();
     void aFormWithNothingFreeIsRefusedWithAMessage();
+    void untouchedRangesAreTheTunersDefaultsAndTypedOnesAreKept();
+    void peaksFreedTogetherStayOrdered();
     void screenshot();
 };
 
@@ -295,6 +298,56 @@ void TestTuneWindow::aFormWithNothingFreeIsRefusedWithAMessage()
     w->form()->budgetBox()->setValue(10);
     QVERIFY(!w->runTuning());
     QVERIFY(w->messageLabel()->text().contains(QStringLiteral("too small")));
+}
+
+void TestTuneWindow::untouchedRangesAreTheTunersDefaultsAndTypedOnesAreKept()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    TuneWindow* w = openWindow(lab);
+    tinyTuning(w);
+    QTableWidget* t = w->form()->freeTable();
+    int c1 = -1;
+    for (int r = 0; r < t->rowCount(); ++r)
+        if (t->item(r, 0)->data(Qt::UserRole).toString() == QStringLiteral("c1")) c1 = r;
+    QVERIFY(c1 >= 0);
+    QString error;
+    auto s = w->form()->setup(&error);
+    QVERIFY2(s, qPrintable(error));
+    QCOMPARE(s->free.size(), std::size_t{2});
+    QCOMPARE(s->free[0].name, std::string("c1"));
+    QVERIFY(!s->free[0].lo && !s->free[0].hi);  // untouched: the tuner's own range, not a rounded copy
+    t->item(c1, 1)->setText(QStringLiteral("4.5"));
+    s = w->form()->setup(&error);
+    QVERIFY2(s, qPrintable(error));
+    QCOMPARE(s->free[0].lo, std::optional<double>(4.5));
+    QVERIFY(!s->free[0].hi);
+    // A From that is not a number: refused with the parameter's name, nothing runs.
+    t->item(c1, 1)->setText(QStringLiteral("four"));
+    QVERIFY(!w->runTuning());
+    QVERIFY(!w->isRunning());
+    QVERIFY(w->messageLabel()->text().contains(QStringLiteral("c1")));
+    // Past the Pendubot's slope bound c1 < c10: core's reason, shown, nothing clamped.
+    t->item(c1, 1)->setText(QStringLiteral("4"));
+    t->item(c1, 2)->setText(QStringLiteral("100"));
+    QVERIFY(!w->runTuning());
+    QVERIFY(w->messageLabel()->text().contains(QStringLiteral("c10")));
+}
+
+void TestTuneWindow::peaksFreedTogetherStayOrdered()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    TuneWindow* w = openWindow(lab);
+    tinyTuning(w);
+    w->form()->setFree({QStringLiteral("peaks")});
+    QVERIFY(runToEnd(w));
+    const core::TuneResult& r = *w->result();
+    QCOMPARE(r.parameters, (std::vector<std::string>{"p1", "p2", "p3", "p4", "p5", "p6", "p7"}));
+    // Fuzzy sets must keep their order: every candidate's peaks increase.
+    for (const core::TuneEvaluation& e : r.evaluations)
+        for (std::size_t j = 1; j < e.values.size(); ++j) QVERIFY(e.values[j] > e.values[j - 1]);
+    QVERIFY(w->apply());
+    const core::ControllerParams& got = lab.bridge()->scenario().lanes[*core::findLane(r.tuned, "hrfsmc")].params;
+    for (std::size_t j = 0; j < 7; ++j) QCOMPARE(got.fuzzy.peaks[j], r.evaluations[r.best].values[j]);
 }
 
 // Not a check: with HSMC_SCREENSHOT=file.png (and HSMC_SCREENSHOT_SIZE=WxH, default 1366x768), the
