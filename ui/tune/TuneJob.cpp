@@ -37,6 +37,7 @@ void TuneJob::start(core::TuneSetup setup)
         outcome_.reset();
     }
     result_.reset();
+    reportedDone_ = 0;
     if (setup.threads <= 0) setup.threads = std::max(1, QThread::idealThreadCount() - 1);
     // The thread owns its copy of the setup: the window's form may change while it runs.
     thread_ = QThread::create([this, setup = std::move(setup)] {
@@ -82,8 +83,11 @@ void TuneJob::drain()
         budget = budget_;
         best = best_;
     }
-    if (!batch.empty()) {
-        emit evaluations(batch);
+    if (!batch.empty()) emit evaluations(batch);
+    // The worker reports a batch's evaluations, then its count: a drain may fall between the two,
+    // so the count is sent whenever it moved, not only with a batch.
+    if (!batch.empty() || done != reportedDone_) {
+        reportedDone_ = done;
         emit progress(done, budget, best);
     }
     if (!workerDone) return;

@@ -63,6 +63,7 @@ private:
     std::optional<std::variant<core::TuneResult, std::string>> outcome_;
     // GUI thread:
     std::optional<core::TuneResult> result_;
+    std::size_t reportedDone_ = 0;
 };
 
 }  // namespace hsmc::ui
