@@ -14,6 +14,7 @@
 #include <qwt_text_label.h>
 
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
@@ -205,7 +206,7 @@ bool TuneWindow::runTuning()
     apply_->setEnabled(false);
     showMessage(tr("Tuning %1 with %2…")
                     .arg(QString::fromStdString(running_.base.lanes[running_.lane].controller).toUpper(),
-                         QString::fromUtf8(core::toString(running_.algorithm).data())));
+                         form_->algorithmBox()->currentText()));
     job_->start(running_);
     return true;
 }
