@@ -9,3 +9,4 @@ if(HSMC_BUILD_GUI)
   # hsmc-cli draws the tuning's figures only when built with the GUI.
   target_compile_definitions(tst_cli_tune PRIVATE HSMC_CLI_HAS_FIGURES=1)
 endif()
+hsmc_add_test(tunehooks SOURCES tst_tunehooks.cpp LIBS hsmc_tune LABELS tune)
