@@ -14,7 +14,9 @@ qt_add_executable(hsmc-cli cli/main.cpp cli/CliCommands.h cli/CliCommands.cpp cl
                           cli/TraceRun.h cli/TraceRun.cpp cli/StopSignals.h cli/StopSignals.cpp
                           cli/StudyCommand.h cli/StudyCommand.cpp cli/StudyPartialFile.h cli/StudyPartialFile.cpp
                           cli/StudyProgress.h cli/StudyProgress.cpp cli/StudyRunsCsv.h cli/StudyRunsCsv.cpp
-                          cli/StudySummaryFiles.h cli/StudySummaryFiles.cpp
+                          cli/StudySummaryFiles.h cli/StudySummaryFiles.cpp cli/StudyFinalFiles.h
+                          cli/StudyFinalFiles.cpp cli/StudyCellRun.h cli/StudyCellRun.cpp cli/StudyShards.h
+                          cli/StudyShards.cpp cli/StudyMerge.h cli/StudyMerge.cpp
                           cli/TuneCommand.h cli/TuneCommand.cpp cli/TuneOutput.h cli/TuneOutput.cpp)
 target_link_libraries(hsmc-cli PRIVATE hsmc_clirequest hsmc_core hsmc_tune hsmc_io Qt6::Core)
 if(HSMC_BUILD_GUI)

@@ -4,14 +4,13 @@
 #include "CliCommands.h"
 #include "Console.h"
 #include "OptionValues.h"
-#include "StopSignals.h"
-#include "StudyPartialFile.h"
-#include "StudyProgress.h"
+#include "StudyCellRun.h"
+#include "StudyFinalFiles.h"
+#include "StudyMerge.h"
 #include "StudyRunsCsv.h"
-#include "StudySummaryFiles.h"
+#include "StudyShards.h"
 #include "TraceRun.h"
 
-#include "BoundedReader.h"
 #include "Preset.h"
 #include "SafeFile.h"
 #include "StudyFile.h"
@@ -19,16 +18,12 @@
 #include "control/ControllerKind.h"
 #include "study/StudyStats.h"
 
-#ifdef HSMC_CLI_HAVE_STUDYPLOT
-#include "study/StudyFigures.h"
-#endif
-
 #include <QCommandLineParser>
 #include <QCryptographicHash>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 
-#include <map>
 #include <vector>
 
 namespace hsmc::app {
@@ -51,11 +46,6 @@ int fail(int code, const QString& m)
     Console::err("hsmc-cli: " + m + '\n');
     return code;
 }
-
-struct Output {
-    QString name;
-    QByteArray bytes;
-};
 
 // Cell I: its scenario as a preset and each lane's trace, to check against `hsmc-cli run`.
 int writeCell(const io::StudyDocument& doc, std::size_t index, const QString& dir)
@@ -91,127 +81,25 @@ int writeCell(const io::StudyDocument& doc, std::size_t index, const QString& di
     return stopped ? kExitDiverged : kExitOk;
 }
 
-// The files a finished study leaves in DIR, in the order they are written.
-std::vector<Output> finalFiles(const io::StudyDocument& doc, const QByteArray& canonical,
-                               const std::vector<core::CellResult>& results, core::StudyMetric metric)
-{
-    const core::StudySpec& s = doc.spec;
-    std::vector<Output> files;
-    QByteArray runs = StudyRunsCsv::header(s);
-    for (const auto& c : results) runs += StudyRunsCsv::row(s, c);
-    files.push_back({QStringLiteral("runs.csv"), runs});
-    const core::StudySummary summary = core::summarise(results);
-    files.push_back({QStringLiteral("summary.json"), StudySummaryFiles::json(s, summary)});
-    files.push_back({QStringLiteral("summary.md"), StudySummaryFiles::markdown(s, summary)});
-    files.push_back({QStringLiteral("summary.html"), StudySummaryFiles::html(s, summary)});
-#ifdef HSMC_CLI_HAVE_STUDYPLOT
-    if (s.form == core::StudyForm::Grid) {
-        std::vector<core::StudyMetric> maps{core::StudyMetric::Success};
-        if (metric != core::StudyMetric::Success) maps.push_back(metric);
-        for (const auto m : maps) {
-            const QString stem = QStringLiteral("map-") + qs(core::metricId(m));
-            files.push_back({stem + ".png", ui::StudyFigures::mapPng(s, results, m)});
-            files.push_back({stem + ".svg", ui::StudyFigures::mapSvg(s, results, m)});
-        }
-    } else {
-        files.push_back({QStringLiteral("distributions.png"), ui::StudyFigures::distributionsPng(s, results)});
-        files.push_back({QStringLiteral("distributions.svg"), ui::StudyFigures::distributionsSvg(s, results)});
-    }
-#else
-    (void)metric;
-#endif
-    files.push_back({QStringLiteral("study.json"), canonical});
-    return files;
-}
-
 int runStudy(const io::StudyDocument& doc, const QString& dirPath, int threads, core::StudyMetric metric)
 {
-    const core::StudySpec& s = doc.spec;
     const QByteArray canonical = io::studyToJson(doc);
     const QByteArray hash = QCryptographicHash::hash(canonical, QCryptographicHash::Sha256).toHex();
     const QDir dir(dirPath);
-
+    QString error;
     // Results of another study in DIR are never overwritten or mixed with these.
-    const QString studyJson = dir.filePath(QStringLiteral("study.json"));
-    if (QFileInfo::exists(studyJson)) {
-        io::BoundedReader::Limits limits;
-        limits.maxBytes = io::kMaxStudyBytes + io::kMaxPresetBytes;
-        limits.what = QStringLiteral("a study");
-        QString error;
-        const auto old = io::BoundedReader::read(studyJson, limits, &error);
-        if (!old || *old != canonical)
-            return fail(kExitUsage,
-                        QStringLiteral("%1 holds the results of a different study (its study.json is not this "
-                                       "one); nothing was changed — choose another --out folder")
-                            .arg(dirPath));
-    }
+    if (!StudyFinalFiles::folderIsFree(dirPath, canonical, &error)) return fail(kExitUsage, error);
     if (!QDir().mkpath(dirPath)) return fail(kExitIo, QStringLiteral("cannot create the folder %1").arg(dirPath));
 
-    StudyPartialFile partial;
-    QString error;
-    bool different = false;
-    if (!partial.open(dir.filePath(QStringLiteral("runs.partial.csv")), s, hash, &error, &different))
-        return fail(
-            different ? kExitUsage : kExitIo,
-            error + (different ? QStringLiteral("; nothing was changed — choose another --out folder") : QString()));
-
-    const std::size_t total = core::cellCount(s);
-    std::map<std::size_t, core::CellResult> all = partial.done();
-    std::vector<std::size_t> todo;
-    for (const std::size_t i : core::coarseToFine(s))
-        if (!all.count(i)) todo.push_back(i);
-    if (!all.empty())
-        Console::err(
-            QStringLiteral("hsmc-cli: resuming: %1 of %2 cells were already done\n").arg(all.size()).arg(total));
-
-    bool writeFailed = false;
-    std::vector<core::CellResult> fresh;
-    {
-        StopSignals stopSignals;
-        std::atomic<bool>& stop = StopSignals::flag();
-        StudyProgress progress(total, all.size());
-        core::StudyRunOptions options;
-        options.threads = threads;
-        options.cancel = &stop;
-        options.progress = [&](std::size_t done, std::size_t, const core::CellResult& cell) {
-            if (!writeFailed && !partial.append(cell)) {
-                writeFailed = true;
-                stop.store(true);  // nothing more is worth computing if it cannot be kept
-            }
-            progress.update(done);
-        };
-        fresh = core::runCells(s, todo, options);
-        progress.finish();
-    }
-    if (writeFailed) return fail(kExitIo, QStringLiteral("the cells could not be recorded: ") + partial.errorString());
-    for (auto& c : fresh) all.emplace(c.index, std::move(c));
-    if (all.size() < total)
-        return fail(kExitInterrupted, QStringLiteral("interrupted: %1 of %2 cells done and kept in %3; run the same "
-                                                     "command again to continue")
-                                          .arg(all.size())
-                                          .arg(total)
-                                          .arg(dir.filePath(QStringLiteral("runs.partial.csv"))));
-
+    const QString partial = dir.filePath(QStringLiteral("runs.partial.csv"));
     std::vector<core::CellResult> results;
-    results.reserve(all.size());
-    for (auto& [index, cell] : all) results.push_back(std::move(cell));
-    for (const Output& f : finalFiles(doc, canonical, results, metric))
-        if (!io::writeFileAtomically(dir.filePath(f.name), f.bytes, &error)) return fail(kExitIo, error);
-    if (!partial.remove())
-        Console::err(QStringLiteral("hsmc-cli: warning: %1 could not be removed\n").arg(partial.errorString()));
-
-    const core::StudySummary summary = core::summarise(results);
-    QString text = QStringLiteral("%1 cells; wrote runs.csv, summary.md and the rest to %2\n").arg(total).arg(dirPath);
-    for (std::size_t l = 0; l < summary.success.size(); ++l) {
-        const auto& r = summary.success[l];
-        text += QStringLiteral("  %1: %2 of %3 succeeded (Wilson 95 %: %4–%5)\n")
-                    .arg(qs(core::controllerKind(s.base.lanes[l].controller).displayName))
-                    .arg(r.successes)
-                    .arg(r.n)
-                    .arg(r.wilson95.lo, 0, 'f', 3)
-                    .arg(r.wilson95.hi, 0, 'f', 3);
-    }
-    return Console::out(text) ? kExitOk : kExitIo;
+    const int code = StudyCellRun::run(
+        doc.spec, hash, partial, [](std::size_t) { return true; }, threads, &results);
+    if (code != kExitOk) return code;
+    if (!StudyFinalFiles::write(doc, canonical, results, metric, dirPath, &error)) return fail(kExitIo, error);
+    if (!QFile::remove(partial))
+        Console::err(QStringLiteral("hsmc-cli: warning: %1 could not be removed\n").arg(partial));
+    return Console::out(StudyFinalFiles::report(doc, results, dirPath)) ? kExitOk : kExitIo;
 }
 
 }  // namespace
@@ -233,7 +121,15 @@ int cmdStudy(const QStringList& args)
         "(grid) or distributions (Monte-Carlo) as PNG and SVG, and study.json (the study as run).\n\n"
         "Ctrl+C stops after the cells in progress; what is done is kept in DIR/runs.partial.csv and the\n"
         "same command continues from there (exit code 130 when stopped). The built-in studies are\n"
-        "':/studies/NAME.json'; 'hsmc-cli study --list' lists them.");
+        "':/studies/NAME.json'; 'hsmc-cli study --list' lists them.\n\n"
+        "On several machines (a cluster's job array): 'hsmc-cli study SPEC --shard K/N --out DIR' runs\n"
+        "shard K of N (K from 0, as SLURM_ARRAY_TASK_ID) — the cells whose index i has i % N == K —\n"
+        "resumably (DIR/shards/shard-K-of-N.partial.csv), and once it is complete writes\n"
+        "DIR/shards/shard-K-of-N.csv and DIR/study.json; 'hsmc-cli study merge DIR… --out DIR' then\n"
+        "writes exactly the files of the whole study, or names the missing or duplicated shards, writes\n"
+        "nothing and exits with 2 (see 'hsmc-cli study merge --help'). 'hsmc-cli study SPEC\n"
+        "--missing-shards N --out DIR' prints the shards of N not yet complete in DIR, comma-separated\n"
+        "(an empty line when none), to resubmit only those. DIR must be a folder every machine sees.");
     p.addHelpOption();
     p.addPositionalArgument("SPEC", "The study file (a path or :/studies/NAME.json).");
     QCommandLineOption outOpt{"out", "Output folder (required; created if missing).", "DIR"};
@@ -249,7 +145,16 @@ int cmdStudy(const QStringList& args)
         "(each lane's trace, as 'hsmc-cli run --csv' writes it).",
         "I"};
     QCommandLineOption listOpt{"list", "List the built-in studies."};
-    p.addOptions({outOpt, threadsOpt, metricOpt, cellOpt, listOpt});
+    QCommandLineOption shardOpt{"shard",
+                                "Only shard K of N (0 ≤ K < N): the cells whose index i has i % N == K; writes "
+                                "DIR/shards/shard-K-of-N.csv once they are all done.",
+                                "K/N"};
+    QCommandLineOption missingOpt{
+        "missing-shards", "Print the shards of N with no complete shard file in DIR, comma-separated; run nothing.",
+        "N"};
+    p.addOptions({outOpt, threadsOpt, metricOpt, cellOpt, listOpt, shardOpt, missingOpt});
+    // "merge" is a subcommand; a study file of that name is './merge'.
+    if (!args.isEmpty() && args.first() == QLatin1String("merge")) return StudyMerge::run(args.mid(1));
     if (!p.parse(QStringList{"hsmc-cli study"} + args)) return usage(p.errorText());
     if (p.isSet("help")) return Console::out(p.helpText()) ? kExitOk : kExitIo;
     if (p.isSet(listOpt)) {
@@ -274,6 +179,22 @@ int cmdStudy(const QStringList& args)
     const auto metric = core::metricFromId(metricId.toStdString());
     if (!metric) return usage("--metric: '" + metricId + "' is not a metric of a study");
 
+    const int modes = (p.isSet(cellOpt) ? 1 : 0) + (p.isSet(shardOpt) ? 1 : 0) + (p.isSet(missingOpt) ? 1 : 0);
+    if (modes > 1) return usage("--cell, --shard and --missing-shards exclude one another");
+    if (p.isSet(shardOpt)) {
+        QString why;
+        const auto id = StudyShards::parse(p.value(shardOpt), &why);
+        if (!id) return usage(why);
+        return StudyShards::run(doc, p.value(outOpt), *id, threads);
+    }
+    if (p.isSet(missingOpt)) {
+        const auto n = OptionValues::whole(p.value(missingOpt), 1, static_cast<long long>(core::kMaxStudyCells));
+        if (!n)
+            return usage(QStringLiteral("--missing-shards: '%1' is not a whole number of shards from 1 to %2")
+                             .arg(p.value(missingOpt))
+                             .arg(core::kMaxStudyCells));
+        return StudyShards::printMissing(doc, p.value(outOpt), *n);
+    }
     if (p.isSet(cellOpt)) {
         if (p.isSet(threadsOpt)) return usage("--cell runs one cell on one thread: --threads does not apply");
         const auto count = static_cast<long long>(core::cellCount(doc.spec));
