@@ -154,10 +154,11 @@ int StudyMerge::run(const QStringList& args)
                      .arg(joined(duplicated))
                      .arg(n)
                      .arg(copies);
-        Console::err(QStringLiteral("hsmc-cli: %1 (of %2 shards) cannot be merged; nothing written\n")
-                         .arg(dirs.join(", "))
-                         .arg(n) +
-                     m);
+        Console::err(
+            QStringLiteral("hsmc-cli: the shards in %1 (a study in %2 shards) cannot be merged; nothing written\n")
+                .arg(dirs.join(", "))
+                .arg(n) +
+            m);
         return kExitUsage;
     }
 

@@ -6,6 +6,7 @@
 #include "CliCommands.h"  // exit codes
 #include "Console.h"
 #include "OptionValues.h"
+#include "TuneMerge.h"
 #include "TuneOutput.h"
 
 #include "io/ParseList.h"
@@ -64,6 +65,10 @@ const char* kHelp =
     "Cost metrics: settling_time (s; never settled counts as the run's duration), iae (Σ ∫|position|),\n"
     "iae_x1 (∫|x1| alone), peak_u, u2 (∫u²), chattering (Σ|Δu|/T); fail=W sets the penalty of a run\n"
     "that falls, diverges or turns singular (default 10000, times 2 − t_end/T).\n\n"
+    "Restarts: independent tunings of one problem with different --seed (or --algorithm), each into\n"
+    "its own folder (on a cluster: --seed $SLURM_ARRAY_TASK_ID --out DIR/restarts/$SLURM_ARRAY_TASK_ID);\n"
+    "'hsmc-cli tune merge DIR/restarts/* --out DIR' keeps the best restart's tuned.json and the\n"
+    "non-dominated points of their fronts (see 'hsmc-cli tune merge --help').\n\n"
     "Exit codes: 0 success (also after Ctrl+C, with the best so far), 1 a file could not be written,\n"
     "2 bad input (nothing written).\n";
 
@@ -301,6 +306,8 @@ bool wantsTune(const QStringList& args)
 
 int cmdTune(const QStringList& args)
 {
+    // "merge" combines restarts (TuneMerge.h); tune itself takes no positional argument.
+    if (!args.isEmpty() && args.first() == QLatin1String("merge")) return TuneMerge::run(args.mid(1));
     QCommandLineParser p;
     p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
     const Options o;
