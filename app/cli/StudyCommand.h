@@ -12,6 +12,10 @@
 //
 // `hsmc-cli study SPEC --cell I --out DIR` writes cell I's scenario as a preset (cell-I.json) and
 // each lane's trace as `hsmc-cli run --csv` writes it (cell-I-<controller>.csv).
+//
+// On several machines: `--shard K/N` runs one shard of the study and `--missing-shards N` lists the
+// shards not yet complete (StudyShards.h); `hsmc-cli study merge` combines them (StudyMerge.h) into
+// the files above, written by the same code (StudyFinalFiles.h).
 #include <QStringList>
 
 namespace hsmc::app {

@@ -8,10 +8,13 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include <set>
+
+#include <signal.h>
 
 using hsmc::test::runCli;
 
@@ -69,6 +72,7 @@ class TestCliStudyShards : public QObject {
 private slots:
     void shardsMergeToTheWholeStudy_data();
     void shardsMergeToTheWholeStudy();
+    void interruptedShardResumes();
     void missingShardIsNamed();
     void duplicatedShardIsNamed();
     void twoStudiesAreNotMixed();
@@ -134,6 +138,46 @@ void TestCliStudyShards::shardsMergeToTheWholeStudy()
     QCOMPARE(runCli({"study", "merge", out, "--out", other}).exitCode, 0);
     QCOMPARE(filesIn(other), files);
     for (const QString& f : files) QVERIFY2(bytes(whole + '/' + f) == bytes(other + '/' + f), qPrintable(f));
+}
+
+void TestCliStudyShards::interruptedShardResumes()
+{
+    QTemporaryDir dir;
+    // Shard 1 of 2 of a 32 × 32 study on one thread: 512 cells, long enough to be stopped midway.
+    const QString spec = writeFile(
+        dir, "s.json",
+        R"({"schema": "hsmc-lab-study", "schema_version": 1, "name": "big", "base": "pendubot-paper-k1-0.01.json",
+            "duration": 2, "success": {"settle_within": 2}, "seed_per_cell": true,
+            "grid": {"axes": [{"name": "x0.1", "from": -0.2, "to": 0.2, "points": 32},
+                              {"name": "x0.3", "from": -0.2, "to": 0.2, "points": 32}]}})");
+    const QString out = dir.filePath("out");
+    const QString partial = out + "/shards/shard-1-of-2.partial.csv";
+    const QStringList args{"study", spec, "--shard", "1/2", "--out", out, "--threads", "1"};
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("QT_QPA_PLATFORM", "offscreen");
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(HSMC_CLI_PATH), args);
+    QVERIFY(p.waitForStarted());
+    QTRY_VERIFY_WITH_TIMEOUT(bytes(partial).count('\n') > 10, 60'000);
+    QCOMPARE(::kill(static_cast<pid_t>(p.processId()), SIGINT), 0);
+    QVERIFY(p.waitForFinished(60'000));
+    QCOMPARE(p.exitCode(), 130);
+    QVERIFY(!QFileInfo::exists(shardFile(out, 1, 2)));  // no shard file for an incomplete shard
+    const qsizetype kept = bytes(partial).count('\n') - 2;
+    QVERIFY(kept > 0 && kept < 512);
+
+    const auto again = runCli(args);
+    QVERIFY2(again.exitCode == 0, again.err.constData());
+    QVERIFY(again.err.contains("resuming"));
+    QVERIFY(!QFileInfo::exists(partial));
+    const QString fresh = dir.filePath("fresh");
+    QCOMPARE(runCli({"study", spec, "--shard", "1/2", "--out", fresh, "--threads", "2"}).exitCode, 0);
+    QVERIFY(!bytes(shardFile(out, 1, 2)).isEmpty());
+    QCOMPARE(bytes(shardFile(out, 1, 2)), bytes(shardFile(fresh, 1, 2)));
+    std::vector<int> odd;
+    for (int c = 1; c < 1024; c += 2) odd.push_back(c);
+    QCOMPARE(cellsOf(shardFile(out, 1, 2)), odd);
 }
 
 void TestCliStudyShards::missingShardIsNamed()
