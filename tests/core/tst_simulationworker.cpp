@@ -239,12 +239,16 @@ void TestSimulationWorker::fullSpeedToRealTimeDropsNothing()
     // As fast as possible the ring fills (the owner drains nothing); switched to 1× with the ring
     // still full, the worker waits for the owner to take that backlog instead of dropping the
     // samples it makes meanwhile. Later, at 1×, a full ring would drop: that is the owner's lag.
-    SimulationWorker w(64);
+    // 512 samples: filled in well under a millisecond at full speed, and half a second at 1×, so
+    // the owner's 5 ms polling, even when a loaded machine delays it tenfold, never lets the ring
+    // fill at 1× (a ring of 64 did, once, on a machine running four builds: 39 dropped).
+    constexpr std::size_t kRing = 512;
+    SimulationWorker w(kRing);
     QVERIFY(!w.load(Scenario::paper("pendubot")));
     w.setRate(0.0);
     w.run();
     Seen seen;
-    std::this_thread::sleep_for(200ms);  // 64 samples take microseconds: the ring is full, the worker waits
+    std::this_thread::sleep_for(200ms);  // the ring is full long before: the worker waits
     w.setRate(1.0);
     std::this_thread::sleep_for(100ms);  // 1× for 0.1 s before the owner looks: ~100 samples due
     const auto end = std::chrono::steady_clock::now() + 300ms;
@@ -255,7 +259,7 @@ void TestSimulationWorker::fullSpeedToRealTimeDropsNothing()
     w.pause();
     QVERIFY(waitFor([&] { return seen.take(w), !seen.status.running; }));
     QCOMPARE(seen.status.dropped, std::uint64_t{0});
-    QVERIFY(seen.frames.size() > 64 + 100);               // the backlog, then the real-time samples
+    QVERIFY(seen.frames.size() > kRing + 100);            // the backlog, then the real-time samples
     for (std::size_t k = 1; k < seen.frames.size(); ++k)  // every sample, in order
         QCOMPARE(seen.frames[k].lane[0].t, static_cast<double>(k) * 1e-3);
 }
