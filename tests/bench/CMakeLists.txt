@@ -4,7 +4,7 @@ find_package(benchmark REQUIRED)
 set(bench_sources bench_main.cpp BenchCommon.h bench_core.cpp bench_study.cpp bench_batch.cpp)
 # The dashboard cases need the widgets; without the GUI they are simply not there.
 if(HSMC_BUILD_GUI)
-  list(APPEND bench_sources bench_gui.cpp)
+  list(APPEND bench_sources BenchGui.h bench_gui.cpp bench_robustness.cpp)
 endif()
 add_executable(hsmc-bench ${bench_sources})
 set_target_properties(hsmc-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

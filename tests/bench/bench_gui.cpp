@@ -7,6 +7,7 @@
 //   into the plot buffers and the live metrics, as LabWindow::onFrame does.
 // The QApplication is created lazily on the offscreen platform, so the core cases need no display.
 #include "BenchCommon.h"
+#include "BenchGui.h"
 
 #include "MetricsTable.h"
 #include "PlotPanel.h"
@@ -25,11 +26,7 @@
 #include <span>
 #include <vector>
 
-namespace {
-
-using namespace hsmc;
-
-QApplication& app()
+QApplication& hsmc::bench::guiApp()
 {
     static int argc = 1;
     static char name[] = "hsmc-bench";
@@ -49,6 +46,15 @@ QApplication& app()
         return new QApplication(argc, argv);
     }();
     return *instance;
+}
+
+namespace {
+
+using namespace hsmc;
+
+QApplication& app()
+{
+    return bench::guiApp();
 }
 
 // Samples of a real side-by-side run, so the curves have the shapes (and the chattering) the

@@ -71,7 +71,10 @@ void RobustnessMaps::addResults(const std::vector<core::CellResult>& cells)
     std::vector<core::CellResult> shown = cells;
     fillGaps(shown);
     for (StudyMapPlot* m : maps_) m->addResults(shown);
-    shareRange();
+    shareRange();  // repaints both lane maps now
+    // The difference map with them, rather than up to a frame later: the batches themselves come
+    // at most at the frame rate (StudyJob), so this is still one repaint per batch.
+    maps_[2]->refreshNow();
 }
 
 void RobustnessMaps::fillGaps(std::vector<core::CellResult>& shown) const

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <utility>
 
 namespace hsmc::ui {
@@ -41,17 +42,29 @@ void StudyJob::start(const core::StudySpec& spec, std::vector<std::size_t> order
     }
     done_ = 0;
     total_ = order.size();
-    if (threads <= 0) threads = std::max(1, QThread::idealThreadCount() - 1);  // one core stays with the lab
+    // By default one core stays with the lab — except for the first sixteenth of the cells (a
+    // 64 × 64 grid's coarse 16 × 16 picture, under a second of CPU), which gets every core: on two
+    // cores one worker alone would take twice as long to show the first whole map.
+    const int cores = std::max(1, QThread::idealThreadCount());
+    const bool byDefault = threads <= 0;
+    if (byDefault) threads = std::max(1, cores - 1);
+    const std::size_t head = byDefault && cores > threads ? (order.size() + 15) / 16 : 0;
     // The thread owns copies: the window may edit its form (and its spec) while the study runs.
-    thread_ = QThread::create([this, spec, order = std::move(order), threads] {
+    thread_ = QThread::create([this, spec, order = std::move(order), threads, cores, head] {
         core::StudyRunOptions options;
-        options.threads = threads;
         options.cancel = &cancel_;
         options.progress = [this](std::size_t, std::size_t, const core::CellResult& cell) {
             const std::lock_guard lock(inboxMutex_);
             inbox_.push_back(cell);
         };
-        (void)core::runCells(spec, order, options);  // the results came through progress
+        // The results come through progress.
+        const std::span<const std::size_t> cells(order);
+        if (head > 0) {
+            options.threads = cores;
+            (void)core::runCells(spec, cells.first(head), options);
+        }
+        options.threads = threads;
+        if (!cancel_ && head < cells.size()) (void)core::runCells(spec, cells.subspan(head), options);
         workerDone_ = true;
     });
     thread_->start(QThread::LowPriority);

@@ -32,8 +32,9 @@ public:
     ~StudyJob() override;  ///< cancels a running study and waits for its threads
 
     /// Runs the cells of spec in `order` (e.g. core::coarseToFine) on `threads` workers (0: one
-    /// core is left to the lab's live simulation and the GUI). A study already running is
-    /// cancelled first.
+    /// core is left to the lab's live simulation and the GUI, after the first sixteenth of the
+    /// cells, which runs on every core so the first coarse map comes soon). A study already
+    /// running is cancelled first.
     void start(const core::StudySpec& spec, std::vector<std::size_t> order, int threads = 0);
     /// Asks the study to stop; finished(true) follows once the threads are done.
     void cancel();

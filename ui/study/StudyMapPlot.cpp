@@ -337,6 +337,11 @@ std::optional<std::size_t> StudyMapPlot::cellAt(const QPointF& canvasPos) const
                              invTransform(QwtAxis::YLeft, canvasPos.y()));
 }
 
+double StudyMapPlot::shownValue(std::size_t index) const
+{
+    return index < d->raster->cells() ? d->raster->valueOf(index) : std::numeric_limits<double>::quiet_NaN();
+}
+
 void StudyMapPlot::clickedAt(const QPointF& plotPos)
 {
     const auto cell = d->raster->cellAt(plotPos.x(), plotPos.y());

@@ -38,6 +38,9 @@ public:
     [[nodiscard]] std::pair<double, double> dataRange() const;
     /// The cell under a point in canvas pixels, or nullopt.
     [[nodiscard]] std::optional<std::size_t> cellAt(const QPointF& canvasPos) const;
+    /// The value the next paint draws at cell index (NaN: nothing): what the last refresh put in
+    /// the raster, a result or a coarse cell's stand-in. Lets the benchmark see what is on screen.
+    [[nodiscard]] double shownValue(std::size_t index) const;
     /// Repaints now instead of at the next frame (an offscreen figure renders right after this).
     void refreshNow();
     /// The lane shown (-1: the difference) and the metric.
