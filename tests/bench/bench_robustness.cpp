@@ -183,14 +183,14 @@ void BM_FirstCoarse(benchmark::State& st)
 }
 
 // The floor under first-coarse: the same 256 cells, first in core::coarseToFine, run by the study
-// runner on as many workers as the window's study gets (one core left to the lab), no GUI.
+// runner on every core (as the window now runs a study's first sixteenth), no GUI, no live lab.
 void BM_CoarseCellsOnly(benchmark::State& st)
 {
     const core::StudySpec spec = gainsStudy(core::Scenario::paper("pendubot"));
     std::vector<std::size_t> order = core::coarseToFine(spec);
     order.resize((kSide / kCoarseStride) * (kSide / kCoarseStride));
     core::StudyRunOptions options;
-    options.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
+    options.threads = 0;  // one per core
     for (auto _ : st) {
         const auto start = Clock::now();
         const std::vector<core::CellResult> r = core::runCells(spec, order, options);
@@ -208,12 +208,15 @@ public:
         Clock::time_point sent;
     };
     std::vector<double> delaysMs;
+    Clock::time_point worstAt{};  // when the longest-waiting ping was sent
 
     bool event(QEvent* e) override
     {
         if (e->type() != kPing) return QObject::event(e);
-        delaysMs.push_back(
-            std::chrono::duration<double, std::milli>(Clock::now() - static_cast<Ping*>(e)->sent).count());
+        const Clock::time_point sent = static_cast<Ping*>(e)->sent;
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - sent).count();
+        if (delaysMs.empty() || ms > *std::max_element(delaysMs.begin(), delaysMs.end())) worstAt = sent;
+        delaysMs.push_back(ms);
         return true;
     }
 };
@@ -224,7 +227,9 @@ double quantile(std::vector<double> v, double q)
     return v[static_cast<std::size_t>(std::min(q * static_cast<double>(v.size()), static_cast<double>(v.size() - 1)))];
 }
 
-void BM_InputLatency(benchmark::State& st)
+// withStudy false: the same, the lab alone (its live simulation, the window open and idle), as
+// the machine's own baseline in the same run.
+void BM_InputLatency(benchmark::State& st, bool withStudy)
 {
     bench::guiApp();
     constexpr auto kWindow = std::chrono::seconds(12);
@@ -233,10 +238,11 @@ void BM_InputLatency(benchmark::State& st)
         Lab lab;
         LatencyProbe probe;
         QEventLoop loop;
-        QObject::connect(lab.study, &ui::RobustnessWindow::studyFinished, &loop, &QEventLoop::quit);
+        if (withStudy) QObject::connect(lab.study, &ui::RobustnessWindow::studyFinished, &loop, &QEventLoop::quit);
         QTimer::singleShot(kWindow, &loop, &QEventLoop::quit);
         const Clock::time_point start = Clock::now();
-        if (!lab.study->runStudy()) {
+        const double cpu0 = threadCpuSeconds();
+        if (withStudy && !lab.study->runStudy()) {
             st.SkipWithError("the study was refused");
             break;
         }
@@ -249,6 +255,8 @@ void BM_InputLatency(benchmark::State& st)
         });
         loop.exec();
         const Clock::time_point end = Clock::now();
+        const double wall = std::chrono::duration<double>(end - start).count();
+        const double cpu = threadCpuSeconds() - cpu0;
         stop = true;
         poster.join();
         const std::size_t done = lab.study->job()->done();
@@ -261,13 +269,14 @@ void BM_InputLatency(benchmark::State& st)
         const double median = quantile(probe.delaysMs, 0.5), p99 = quantile(probe.delaysMs, 0.99);
         const double worst = *std::max_element(probe.delaysMs.begin(), probe.delaysMs.end());
         std::printf(
-            "  input latency while the study runs: median %.2f / p99 %.2f / max %.2f ms (%zu pings, "
-            "%zu cells done in %.1f s)\n",
-            median, p99, worst, probe.delaysMs.size(), done, std::chrono::duration<double>(end - start).count());
+            "  input latency%s: median %.2f / p99 %.2f / max %.2f ms (%zu pings, "
+            "%zu cells done in %.1f s; the worst sent at t = %.2f s; GUI thread busy %.0f %%)\n",
+            withStudy ? " while the study runs" : ", the lab alone", median, p99, worst, probe.delaysMs.size(), done,
+            wall, std::chrono::duration<double>(probe.worstAt - start).count(), 100.0 * cpu / wall);
         st.counters["median_ms"] = median;
         st.counters["p99_ms"] = p99;
         st.counters["max_ms"] = worst;
-        st.SetIterationTime(std::chrono::duration<double>(end - start).count());
+        st.SetIterationTime(wall);
     }
 }
 
@@ -283,7 +292,12 @@ BENCHMARK(BM_CoarseCellsOnly)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->UseManualTime();
-BENCHMARK(BM_InputLatency)
+BENCHMARK_CAPTURE(BM_InputLatency, lab, false)
+    ->Name("BM_Robustness/pendubot/input-latency-lab-only")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseManualTime();
+BENCHMARK_CAPTURE(BM_InputLatency, study, true)
     ->Name("BM_Robustness/pendubot/input-latency")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)

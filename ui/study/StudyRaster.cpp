@@ -34,6 +34,7 @@ void StudyRaster::setAxes(const std::vector<double>& x, const std::vector<double
     yEdges_ = y.empty() ? std::vector<double>{0.0, 1.0} : edgesOf(y, yLog);
     nx_ = x.size();
     ny_ = y.empty() ? 1 : y.size();
+    evenCells_ = !xLog && !yLog;
     values_.assign(nx_ * ny_, std::numeric_limits<double>::quiet_NaN());
 }
 
@@ -75,6 +76,15 @@ QwtInterval StudyRaster::interval(Qt::Axis axis) const
             return z_;
     }
     return {};
+}
+
+QRectF StudyRaster::pixelHint(const QRectF&) const
+{
+    if (!evenCells_ || nx_ == 0 || xEdges_.size() < 2 || yEdges_.size() < 2) return {};
+    // Anchored at the grid's corner: Qwt aligns its image pixels to this rectangle.
+    const double w = (xEdges_.back() - xEdges_.front()) / static_cast<double>(nx_);
+    const double h = (yEdges_.back() - yEdges_.front()) / static_cast<double>(ny_);
+    return QRectF(xEdges_.front(), yEdges_.front(), w, h);
 }
 
 double StudyRaster::value(double x, double y) const

@@ -10,6 +10,8 @@
 #include <qwt_interval.h>
 #include <qwt_raster_data.h>
 
+#include <QRectF>
+
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -31,6 +33,11 @@ public:
     [[nodiscard]] std::optional<std::size_t> cellAt(double x, double y) const;
 
     QwtInterval interval(Qt::Axis axis) const override;
+    /// One cell, when both axes are linear (evenly spaced cells): the spectrogram then looks up
+    /// one value per cell and widens the image to the screen, rather than one (two searches) per
+    /// screen pixel — a repaint costs the grid's size, not the window's. Log axes: none (their
+    /// cells differ in width, so they are looked up per pixel).
+    QRectF pixelHint(const QRectF& area) const override;
     double value(double x, double y) const override;
 
 private:
@@ -40,6 +47,7 @@ private:
 
     std::vector<double> xEdges_, yEdges_;
     std::size_t nx_ = 0, ny_ = 1;
+    bool evenCells_ = false;  // both axes linear
     std::vector<double> values_;
     QwtInterval z_{0.0, 1.0};
 };
