@@ -2,12 +2,15 @@
 // ui/study/StudyMapPlot: which cell a point of the canvas is in (cells span to the midpoints of
 // their neighbours; geometric midpoints on a log axis — worked by hand below), the range of the
 // shown values for a lane and for the difference lane 1 − lane 0, and a click reporting only
-// cells that have a result.
+// cells that have a result; a cell painted exactly within its bounds, and the raster's pixel hint
+// (one cell, on linear axes only) that lets the spectrogram look values up once per cell.
 #include "study/StudyMapPlot.h"
+#include "study/StudyRaster.h"
 
 #include "sim/Scenario.h"
 
 #include <qwt_plot_canvas.h>
+#include <qwt_plot_item.h>
 
 #include <QSignalSpy>
 #include <QtTest>
@@ -52,6 +55,8 @@ private slots:
     void logAxisCellsMeetAtGeometricMidpoints();
     void rangeOfALaneAndOfTheDifference();
     void clickReportsComputedCellsOnly();
+    void aCellIsPaintedWithinItsBounds();
+    void pixelHintIsOneCellOnLinearAxesOnly();
 };
 
 void TestStudyMapPlot::cellUnderAPoint_data()
@@ -144,5 +149,44 @@ void TestStudyMapPlot::clickReportsComputedCellsOnly()
     QCOMPARE(clicked.at(0).at(0).value<std::size_t>(), std::size_t{4});
 }
 
+void TestStudyMapPlot::aCellIsPaintedWithinItsBounds()
+{
+    StudyMapPlot plot;
+    plot.resize(640, 480);
+    plot.setStudy(grid(), 0, StudyMetric::SettlingTime);
+    plot.setAxisScale(QwtAxis::XBottom, 4.5, 6.5);
+    plot.setAxisScale(QwtAxis::YLeft, 0.5, 5.5);
+    // The paper's mark and the c1 guide would cover some of the points looked at.
+    for (QwtPlotItem* item : plot.itemList(QwtPlotItem::Rtti_PlotMarker)) item->setVisible(false);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    plot.addResult(cell(4, 1.0, 1.2));  // only the middle cell of the top row: c1 ∈ [5.25, 5.75] × k ∈ [3, 5]
+    plot.refreshNow();
+    const QImage image = plot.canvas()->grab().toImage();
+    const auto colourAt = [&](double c1, double k) { return image.pixel(canvasPoint(plot, c1, k)); };
+    const QRgb inside = colourAt(5.5, 4.0);
+    QVERIFY(inside != colourAt(5.5, 2.0));  // the empty cell below is not painted
+    // A few pixels inside each edge: the cell's colour; a few outside: not.
+    for (const auto& [c1, k] : {std::pair{5.29, 4.0}, {5.71, 4.0}, {5.5, 3.1}, {5.5, 4.9}, {5.29, 3.1}, {5.71, 4.9}})
+        QVERIFY2(colourAt(c1, k) == inside, qPrintable(QStringLiteral("c1 %1, k %2").arg(c1).arg(k)));
+    for (const auto& [c1, k] : {std::pair{5.21, 4.0}, {5.79, 4.0}, {5.5, 2.9}, {5.5, 5.1}})
+        QVERIFY2(colourAt(c1, k) != inside, qPrintable(QStringLiteral("c1 %1, k %2").arg(c1).arg(k)));
+}
+
+void TestStudyMapPlot::pixelHintIsOneCellOnLinearAxesOnly()
+{
+    hsmc::ui::StudyRaster raster;
+    // x 5, 5.5, 6: edges 4.75 … 6.25, cells 0.5 wide; y 2, 4: edges 1 … 5, cells 2 high.
+    raster.setAxes({5.0, 5.5, 6.0}, {2.0, 4.0}, false, false);
+    QCOMPARE(raster.pixelHint({}), QRectF(4.75, 1.0, 0.5, 2.0));
+    // A 1-D grid is one row on y ∈ [0, 1].
+    raster.setAxes({5.0, 5.5, 6.0}, {}, false, false);
+    QCOMPARE(raster.pixelHint({}), QRectF(4.75, 0.0, 0.5, 1.0));
+    // Log cells differ in width: no hint, values looked up per screen pixel.
+    raster.setAxes({0.01, 0.1, 1.0}, {2.0, 4.0}, true, false);
+    QVERIFY(raster.pixelHint({}).isNull());
+    raster.setAxes({5.0, 5.5, 6.0}, {0.01, 0.1}, false, true);
+    QVERIFY(raster.pixelHint({}).isNull());
+}
 QTEST_MAIN(TestStudyMapPlot)
 #include "tst_studymapplot.moc"
