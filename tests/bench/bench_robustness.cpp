@@ -183,14 +183,16 @@ void BM_FirstCoarse(benchmark::State& st)
 }
 
 // The floor under first-coarse: the same 256 cells, first in core::coarseToFine, run by the study
-// runner on every core (as the window now runs a study's first sixteenth), no GUI, no live lab.
-void BM_CoarseCellsOnly(benchmark::State& st)
+// runner on `threads` workers (0: every core, as the window runs a study's first sixteenth; 1: one,
+// as it did before), no GUI, no live lab. On a loaded machine the two differ only as much as the
+// second core is free.
+void BM_CoarseCellsOnly(benchmark::State& st, int threads)
 {
     const core::StudySpec spec = gainsStudy(core::Scenario::paper("pendubot"));
     std::vector<std::size_t> order = core::coarseToFine(spec);
     order.resize((kSide / kCoarseStride) * (kSide / kCoarseStride));
     core::StudyRunOptions options;
-    options.threads = 0;  // one per core
+    options.threads = threads;
     for (auto _ : st) {
         const auto start = Clock::now();
         const std::vector<core::CellResult> r = core::runCells(spec, order, options);
@@ -287,8 +289,13 @@ BENCHMARK(BM_FirstCoarse)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->UseManualTime();
-BENCHMARK(BM_CoarseCellsOnly)
+BENCHMARK_CAPTURE(BM_CoarseCellsOnly, all, 0)
     ->Name("BM_Robustness/pendubot/coarse-16x16-cells-only")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseManualTime();
+BENCHMARK_CAPTURE(BM_CoarseCellsOnly, one, 1)
+    ->Name("BM_Robustness/pendubot/coarse-16x16-cells-only-1-worker")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->UseManualTime();
