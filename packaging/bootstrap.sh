@@ -196,6 +196,8 @@ run_tests() {
   packages+=("${checker_packages[@]}")
   # fuzzylite's command line evaluates the exported .fis/.fll files (tests/io: fuzzy_fuzzylite).
   packages+=(fuzzylite)
+  # The cluster test (tests/cluster) starts a private single-node Slurm with its own munged.
+  packages+=(slurm-wlm munge)
   case "$sanitize" in
     "") configure_and_build ;;
     address|thread)
