@@ -15,7 +15,8 @@ qt_add_executable(hsmc-cli cli/main.cpp cli/CliCommands.h cli/CliCommands.cpp cl
                           cli/StudyCommand.h cli/StudyCommand.cpp cli/StudyPartialFile.h cli/StudyPartialFile.cpp
                           cli/StudyProgress.h cli/StudyProgress.cpp cli/StudyRunsCsv.h cli/StudyRunsCsv.cpp
                           cli/StudySummaryFiles.h cli/StudySummaryFiles.cpp
-                          cli/TuneCommand.h cli/TuneCommand.cpp cli/TuneOutput.h cli/TuneOutput.cpp)
+                          cli/TuneCommand.h cli/TuneCommand.cpp cli/SlurmSubmit.h cli/SlurmSubmit.cpp
+                          cli/SlurmCommands.h cli/SlurmCommands.cpp cli/TuneOutput.h cli/TuneOutput.cpp)
 target_link_libraries(hsmc-cli PRIVATE hsmc_clirequest hsmc_core hsmc_tune hsmc_io Qt6::Core)
 if(HSMC_BUILD_GUI)
   # reproduce draws its figures with offscreen Qwt plots; without the GUI it says it needs it.

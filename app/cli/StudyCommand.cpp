@@ -4,6 +4,7 @@
 #include "CliCommands.h"
 #include "Console.h"
 #include "OptionValues.h"
+#include "SlurmCommands.h"
 #include "StopSignals.h"
 #include "StudyPartialFile.h"
 #include "StudyProgress.h"
@@ -223,6 +224,7 @@ bool wantsStudy(const QStringList& args)
 
 int cmdStudy(const QStringList& args)
 {
+    if (wantsSlurm(args)) return cmdStudySlurm(args);
     QCommandLineParser p;
     p.setApplicationDescription(
         "Run a robustness study: the study file SPEC varies a base scenario over a grid of one or two\n"

@@ -6,6 +6,7 @@
 #include "CliCommands.h"  // exit codes
 #include "Console.h"
 #include "OptionValues.h"
+#include "SlurmCommands.h"
 #include "TuneOutput.h"
 
 #include "io/ParseList.h"
@@ -301,6 +302,7 @@ bool wantsTune(const QStringList& args)
 
 int cmdTune(const QStringList& args)
 {
+    if (wantsSlurm(args)) return cmdTuneSlurm(args);
     QCommandLineParser p;
     p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
     const Options o;
