@@ -205,12 +205,13 @@ int cmdStudySlurm(const QStringList& args)
     const QCommandLineOption out{"out", "Output folder, on a filesystem every node sees.", "DIR"};
     const QCommandLineOption arraySize{"array-size", "Shards: array tasks (default 16).", "N", "16"};
     const QCommandLineOption threads{"threads", "Each task's worker threads.", "N"};
-    p.addOptions({out, arraySize, threads});
+    const QCommandLineOption metric{"metric", "The merge's map metric.", "ID"};
+    p.addOptions({out, arraySize, threads, metric});
     p.addOptions(SlurmSubmit::options());
     if (!p.parse(QStringList{"hsmc-cli study"} + args))
         return fail(kExitUsage, cmd,
                     p.errorText() +
-                        " (with --slurm: SPEC, --out, --array-size, --threads and the "
+                        " (with --slurm: SPEC, --out, --array-size, --threads, --metric and the "
                         "#SBATCH options)");
     if (p.positionalArguments().size() != 1) return fail(kExitUsage, cmd, "--slurm needs exactly one study file");
     if (!p.isSet(out) || p.value(out).isEmpty()) return fail(kExitUsage, cmd, "--out DIR is required");
@@ -252,8 +253,10 @@ int cmdStudySlurm(const QStringList& args)
                         .arg(hsmc, SlurmSubmit::shellQuote(spec))
                         .arg(plan.count)
                         .arg(threadArgs.isEmpty() ? QString() : quoted(threadArgs).join(' ') + ' ', dir);
-    plan.mergeBody = QStringLiteral("exec %1 study merge %2 --out %2\n").arg(hsmc, dir);
-    plan.mergedMarker = QStringLiteral("study.json");
+    const QString metricArg =
+        p.isSet(metric) ? "--metric " + SlurmSubmit::shellQuote(p.value(metric)) + ' ' : QString();
+    plan.mergeBody = QStringLiteral("exec %1 study merge %2 %3--out %2\n").arg(hsmc, dir, metricArg);
+    plan.mergedMarker = QStringLiteral("runs.csv");
     return carryOut(plan, slurm);
 }
 
