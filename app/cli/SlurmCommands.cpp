@@ -158,6 +158,14 @@ int carryOut(const Plan& plan, const SlurmSubmit& slurm)
     return Console::out(text) ? kExitOk : kExitIo;
 }
 
+// What a child hsmc-cli said on standard error, without Qt's notes on the environment.
+QString childMessage(QProcess& p)
+{
+    QStringList lines = QString::fromLocal8Bit(p.readAllStandardError()).split('\n', Qt::SkipEmptyParts);
+    lines.removeIf([](const QString& l) { return l.startsWith(QLatin1String("QStandardPaths:")); });
+    return lines.join('\n');
+}
+
 QStringList quoted(const QStringList& words)
 {
     QStringList q;
@@ -174,7 +182,7 @@ std::optional<std::set<int>> missingShards(const QString& spec, int n, const QSt
     QProcess p;
     p.start(self(), {"study", spec, "--missing-shards", QString::number(n), "--out", dir});
     if (!p.waitForFinished(120'000) || p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0) {
-        *error = "cannot tell which shards are missing: " + QString::fromLocal8Bit(p.readAllStandardError()).trimmed();
+        *error = "cannot tell which shards are missing: " + childMessage(p);
         return std::nullopt;
     }
     std::set<int> missing;
@@ -318,8 +326,12 @@ int cmdTuneSlurm(const QStringList& args)
     // The tuning's options checked here, not in every task: its parser stops at --help once they parse.
     QProcess check;
     check.start(self(), QStringList{"tune"} + passed + QStringList{"--seed", seed, "--out", out, "--help"});
-    if (!check.waitForFinished(60'000) || check.exitStatus() != QProcess::NormalExit || check.exitCode() != 0)
-        return fail(kExitUsage, cmd, QString::fromLocal8Bit(check.readAllStandardError()).trimmed());
+    if (!check.waitForFinished(60'000) || check.exitStatus() != QProcess::NormalExit || check.exitCode() != 0) {
+        const QString m = childMessage(check);
+        if (m.isEmpty()) return fail(kExitUsage, cmd, QStringLiteral("the tuning options could not be checked"));
+        Console::err(m + '\n');
+        return kExitUsage;
+    }
 
     Plan plan;
     plan.command = cmd;
