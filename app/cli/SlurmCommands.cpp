@@ -51,11 +51,13 @@ QString script(const SlurmSubmit& slurm, const QString& what, const QString& nam
 
 int carryOut(const Plan& plan, const SlurmSubmit& slurm)
 {
+    QString error;
+    // Refused before anything is written: no half-made submission to clean up.
+    if (slurm.submit() && SlurmSubmit::sbatchPath(&error).isEmpty()) return fail(kExitUsage, plan.command, error);
     const QDir slurmDir(QDir(plan.dir).filePath(QStringLiteral("slurm")));
     if (!QDir().mkpath(slurmDir.path()))
         return fail(kExitIo, plan.command, QStringLiteral("cannot create the folder %1").arg(slurmDir.path()));
     const QString jobsPath = slurmDir.filePath(QStringLiteral("jobs.json"));
-    QString error;
     QJsonObject jobs = SlurmSubmit::readJobs(jobsPath, &error);
     if (!error.isEmpty()) return fail(kExitUsage, plan.command, error);
     if (jobs.contains("tasks") && jobs.value("tasks").toInt() != plan.count)
@@ -110,7 +112,6 @@ int carryOut(const Plan& plan, const SlurmSubmit& slurm)
                                           .arg(merge);
         return Console::out(text) ? kExitOk : kExitIo;
     }
-    if (SlurmSubmit::sbatchPath(&error).isEmpty()) return fail(kExitUsage, plan.command, error);
 
     if (plan.missing.empty() && QFileInfo::exists(QDir(plan.dir).filePath(plan.mergedMarker)))
         return Console::out(QStringLiteral("nothing to do: all %1 tasks are done and merged in %2\n")
@@ -209,6 +210,15 @@ int cmdStudySlurm(const QStringList& args)
 {
     const QString cmd = QStringLiteral("study");
     QCommandLineParser p;
+    p.setApplicationDescription(
+        "Run a study as a Slurm job array: writes DIR/slurm/shards.sbatch (task K of N runs\n"
+        "'hsmc-cli study SPEC --shard K/N --out DIR') and DIR/slurm/merge.sbatch ('hsmc-cli study merge\n"
+        "DIR --out DIR', after every task whatever happened: it names missing shards and exits non-zero\n"
+        "rather than merge part of a study). With --submit: sbatch both, print the job ids, record them in\n"
+        "DIR/slurm/jobs.json. The same command again submits only the shards still missing (not those\n"
+        "still queued or running) and cancels a merge still pending from before. Task and merge logs:\n"
+        "DIR/slurm/*.out. DIR and this program must be on a filesystem every node sees.");
+    p.addHelpOption();
     p.addPositionalArgument("SPEC", "The study file.");
     const QCommandLineOption out{"out", "Output folder, on a filesystem every node sees.", "DIR"};
     const QCommandLineOption arraySize{"array-size", "Shards: array tasks (default 16).", "N", "16"};
@@ -221,6 +231,7 @@ int cmdStudySlurm(const QStringList& args)
                     p.errorText() +
                         " (with --slurm: SPEC, --out, --array-size, --threads, --metric and the "
                         "#SBATCH options)");
+    if (p.isSet("help")) return Console::out(p.helpText()) ? kExitOk : kExitIo;
     if (p.positionalArguments().size() != 1) return fail(kExitUsage, cmd, "--slurm needs exactly one study file");
     if (!p.isSet(out) || p.value(out).isEmpty()) return fail(kExitUsage, cmd, "--out DIR is required");
     SlurmSubmit slurm;
@@ -278,6 +289,23 @@ int cmdTuneSlurm(const QStringList& args)
     QString restarts;
     QString seed = QStringLiteral("1");
     bool hasThreads = false;
+    if (args.contains(QLatin1String("--help")) || args.contains(QLatin1String("-h"))) {
+        QCommandLineParser help;
+        help.addOptions(SlurmSubmit::options());
+        help.addOption({"restarts", "With --slurm: the array's tasks, one tuning each (1–10000).", "R"});
+        const QString options = help.helpText();
+        return Console::out(
+                   "Usage: hsmc-cli tune [tuning options] --slurm --restarts R [options] [--submit] --out DIR\n\n"
+                   "Independent restarts of a tuning as a Slurm job array: task K runs 'hsmc-cli tune' with the\n"
+                   "tuning options given, --seed S+K (S: --seed, default 1) and --out DIR/restarts/K, from the\n"
+                   "folder this was run in; the merge job, after every task whatever happened, runs 'hsmc-cli tune\n"
+                   "merge DIR/restarts/* --out DIR' (the best restart and the non-dominated union of the fronts).\n"
+                   "Scripts, logs and jobs.json in DIR/slurm; the same command again submits only the restarts\n"
+                   "without tuned.json. DIR and this program must be on a filesystem every node sees.\n\n" +
+                   options.mid(std::max<qsizetype>(0, options.indexOf("Options:"))))
+                   ? kExitOk
+                   : kExitIo;
+    }
     const QStringList valued = SlurmSubmit::valueOptionNames() + QStringList{"restarts", "seed", "out"};
     for (int i = 0; i < args.size(); ++i) {
         const QString& a = args[i];

@@ -131,7 +131,8 @@ int cmdStudy(const QStringList& args)
         "writes exactly the files of the whole study, or names the missing or duplicated shards, writes\n"
         "nothing and exits with 2 (see 'hsmc-cli study merge --help'). 'hsmc-cli study SPEC\n"
         "--missing-shards N --out DIR' prints the shards of N not yet complete in DIR, comma-separated\n"
-        "(an empty line when none), to resubmit only those. DIR must be a folder every machine sees.");
+        "(an empty line when none), to resubmit only those. DIR must be a folder every machine sees.\n"
+        "With Slurm, 'hsmc-cli study SPEC --slurm --help': the shards and the merge as jobs.");
     p.addHelpOption();
     p.addPositionalArgument("SPEC", "The study file (a path or :/studies/NAME.json).");
     QCommandLineOption outOpt{"out", "Output folder (required; created if missing).", "DIR"};

@@ -69,7 +69,8 @@ const char* kHelp =
     "Restarts: independent tunings of one problem with different --seed (or --algorithm), each into\n"
     "its own folder (on a cluster: --seed $SLURM_ARRAY_TASK_ID --out DIR/restarts/$SLURM_ARRAY_TASK_ID);\n"
     "'hsmc-cli tune merge DIR/restarts/* --out DIR' keeps the best restart's tuned.json and the\n"
-    "non-dominated points of their fronts (see 'hsmc-cli tune merge --help').\n\n"
+    "non-dominated points of their fronts (see 'hsmc-cli tune merge --help'); as a Slurm job array:\n"
+    "'hsmc-cli tune --slurm --help'.\n\n"
     "Exit codes: 0 success (also after Ctrl+C, with the best so far), 1 a file could not be written,\n"
     "2 bad input (nothing written).\n";
 

@@ -14,6 +14,14 @@ src=$2
 spec=$src/resources/studies/pendubot-map-16x16.json
 
 skip() { echo "SKIPPED: $*"; exit 77; }
+fail() { echo "FAIL: $*"; exit 1; }
+
+# Needs no cluster: --submit where sbatch is not on PATH is refused with exit 2, naming sbatch.
+nowhere=$(mktemp -u /tmp/hsmc-nosbatch.XXXXXX)
+msg=$(PATH=/nonexistent "$hsmc" study "$spec" --slurm --array-size 4 --submit --out "$nowhere" 2>&1)
+code=$?
+[ -e "$nowhere" ] && { rm -rf "$nowhere"; fail "without sbatch, --submit still wrote into --out"; }
+[ "$code" -eq 2 ] && grep -q "sbatch is not on PATH" <<<"$msg" || fail "without sbatch: exit $code, '$msg'"
 [ "$(id -u)" -eq 0 ] || skip "the cluster test needs root (it starts munged, slurmctld and slurmd)"
 PATH=$PATH:/usr/sbin:/sbin
 for tool in munged slurmctld slurmd sbatch squeue scontrol scancel sinfo; do
@@ -35,8 +43,6 @@ cleanup() {
 }
 trap cleanup EXIT
 trap 'exit 1' INT TERM
-
-fail() { echo "FAIL: $*"; exit 1; }
 
 "$src/packaging/cluster/start-slurm.sh" "$cluster" || fail "the cluster did not start"
 # shellcheck disable=SC1091
@@ -86,6 +92,17 @@ for k in 0 1 2 3; do [ -f "$work/a/shards/shard-$k-of-4.csv" ] || fail "shard $k
 same_files "$work/a"
 again=$("$hsmc" study "$spec" --slurm --array-size 4 --time 10 --submit --out "$work/a") || fail "re-run failed"
 grep -q "nothing to do" <<<"$again" || fail "a re-run of a finished study submitted something: $again"
+
+# Tuning restarts: an array of 2, seeds --seed + K, then tune merge after them.
+out=$("$hsmc" tune --plant pendubot --budget 20 --seed 5 --slurm --restarts 2 --submit --out "$work/t") ||
+  fail "tuning submission failed: $out"
+merge=$(field merge "$out")
+[ "$(wait_job "$merge")" = COMPLETED ] || fail "the tuning merge $merge did not complete"
+[ -f "$work/t/tuned.json" ] || fail "the tuning merge wrote no tuned.json"
+for k in 0 1; do
+  grep -q "^$work/t/restarts/$k,$((5 + k))," "$work/t/restarts.csv" || fail "restart $k did not run with seed $((5 + k))"
+done
+echo "ok: 2 tuning restarts (seeds 5 and 6) merged"
 
 # 2. Task 2 cancelled before it runs (everything submitted held, so no task can start first).
 run() { "$hsmc" study "$spec" --slurm --array-size 4 --sbatch-arg=--hold --submit --out "$work/b"; }
