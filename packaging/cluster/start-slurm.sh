@@ -43,6 +43,9 @@ slurmd_port=$(free_port "$ctld_port")
 
 node=$(hostname -s)
 cpus=$(nproc)
+# Declared memory, so jobs asking --mem can run: 90 % of what the kernel reports (more than slurmd
+# finds would drain the node).
+mem_mb=$(awk '/^MemTotal:/ {print int($2 / 1024 * 0.9)}' /proc/meminfo)
 sock="$dir/munge/munge.socket"
 
 # The key: 1024 random bytes, readable by its owner only (munged checks).
@@ -86,7 +89,7 @@ SlurmdTimeout=30
 InactiveLimit=0
 MailProg=/bin/true
 KillWait=5
-NodeName=$node NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
+NodeName=$node NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem_mb State=UNKNOWN
 PartitionName=local Nodes=$node Default=YES MaxTime=INFINITE State=UP
 EOF
 : >"$dir/plugstack.conf"

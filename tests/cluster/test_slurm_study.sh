@@ -79,18 +79,19 @@ same_files() {
 "$hsmc" study "$spec" --out "$work/local" >/dev/null 2>&1 || fail "the local study failed"
 
 # 1. Four shards and the merge, as a user would submit them.
-out=$("$hsmc" study "$spec" --slurm --array-size 4 --time 10 --submit --out "$work/a") || fail "submission failed: $out"
+out=$("$hsmc" study "$spec" --slurm --array-size 4 --time 10 --mem 100M --submit --out "$work/a") || fail "submission failed: $out"
 echo "$out"
 array=$(field tasks "$out")
 merge=$(field merge "$out")
 [ -n "$array" ] && [ -n "$merge" ] || fail "no job ids printed"
 grep -qx '#SBATCH --array=0-3' "$work/a/slurm/shards.sbatch" || fail "the array is not 0-3"
 grep -qx '#SBATCH --time=10' "$work/a/slurm/shards.sbatch" || fail "--time is not an #SBATCH line"
+grep -qx "#SBATCH --mem=100M" "$work/a/slurm/merge.sbatch" || fail "--mem is not an #SBATCH line of the merge"
 grep -q "\"merge\": \"$merge\"" "$work/a/slurm/jobs.json" || fail "jobs.json lacks the merge job $merge"
 [ "$(wait_job "$merge")" = COMPLETED ] || fail "the merge job $merge did not complete"
 for k in 0 1 2 3; do [ -f "$work/a/shards/shard-$k-of-4.csv" ] || fail "shard $k is missing"; done
 same_files "$work/a"
-again=$("$hsmc" study "$spec" --slurm --array-size 4 --time 10 --submit --out "$work/a") || fail "re-run failed"
+again=$("$hsmc" study "$spec" --slurm --array-size 4 --time 10 --mem 100M --submit --out "$work/a") || fail "re-run failed"
 grep -q "nothing to do" <<<"$again" || fail "a re-run of a finished study submitted something: $again"
 
 # Tuning restarts: an array of 2, seeds --seed + K, then tune merge after them.
