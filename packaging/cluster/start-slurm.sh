@@ -22,14 +22,20 @@ done
 
 mkdir -p "$1"
 dir=$(cd "$1" && pwd)
-[ -e "$dir/slurmctld.pid" ] && die "$dir already holds a running cluster (stop it with stop-slurm.sh $dir)"
+for name in munged slurmctld slurmd; do
+  [ -f "$dir/$name.pid" ] && kill -0 "$(cat "$dir/$name.pid")" 2>/dev/null &&
+    die "$dir already holds a running cluster (stop it with stop-slurm.sh $dir)"
+done
 # munged refuses a key or socket directory that others can write to.
 chmod 0700 "$dir"
 mkdir -p "$dir/munge" "$dir/state" "$dir/spool" "$dir/log"
 chmod 0700 "$dir/munge"
 
 # A TCP port nobody listens on (the cluster's own, so a system Slurm on 6817/6818 is left alone).
-used_ports=$(ss -Htan 2>/dev/null | awk '{print $4}' | sed 's/.*://' | sort -u)
+# The kernel's socket tables (hex ports, 2nd column "addr:port"): no need for ss or netstat.
+used_ports=$(for h in $(awk 'FNR > 1 {sub(/.*:/, "", $2); print $2}' /proc/net/tcp /proc/net/tcp6 2>/dev/null); do
+  echo $((16#$h))
+done | sort -u)
 free_port() {
   local p
   for _ in $(seq 200); do
