@@ -250,13 +250,12 @@ int cmdStudySlurm(const QStringList& args)
                         .arg(p.value(arraySize))
                         .arg(std::min<long long>(cells, 100'000))
                         .arg(cells));
-    QStringList threadArgs;
+    // Without --threads a task uses the CPUs Slurm granted it (one unless --cpus-per-task), not the node's.
+    QString threadArgs = QStringLiteral("--threads \"${SLURM_CPUS_PER_TASK:-1}\" ");
     if (p.isSet(threads)) {
         if (!OptionValues::whole(p.value(threads), 1, 256))
             return fail(kExitUsage, cmd, "--threads: '" + p.value(threads) + "' is not a whole number from 1 to 256");
-        threadArgs << "--threads" << p.value(threads);
-    } else if (p.isSet("cpus-per-task")) {
-        threadArgs << "--threads" << p.value("cpus-per-task");
+        threadArgs = "--threads " + p.value(threads) + ' ';
     }
 
     Plan plan;
@@ -271,7 +270,7 @@ int cmdStudySlurm(const QStringList& args)
     plan.taskBody = QStringLiteral("exec %1 study %2 --shard \"$SLURM_ARRAY_TASK_ID/%3\" %4--out %5\n")
                         .arg(hsmc, SlurmSubmit::shellQuote(spec))
                         .arg(plan.count)
-                        .arg(threadArgs.isEmpty() ? QString() : quoted(threadArgs).join(' ') + ' ', dir);
+                        .arg(threadArgs, dir);
     const QString metricArg =
         p.isSet(metric) ? "--metric " + SlurmSubmit::shellQuote(p.value(metric)) + ' ' : QString();
     plan.mergeBody = QStringLiteral("exec %1 study merge %2 %3--out %2\n").arg(hsmc, dir, metricArg);
@@ -349,7 +348,6 @@ int cmdTuneSlurm(const QStringList& args)
                                        : "--restarts: '" + restarts + "' is not a whole number from 1 to 10000");
     const auto s = OptionValues::unsignedWhole(seed);
     if (!s) return fail(kExitUsage, cmd, "--seed: '" + seed + "' is not a whole number ≥ 0");
-    if (!hasThreads && p.isSet("cpus-per-task")) passed << "--threads" << p.value("cpus-per-task");
 
     // The tuning's options checked here, not in every task: its parser stops at --help once they parse.
     QProcess check;
@@ -374,7 +372,9 @@ int cmdTuneSlurm(const QStringList& args)
     plan.taskBody = QStringLiteral(
                         "cd %1\nexec %2 tune %3 --seed \"$((%4 + SLURM_ARRAY_TASK_ID))\" --out "
                         "%5/restarts/\"$SLURM_ARRAY_TASK_ID\"\n")
-                        .arg(SlurmSubmit::shellQuote(QDir::currentPath()), hsmc, quoted(passed).join(' '))
+                        .arg(SlurmSubmit::shellQuote(QDir::currentPath()), hsmc,
+                             quoted(passed).join(' ') +
+                                 (hasThreads ? QString() : QStringLiteral(" --threads \"${SLURM_CPUS_PER_TASK:-1}\"")))
                         .arg(*s)
                         .arg(dir);
     plan.mergeBody = QStringLiteral("exec %1 tune merge %2/restarts/* --out %2\n").arg(hsmc, dir);

@@ -65,7 +65,7 @@ QList<QCommandLineOption> SlurmSubmit::options()
         {"time", "With --slurm: #SBATCH --time, each task's limit (minutes, HH:MM:SS or D-HH:MM:SS).", "T"},
         {"account", "With --slurm: #SBATCH --account.", "A"},
         {"qos", "With --slurm: #SBATCH --qos.", "Q"},
-        {"cpus-per-task", "With --slurm: #SBATCH --cpus-per-task (1–4096); also each task's --threads.", "C"},
+        {"cpus-per-task", "With --slurm: #SBATCH --cpus-per-task (1–4096); also each task's --threads (else 1).", "C"},
         {"mem", "With --slurm: #SBATCH --mem, per node (e.g. 2G).", "M"},
         {"sbatch-arg", "With --slurm: one more #SBATCH line, as written (e.g. --constraint=avx2); repeatable.", "ARG"},
     };
