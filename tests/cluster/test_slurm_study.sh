@@ -48,10 +48,11 @@ trap 'exit 1' INT TERM
 # shellcheck disable=SC1091
 . "$cluster/env.sh"
 
-# Its state, once it has ended (COMPLETED, FAILED, CANCELLED…), within 90 s.
+# Its state, once it has ended (COMPLETED, FAILED, CANCELLED…), within 60 s (one timeout ends the
+# test, so it stays within ctest's 180 s and its EXIT trap still stops the cluster).
 wait_job() {
   local id=$1 state
-  for _ in $(seq 450); do
+  for _ in $(seq 300); do
     state=$(scontrol show job "$id" -o 2>/dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')
     case "$state" in
       COMPLETED | FAILED | CANCELLED | TIMEOUT | NODE_FAIL | OUT_OF_MEMORY | BOOT_FAIL | DEADLINE)
@@ -61,7 +62,7 @@ wait_job() {
     esac
     sleep 0.2
   done
-  echo "job $id still '${state:-unknown}' after 90 s" >&2
+  echo "job $id still '${state:-unknown}' after 60 s" >&2
   return 1
 }
 exit_code() { scontrol show job "$1" -o | sed -n 's/.*ExitCode=\([0-9]*\):.*/\1/p'; }
