@@ -20,8 +20,13 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Cells per runBatch call: progress is reported per finished chunk, so a chunk is small enough
-// for a map to fill in steadily and large enough to keep every worker busy.
-constexpr std::size_t kChunkCells = 64;
+// for a map to fill in steadily (a sixteenth of the cells, at most 1024) and large enough to keep
+// every worker busy: each chunk ends with the batch kernel's packs running part-empty, which cost
+// a 64-cell chunk about a fifth of a 64 × 64 study's time. Results never depend on it.
+std::size_t chunkCells(std::size_t cells)
+{
+    return std::clamp<std::size_t>(cells / 16, 64, 1024);
+}
 
 struct MetricText {
     StudyMetric metric;
@@ -160,8 +165,9 @@ std::vector<CellResult> runCells(const StudySpec& s, std::span<const std::size_t
     out.reserve(cells.size());
     std::size_t done = 0;
     auto cancelled = [&] { return options.cancel && options.cancel->load(std::memory_order_relaxed); };
-    for (std::size_t first = 0; first < cells.size() && !cancelled(); first += kChunkCells) {
-        const std::size_t last = std::min(cells.size(), first + kChunkCells);
+    const std::size_t chunk = chunkCells(cells.size());
+    for (std::size_t first = 0; first < cells.size() && !cancelled(); first += chunk) {
+        const std::size_t last = std::min(cells.size(), first + chunk);
         // Every lane of every runnable cell of the chunk, as one item each.
         std::vector<CellScenario> scenarios;
         std::vector<Scenario> items;
