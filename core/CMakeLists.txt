@@ -29,7 +29,7 @@ add_library(hsmc_core STATIC
   batch/Batch.h batch/Batch.cpp
   batch/BatchPath.h batch/BatchPath.cpp
   batch/PackRunner.h batch/PackRunner.cpp
-  batch/StopText.h batch/StopText.cpp
+  sim/StopText.h sim/StopText.cpp
   batch/PendubotPack.h batch/PendubotPackKernel.h batch/PendubotPackSse2.cpp batch/PendubotPackAvx2.cpp
   study/StudySpec.h study/StudySpec.cpp study/StudyVariables.cpp
   study/StudyRunner.h study/StudyRunner.cpp

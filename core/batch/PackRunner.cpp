@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "batch/PackRunner.h"
 
-#include "batch/StopText.h"
 #include "control/SlidingModeController.h"
 #include "metrics/MetricsAccumulator.h"
 #include "model/Format.h"
 #include "plants/Pendubot.h"
 #include "sim/Disturbance.h"
+#include "sim/StopText.h"
 
 #include <array>
 #include <cmath>

@@ -4,11 +4,10 @@
 #include "model/Format.h"
 #include "sim/ControlledStep.h"
 #include "sim/EventEdits.h"
+#include "sim/StopText.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <numbers>
 #include <stdexcept>
 
 namespace hsmc::core {
@@ -16,29 +15,7 @@ namespace hsmc::core {
 using detail::stepControlled;
 namespace odeint = boost::numeric::odeint;
 
-namespace {
-// Six significant digits: enough to tell a value from the bound it just passed.
-std::string short6(double v)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
-
-// "1.62 rad (92.8°)": an angle for people.
-std::string angleText(double rad)
-{
-    return short6(rad) + " rad (" + num(std::round(rad * 1800.0 / std::numbers::pi) / 10.0) + "°)";
-}
-
-// A sample time without the round-off of t0 + j·Ts: "0.944", not "0.9440000000000001".
-std::string timeText(double t)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", t);
-    return buf;
-}
-}  // namespace
+using detail::timeText;
 
 std::optional<std::string> validate(const SimulationConfig& c)
 {
@@ -267,21 +244,11 @@ void Simulator::stopOutside(std::size_t lane, double t, int check)
     const State& x = state_.lanes[lane].x;
     const std::string who = std::string(controllers_[lane]->displayName());
     if (check < kEnvelope) {
-        stop(RunStatus::Diverged, who + " diverged at t = " + timeText(t) + " s: x" + num(check + 1) + " = " +
-                                      num(x[check]) + " (limit ±" + num(config_.divergenceLimit) + ")");
+        stop(RunStatus::Diverged, detail::divergedText(who, t, check, x[check], config_.divergenceLimit));
         return;
     }
-    const EnvelopeLimit& limit = envelope_[check - kEnvelope];
-    double q = 0.0;
-    for (int j = 0; j < states_; ++j) q += limit.weights[j] * x[j];
-    const std::string what = std::string(limit.name) + " at ";
-    const std::string fell = who + ": the plant fell at t = " + timeText(t) + " s: ";
-    if (limit.kind == EnvelopeKind::Angle)
-        stop(RunStatus::Fell,
-             fell + what + angleText(q) + " from upright, past ±" + angleText(config_.angleLimit) + " (angle_limit)");
-    else
-        stop(RunStatus::Fell,
-             fell + what + short6(q) + " m, past ±" + short6(config_.trackLimit) + " m of track (track_limit)");
+    stop(RunStatus::Fell,
+         detail::fellText(who, t, envelope_[check - kEnvelope], x, states_, config_.angleLimit, config_.trackLimit));
 }
 
 bool Simulator::step(std::span<Sample> out)
@@ -310,13 +277,11 @@ bool Simulator::step(std::span<Sample> out)
         scratch_[lane] = controllers_[lane]->step(y, fb_[lane], ls.memory, config_.ts);
         const ControlOutput& c = scratch_[lane];
         if (c.singular || !std::isfinite(c.u)) {
+            const std::string_view who = controllers_[lane]->displayName();
             stop(c.singular ? RunStatus::Singular : RunStatus::Diverged,
-                 std::string(controllers_[lane]->displayName()) +
-                     (c.singular
-                          ? " law is singular at t = " + timeText(t) +
-                                " s: |Σ αᵢ bᵢ| = " + num(std::abs(c.denominator)) + " is below " +
-                                num(controllers_[lane]->params().singularThreshold) + " (change lambda or the plant)"
-                          : " produced a non-finite u at t = " + timeText(t) + " s"));
+                 c.singular
+                     ? detail::singularText(who, t, c.denominator, controllers_[lane]->params().singularThreshold)
+                     : detail::nonFiniteText(who, t));
             return false;
         }
     }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "batch/StopText.h"
+#include "sim/StopText.h"
 
 #include "model/Format.h"
 
@@ -10,7 +10,7 @@
 namespace hsmc::core::detail {
 
 namespace {
-// These three are sim/Simulator.cpp's, digit for digit.
+// Six significant digits: enough to tell a value from the bound it just passed.
 std::string short6(double v)
 {
     char buf[32];
@@ -18,10 +18,12 @@ std::string short6(double v)
     return buf;
 }
 
+// "1.62 rad (92.8°)": an angle for people.
 std::string angleText(double rad)
 {
     return short6(rad) + " rad (" + num(std::round(rad * 1800.0 / std::numbers::pi) / 10.0) + "°)";
 }
+}  // namespace
 
 std::string timeText(double t)
 {
@@ -29,7 +31,6 @@ std::string timeText(double t)
     std::snprintf(buf, sizeof buf, "%.9g", t);
     return buf;
 }
-}  // namespace
 
 std::string divergedText(std::string_view who, double t, int j, double value, double limit)
 {

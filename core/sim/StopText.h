@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// Why a run stopped, in the words the scalar simulator uses (sim/Simulator.cpp): the batch kernel
-// stops its runs itself and must say so exactly as a run on its own would. Private to core/batch;
-// the batch tests compare the two paths' messages, so a change on one side shows.
+// Why a run stopped, in words for people: the one place the simulator (sim/Simulator.cpp) and the
+// batch kernel (batch/PackRunner.cpp), which stops its runs itself, take them from, so a run says
+// the same whichever path computed it. Private to core.
 #include "model/Types.h"
 #include "plants/Plant.h"
 
@@ -20,5 +20,7 @@ namespace hsmc::core::detail {
 [[nodiscard]] std::string singularText(std::string_view who, double t, double denominator, double threshold);
 /// "HRSMC produced a non-finite u at t = … s".
 [[nodiscard]] std::string nonFiniteText(std::string_view who, double t);
+/// A sample time without the round-off of t0 + j·Ts: "0.944", not "0.9440000000000001".
+[[nodiscard]] std::string timeText(double t);
 
 }  // namespace hsmc::core::detail
