@@ -24,10 +24,15 @@ code=$?
 [ "$code" -eq 2 ] && grep -q "sbatch is not on PATH" <<<"$msg" || fail "without sbatch: exit $code, '$msg'"
 [ "$(id -u)" -eq 0 ] || skip "the cluster test needs root (it starts munged, slurmctld and slurmd)"
 PATH=$PATH:/usr/sbin:/sbin
-for tool in munged slurmctld slurmd sbatch squeue scontrol scancel sinfo; do
-  command -v "$tool" >/dev/null 2>&1 ||
-    skip "$tool is missing: install slurm-wlm and munge (packaging/bootstrap.sh test does)"
-done
+tools=(munged slurmctld slurmd sbatch squeue scontrol scancel sinfo)
+missing() { local t; for t in "${tools[@]}"; do command -v "$t" >/dev/null 2>&1 || { echo "$t"; return 0; }; done; return 1; }
+if tool=$(missing); then
+  # packaging/bootstrap.sh test installs them; a test run on its own installs what it lacks.
+  echo "$tool is missing: installing slurm-wlm and munge"
+  DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=900 -q install -y --no-install-recommends \
+    slurm-wlm munge >/dev/null 2>&1 || true
+  tool=$(missing) && skip "$tool is missing and could not be installed: install slurm-wlm and munge"
+fi
 
 work=$(mktemp -d /tmp/hsmc-cluster-test.XXXXXX)
 cluster=$work/cluster
