@@ -174,7 +174,7 @@ QStringList quoted(const QStringList& words)
     return q;
 }
 
-// Which shards DIR still lacks, as `hsmc-cli study SPEC --missing-shards N --out DIR` says.
+// Which shards DIR still lacks, as `hsmc-cli study STUDY --missing-shards N --out DIR` says.
 std::optional<std::set<int>> missingShards(const QString& spec, int n, const QString& dir, QString* error)
 {
     std::set<int> all;
@@ -212,14 +212,14 @@ int cmdStudySlurm(const QStringList& args)
     QCommandLineParser p;
     p.setApplicationDescription(
         "Run a study as a Slurm job array: writes DIR/slurm/shards.sbatch (task K of N runs\n"
-        "'hsmc-cli study SPEC --shard K/N --out DIR') and DIR/slurm/merge.sbatch ('hsmc-cli study merge\n"
+        "'hsmc-cli study STUDY --shard K/N --out DIR') and DIR/slurm/merge.sbatch ('hsmc-cli study merge\n"
         "DIR --out DIR', after every task whatever happened: it names missing shards and exits non-zero\n"
         "rather than merge part of a study). With --submit: sbatch both, print the job ids, record them in\n"
         "DIR/slurm/jobs.json. The same command again submits only the shards still missing (not those\n"
         "still queued or running) and cancels a merge still pending from before. Task and merge logs:\n"
         "DIR/slurm/*.out. DIR and this program must be on a filesystem every node sees.");
     p.addHelpOption();
-    p.addPositionalArgument("SPEC", "The study file.");
+    p.addPositionalArgument("STUDY", "The study file.");
     const QCommandLineOption out{"out", "Output folder, on a filesystem every node sees.", "DIR"};
     const QCommandLineOption arraySize{"array-size", "Shards: array tasks (default 16).", "N", "16"};
     const QCommandLineOption threads{"threads", "Each task's worker threads.", "N"};
@@ -229,7 +229,7 @@ int cmdStudySlurm(const QStringList& args)
     if (!p.parse(QStringList{"hsmc-cli study"} + args))
         return fail(kExitUsage, cmd,
                     p.errorText() +
-                        " (with --slurm: SPEC, --out, --array-size, --threads, --metric and the "
+                        " (with --slurm: STUDY, --out, --array-size, --threads, --metric and the "
                         "#SBATCH options)");
     if (p.isSet("help")) return Console::out(p.helpText()) ? kExitOk : kExitIo;
     if (p.positionalArguments().size() != 1) return fail(kExitUsage, cmd, "--slurm needs exactly one study file");

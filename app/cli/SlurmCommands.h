@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// `hsmc-cli study SPEC --slurm … --out DIR` and `hsmc-cli tune … --slurm --restarts R … --out DIR`:
+// `hsmc-cli study STUDY --slurm … --out DIR` and `hsmc-cli tune … --slurm --restarts R … --out DIR`:
 // instead of running here, write DIR/slurm/shards.sbatch (a job array: one study shard, or one
 // tuning restart, per task) and DIR/slurm/merge.sbatch (the merge, after every task whatever
 // happened: afterany), and with --submit submit both and record the job ids in DIR/slurm/jobs.json.

@@ -3,7 +3,7 @@
 // Runs some cells of a study (all of them, or one shard's) resumably: the cells already recorded
 // in a partial file are read back, the others run coarse to fine and appended to it as they finish
 // (StudyPartialFile), and SIGINT or SIGTERM stops after the cells in flight. Shared by
-// `hsmc-cli study SPEC --out DIR` and `--shard K/N`, so a shard resumes exactly as a whole study does.
+// `hsmc-cli study STUDY --out DIR` and `--shard K/N`, so a shard resumes exactly as a whole study does.
 #include "study/StudyRunner.h"
 
 #include <QByteArray>

@@ -115,7 +115,7 @@ int cmdStudy(const QStringList& args)
     if (wantsSlurm(args)) return cmdStudySlurm(args);
     QCommandLineParser p;
     p.setApplicationDescription(
-        "Run a robustness study: the study file SPEC varies a base scenario over a grid of one or two\n"
+        "Run a robustness study: the study file STUDY varies a base scenario over a grid of one or two\n"
         "variables, or over random draws (Monte-Carlo); every cell runs each controller side by side on\n"
         "the same draw. Writes into DIR: runs.csv (one row per cell), summary.json, summary.md and\n"
         "summary.html (success rates with Wilson 95 % intervals, McNemar's test, quantiles of each metric\n"
@@ -124,17 +124,17 @@ int cmdStudy(const QStringList& args)
         "Ctrl+C stops after the cells in progress; what is done is kept in DIR/runs.partial.csv and the\n"
         "same command continues from there (exit code 130 when stopped). The built-in studies are\n"
         "':/studies/NAME.json'; 'hsmc-cli study --list' lists them.\n\n"
-        "On several machines (a cluster's job array): 'hsmc-cli study SPEC --shard K/N --out DIR' runs\n"
+        "On several machines (a cluster's job array): 'hsmc-cli study STUDY --shard K/N --out DIR' runs\n"
         "shard K of N (K from 0, as SLURM_ARRAY_TASK_ID) — the cells whose index i has i % N == K —\n"
         "resumably (DIR/shards/shard-K-of-N.partial.csv), and once it is complete writes\n"
         "DIR/shards/shard-K-of-N.csv and DIR/study.json; 'hsmc-cli study merge DIR… --out DIR' then\n"
         "writes exactly the files of the whole study, or names the missing or duplicated shards, writes\n"
-        "nothing and exits with 2 (see 'hsmc-cli study merge --help'). 'hsmc-cli study SPEC\n"
+        "nothing and exits with 2 (see 'hsmc-cli study merge --help'). 'hsmc-cli study STUDY\n"
         "--missing-shards N --out DIR' prints the shards of N not yet complete in DIR, comma-separated\n"
         "(an empty line when none), to resubmit only those. DIR must be a folder every machine sees.\n"
-        "With Slurm, 'hsmc-cli study SPEC --slurm --help': the shards and the merge as jobs.");
+        "With Slurm, 'hsmc-cli study STUDY --slurm --help': the shards and the merge as jobs.");
     p.addHelpOption();
-    p.addPositionalArgument("SPEC", "The study file (a path or :/studies/NAME.json).");
+    p.addPositionalArgument("STUDY", "The study file (a path or :/studies/NAME.json).");
     QCommandLineOption outOpt{"out", "Output folder (required; created if missing).", "DIR"};
     QCommandLineOption threadsOpt{"threads",
                                   "Worker threads (1–256; default: one per core). Results do not depend on it.", "N"};

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// `hsmc-cli study SPEC --out DIR`: runs a robustness study (a study file, ui/io/StudyFile.h) cell
+// `hsmc-cli study STUDY --out DIR`: runs a robustness study (a study file, ui/io/StudyFile.h) cell
 // by cell through core::runCells and writes into DIR: runs.csv (every cell's metrics),
 // summary.json / .md / .html (success rates with Wilson intervals, McNemar's test, quantiles of
 // each metric and of the paired difference with the Wilcoxon test), the maps of a grid study or
@@ -10,7 +10,7 @@
 // DIR/runs.partial.csv (every finished cell); the same command continues from there. Exit codes
 // as the other commands (CliCommands.h), and kExitInterrupted when stopped.
 //
-// `hsmc-cli study SPEC --cell I --out DIR` writes cell I's scenario as a preset (cell-I.json) and
+// `hsmc-cli study STUDY --cell I --out DIR` writes cell I's scenario as a preset (cell-I.json) and
 // each lane's trace as `hsmc-cli run --csv` writes it (cell-I-<controller>.csv).
 //
 // On several machines: `--shard K/N` runs one shard of the study and `--missing-shards N` lists the

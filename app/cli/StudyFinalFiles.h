@@ -2,7 +2,7 @@
 #pragma once
 // The files a finished study leaves in its folder — runs.csv, summary.json / .md / .html, the maps
 // (grid) or histograms (Monte-Carlo) as PNG and SVG, and study.json — made from the cells' results
-// alone. One writer for `hsmc-cli study SPEC --out DIR` and for `hsmc-cli study merge`, so a study
+// alone. One writer for `hsmc-cli study STUDY --out DIR` and for `hsmc-cli study merge`, so a study
 // merged from shards is byte for byte the study run on one machine.
 #include "StudyFile.h"
 

@@ -60,8 +60,8 @@ int StudyMerge::run(const QStringList& args)
     QCommandLineParser p;
     p.setApplicationDescription(
         "Merge a study's shards: reads DIR/shards/shard-K-of-N.csv from every input folder (written by\n"
-        "'hsmc-cli study SPEC --shard K/N --out DIR') and, when they are every shard 0 … N−1 of one\n"
-        "study exactly once, writes into --out exactly the files 'hsmc-cli study SPEC --out DIR' writes.\n"
+        "'hsmc-cli study STUDY --shard K/N --out DIR') and, when they are every shard 0 … N−1 of one\n"
+        "study exactly once, writes into --out exactly the files 'hsmc-cli study STUDY --out DIR' writes.\n"
         "Otherwise it names the missing or duplicated shards, writes nothing and exits with 2.");
     p.addHelpOption();
     p.addPositionalArgument("DIR…", "The folders holding the shards (usually the study's one --out folder).");

@@ -4,7 +4,7 @@
 // it is Slurm's SLURM_ARRAY_TASK_ID) holds the cells whose index i has i % N == K, so every cell
 // is in exactly one shard whatever N, and each shard gets coarse and fine cells alike.
 //
-// `hsmc-cli study SPEC --shard K/N --out DIR` runs shard K, resumably (its cells so far in
+// `hsmc-cli study STUDY --shard K/N --out DIR` runs shard K, resumably (its cells so far in
 // DIR/shards/shard-K-of-N.partial.csv), and when it is complete writes DIR/study.json (if absent)
 // and then DIR/shards/shard-K-of-N.csv through SafeFile: a shard file exists only for a complete
 // shard. Its first line names the shard and the study's SHA-256 ("# hsmc-lab study shard K of N;
