@@ -3,6 +3,12 @@
 if(HSMC_SANITIZE STREQUAL "address")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen switches to its own aligned allocator when it sees __SANITIZE_ADDRESS__, but libpagmo
+  # (built without the sanitizer) allocates its Eigen members with plain malloc: a pagmo::cmaes
+  # built there and destroyed in our code was freed by the wrong allocator (ASan reported a heap
+  # overflow in handmade_aligned_free). glibc's and ASan's malloc both return 16-byte-aligned
+  # blocks on x86-64, which is all Eigen needs here, so every translation unit uses plain malloc.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 elseif(HSMC_SANITIZE STREQUAL "thread")
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
