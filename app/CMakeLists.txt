@@ -13,7 +13,7 @@ qt_add_executable(hsmc-cli cli/main.cpp cli/CliCommands.h cli/CliCommands.cpp cl
                           cli/Reproduce.h cli/Reproduce.cpp cli/FuzzyCommand.h cli/FuzzyCommand.cpp
                           cli/TraceRun.h cli/TraceRun.cpp cli/StopSignals.h cli/StopSignals.cpp
                           cli/StudyCommand.h cli/StudyCommand.cpp cli/StudyPartialFile.h cli/StudyPartialFile.cpp
-                          cli/StudyProgress.h cli/StudyProgress.cpp cli/StudyRunsCsv.h cli/StudyRunsCsv.cpp
+                          cli/StudyProgress.h cli/StudyProgress.cpp
                           cli/StudySummaryFiles.h cli/StudySummaryFiles.cpp cli/StudyFinalFiles.h
                           cli/StudyFinalFiles.cpp cli/StudyCellRun.h cli/StudyCellRun.cpp cli/StudyShards.h
                           cli/StudyShards.cpp cli/StudyMerge.h cli/StudyMerge.cpp

@@ -61,7 +61,7 @@ int writeCell(const io::StudyDocument& doc, std::size_t index, const QString& di
     const QString stem = QDir(dir).filePath(QStringLiteral("cell-%1").arg(index));
     io::PresetInfo info{QStringLiteral("%1, cell %2").arg(qs(s.name)).arg(index), {}};
     if (!io::savePreset(stem + ".json", cell.scenario, info, &error)) return fail(kExitIo, error);
-    const auto prefixes = StudyRunsCsv::lanePrefixes(s);
+    const auto prefixes = io::StudyRunsCsv::lanePrefixes(s);
     bool stopped = false;
     QString report;
     for (std::size_t l = 0; l < cell.scenario.lanes.size(); ++l) {

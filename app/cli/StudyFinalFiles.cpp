@@ -34,8 +34,8 @@ std::vector<StudyFinalFiles::Output> StudyFinalFiles::make(const io::StudyDocume
 {
     const core::StudySpec& s = doc.spec;
     std::vector<Output> files;
-    QByteArray runs = StudyRunsCsv::header(s);
-    for (const auto& c : results) runs += StudyRunsCsv::row(s, c);
+    QByteArray runs = io::StudyRunsCsv::header(s);
+    for (const auto& c : results) runs += io::StudyRunsCsv::row(s, c);
     files.push_back({QStringLiteral("runs.csv"), runs});
     const core::StudySummary summary = core::summarise(results);
     files.push_back({QStringLiteral("summary.json"), StudySummaryFiles::json(s, summary)});

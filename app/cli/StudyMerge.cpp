@@ -190,7 +190,7 @@ int StudyMerge::run(const QStringList& args)
     if (!metric) return usage("--metric: '" + metricId + "' is not a metric of a study");
 
     // Every row: its shard's cell, once.
-    const QByteArray header = StudyRunsCsv::header(spec);
+    const QByteArray header = io::StudyRunsCsv::header(spec);
     std::map<std::size_t, core::CellResult> cells;
     for (const Shard& s : shards) {
         const qsizetype start = s.bytes.indexOf('\n') + 1;
@@ -203,7 +203,7 @@ int StudyMerge::run(const QStringList& args)
             ++line;
             if (row.isEmpty()) continue;
             QString why;
-            auto cell = StudyRunsCsv::parse(spec, row, &why);
+            auto cell = io::StudyRunsCsv::parse(spec, row, &why);
             if (!cell)
                 return fail(kExitUsage,
                             QStringLiteral("%1, line %2: %3; nothing written").arg(s.path).arg(line).arg(why));

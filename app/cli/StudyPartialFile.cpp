@@ -30,7 +30,7 @@ bool StudyPartialFile::open(const QString& path, const core::StudySpec& s, const
     *differentStudy = false;
     done_.clear();
     file_.setFileName(path);
-    const QByteArray header = StudyRunsCsv::header(s);
+    const QByteArray header = io::StudyRunsCsv::header(s);
     if (!QFileInfo::exists(path)) {
         if (!file_.open(QIODevice::WriteOnly | QIODevice::Append)) {
             *error = QStringLiteral("%1 cannot be written: %2").arg(path, file_.errorString());
@@ -77,7 +77,7 @@ bool StudyPartialFile::open(const QString& path, const core::StudySpec& s, const
         ++line;
         if (row.isEmpty()) continue;
         QString why;
-        auto cell = StudyRunsCsv::parse(s, row, &why);
+        auto cell = io::StudyRunsCsv::parse(s, row, &why);
         if (!cell) {
             *error = QStringLiteral("%1, line %2: %3 (remove the file to start the study afresh)")
                          .arg(path)
@@ -96,7 +96,7 @@ bool StudyPartialFile::open(const QString& path, const core::StudySpec& s, const
 
 bool StudyPartialFile::append(const core::CellResult& cell)
 {
-    const QByteArray row = StudyRunsCsv::row(*spec_, cell);
+    const QByteArray row = io::StudyRunsCsv::row(*spec_, cell);
     return file_.write(row) == row.size() && file_.flush();
 }
 

@@ -141,8 +141,8 @@ int StudyShards::run(const io::StudyDocument& doc, const QString& dir, ShardId i
     const QString studyJson = QDir(dir).filePath(QStringLiteral("study.json"));
     if (!QFileInfo::exists(studyJson) && !io::writeFileAtomically(studyJson, canonical, &error))
         return fail(kExitIo, error);
-    QByteArray bytes = firstLine(hash, id) + StudyRunsCsv::header(doc.spec);
-    for (const auto& c : results) bytes += StudyRunsCsv::row(doc.spec, c);
+    QByteArray bytes = firstLine(hash, id) + io::StudyRunsCsv::header(doc.spec);
+    for (const auto& c : results) bytes += io::StudyRunsCsv::row(doc.spec, c);
     if (!io::writeFileAtomically(path, bytes, &error)) return fail(kExitIo, error);
     if (!QFile::remove(partialPath))
         Console::err(QStringLiteral("hsmc-cli: warning: %1 could not be removed\n").arg(partialPath));

@@ -165,7 +165,7 @@ QByteArray StudySummaryFiles::json(const core::StudySpec& s, const core::StudySu
     w.field("form", s.form == core::StudyForm::Grid ? "grid" : "monte_carlo");
     w.rawField("cells", std::to_string(sum.cells));
     w.field("settle_within", s.success.settleWithin);
-    const auto prefixes = StudyRunsCsv::lanePrefixes(s);
+    const auto prefixes = io::StudyRunsCsv::lanePrefixes(s);
     w.beginArray("success");
     for (std::size_t l = 0; l < sum.success.size(); ++l) {
         const auto& r = sum.success[l];

@@ -7,6 +7,7 @@
 #include "io/Csv.h"
 
 #include "CliRun.h"
+#include "TestFiles.h"
 
 #include <QDir>
 #include <QFile>
@@ -24,23 +25,11 @@
 
 #include <signal.h>
 
+using hsmc::test::readFile;
 using hsmc::test::runCli;
+using hsmc::test::writeFile;
 
 namespace {
-
-QByteArray bytes(const QString& path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& text)
-{
-    const QString path = dir.filePath(name);
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(text) != text.size()) qFatal("cannot write %s", qPrintable(path));
-    return path;
-}
 
 // A study of the paper's Pendubot case over `grid` (or `mc`), `duration` s.
 QByteArray study(const QByteArray& form, double duration, double settleWithin, bool perCellSeed = true)
@@ -67,7 +56,7 @@ struct Runs {
 Runs readRuns(const QString& path)
 {
     Runs r;
-    const QList<QByteArray> lines = bytes(path).split('\n');
+    const QList<QByteArray> lines = readFile(path).split('\n');
     if (lines.isEmpty()) return r;
     r.header = lines.first().split(',');
     for (qsizetype i = 1; i < lines.size(); ++i)
@@ -85,7 +74,7 @@ void compareFolders(const QString& a, const QString& b)
     const QStringList fa = filesIn(a);
     QCOMPARE(filesIn(b), fa);
     QVERIFY(fa.contains("runs.csv"));
-    for (const QString& f : fa) QVERIFY2(bytes(a + '/' + f) == bytes(b + '/' + f), qPrintable(f + " differs"));
+    for (const QString& f : fa) QVERIFY2(readFile(a + '/' + f) == readFile(b + '/' + f), qPrintable(f + " differs"));
 }
 
 // The whole-plant settling time `hsmc-cli run` prints, s; NaN for "not settled".
@@ -220,14 +209,14 @@ void TestCliStudy::interruptedStudyResumes()
     p.start(QStringLiteral(HSMC_CLI_PATH), args);
     QVERIFY(p.waitForStarted());
     // Two lines of header, then the cells.
-    QTRY_VERIFY_WITH_TIMEOUT(bytes(partial).count('\n') > 10, 60'000);
+    QTRY_VERIFY_WITH_TIMEOUT(readFile(partial).count('\n') > 10, 60'000);
     QCOMPARE(::kill(static_cast<pid_t>(p.processId()), SIGINT), 0);
     QVERIFY(p.waitForFinished(60'000));
     QCOMPARE(p.exitStatus(), QProcess::NormalExit);
     QCOMPARE(p.exitCode(), 130);
     QVERIFY2(p.readAllStandardError().contains("interrupted"), "no word of the interruption");
     QCOMPARE(filesIn(out), QStringList{"runs.partial.csv"});  // no final file yet
-    const qsizetype kept = bytes(partial).count('\n') - 2;
+    const qsizetype kept = readFile(partial).count('\n') - 2;
     QVERIFY(kept > 0 && kept < 1024);
 
     const auto again = runCli(args);
@@ -271,7 +260,7 @@ void TestCliStudy::knownFailuresAreCounted()
             QCOMPARE(runs.at(i, (c + ".success").c_str()), QByteArray("0"));
             QVERIFY(runs.number(i, (c + ".t_end").c_str()) < 0.01);  // at once
         }
-    const QJsonObject summary = QJsonDocument::fromJson(bytes(dir.filePath("out/summary.json"))).object();
+    const QJsonObject summary = QJsonDocument::fromJson(readFile(dir.filePath("out/summary.json"))).object();
     QCOMPARE(summary["cells"].toInt(), n);
     const QJsonArray success = summary["success"].toArray();
     QCOMPARE(success.size(), 2);
@@ -336,12 +325,12 @@ void TestCliStudy::anotherStudysFolderIsLeftAlone()
     const QString out = dir.filePath("out");
     QCOMPARE(runCli({"study", a, "--out", out}).exitCode, 0);
     std::map<QString, QByteArray> before;
-    for (const QString& f : filesIn(out)) before[f] = bytes(out + '/' + f);
+    for (const QString& f : filesIn(out)) before[f] = readFile(out + '/' + f);
     const auto r = runCli({"study", b, "--out", out});
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.err.contains("different study"), r.err.constData());
     QCOMPARE(static_cast<std::size_t>(filesIn(out).size()), before.size());
-    for (const auto& [f, content] : before) QVERIFY2(bytes(out + '/' + f) == content, qPrintable(f));
+    for (const auto& [f, content] : before) QVERIFY2(readFile(out + '/' + f) == content, qPrintable(f));
 
     // The same for a folder holding another study's unfinished cells.
     QVERIFY(QDir(out).removeRecursively());
@@ -351,7 +340,7 @@ void TestCliStudy::anotherStudysFolderIsLeftAlone()
     const auto p = runCli({"study", b, "--out", out});
     QCOMPARE(p.exitCode, 2);
     QVERIFY2(p.err.contains("different study"), p.err.constData());
-    QCOMPARE(bytes(out + "/runs.partial.csv"), foreign);
+    QCOMPARE(readFile(out + "/runs.partial.csv"), foreign);
     QCOMPARE(filesIn(out), QStringList{"runs.partial.csv"});
 }
 

@@ -4,6 +4,7 @@
 // run whole; each shard holds the cells i with i % N == K; a missing or duplicated shard is named
 // and nothing is written; shards of two studies are never mixed; a bad --shard writes nothing.
 #include "CliRun.h"
+#include "TestFiles.h"
 
 #include <QDir>
 #include <QFile>
@@ -16,23 +17,11 @@
 
 #include <signal.h>
 
+using hsmc::test::readFile;
 using hsmc::test::runCli;
+using hsmc::test::writeFile;
 
 namespace {
-
-QByteArray bytes(const QString& path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& text)
-{
-    const QString path = dir.filePath(name);
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(text) != text.size()) qFatal("cannot write %s", qPrintable(path));
-    return path;
-}
 
 // A 6×5 grid study of the paper's Pendubot case (30 cells), 1 s runs; `to` changes the study.
 QByteArray study(double to = 6.5)
@@ -54,7 +43,7 @@ QStringList filesIn(const QString& dir)
 std::vector<int> cellsOf(const QString& shardFile)
 {
     std::vector<int> cells;
-    const QList<QByteArray> lines = bytes(shardFile).split('\n');
+    const QList<QByteArray> lines = readFile(shardFile).split('\n');
     for (qsizetype i = 2; i < lines.size(); ++i)
         if (!lines[i].isEmpty()) cells.push_back(lines[i].left(lines[i].indexOf(',')).toInt());
     return cells;
@@ -131,13 +120,14 @@ void TestCliStudyShards::shardsMergeToTheWholeStudy()
     const QStringList files = filesIn(whole);
     QCOMPARE(filesIn(out), files);
     QVERIFY(files.contains("runs.csv") && files.contains("summary.json") && files.contains("map-success.png"));
-    for (const QString& f : files) QVERIFY2(bytes(whole + '/' + f) == bytes(out + '/' + f), qPrintable(f + " differs"));
+    for (const QString& f : files)
+        QVERIFY2(readFile(whole + '/' + f) == readFile(out + '/' + f), qPrintable(f + " differs"));
 
     // Merged into another folder: the same files again.
     const QString other = dir.filePath("other");
     QCOMPARE(runCli({"study", "merge", out, "--out", other}).exitCode, 0);
     QCOMPARE(filesIn(other), files);
-    for (const QString& f : files) QVERIFY2(bytes(whole + '/' + f) == bytes(other + '/' + f), qPrintable(f));
+    for (const QString& f : files) QVERIFY2(readFile(whole + '/' + f) == readFile(other + '/' + f), qPrintable(f));
 }
 
 void TestCliStudyShards::interruptedShardResumes()
@@ -159,12 +149,12 @@ void TestCliStudyShards::interruptedShardResumes()
     p.setProcessEnvironment(env);
     p.start(QStringLiteral(HSMC_CLI_PATH), args);
     QVERIFY(p.waitForStarted());
-    QTRY_VERIFY_WITH_TIMEOUT(bytes(partial).count('\n') > 10, 60'000);
+    QTRY_VERIFY_WITH_TIMEOUT(readFile(partial).count('\n') > 10, 60'000);
     QCOMPARE(::kill(static_cast<pid_t>(p.processId()), SIGINT), 0);
     QVERIFY(p.waitForFinished(60'000));
     QCOMPARE(p.exitCode(), 130);
     QVERIFY(!QFileInfo::exists(shardFile(out, 1, 2)));  // no shard file for an incomplete shard
-    const qsizetype kept = bytes(partial).count('\n') - 2;
+    const qsizetype kept = readFile(partial).count('\n') - 2;
     QVERIFY(kept > 0 && kept < 512);
 
     const auto again = runCli(args);
@@ -173,8 +163,8 @@ void TestCliStudyShards::interruptedShardResumes()
     QVERIFY(!QFileInfo::exists(partial));
     const QString fresh = dir.filePath("fresh");
     QCOMPARE(runCli({"study", spec, "--shard", "1/2", "--out", fresh, "--threads", "2"}).exitCode, 0);
-    QVERIFY(!bytes(shardFile(out, 1, 2)).isEmpty());
-    QCOMPARE(bytes(shardFile(out, 1, 2)), bytes(shardFile(fresh, 1, 2)));
+    QVERIFY(!readFile(shardFile(out, 1, 2)).isEmpty());
+    QCOMPARE(readFile(shardFile(out, 1, 2)), readFile(shardFile(fresh, 1, 2)));
     std::vector<int> odd;
     for (int c = 1; c < 1024; c += 2) odd.push_back(c);
     QCOMPARE(cellsOf(shardFile(out, 1, 2)), odd);

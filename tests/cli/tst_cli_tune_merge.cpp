@@ -5,6 +5,7 @@
 // restarts' fronts that no other front point dominates; a restart folder without its files, or a
 // restart of another problem, is refused with nothing written.
 #include "CliRun.h"
+#include "TestFiles.h"
 
 #include <QDir>
 #include <QFile>
@@ -16,15 +17,10 @@
 #include <limits>
 #include <set>
 
+using hsmc::test::readFile;
 using hsmc::test::runCli;
 
 namespace {
-
-QByteArray bytes(const QString& path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
 
 struct Table {
     QList<QByteArray> header;
@@ -35,7 +31,7 @@ struct Table {
 Table readTable(const QString& path)
 {
     Table t;
-    const QList<QByteArray> lines = bytes(path).split('\n');
+    const QList<QByteArray> lines = readFile(path).split('\n');
     t.header = lines.value(0).split(',');
     for (qsizetype i = 1; i < lines.size(); ++i)
         if (!lines[i].isEmpty()) {
@@ -124,9 +120,9 @@ void TestCliTuneMerge::keepsTheBestRestart()
         if (bestCost(restarts_[i]) < bestCost(restarts_[static_cast<qsizetype>(best)])) best = i;
     qInfo("best costs of the restarts: %g, %g, %g", bestCost(restarts_[0]), bestCost(restarts_[1]),
           bestCost(restarts_[2]));
-    const QByteArray tuned = bytes(merged_ + "/tuned.json");
+    const QByteArray tuned = readFile(merged_ + "/tuned.json");
     QVERIFY(!tuned.isEmpty());
-    QCOMPARE(tuned, bytes(restarts_[static_cast<qsizetype>(best)] + "/tuned.json"));
+    QCOMPARE(tuned, readFile(restarts_[static_cast<qsizetype>(best)] + "/tuned.json"));
 
     // restarts.csv: the seeds and algorithms the restarts were run with, and their best costs.
     const Table t = readTable(merged_ + "/restarts.csv");

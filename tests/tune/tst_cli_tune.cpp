@@ -6,6 +6,7 @@
 // the GUI built, the convergence plot (and for nsga2 the Pareto plot) as PNG and SVG, linked from
 // the report.
 #include "CliRun.h"
+#include "TestFiles.h"
 
 #include <QDir>
 #include <QFile>
@@ -18,17 +19,12 @@
 
 namespace {
 
+using hsmc::test::readFile;
 using Result = hsmc::test::CliResult;
 
 Result runCli(const QStringList& args)
 {
     return hsmc::test::runCli(args, 120'000);
-}
-
-QByteArray readAll(const QString& path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
 // A quick nominal tuning of c1 alone on a 1.5 s run of HRSMC.
@@ -106,7 +102,7 @@ private slots:
         for (const char* f : {"tuned.json", "evaluations.csv", "report.md"}) QVERIFY(QFile::exists(out + "/" + f));
         QVERIFY(!QFile::exists(out + "/pareto.csv"));
         // The lowest cost of the record.
-        const QList<QByteArray> lines = readAll(out + "/evaluations.csv").trimmed().split('\n');
+        const QList<QByteArray> lines = readFile(out + "/evaluations.csv").trimmed().split('\n');
         QCOMPARE(lines.size(), 33);  // a header and 32 evaluations (population 8 × 4)
         const qsizetype costColumn = lines[0].split(',').indexOf("cost");
         QVERIFY(costColumn > 0);
@@ -136,10 +132,10 @@ private slots:
           << "2";
         QCOMPARE(runCli(a).exitCode, 0);
         QCOMPARE(runCli(b).exitCode, 0);
-        const QByteArray ea = readAll(dir.filePath("a/evaluations.csv"));
+        const QByteArray ea = readFile(dir.filePath("a/evaluations.csv"));
         QVERIFY(!ea.isEmpty());
-        QCOMPARE(ea, readAll(dir.filePath("b/evaluations.csv")));
-        QCOMPARE(readAll(dir.filePath("a/tuned.json")), readAll(dir.filePath("b/tuned.json")));
+        QCOMPARE(ea, readFile(dir.filePath("b/evaluations.csv")));
+        QCOMPARE(readFile(dir.filePath("a/tuned.json")), readFile(dir.filePath("b/tuned.json")));
     }
 
     void nsga2WritesItsFront()
@@ -152,7 +148,7 @@ private slots:
              << "nsga2";
         const Result r = runCli(args);
         QVERIFY2(r.exitCode == 0, r.err.constData());
-        const QList<QByteArray> lines = readAll(out + "/pareto.csv").trimmed().split('\n');
+        const QList<QByteArray> lines = readFile(out + "/pareto.csv").trimmed().split('\n');
         QVERIFY(lines.size() >= 2);
         QVERIFY(lines[0].startsWith("rank,evaluation,c1,cost"));
     }
@@ -163,11 +159,11 @@ private slots:
         QTemporaryDir dir;
         const QString single = dir.filePath("single");
         QCOMPARE(runCli(quick(single)).exitCode, 0);
-        QCOMPARE(pngSize(readAll(single + "/convergence.png")), QSize(1800, 650));
-        const QByteArray svg = readAll(single + "/convergence.svg");
+        QCOMPARE(pngSize(readFile(single + "/convergence.png")), QSize(1800, 650));
+        const QByteArray svg = readFile(single + "/convergence.svg");
         QVERIFY(svg.contains("<svg") && svg.contains("</svg>"));
         QVERIFY(!QFile::exists(single + "/pareto.png"));  // one objective: no front
-        const QByteArray report = readAll(single + "/report.md");
+        const QByteArray report = readFile(single + "/report.md");
         QVERIFY(report.contains("](convergence.png)"));
         QVERIFY(!report.contains("](pareto.png)"));
 
@@ -177,9 +173,9 @@ private slots:
         args << "--algorithm"
              << "nsga2";
         QCOMPARE(runCli(args).exitCode, 0);
-        QCOMPARE(pngSize(readAll(multi + "/pareto.png")), QSize(1200, 900));
-        QVERIFY(readAll(multi + "/pareto.svg").contains("</svg>"));
-        QVERIFY(readAll(multi + "/report.md").contains("](pareto.png)"));
+        QCOMPARE(pngSize(readFile(multi + "/pareto.png")), QSize(1200, 900));
+        QVERIFY(readFile(multi + "/pareto.svg").contains("</svg>"));
+        QVERIFY(readFile(multi + "/report.md").contains("](pareto.png)"));
     }
 #endif
 
@@ -200,9 +196,9 @@ private slots:
         QCOMPARE(p.exitStatus(), QProcess::NormalExit);
         QCOMPARE(p.exitCode(), 0);
         QVERIFY(QFile::exists(out + "/tuned.json"));
-        const QList<QByteArray> lines = readAll(out + "/evaluations.csv").trimmed().split('\n');
+        const QList<QByteArray> lines = readFile(out + "/evaluations.csv").trimmed().split('\n');
         QVERIFY(lines.size() > 1 && lines.size() < 100001);
-        QVERIFY(readAll(out + "/report.md").contains("stopped by the user"));
+        QVERIFY(readFile(out + "/report.md").contains("stopped by the user"));
     }
 };
 

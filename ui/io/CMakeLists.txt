@@ -2,7 +2,7 @@
 # hsmc_io: presets (JSON), trace export (CSV), safe file writing and bounded reading.
 # QtCore only: the headless CLI links it.
 add_library(hsmc_io STATIC
-  StudyFile.h StudyFile.cpp
+  StudyFile.h StudyFile.cpp StudyRunsCsv.h StudyRunsCsv.cpp
   Preset.h Preset.cpp
   PresetDocument.h
   PresetSchema.h PresetSchema.cpp

@@ -4,7 +4,7 @@
 // hsmc-cli study's runs.csv: index, the study variables, then for each lane (prefixed with its
 // controller id and a dot, "hrsmc.status"; "lane<i>" when two lanes share a controller) status, success, t_end,
 // settling_time, iae, peak_u, rms_u_last_s, chattering. Numbers in their shortest round-trip text; NaN as "nan".
-// Written through io::SafeFile.
+// The rows are io::StudyRunsCsv's, so the lab and the CLI write one format. Written through io::SafeFile.
 #include "study/StudyRunner.h"
 
 #include <QByteArray>

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace hsmc::app {
+namespace hsmc::io {
 
 class StudyRunsCsv {
 public:
@@ -31,4 +31,4 @@ public:
                                                                QString* why);
 };
 
-}  // namespace hsmc::app
+}  // namespace hsmc::io

@@ -9,7 +9,7 @@
 #include <limits>
 #include <set>
 
-namespace hsmc::app {
+namespace hsmc::io {
 
 namespace {
 
@@ -133,4 +133,4 @@ std::optional<core::CellResult> StudyRunsCsv::parse(const core::StudySpec& s, co
     return cell;
 }
 
-}  // namespace hsmc::app
+}  // namespace hsmc::io
