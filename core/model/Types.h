@@ -29,4 +29,12 @@ struct Point2 {
     double y = 0.0;
 };
 
+/// A point in space, metres: x to the right, y away from the viewer, z up (a plant that moves
+/// in 3-D, such as the rotary pendulum, whose arm turns in the horizontal plane).
+struct Point3 {
+    double x = 0.0;
+    double y = 0.0;
+    double z = 0.0;
+};
+
 }  // namespace hsmc::core

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "plants/Plant.h"
 
-#include "plants/CartDoublePendulum.h"
-#include "plants/Pendubot.h"
+#include "plants/PlantRegistry.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -35,61 +34,27 @@ SubVec Plant::forcedAcceleration(const State& x, const SubVec& Q) const
             return solveMass<1>(m, Q);
         case 2:
             return solveMass<2>(m, Q);
-        default:
+        case 3:
             return solveMass<3>(m, Q);
+        default:
+            return solveMass<kMaxSubsystems>(m, Q);
     }
 }
 
 std::vector<std::string> plantIds()
 {
-    return {"pendubot", "cart-double-pendulum"};
+    std::vector<std::string> ids;
+    for (const PlantEntry& e : plantRegistry()) ids.emplace_back(e.id);
+    return ids;
 }
-
-namespace {
-// Applies overrides to the named fields of a parameter struct; every value must be > 0.
-template <typename Params>
-void applyOverrides(Params& p, std::string_view plant, const std::map<std::string, double>& overrides,
-                    const std::vector<std::pair<std::string, double Params::*>>& fields)
-{
-    for (const auto& entry : overrides) {
-        // Not a structured binding: clang 14 cannot capture one in a lambda.
-        const std::string& name = entry.first;
-        const double value = entry.second;
-        auto it = std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return f.first == name; });
-        if (it == fields.end())
-            throw std::invalid_argument("unknown parameter '" + name + "' for plant " + std::string(plant));
-        if (!std::isfinite(value) || value <= 0.0)
-            throw std::invalid_argument("plant parameter '" + name + "' must be a finite number > 0");
-        p.*(it->second) = value;
-    }
-}
-}  // namespace
 
 std::shared_ptr<const Plant> makePlant(std::string_view id, const std::map<std::string, double>& overrides)
 {
-    if (id == "pendubot") {
-        Pendubot::Parameters p;
-        using P = Pendubot::Parameters;
-        applyOverrides(p, id, overrides,
-                       {{"theta1", &P::theta1},
-                        {"theta2", &P::theta2},
-                        {"theta3", &P::theta3},
-                        {"theta4", &P::theta4},
-                        {"theta5", &P::theta5},
-                        {"g", &P::g}});
-        if (p.theta1 * p.theta2 - p.theta3 * p.theta3 <= 0.0)
-            throw std::invalid_argument("Pendubot parameters need θ1·θ2 > θ3² (a positive-definite inertia)");
-        return std::make_shared<Pendubot>(p);
-    }
-    if (id == "cart-double-pendulum") {
-        CartDoublePendulum::Parameters p;
-        using P = CartDoublePendulum::Parameters;
-        applyOverrides(
-            p, id, overrides,
-            {{"M", &P::cartMass}, {"m1", &P::m1}, {"m2", &P::m2}, {"l1", &P::l1}, {"l2", &P::l2}, {"g", &P::g}});
-        return std::make_shared<CartDoublePendulum>(p);
-    }
-    throw std::invalid_argument("unknown plant '" + std::string(id) + "' (known: pendubot, cart-double-pendulum)");
+    for (const PlantEntry& e : plantRegistry())
+        if (e.id == id) return e.make(overrides);
+    std::string known;
+    for (const PlantEntry& e : plantRegistry()) known += (known.empty() ? "" : ", ") + std::string(e.id);
+    throw std::invalid_argument("unknown plant '" + std::string(id) + "' (known: " + known + ")");
 }
 
 }  // namespace hsmc::core

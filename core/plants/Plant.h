@@ -41,8 +41,13 @@ struct EnvelopeLimit {
 /// What to draw: a chain of points from the pivot to the last tip, optionally on a cart.
 struct PlantPose {
     bool onCart = false;            ///< the chain's first point is on a cart riding y = 0
-    std::array<Point2, 4> chain{};  ///< pivot, joints, tip (m)
+    std::array<Point2, 4> chain{};  ///< pivot, joints, tip (m); a spatial plant: its side view (x, z)
     int chainSize = 0;
+    /// The plant moves in 3-D (the rotary pendulum): chain3 holds the same chainSize points in
+    /// space and a view draws a side view (x–z, which `chain` also holds) and a top view (x–y).
+    /// Planar plants leave it false: `chain` is their whole drawing.
+    bool spatial = false;
+    std::array<Point3, 4> chain3{};
 };
 
 class Plant {

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+#include "plants/PlantRegistry.h"
+
+#include "plants/CartDoublePendulum.h"
+#include "plants/Pendubot.h"
+#include "plants/PlantOverrides.h"
+
+#include <array>
+
+namespace hsmc::core {
+
+namespace {
+
+std::shared_ptr<const Plant> makePendubot(const std::map<std::string, double>& overrides)
+{
+    Pendubot::Parameters p;
+    using P = Pendubot::Parameters;
+    applyOverrides(p, "pendubot", overrides,
+                   {{"theta1", &P::theta1},
+                    {"theta2", &P::theta2},
+                    {"theta3", &P::theta3},
+                    {"theta4", &P::theta4},
+                    {"theta5", &P::theta5},
+                    {"g", &P::g}});
+    if (p.theta1 * p.theta2 - p.theta3 * p.theta3 <= 0.0)
+        throw std::invalid_argument("Pendubot parameters need θ1·θ2 > θ3² (a positive-definite inertia)");
+    return std::make_shared<Pendubot>(p);
+}
+
+std::shared_ptr<const Plant> makeCartDoublePendulum(const std::map<std::string, double>& overrides)
+{
+    CartDoublePendulum::Parameters p;
+    using P = CartDoublePendulum::Parameters;
+    applyOverrides(p, "cart-double-pendulum", overrides,
+                   {{"M", &P::cartMass}, {"m1", &P::m1}, {"m2", &P::m2}, {"l1", &P::l1}, {"l2", &P::l2}, {"g", &P::g}});
+    return std::make_shared<CartDoublePendulum>(p);
+}
+
+// One row per plant, in menu order.
+const std::array<PlantEntry, 2> kPlants{{
+    {"pendubot", &makePendubot},
+    {"cart-double-pendulum", &makeCartDoublePendulum},
+}};
+
+}  // namespace
+
+std::span<const PlantEntry> plantRegistry()
+{
+    return kPlants;
+}
+
+}  // namespace hsmc::core
