@@ -7,6 +7,7 @@
 #include "Console.h"
 #include "OptionValues.h"
 #include "SlurmCommands.h"
+#include "TuneExport.h"
 #include "TuneMerge.h"
 #include "TuneOutput.h"
 
@@ -57,7 +58,8 @@ const char* kHelp =
     "singular (with a 2 % margin), gains ≥ 0, fuzzy peaks ordered and centres ≥ 0.\n\n"
     "Writes into DIR: tuned.json (a preset with the tuned gains), evaluations.csv (every evaluation:\n"
     "its parameters, cost and metrics), pareto.csv (nsga2: the non-dominated evaluations),\n"
-    "convergence.png/.svg (the best cost so far), pareto.png/.svg (nsga2: the front) and\n"
+    "pareto/point-NNN.json (nsga2: a preset per point of the front, named in pareto.csv's column\n"
+    "preset), convergence.png/.svg (the best cost so far), pareto.png/.svg (nsga2: the front) and\n"
     "report.md (the tuned gains against the paper's on the same cost, over the tuning draws and over\n"
     "held-out draws of another seed). Progress goes to standard error; Ctrl+C stops the tuning and\n"
     "writes the best found so far.\n\n"
@@ -71,6 +73,8 @@ const char* kHelp =
     "'hsmc-cli tune merge DIR/restarts/* --out DIR' keeps the best restart's tuned.json and the\n"
     "non-dominated points of their fronts (see 'hsmc-cli tune merge --help'); as a Slurm job array:\n"
     "'hsmc-cli tune --slurm --help'.\n\n"
+    "Pareto points: 'hsmc-cli tune export DIR --point I --out FILE' writes the preset of point I of\n"
+    "DIR/pareto.csv (see 'hsmc-cli tune export --help').\n\n"
     "Exit codes: 0 success (also after Ctrl+C, with the best so far), 1 a file could not be written,\n"
     "2 bad input (nothing written).\n";
 
@@ -310,6 +314,7 @@ int cmdTune(const QStringList& args)
 {
     // "merge" combines restarts (TuneMerge.h); tune itself takes no positional argument.
     if (!args.isEmpty() && args.first() == QLatin1String("merge")) return TuneMerge::run(args.mid(1));
+    if (!args.isEmpty() && args.first() == QLatin1String("export")) return TuneExport::run(args.mid(1));
     if (wantsSlurm(args)) return cmdTuneSlurm(args);
     QCommandLineParser p;
     p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);

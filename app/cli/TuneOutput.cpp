@@ -57,6 +57,17 @@ QString metricsHeader(const core::CostSpec& c)
     return h;
 }
 
+}  // namespace
+
+QString paretoPresetName(std::size_t rank, std::size_t points)
+{
+    // Three digits at least, more for a front of a thousand points, so the files sort by rank.
+    const int width = std::max(3, static_cast<int>(QString::number(points).size()));
+    return QString("pareto/point-%1.json").arg(rank, width, 10, QChar('0'));
+}
+
+namespace {
+
 QString evaluationsCsv(const TuneRun& run, const std::vector<std::size_t>* only)
 {
     const core::TuneResult& r = run.result;
@@ -65,7 +76,7 @@ QString evaluationsCsv(const TuneRun& run, const std::vector<std::size_t>* only)
     for (const std::string& p : r.parameters) text += "," + qs(p);
     text += only ? ",cost" + metricsHeader(c) : ",cost,best_cost" + metricsHeader(c);
     for (const core::CostTerm& t : c.terms) text += ",objective_" + qs(core::metricId(t.metric));
-    text += ",failures\n";
+    text += only ? ",failures,preset\n" : ",failures\n";
     const std::size_t rows = only ? only->size() : r.evaluations.size();
     double best = INFINITY;  // the best cost so far: the convergence curve
     for (std::size_t k = 0; k < rows; ++k) {
@@ -77,7 +88,8 @@ QString evaluationsCsv(const TuneRun& run, const std::vector<std::size_t>* only)
         if (!only) text += "," + exact(best);
         for (const double v : e.cost.metrics) text += "," + exact(v);
         for (const double v : e.cost.objectives) text += "," + exact(v);
-        text += "," + QString::number(e.cost.failures) + '\n';
+        text += "," + QString::number(e.cost.failures);
+        text += only ? "," + paretoPresetName(k + 1, rows) + '\n' : QString('\n');
     }
     return text;
 }
@@ -193,6 +205,37 @@ QString report(const TuneRun& run, bool figures, std::vector<double>* paperObjec
     return m;
 }
 
+// One preset per point of the front, numbered by its rank in pareto.csv, then pareto.csv itself
+// (its preset column names them, so a front on file always has its presets beside it).
+bool writePareto(const QDir& d, const TuneRun& run, QString* error)
+{
+    const auto& front = run.result.pareto;
+    if (!front.empty() && !QDir().mkpath(d.filePath("pareto"))) {
+        if (error) *error = "cannot create the directory " + d.filePath("pareto");
+        return false;
+    }
+    const QString controller = qs(core::controllerKind(run.controller.toStdString()).displayName);
+    const auto& terms = run.setup.cost.terms;
+    for (std::size_t k = 0; k < front.size(); ++k) {
+        const core::TuneEvaluation& e = run.result.evaluations[front[k]];
+        io::PresetInfo info;
+        info.name = QString("Tuned %1, Pareto point %2 of %3").arg(controller).arg(k + 1).arg(front.size());
+        QStringList objectives;
+        for (std::size_t t = 0; t < terms.size() && t < e.cost.objectives.size(); ++t)
+            objectives << QString("%1 × %2 = %3")
+                              .arg(shortNum(terms[t].weight), qs(core::metricId(terms[t].metric)),
+                                   shortNum(e.cost.objectives[t]));
+        info.description = QString("Point %1 of the front of hsmc-cli tune (nsga2, seed %2), evaluation %3: %4.")
+                               .arg(k + 1)
+                               .arg(run.setup.seed)
+                               .arg(e.index)
+                               .arg(objectives.join(", "));
+        const core::Scenario s = core::evaluatedScenario(run.setup, run.result, front[k]);
+        if (!io::savePreset(d.filePath(paretoPresetName(k + 1, front.size())), s, info, error)) return false;
+    }
+    return writeFile(d.filePath("pareto.csv"), evaluationsCsv(run, &front).toUtf8(), error);
+}
+
 }  // namespace
 
 bool writeTuneOutputs(const QString& dir, const TuneRun& run, QString* error)
@@ -213,8 +256,7 @@ bool writeTuneOutputs(const QString& dir, const TuneRun& run, QString* error)
     if (!io::savePreset(d.filePath("tuned.json"), run.result.tuned, info, error)) return false;
     if (!writeFile(d.filePath("evaluations.csv"), evaluationsCsv(run, nullptr).toUtf8(), error)) return false;
     const bool multi = run.setup.algorithm == core::TuneAlgorithm::Nsga2;
-    if (multi && !writeFile(d.filePath("pareto.csv"), evaluationsCsv(run, &run.result.pareto).toUtf8(), error))
-        return false;
+    if (multi && !writePareto(d, run, error)) return false;
 #ifdef HSMC_CLI_HAVE_STUDYPLOT
     constexpr bool figures = true;
 #else

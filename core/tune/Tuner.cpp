@@ -157,4 +157,17 @@ std::variant<TuneResult, std::string> tune(const TuneSetup& setup, const TuneHoo
     return result;
 }
 
+Scenario evaluatedScenario(const TuneSetup& setup, const TuneResult& result, std::size_t i)
+{
+    Scenario s = result.tuned;
+    ControllerParams& p = s.lanes[setup.lane].params;
+    p = setup.base.lanes[setup.lane].params;
+    std::vector<std::pair<std::string, double>> values;
+    for (std::size_t k = 0; k < result.parameters.size(); ++k)
+        values.emplace_back(result.parameters[k], result.evaluations.at(i).values[k]);
+    // The values were decoded from a point of the valid box (TuneSpace): setting them cannot refuse.
+    (void)setParameters(p, values);
+    return s;
+}
+
 }  // namespace hsmc::core

@@ -78,6 +78,10 @@ struct TuneResult {
 /// was evaluated).
 [[nodiscard]] std::variant<TuneResult, std::string> tune(const TuneSetup& setup, const TuneHooks& hooks = {});
 
+/// The setup's base with evaluation i's parameters in the tuned lane (the tuned preset of any
+/// evaluation, e.g. a point of the Pareto front).
+[[nodiscard]] Scenario evaluatedScenario(const TuneSetup& setup, const TuneResult& result, std::size_t i);
+
 /// The population and generations a budget buys for an algorithm (population × (1 + generations)
 /// ≤ budget); nullopt when the budget is below two populations.
 struct TuneSchedule {
