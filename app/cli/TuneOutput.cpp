@@ -10,6 +10,7 @@
 
 #include "Preset.h"
 #include "SafeFile.h"
+#include "StudyFile.h"
 
 #ifdef HSMC_CLI_HAVE_STUDYPLOT
 #include "study/TuneFigures.h"
@@ -20,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace hsmc::app {
 
@@ -125,8 +127,18 @@ QString table(const core::CostSpec& c, const std::vector<Row>& rows, std::size_t
     return t;
 }
 
-// The report; *paper gets the paper's gains' objectives on the tuning draws (for the Pareto plot).
-QString report(const TuneRun& run, bool figures, std::vector<double>* paperObjectives)
+// The held-out studies' files, in the report's row order.
+QStringList heldOutFiles(bool presetIsPaper)
+{
+    return presetIsPaper ? QStringList{"heldout-paper.json", "heldout-tuned.json"}
+                         : QStringList{"heldout-paper.json", "heldout-preset.json", "heldout-tuned.json"};
+}
+
+// The report; *paper gets the paper's gains' objectives on the tuning draws (for the Pareto plot),
+// *heldOutStudies the held-out studies its rows were measured on (empty when the study runner
+// could not measure the cost).
+QString report(const TuneRun& run, bool figures, std::vector<double>* paperObjectives,
+               std::vector<core::StudySpec>* heldOutStudies, bool* presetIsPaperOut)
 {
     const core::TuneSetup& s = run.setup;
     const core::TuneResult& r = run.result;
@@ -137,6 +149,7 @@ QString report(const TuneRun& run, bool figures, std::vector<double>* paperObjec
     const core::ControllerParams paper = core::Scenario::paper(s.base.plant, preset.fuzzy.k1).lanes[0].params;
     const core::ControllerParams tuned = r.tuned.lanes[s.lane].params;
     const bool presetIsPaper = core::differencesFromPaper(lone).empty();
+    *presetIsPaperOut = presetIsPaper;
 
     const auto random = s.random.empty() ? core::defaultDraws(lone) : s.random;
     // Held out: as many draws as the tuning had (16 at least, also for a nominal tuning), of another seed.
@@ -144,15 +157,41 @@ QString report(const TuneRun& run, bool figures, std::vector<double>* paperObjec
     const core::StudySpec tuning = core::drawStudy(lone, random, std::max<std::size_t>(s.robust, 1), s.seed);
     const core::StudySpec held = core::drawStudy(lone, random, heldOut, core::heldOutSeed(s.seed));
     const core::TuneEvaluator onTuning(lone, s.cost, s.robust > 0 ? &tuning : nullptr, s.threads);
-    const core::TuneEvaluator onHeld(lone, s.cost, &held, s.threads);
     std::vector<core::ControllerParams> gains{paper, tuned};
     std::vector<QString> labels{"the paper's", "tuned"};
+    const QStringList files = heldOutFiles(presetIsPaper);
     if (!presetIsPaper) {
         gains.insert(gains.begin() + 1, preset);
         labels.insert(labels.begin() + 1, "the preset's");
     }
     const auto a = onTuning.evaluate(gains);
-    const auto b = onHeld.evaluate(gains);
+    // The held-out rows come from the study runner, as hsmc-cli study measures the study files
+    // written beside the report; a cost term a study does not report (iae_x1, u2) falls back on
+    // the tuner's evaluator over the same draws.
+    std::vector<core::CandidateCost> b;
+    heldOutStudies->clear();
+    for (const core::ControllerParams& g : gains) {
+        core::StudySpec h = held;
+        h.base.lanes[0].params = g;
+        h.name = "Held-out draws of a tuning";
+        h.description = "The draws of hsmc-cli tune's report.md held out from the tuning (seed " +
+                        std::to_string(h.seed) + "), with one set of its gains.";
+        std::vector<std::size_t> cells(core::cellCount(h));
+        std::iota(cells.begin(), cells.end(), std::size_t{0});
+        core::StudyRunOptions options;
+        options.threads = s.threads;
+        std::vector<core::LaneOutcome> outcomes;
+        for (const core::CellResult& c : core::runCells(h, cells, options)) outcomes.push_back(c.lanes.at(0));
+        auto cost = core::candidateCost(outcomes, s.cost, s.base.duration);
+        if (!cost) break;
+        b.push_back(std::move(*cost));
+        heldOutStudies->push_back(std::move(h));
+    }
+    const bool byStudy = b.size() == gains.size();
+    if (!byStudy) {
+        heldOutStudies->clear();
+        b = core::TuneEvaluator(lone, s.cost, &held, s.threads).evaluate(gains);
+    }
     *paperObjectives = a[0].objectives;
     std::vector<Row> rowsA, rowsB;
     for (std::size_t i = 0; i < gains.size(); ++i) {
@@ -198,8 +237,18 @@ QString report(const TuneRun& run, bool figures, std::vector<double>* paperObjec
     }
     out << "\n## On the tuning draws\n\n"
         << table(s.cost, rowsA, onTuning.drawCount()) << "\n## On held-out draws (" << heldOut
-        << " draws of another seed, not tuned on)\n\n"
-        << table(s.cost, rowsB, onHeld.drawCount()) << '\n'
+        << " draws of another seed, not tuned on)\n\n";
+    if (byStudy) {
+        out << "Measured by the study runner, as `hsmc-cli study` measures a Monte-Carlo study (seed " << held.seed
+            << "): the cost is computed from each draw's metrics as above. Rerun a row with "
+            << "`hsmc-cli study DIR/FILE --out OUT` on its file:";
+        for (std::size_t i = 0; i < gains.size(); ++i) out << (i ? ", " : " ") << labels[i] << " `" << files[i] << "`";
+        out << ".\n\n";
+    } else {
+        out << "Measured by the tuner's own evaluator over a Monte-Carlo study's draws (seed " << held.seed
+            << "): a study reports neither iae_x1 nor u2, so this cost cannot be measured by hsmc-cli study.\n\n";
+    }
+    out << table(s.cost, rowsB, heldOut) << '\n'
         << "Check with the lab's own runs: `hsmc-cli run --preset tuned.json --controller " << run.controller << "`.\n";
     out.flush();
     return m;
@@ -263,7 +312,13 @@ bool writeTuneOutputs(const QString& dir, const TuneRun& run, QString* error)
     constexpr bool figures = false;
 #endif
     std::vector<double> paper;
-    const QString text = report(run, figures, &paper);
+    std::vector<core::StudySpec> heldOut;
+    bool presetIsPaper = true;
+    const QString text = report(run, figures, &paper, &heldOut, &presetIsPaper);
+    const QStringList files = heldOutFiles(presetIsPaper);
+    for (std::size_t i = 0; i < heldOut.size(); ++i)
+        if (!io::saveStudy(d.filePath(files[static_cast<qsizetype>(i)]), io::StudyDocument{heldOut[i]}, error))
+            return false;
 #ifdef HSMC_CLI_HAVE_STUDYPLOT
     const QString what = QString("%1 on the %2: %3, %4 evaluations")
                              .arg(qs(core::controllerKind(run.controller.toStdString()).displayName),

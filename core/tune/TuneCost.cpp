@@ -120,16 +120,25 @@ double metricValue(const RunResult& r, TuneMetric m, double duration)
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-CandidateCost candidateCost(std::span<const RunResult> runs, const CostSpec& spec, double duration)
+namespace {
+
+// One draw as the cost sees it: a failure (with how far it got) or its metric values, per term.
+struct DrawMeasure {
+    bool failed = false;
+    double tEnd = 0.0;
+    std::vector<double> values;
+};
+
+CandidateCost combine(const std::vector<DrawMeasure>& draws, const CostSpec& spec, double duration)
 {
     CandidateCost out;
     const std::size_t terms = spec.terms.size();
     std::vector<double> total;
     std::vector<std::vector<double>> weighted(terms), raw(terms);
-    for (const RunResult& r : runs) {
-        if (failed(r)) {
+    for (const DrawMeasure& d : draws) {
+        if (d.failed) {
             ++out.failures;
-            const double reached = duration > 0.0 ? std::clamp(r.tEnd / duration, 0.0, 1.0) : 0.0;
+            const double reached = duration > 0.0 ? std::clamp(d.tEnd / duration, 0.0, 1.0) : 0.0;
             const double penalty = spec.penalty * (2.0 - reached);
             total.push_back(penalty);
             for (std::size_t t = 0; t < terms; ++t) weighted[t].push_back(penalty);
@@ -137,7 +146,7 @@ CandidateCost candidateCost(std::span<const RunResult> runs, const CostSpec& spe
         }
         double sum = 0.0;
         for (std::size_t t = 0; t < terms; ++t) {
-            const double v = metricValue(r, spec.terms[t].metric, duration);
+            const double v = d.values[t];
             // A metric that is not a number (it cannot be, for a finished run) counts as a failure.
             const double w = std::isfinite(v) ? spec.terms[t].weight * v : spec.penalty;
             sum += w;
@@ -152,6 +161,57 @@ CandidateCost candidateCost(std::span<const RunResult> runs, const CostSpec& spe
         out.metrics.push_back(aggregate(raw[t], spec.over));
     }
     return out;
+}
+
+}  // namespace
+
+CandidateCost candidateCost(std::span<const RunResult> runs, const CostSpec& spec, double duration)
+{
+    std::vector<DrawMeasure> draws;
+    for (const RunResult& r : runs) {
+        DrawMeasure d{failed(r), r.tEnd, {}};
+        if (!d.failed)
+            for (const CostTerm& t : spec.terms) d.values.push_back(metricValue(r, t.metric, duration));
+        draws.push_back(std::move(d));
+    }
+    return combine(draws, spec, duration);
+}
+
+std::optional<StudyMetric> studyMetric(TuneMetric m)
+{
+    switch (m) {
+        case TuneMetric::SettlingTime:
+            return StudyMetric::SettlingTime;
+        case TuneMetric::Iae:
+            return StudyMetric::Iae;
+        case TuneMetric::PeakAbsU:
+            return StudyMetric::PeakAbsU;
+        case TuneMetric::Chattering:
+            return StudyMetric::ChatteringIndex;
+        case TuneMetric::IaeX1:
+        case TuneMetric::IntegralU2:
+            return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+std::optional<CandidateCost> candidateCost(std::span<const LaneOutcome> lanes, const CostSpec& spec, double duration)
+{
+    std::vector<DrawMeasure> draws;
+    for (const LaneOutcome& o : lanes) {
+        // Running: the lane reached its duration (StudyRunner.h).
+        DrawMeasure d{o.status != RunStatus::Running, o.tEnd, {}};
+        for (const CostTerm& t : spec.terms) {
+            const auto m = studyMetric(t.metric);
+            if (!m) return std::nullopt;
+            double v = metricValue(o, *m);
+            // The study reports a run that never settled as NaN; the cost counts its duration.
+            if (t.metric == TuneMetric::SettlingTime && std::isnan(v)) v = duration;
+            if (!d.failed) d.values.push_back(v);
+        }
+        draws.push_back(std::move(d));
+    }
+    return combine(draws, spec, duration);
 }
 
 }  // namespace hsmc::core

@@ -3,6 +3,7 @@
 // The tuner's cost: a weighted sum of run metrics, aggregated over the draws (mean, worst or a
 // quantile), with a large penalty for a run that falls, diverges, turns singular or is refused.
 #include "batch/RunAndMeasure.h"
+#include "study/StudyRunner.h"
 
 #include <optional>
 #include <span>
@@ -62,5 +63,11 @@ struct CandidateCost {
 };
 /// The cost of one candidate from its runs, one per draw.
 [[nodiscard]] CandidateCost candidateCost(std::span<const RunResult> runs, const CostSpec& spec, double duration);
+/// The study's metric of a cost term; nullopt for the terms a study does not report (iae_x1, u2).
+[[nodiscard]] std::optional<StudyMetric> studyMetric(TuneMetric m);
+/// The same cost from a study's outcomes of one lane, one per draw (core/study, as hsmc-cli study
+/// measures them); nullopt when a term is not a study metric.
+[[nodiscard]] std::optional<CandidateCost> candidateCost(std::span<const LaneOutcome> lanes, const CostSpec& spec,
+                                                         double duration);
 
 }  // namespace hsmc::core

@@ -80,8 +80,11 @@ StudySpec drawStudy(const Scenario& base, std::vector<RandomVariable> random, st
 
 std::uint64_t heldOutSeed(std::uint64_t seed)
 {
-    // Any fixed bijection away from the identity will do; the study mixes the seed again.
-    return seed ^ 0x5bd1e9955bd1e995ULL;
+    // Any fixed map away from the identity will do (the study mixes the seed again); it stays
+    // below 2^53 so that a study file, whose numbers are JSON doubles, holds it exactly. Below
+    // 2^53 it flips bits of the seed itself; above, the result is below 2^53: never the seed.
+    constexpr std::uint64_t kExact = (std::uint64_t{1} << 53) - 1;
+    return (seed ^ 0x5bd1e9955bd1e995ULL) & kExact;
 }
 
 }  // namespace hsmc::core

@@ -45,7 +45,8 @@ private:
 /// A Monte-Carlo study of `runs` draws of `random` around base, with its seed.
 [[nodiscard]] StudySpec drawStudy(const Scenario& base, std::vector<RandomVariable> random, std::size_t runs,
                                   std::uint64_t seed);
-/// The seed of the held-out draws for a tuning seed (another sequence, never the tuning one).
+/// The seed of the held-out draws for a tuning seed (another sequence, never the tuning one), below
+/// 2^53 so a study file holds it exactly.
 [[nodiscard]] std::uint64_t heldOutSeed(std::uint64_t seed);
 
 }  // namespace hsmc::core
