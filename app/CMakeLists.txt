@@ -17,7 +17,7 @@ qt_add_executable(hsmc-cli cli/main.cpp cli/CliCommands.h cli/CliCommands.cpp cl
                           cli/StudySummaryFiles.h cli/StudySummaryFiles.cpp cli/StudyFinalFiles.h
                           cli/StudyFinalFiles.cpp cli/StudyCellRun.h cli/StudyCellRun.cpp cli/StudyShards.h
                           cli/StudyShards.cpp cli/StudyMerge.h cli/StudyMerge.cpp
-                          cli/TuneCommand.h cli/TuneCommand.cpp cli/TuneOutput.h cli/TuneOutput.cpp
+                          cli/TuneCommand.h cli/TuneCommand.cpp cli/TuneOutput.h cli/TuneOutput.cpp cli/TuneReport.h cli/TuneReport.cpp
                           cli/TuneMerge.h cli/TuneMerge.cpp cli/TuneExport.h cli/TuneExport.cpp cli/SlurmSubmit.h cli/SlurmSubmit.cpp
                           cli/SlurmCommands.h cli/SlurmCommands.cpp)
 target_link_libraries(hsmc-cli PRIVATE hsmc_clirequest hsmc_core hsmc_tune hsmc_io Qt6::Core)

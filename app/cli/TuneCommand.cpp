@@ -50,10 +50,10 @@ QString qs(const std::string& s)
 
 const char* kHelp =
     "Usage: hsmc-cli tune [options] --out DIR\n\n"
-    "Tunes the gains of HRSMC or HRFSMC with an optimiser (pagmo2) on the nominal case or robustly\n"
-    "over N random draws (each draw: every nominal plant parameter but g off by up to ±10 %, or\n"
-    "the --vary ranges, and its own disturbance sequence). Every candidate respects the theory: slopes c_i below their "
-    "bounds\n"
+    "Tunes the gains of HRSMC, HRFSMC or both with an optimiser (pagmo2) on the nominal case or\n"
+    "robustly over N random draws (each draw: every nominal plant parameter but g off by up to ±10 %,\n"
+    "or the --vary ranges, and its own disturbance sequence). Every candidate respects the theory:\n"
+    "slopes c_i below their bounds\n"
     "c_i0 (hsmc-cli bounds), lambda1 on the preset's side of the weight where the law turns\n"
     "singular (with a 2 % margin), gains ≥ 0, fuzzy peaks ordered and centres ≥ 0.\n\n"
     "Writes into DIR: tuned.json (a preset with the tuned gains), evaluations.csv (every evaluation:\n"
@@ -72,6 +72,13 @@ const char* kHelp =
     "Cost metrics: settling_time (s; never settled counts as the run's duration), iae (Σ ∫|position|),\n"
     "iae_x1 (∫|x1| alone), peak_u, u2 (∫u²), chattering (Σ|Δu|/T); fail=W sets the penalty of a run\n"
     "that falls, diverges or turns singular (default 10000, times 2 − t_end/T).\n\n"
+    "Both controllers: --controller both tunes HRSMC and HRFSMC together with shared surfaces. A\n"
+    "candidate is one set of the parameters both read (c_i, lambda_i, k, dbar_i), which both lanes\n"
+    "take, plus each one's own switching parameters when free (eta for HRSMC; k1, s_scale, the fuzzy\n"
+    "peaks and centres for HRFSMC). Every draw runs the two lanes side by side on the same draw and\n"
+    "disturbance. The cost of a candidate is the mean of the two lanes' costs, each aggregated over\n"
+    "the draws first, so a fall in either lane brings its penalty; nsga2's objectives are combined\n"
+    "the same way. tuned.json holds both lanes with the shared surfaces.\n\n"
     "Restarts: independent tunings of one problem with different --seed (or --algorithm), each into\n"
     "its own folder (on a cluster: --seed $SLURM_ARRAY_TASK_ID --out DIR/restarts/$SLURM_ARRAY_TASK_ID);\n"
     "'hsmc-cli tune merge DIR/restarts/* --out DIR' keeps the best restart's tuned.json and the\n"
@@ -86,10 +93,11 @@ struct Options {
     QCommandLineOption preset{"preset", "Start from this preset (default: the lab's default preset).", "FILE"};
     QCommandLineOption plant{"plant", "Start from the paper's case of this plant: pendubot or cart-double-pendulum.",
                              "P"};
-    QCommandLineOption controller{"controller", "hrsmc or hrfsmc (default hrfsmc).", "C", "hrfsmc"};
+    QCommandLineOption controller{
+        "controller", "hrsmc, hrfsmc (default) or both (HRSMC and HRFSMC with shared surfaces).", "C", "hrfsmc"};
     QCommandLineOption free{"free",
                             "Free parameters NAME[:LO:HI],… (default: the slopes, lambda1, k and k1 for "
-                            "HRFSMC or eta for HRSMC).",
+                            "HRFSMC, eta for HRSMC, eta and k1 for both).",
                             "LIST"};
     QCommandLineOption cost{"cost",
                             "Cost NAME=WEIGHT,… (default iae=1,chattering=0.001; nsga2: "
@@ -212,16 +220,20 @@ std::optional<TuneRun> parse(const QCommandLineParser& p, const Options& o, QStr
         t.base = *loaded.scenario;
     }
     run.controller = p.value(o.controller);
-    if (run.controller != "hrsmc" && run.controller != "hrfsmc") {
-        error = "--controller: '" + run.controller + "' is not hrsmc or hrfsmc";
+    if (run.controller != "hrsmc" && run.controller != "hrfsmc" && run.controller != "both") {
+        error = "--controller: '" + run.controller + "' is not hrsmc, hrfsmc or both";
         return std::nullopt;
     }
-    const auto lane = core::findLane(t.base, run.controller.toStdString());
-    if (!lane) {
-        error = "--controller: the scenario has no " + run.controller + " lane";
+    const bool both = run.controller == "both";
+    const auto lane = core::findLane(t.base, both ? "hrsmc" : run.controller.toStdString());
+    const auto second = both ? core::findLane(t.base, "hrfsmc") : std::nullopt;
+    if (!lane || (both && !second)) {
+        error = "--controller: the scenario has no " + (both ? QString(!lane ? "hrsmc" : "hrfsmc") : run.controller) +
+                " lane";
         return std::nullopt;
     }
     t.lane = *lane;
+    t.sharedLane = second;
     if (p.isSet(o.duration)) {
         const auto d = OptionValues::number(p.value(o.duration));
         if (!d || *d <= 0.0) {
@@ -242,7 +254,9 @@ std::optional<TuneRun> parse(const QCommandLineParser& p, const Options& o, QStr
         QStringList names;
         for (int i = 1; i <= n; ++i) names << QString("c%1").arg(i);
         names << "lambda1"
-              << "k" << (run.controller == "hrfsmc" ? "k1" : "eta");
+              << "k";
+        if (run.controller != "hrfsmc") names << "eta";
+        if (run.controller != "hrsmc") names << "k1";
         freeText = names.join(',');
     }
     const auto free = parseFree(freeText, error);
@@ -290,8 +304,13 @@ std::optional<TuneRun> parse(const QCommandLineParser& p, const Options& o, QStr
     }
     // The search box, checked now so that a bad range is refused before anything runs.
     core::Scenario lone = t.base;
-    lone.lanes = {t.base.lanes[t.lane]};
-    auto space = core::TuneSpace::make(lone, 0, t.free);
+    lone.lanes.clear();
+    std::vector<std::size_t> loneLanes;
+    for (const std::size_t l : core::tunedLanes(t)) {
+        loneLanes.push_back(lone.lanes.size());
+        lone.lanes.push_back(t.base.lanes[l]);
+    }
+    auto space = core::TuneSpace::make(lone, loneLanes, t.free);
     if (auto* why = std::get_if<std::string>(&space)) {
         error = "--free: " + qs(*why);
         return std::nullopt;

@@ -214,4 +214,22 @@ std::optional<CandidateCost> candidateCost(std::span<const LaneOutcome> lanes, c
     return combine(draws, spec, duration);
 }
 
+CandidateCost combineLanes(std::vector<CandidateCost> lanes)
+{
+    if (lanes.size() == 1) return std::move(lanes.front());
+    CandidateCost out;
+    if (lanes.empty()) return out;
+    const double share = 1.0 / static_cast<double>(lanes.size());
+    out.objectives.assign(lanes.front().objectives.size(), 0.0);
+    out.metrics.assign(lanes.front().metrics.size(), 0.0);
+    for (const CandidateCost& l : lanes) {
+        out.cost += share * l.cost;
+        for (std::size_t t = 0; t < out.objectives.size(); ++t) out.objectives[t] += share * l.objectives[t];
+        for (std::size_t t = 0; t < out.metrics.size(); ++t) out.metrics[t] += share * l.metrics[t];
+        out.failures += l.failures;
+    }
+    out.lanes = std::move(lanes);
+    return out;
+}
+
 }  // namespace hsmc::core

@@ -60,7 +60,13 @@ struct CandidateCost {
     std::vector<double> objectives;  ///< per term: the aggregate of weight · metric (penalty when failed)
     std::vector<double> metrics;     ///< per term: the aggregate of the raw metric over the finished draws
     std::size_t failures = 0;        ///< draws that fell, diverged, turned singular or were refused
+    /// Lanes tuned together (shared surfaces): each lane's own cost, in lane order; empty for one lane.
+    std::vector<CandidateCost> lanes;
 };
+/// Lanes tuned together: cost, objectives and metrics are the mean of the lanes' (each lane's
+/// aggregated over the draws first, so a fall in either lane brings its penalty), failures the sum
+/// over the lanes; lanes keeps each. One lane: that lane's cost as it is.
+[[nodiscard]] CandidateCost combineLanes(std::vector<CandidateCost> lanes);
 /// The cost of one candidate from its runs, one per draw.
 [[nodiscard]] CandidateCost candidateCost(std::span<const RunResult> runs, const CostSpec& spec, double duration);
 /// The study's metric of a cost term; nullopt for the terms a study does not report (iae_x1, u2).

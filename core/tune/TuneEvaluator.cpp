@@ -24,16 +24,27 @@ TuneEvaluator::TuneEvaluator(Scenario base, CostSpec cost, const StudySpec* draw
 
 std::vector<CandidateCost> TuneEvaluator::evaluate(std::span<const ControllerParams> candidates) const
 {
+    std::vector<std::vector<ControllerParams>> each;
+    each.reserve(candidates.size());
+    for (const ControllerParams& p : candidates) each.push_back({p});
+    return evaluateLanes(each);
+}
+
+std::vector<CandidateCost> TuneEvaluator::evaluateLanes(std::span<const std::vector<ControllerParams>> candidates) const
+{
     if (cancel_ && cancel_->load()) throw TuneCancelled{};
     const std::size_t draws = scenarios_.size();
+    const std::size_t lanes = base_.lanes.size();
+    // Item order: candidate, lane, draw — a lane's draws side by side in the results.
     std::vector<Scenario> items;
-    items.reserve(candidates.size() * draws);
-    for (const ControllerParams& p : candidates)
-        for (const Scenario& s : scenarios_) {
-            items.push_back(s);
-            items.back().lanes.resize(1);
-            items.back().lanes[0].params = p;
-        }
+    items.reserve(candidates.size() * lanes * draws);
+    for (const std::vector<ControllerParams>& c : candidates)
+        for (std::size_t l = 0; l < lanes; ++l)
+            for (const Scenario& s : scenarios_) {
+                items.push_back(s);
+                items.back().lanes = {s.lanes[l]};
+                items.back().lanes[0].params = c.at(l);
+            }
     BatchOptions options;
     options.threads = threads_;
     options.cancel = cancel_;
@@ -43,14 +54,18 @@ std::vector<CandidateCost> TuneEvaluator::evaluate(std::span<const ControllerPar
     std::vector<CandidateCost> out;
     out.reserve(candidates.size());
     for (std::size_t c = 0; c < candidates.size(); ++c) {
-        std::span<RunResult> runs(results.data() + c * draws, draws);
-        for (std::size_t d = 0; d < draws; ++d)
-            if (!refused_[d].empty()) {
-                runs[d] = RunResult{};
-                runs[d].status = RunStatus::Refused;
-                runs[d].message = refused_[d];
-            }
-        out.push_back(candidateCost(runs, cost_, base_.duration));
+        std::vector<CandidateCost> perLane;
+        for (std::size_t l = 0; l < lanes; ++l) {
+            std::span<RunResult> runs(results.data() + (c * lanes + l) * draws, draws);
+            for (std::size_t d = 0; d < draws; ++d)
+                if (!refused_[d].empty()) {
+                    runs[d] = RunResult{};
+                    runs[d].status = RunStatus::Refused;
+                    runs[d].message = refused_[d];
+                }
+            perLane.push_back(candidateCost(runs, cost_, base_.duration));
+        }
+        out.push_back(combineLanes(std::move(perLane)));
     }
     return out;
 }

@@ -21,14 +21,21 @@ struct TuneCancelled {};
 
 class TuneEvaluator {
 public:
-    /// base: the scenario with the tuned lane alone; draws: nullptr = the nominal case only.
+    /// base: the scenario with the tuned lane alone (or the lanes tuned together); draws: nullptr =
+    /// the nominal case only.
     TuneEvaluator(Scenario base, CostSpec cost, const StudySpec* draws, int threads,
                   const std::atomic<bool>* cancel = nullptr);
 
     [[nodiscard]] std::size_t drawCount() const { return scenarios_.size(); }
     [[nodiscard]] const CostSpec& cost() const { return cost_; }
-    /// The cost of each parameter set over every draw (one batch run).
+    /// The cost of each parameter set over every draw (one batch run); base must have one lane.
     [[nodiscard]] std::vector<CandidateCost> evaluate(std::span<const ControllerParams> candidates) const;
+    /// Lanes tuned together: each candidate holds one parameter set per lane of base. Each lane
+    /// runs alone on every draw (the same draw and disturbance for every lane, as a study runs its
+    /// lanes side by side), all in one batch; the cost combines the lanes (combineLanes).
+    [[nodiscard]] std::vector<CandidateCost> evaluateLanes(
+        std::span<const std::vector<ControllerParams>> candidates) const;
+    [[nodiscard]] std::size_t laneCount() const { return base_.lanes.size(); }
 
 private:
     Scenario base_;

@@ -9,10 +9,10 @@ std::vector<pagmo::vector_double> TuneProblem::evaluate(const std::vector<pagmo:
 {
     if (!state_) throw std::logic_error("TuneProblem: evaluated without a tuning");
     State& s = *state_;
-    std::vector<ControllerParams> candidates;
+    std::vector<std::vector<ControllerParams>> candidates;
     candidates.reserve(points.size());
-    for (const auto& u : points) candidates.push_back(s.space.apply(u));
-    const std::vector<CandidateCost> costs = s.evaluator.evaluate(candidates);
+    for (const auto& u : points) candidates.push_back(s.space.applyLanes(u));
+    const std::vector<CandidateCost> costs = s.evaluator.evaluateLanes(candidates);
     std::vector<pagmo::vector_double> out;
     out.reserve(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {

@@ -63,16 +63,47 @@ std::string range(double lo, double hi)
 
 }  // namespace
 
+bool TuneSpace::reads(const std::string& name) const
+{
+    for (const std::string& c : controllers_)
+        if (controllerReads(c, name)) return true;
+    return false;
+}
+
 std::variant<TuneSpace, std::string> TuneSpace::make(const Scenario& base, std::size_t lane,
                                                      const std::vector<FreeRequest>& free)
 {
-    if (lane >= base.lanes.size()) return std::string("the scenario has no lane ") + num(static_cast<int>(lane + 1));
+    return make(base, std::vector<std::size_t>{lane}, free);
+}
+
+std::variant<TuneSpace, std::string> TuneSpace::make(const Scenario& base, const std::vector<std::size_t>& lanes,
+                                                     const std::vector<FreeRequest>& free)
+{
+    if (lanes.empty()) return std::string("no lane to tune");
+    for (const std::size_t lane : lanes)
+        if (lane >= base.lanes.size())
+            return std::string("the scenario has no lane ") + num(static_cast<int>(lane + 1));
     if (free.empty()) return std::string("no free parameter to tune");
     const auto plant = makePlant(base.plant, base.plantParams);
     TuneSpace s;
-    s.base_ = base.lanes[lane].params;
-    s.controller_ = base.lanes[lane].controller;
+    s.base_ = base.lanes[lanes[0]].params;
+    s.controller_ = base.lanes[lanes[0]].controller;
+    for (const std::size_t lane : lanes) {
+        s.controllers_.push_back(base.lanes[lane].controller);
+        s.laneBases_.push_back(base.lanes[lane].params);
+        if (s.laneBases_.back().n != s.base_.n) return std::string("the lanes tuned together differ in size");
+    }
     const std::vector<std::string> known = core::parameterNames(s.base_.n);
+    // Merged: a parameter the first lane's controller does not read comes from the first lane
+    // that reads it (HRFSMC's fuzzy block beside HRSMC's eta).
+    for (const std::string& name : known) {
+        if (controllerReads(s.controller_, name)) continue;
+        for (std::size_t l = 1; l < lanes.size(); ++l)
+            if (controllerReads(s.controllers_[l], name)) {
+                (void)setParameter(s.base_, name, *getParameter(s.laneBases_[l], name));
+                break;
+            }
+    }
     const SubVec bounds = plant->slopeBounds();
     std::set<std::string> seen;
     int lambdaVariable = -1;
@@ -81,7 +112,7 @@ std::variant<TuneSpace, std::string> TuneSpace::make(const Scenario& base, std::
         if (!seen.insert(r.name).second) return r.name + " is freed twice";
         if (r.name == "peaks") {
             if (r.lo || r.hi) return std::string("peaks takes no range: it frees p1 … p7 as p1 and six gaps");
-            if (s.controller_ != "hrfsmc") return std::string("peaks: only HRFSMC reads the fuzzy peaks");
+            if (!s.reads("p1")) return std::string("peaks: only HRFSMC reads the fuzzy peaks");
             for (int j = 1; j <= kFuzzySets; ++j)
                 if (seen.count("p" + num(j))) return "p" + num(j) + " and peaks are both free; free peaks alone";
             s.peaksAt_ = static_cast<int>(s.variables_.size());
@@ -101,7 +132,9 @@ std::variant<TuneSpace, std::string> TuneSpace::make(const Scenario& base, std::
         }
         if (std::find(known.begin(), known.end(), r.name) == known.end())
             return "'" + r.name + "' is not a controller parameter (" + join(known) + ", peaks)";
-        if (!controllerReads(s.controller_, r.name)) return r.name + ": this controller does not read it";
+        if (!s.reads(r.name))
+            return r.name +
+                   (lanes.size() > 1 ? ": none of these controllers reads it" : ": this controller does not read it");
         const auto info = studyVariable(base.plant, r.name);
         double lo = r.lo.value_or(info ? info->lo : 0.0);
         double hi = r.hi.value_or(info ? info->hi : 1.0);
@@ -188,6 +221,14 @@ std::variant<TuneSpace, std::string> TuneSpace::make(const Scenario& base, std::
         ControllerParams p = s.base_;
         if (auto why = setParameters(p, s.decode(std::vector<double>(s.dimension(), u))))
             return "the tuning box is not valid: " + *why;
+        for (std::size_t l = 0; l < s.laneBases_.size() && s.laneBases_.size() > 1; ++l) {
+            ControllerParams q = s.laneBases_[l];
+            std::vector<std::pair<std::string, double>> own;
+            for (const auto& nv : s.decode(std::vector<double>(s.dimension(), u)))
+                if (controllerReads(s.controllers_[l], nv.first)) own.push_back(nv);
+            if (auto why = setParameters(q, own))
+                return "the tuning box is not valid for " + s.controllers_[l] + ": " + *why;
+        }
     }
     return s;
 }
@@ -223,6 +264,22 @@ ControllerParams TuneSpace::apply(const std::vector<double>& u) const
     // make() checked the box: every point of it is valid, so this cannot refuse.
     (void)setParameters(p, decode(u));
     return p;
+}
+
+std::vector<ControllerParams> TuneSpace::applyLanes(const std::vector<double>& u) const
+{
+    const auto values = decode(u);
+    std::vector<ControllerParams> out;
+    for (std::size_t l = 0; l < laneBases_.size(); ++l) {
+        std::vector<std::pair<std::string, double>> own;
+        for (const auto& nv : values)
+            if (controllerReads(controllers_[l], nv.first)) own.push_back(nv);
+        ControllerParams p = laneBases_[l];
+        // make() checked the box on the merged parameters; a lane takes a subset of them.
+        (void)setParameters(p, own);
+        out.push_back(std::move(p));
+    }
+    return out;
 }
 
 std::optional<std::vector<double>> TuneSpace::encodeBase() const

@@ -42,6 +42,13 @@ public:
     /// by the lane's controller, twice, or its range breaks the theory (nothing is clamped silently).
     static std::variant<TuneSpace, std::string> make(const Scenario& base, std::size_t lane,
                                                      const std::vector<FreeRequest>& free);
+    /// The space of several lanes tuned together with shared surfaces (HRSMC and HRFSMC): a free
+    /// parameter every lane's controller reads (c_i, lambda_i, k, dbar_i) is one variable that all of
+    /// them take; one only some read (eta; k1, s_scale, the fuzzy peaks and centres) is theirs
+    /// alone. A request no lane reads is refused. The shared parameters start from the first
+    /// lane's values, the others from the lane that reads them.
+    static std::variant<TuneSpace, std::string> make(const Scenario& base, const std::vector<std::size_t>& lanes,
+                                                     const std::vector<FreeRequest>& free);
 
     [[nodiscard]] std::size_t dimension() const { return variables_.size(); }
     [[nodiscard]] const std::vector<TuneVariable>& variables() const { return variables_; }
@@ -49,8 +56,12 @@ public:
     [[nodiscard]] const std::vector<std::string>& parameterNames() const { return parameters_; }
     /// The parameter values of unit-box point u (each u_i in [0, 1]).
     [[nodiscard]] std::vector<std::pair<std::string, double>> decode(const std::vector<double>& u) const;
-    /// The base lane's parameters with u applied.
+    /// The base lane's parameters with u applied (several lanes: their merged parameters).
     [[nodiscard]] ControllerParams apply(const std::vector<double>& u) const;
+    /// Each tuned lane's parameters with u applied: the lane's own base with the values its
+    /// controller reads (so the shared ones are equal in every lane).
+    [[nodiscard]] std::vector<ControllerParams> applyLanes(const std::vector<double>& u) const;
+    [[nodiscard]] std::size_t laneCount() const { return laneBases_.size(); }
     /// The unit-box point of the base lane's own parameters; nullopt when they lie outside the box.
     [[nodiscard]] std::optional<std::vector<double>> encodeBase() const;
     /// Bounds of each decoded parameter (for the test that every candidate respects them).
@@ -60,8 +71,12 @@ public:
 
 private:
     TuneSpace() = default;
-    ControllerParams base_;
+    [[nodiscard]] bool reads(const std::string& name) const;
+
+    ControllerParams base_;  ///< one lane's parameters, or the lanes' merged
     std::string controller_;
+    std::vector<std::string> controllers_;     ///< per tuned lane
+    std::vector<ControllerParams> laneBases_;  ///< per tuned lane
     std::vector<TuneVariable> variables_;
     std::vector<std::string> parameters_;
     std::vector<std::pair<double, double>> parameterBounds_;

@@ -68,6 +68,8 @@ std::optional<std::string> validate(const TuneSetup& s)
 {
     if (auto why = validate(s.base)) return "the scenario: " + *why;
     if (s.lane >= s.base.lanes.size()) return std::string("the scenario has no such lane");
+    if (s.sharedLane && (*s.sharedLane >= s.base.lanes.size() || *s.sharedLane == s.lane))
+        return std::string("the lane tuned together with the first must be another lane of the scenario");
     if (s.cost.terms.empty()) return std::string("the cost has no term");
     for (const CostTerm& t : s.cost.terms)
         if (!std::isfinite(t.weight) || t.weight <= 0.0)
@@ -90,8 +92,13 @@ std::variant<TuneResult, std::string> tune(const TuneSetup& setup, const TuneHoo
 {
     if (auto why = validate(setup)) return *why;
     Scenario lone = setup.base;
-    lone.lanes = {setup.base.lanes[setup.lane]};
-    auto space = TuneSpace::make(lone, 0, setup.free);
+    lone.lanes.clear();
+    std::vector<std::size_t> loneLanes;
+    for (const std::size_t l : tunedLanes(setup)) {
+        loneLanes.push_back(lone.lanes.size());
+        lone.lanes.push_back(setup.base.lanes[l]);
+    }
+    auto space = TuneSpace::make(lone, loneLanes, setup.free);
     if (auto* why = std::get_if<std::string>(&space)) return *why;
     std::optional<StudySpec> draws;
     if (setup.robust > 0) {
@@ -153,20 +160,33 @@ std::variant<TuneResult, std::string> tune(const TuneSetup& setup, const TuneHoo
         });
     }
     result.tuned = setup.base;
-    result.tuned.lanes[setup.lane].params = state->space.apply(state->records[result.best].unit);
+    const std::vector<ControllerParams> best = state->space.applyLanes(state->records[result.best].unit);
+    const std::vector<std::size_t> lanes = tunedLanes(setup);
+    for (std::size_t l = 0; l < lanes.size(); ++l) result.tuned.lanes[lanes[l]].params = best[l];
     return result;
+}
+
+std::vector<std::size_t> tunedLanes(const TuneSetup& s)
+{
+    std::vector<std::size_t> out{s.lane};
+    if (s.sharedLane) out.push_back(*s.sharedLane);
+    return out;
 }
 
 Scenario evaluatedScenario(const TuneSetup& setup, const TuneResult& result, std::size_t i)
 {
     Scenario s = result.tuned;
-    ControllerParams& p = s.lanes[setup.lane].params;
-    p = setup.base.lanes[setup.lane].params;
-    std::vector<std::pair<std::string, double>> values;
-    for (std::size_t k = 0; k < result.parameters.size(); ++k)
-        values.emplace_back(result.parameters[k], result.evaluations.at(i).values[k]);
-    // The values were decoded from a point of the valid box (TuneSpace): setting them cannot refuse.
-    (void)setParameters(p, values);
+    for (const std::size_t lane : tunedLanes(setup)) {
+        ControllerParams& p = s.lanes[lane].params;
+        p = setup.base.lanes[lane].params;
+        // Each lane takes the values its controller reads (the shared ones: every lane).
+        std::vector<std::pair<std::string, double>> values;
+        for (std::size_t k = 0; k < result.parameters.size(); ++k)
+            if (controllerReads(s.lanes[lane].controller, result.parameters[k]))
+                values.emplace_back(result.parameters[k], result.evaluations.at(i).values[k]);
+        // The values were decoded from a point of the valid box (TuneSpace): setting them cannot refuse.
+        (void)setParameters(p, values);
+    }
     return s;
 }
 

@@ -34,6 +34,10 @@ enum class TuneAlgorithm { Cmaes, Xnes, De, Sade, Pso, Sga, Nsga2 };
 struct TuneSetup {
     Scenario base;         ///< the scenario tuned (its duration, disturbance, true plant)
     std::size_t lane = 0;  ///< the lane whose controller is tuned; the others are left out
+    /// A second lane tuned together with lane, with shared surfaces (TuneSpace: the parameters both
+    /// controllers read are one variable; each keeps its own switching parameters). Each draw runs
+    /// both lanes on the same draw; the cost is the mean of the two lanes' costs (combineLanes).
+    std::optional<std::size_t> sharedLane;
     std::vector<FreeRequest> free;
     CostSpec cost;                       ///< nsga2: exactly two terms, one objective each
     std::size_t robust = 0;              ///< draws; 0 = the nominal scenario alone
@@ -43,6 +47,9 @@ struct TuneSetup {
     std::uint64_t seed = 1;
     int threads = 0;  ///< 0 = one per core
 };
+
+/// The lanes a setup tunes: lane, then sharedLane when set.
+[[nodiscard]] std::vector<std::size_t> tunedLanes(const TuneSetup& s);
 
 /// The first thing wrong with the setup, in words; nullopt when it can run.
 [[nodiscard]] std::optional<std::string> validate(const TuneSetup& s);
@@ -68,7 +75,7 @@ struct TuneResult {
     std::vector<TuneEvaluation> evaluations;        ///< every evaluation, in order
     std::size_t best = 0;                           ///< index of the lowest cost (nsga2: lowest weighted sum)
     std::vector<std::size_t> pareto;                ///< nsga2: the non-dominated evaluations, by objective 1
-    Scenario tuned;                                 ///< the base with the best parameters in the tuned lane
+    Scenario tuned;                                 ///< the base with the best parameters in the tuned lane(s)
     std::size_t population = 0;
     std::size_t generations = 0;
     bool cancelled = false;
@@ -78,8 +85,8 @@ struct TuneResult {
 /// was evaluated).
 [[nodiscard]] std::variant<TuneResult, std::string> tune(const TuneSetup& setup, const TuneHooks& hooks = {});
 
-/// The setup's base with evaluation i's parameters in the tuned lane (the tuned preset of any
-/// evaluation, e.g. a point of the Pareto front).
+/// The setup's base with evaluation i's parameters in the tuned lane, or lanes (the tuned preset of
+/// any evaluation, e.g. a point of the Pareto front).
 [[nodiscard]] Scenario evaluatedScenario(const TuneSetup& setup, const TuneResult& result, std::size_t i);
 
 /// The population and generations a budget buys for an algorithm (population × (1 + generations)
