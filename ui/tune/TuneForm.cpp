@@ -183,6 +183,13 @@ void TuneForm::setBase(const core::Scenario& base)
         for (const char* id : {"hrsmc", "hrfsmc"})
             if (core::findLane(base_, id))
                 controller_->addItem(QString::fromLatin1(id).toUpper(), QString::fromLatin1(id));
+        if (core::findLane(base_, "hrsmc") && core::findLane(base_, "hrfsmc")) {
+            controller_->addItem(tr("Both (shared surfaces)"), QStringLiteral("both"));
+            controller_->setItemData(controller_->count() - 1,
+                                     tr("HRSMC and HRFSMC tuned together: one set of c, λ, k, d̄ for both lanes, "
+                                        "each with its own switching parameters; the cost is the mean of the two"),
+                                     Qt::ToolTipRole);
+        }
         const int keep = controller_->findData(was.isEmpty() ? QStringLiteral("hrfsmc") : was);
         controller_->setCurrentIndex(keep >= 0 ? keep : 0);
     }
@@ -199,27 +206,43 @@ void TuneForm::fillFree()
     const bool first = free_->rowCount() == 0;
     free_->setRowCount(0);
     const std::string id = controller_->currentData().toString().toStdString();
-    const auto lane = core::findLane(base_, id);
-    if (!lane) return;
+    const bool both = id == "both";
+    // The tuned lanes: one, or HRSMC's and HRFSMC's together (the shared surfaces).
+    std::vector<std::string> ids = both ? std::vector<std::string>{"hrsmc", "hrfsmc"} : std::vector<std::string>{id};
     core::Scenario lone = base_;
-    lone.lanes = {base_.lanes[*lane]};
+    lone.lanes.clear();
+    std::vector<std::size_t> lanes;
+    for (const std::string& c : ids) {
+        const auto lane = core::findLane(base_, c);
+        if (!lane) return;
+        lanes.push_back(lone.lanes.size());
+        lone.lanes.push_back(base_.lanes[*lane]);
+    }
     const int n = lone.lanes[0].params.n;
     for (const std::string& name : core::parameterNames(n)) {
-        if (!core::controllerReads(id, name)) continue;
+        QStringList readers;
+        for (const std::string& c : ids)
+            if (core::controllerReads(c, name)) readers << QString::fromStdString(c).toUpper();
+        if (readers.isEmpty()) continue;
         // The tuner's own default range for this base (a parameter it cannot free is left out).
-        auto space = core::TuneSpace::make(lone, 0, {{name, std::nullopt, std::nullopt}});
+        auto space = core::TuneSpace::make(lone, lanes, {{name, std::nullopt, std::nullopt}});
         if (!std::holds_alternative<core::TuneSpace>(space)) continue;
         const auto [lo, hi] = std::get<core::TuneSpace>(space).parameterBounds(name);
         const QString q = QString::fromStdString(name);
-        // By default what `hsmc-cli tune` frees: the slopes, lambda1, k and the switching gain.
+        // By default what `hsmc-cli tune` frees: the slopes, lambda1, k and the switching gain(s).
         const bool byDefault = (name.size() >= 2 && name[0] == 'c' && name[1] >= '1' && name[1] <= '9') ||
-                               name == "lambda1" || name == "k" || name == (id == "hrfsmc" ? "k1" : "eta");
+                               name == "lambda1" || name == "k" || (name == "k1" && id != "hrsmc") ||
+                               (name == "eta" && id != "hrfsmc");
+        // Both controllers: say whose a parameter is (shared by both, or one lane's own).
+        const QString label = !both                 ? q
+                              : readers.size() == 2 ? tr("%1 (shared)").arg(q)
+                                                    : tr("%1 (%2 only)").arg(q, readers.front());
         const int r = free_->rowCount();
         free_->insertRow(r);
-        free_->setItem(r, 0, checkItem(q, q, first ? byDefault : checked.count(q) > 0));
+        free_->setItem(r, 0, checkItem(label, q, first ? byDefault : checked.count(q) > 0));
         free_->setItem(r, 1, rangeItem(num(lo)));
         free_->setItem(r, 2, rangeItem(num(hi)));
-        if (name == "p1" && id == "hrfsmc") {
+        if (name == "p1" && id != "hrsmc") {
             // All seven peaks at once, encoded so they stay ordered: the tuner sets their ranges.
             const int p = free_->rowCount();
             free_->insertRow(p);
@@ -276,12 +299,16 @@ std::optional<core::TuneSetup> TuneForm::setup(QString* error) const
     core::TuneSetup s;
     s.base = base_;
     s.base.duration = duration_->value();
-    const auto lane = core::findLane(base_, controller_->currentData().toString().toStdString());
-    if (!lane) {
+    const std::string id = controller_->currentData().toString().toStdString();
+    const bool both = id == "both";
+    const auto lane = core::findLane(base_, both ? "hrsmc" : id);
+    const auto second = both ? core::findLane(base_, "hrfsmc") : std::nullopt;
+    if (!lane || (both && !second)) {
         *error = tr("The scenario has no lane to tune.");
         return std::nullopt;
     }
     s.lane = *lane;
+    s.sharedLane = second;
     for (int r = 0; r < free_->rowCount(); ++r) {
         const QTableWidgetItem* item = free_->item(r, 0);
         if (item->checkState() != Qt::Checked) continue;

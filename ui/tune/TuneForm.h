@@ -2,9 +2,10 @@
 #pragma once
 // TuneForm: the Tune window's form — the same choices as `hsmc-cli tune`.
 //
-// The controller lane (HRSMC or HRFSMC, those the base has), the free parameters (a checkable list
-// of every parameter the lane's controller reads, each with its from/to filled with the tuner's
-// default range for the base), the cost terms with their weights, the robust draws and how they
+// The controller lane (HRSMC or HRFSMC, those the base has, or both with shared surfaces), the
+// free parameters (a checkable list of every parameter the lane's controller reads — for both,
+// marked shared or one lane's own — each with its from/to filled with the tuner's default range
+// for the base), the cost terms with their weights, the robust draws and how they
 // are aggregated (mean, worst, q90), the algorithm, the budget of evaluations, the seed and the
 // run's duration. The form never corrects a value: setup() says what it cannot read, and
 // core::validate / core::TuneSpace judge the rest. GUI thread only.

@@ -34,6 +34,15 @@ QString objectiveTitle(const core::CostTerm& t)
     const QString label = TuneForm::metricLabel(t.metric);
     return t.weight == 1.0 ? label : QStringLiteral("%1 × %2").arg(QString::number(t.weight, 'g', 4), label);
 }
+
+// "HRSMC", or "HRSMC + HRFSMC" for both controllers tuned together.
+QString tunedNames(const core::TuneSetup& s)
+{
+    QStringList names;
+    for (const std::size_t l : core::tunedLanes(s))
+        names << QString::fromStdString(s.base.lanes[l].controller).toUpper();
+    return names.join(QStringLiteral(" + "));
+}
 }  // namespace
 
 TuneWindow::TuneWindow(Host host, QWidget* parent) : QWidget(parent), host_(std::move(host))
@@ -177,8 +186,13 @@ bool TuneWindow::runTuning()
     if (setup && error.isEmpty()) {
         // The search box now, so a bad range is refused before the thread starts.
         core::Scenario lone = setup->base;
-        lone.lanes = {setup->base.lanes[setup->lane]};
-        auto space = core::TuneSpace::make(lone, 0, setup->free);
+        lone.lanes.clear();
+        std::vector<std::size_t> lanes;
+        for (const std::size_t l : core::tunedLanes(*setup)) {
+            lanes.push_back(lone.lanes.size());
+            lone.lanes.push_back(setup->base.lanes[l]);
+        }
+        auto space = core::TuneSpace::make(lone, lanes, setup->free);
         if (auto* why = std::get_if<std::string>(&space))
             error = QString::fromStdString(*why);
         else
@@ -204,9 +218,7 @@ bool TuneWindow::runTuning()
     run_->setEnabled(false);
     cancel_->setEnabled(true);
     apply_->setEnabled(false);
-    showMessage(tr("Tuning %1 with %2…")
-                    .arg(QString::fromStdString(running_.base.lanes[running_.lane].controller).toUpper(),
-                         form_->algorithmBox()->currentText()));
+    showMessage(tr("Tuning %1 with %2…").arg(tunedNames(running_), form_->algorithmBox()->currentText()));
     job_->start(running_);
     return true;
 }
@@ -268,29 +280,33 @@ bool TuneWindow::apply()
     if (!chosen_ || *chosen_ >= all.size() || !host_.scenario || !host_.apply) return false;
     const core::TuneEvaluation& e = all[*chosen_];
     core::Scenario target = host_.scenario();
-    const std::string controller = running_.base.lanes[running_.lane].controller;
-    const auto lane = core::findLane(target, controller);
-    if (!lane) {
-        showMessage(tr("The lab has no %1 lane any more.").arg(QString::fromStdString(controller).toUpper()), true);
-        return false;
+    // Every tuned lane in one edit: each takes the values its controller reads (both controllers:
+    // the shared surfaces in both lanes, eta in HRSMC's, the fuzzy block in HRFSMC's).
+    for (const std::size_t tuned : core::tunedLanes(running_)) {
+        const std::string controller = running_.base.lanes[tuned].controller;
+        const auto lane = core::findLane(target, controller);
+        if (!lane) {
+            showMessage(tr("The lab has no %1 lane any more.").arg(QString::fromStdString(controller).toUpper()), true);
+            return false;
+        }
+        std::vector<std::pair<std::string, double>> values;
+        for (std::size_t i = 0; i < parameters_.size() && i < e.values.size(); ++i)
+            if (core::controllerReads(controller, parameters_[i])) values.emplace_back(parameters_[i], e.values[i]);
+        if (auto why = core::setParameters(target.lanes[*lane].params, values)) {
+            showMessage(tr("Cannot apply: %1").arg(QString::fromStdString(*why)), true);
+            return false;
+        }
     }
-    std::vector<std::pair<std::string, double>> values;
-    for (std::size_t i = 0; i < parameters_.size() && i < e.values.size(); ++i)
-        values.emplace_back(parameters_[i], e.values[i]);
-    if (auto why = core::setParameters(target.lanes[*lane].params, values)) {
-        showMessage(tr("Cannot apply: %1").arg(QString::fromStdString(*why)), true);
-        return false;
-    }
+    const QString controller = tunedNames(running_);
     QString error;
-    const QString text =
-        tr("%1: tuned gains (evaluation %2)").arg(QString::fromStdString(controller).toUpper()).arg(e.index + 1);
+    const QString text = tr("%1: tuned gains (evaluation %2)").arg(controller).arg(e.index + 1);
     if (!host_.apply(target, text, &error)) {
         showMessage(tr("The lab refused the gains: %1").arg(error), true);
         return false;
     }
-    showMessage(tr("Applied evaluation %1 to the lab's %2 lane (Undo takes it back).")
+    showMessage(tr("Applied evaluation %1 to the lab's %2 (Undo takes it back).")
                     .arg(e.index + 1)
-                    .arg(QString::fromStdString(controller).toUpper()));
+                    .arg(running_.sharedLane ? tr("%1 lanes").arg(controller) : tr("%1 lane").arg(controller)));
     return true;
 }
 

@@ -82,6 +82,7 @@ private slots:
     void shortTuningRunsToTheEndWithANonIncreasingCurve();
     void cancelStopsTheTuningWhileTheGuiRuns();
     void applySetsTheTunedValuesAsOneUndoableEdit();
+    void bothControllersTakeTheSharedSurfacesInOneEdit();
     void clickingAParetoPointChoosesThatEvaluation();
     void aFrontPointClickedWhileRunningIsPreviewed();
     void aFormWithNothingFreeIsRefusedWithAMessage();
@@ -206,6 +207,50 @@ void TestTuneWindow::applySetsTheTunedValuesAsOneUndoableEdit()
     for (const std::string& name : r.parameters)
         moved = moved || core::getParameter(got, name) != core::getParameter(before.lanes[lane].params, name);
     QVERIFY(moved);
+    undo->undo();
+    for (std::size_t l = 0; l < before.lanes.size(); ++l)
+        for (const std::string& name : core::parameterNames(before.lanes[l].params.n))
+            QCOMPARE(core::getParameter(lab.bridge()->scenario().lanes[l].params, name),
+                     core::getParameter(before.lanes[l].params, name));
+}
+
+void TestTuneWindow::bothControllersTakeTheSharedSurfacesInOneEdit()
+{
+    LabWindow lab(core::Scenario::paper("pendubot"));
+    TuneWindow* w = openWindow(lab);
+    tinyTuning(w);
+    ui::TuneForm* f = w->form();
+    f->controllerBox()->setCurrentIndex(f->controllerBox()->findData(QStringLiteral("both")));
+    QVERIFY(f->controllerBox()->currentIndex() >= 0);
+    // The list says whose each parameter is: eta is HRSMC's own, k1 HRFSMC's, c1 shared.
+    QStringList labels;
+    for (int r = 0; r < f->freeTable()->rowCount(); ++r) labels << f->freeTable()->item(r, 0)->text();
+    QVERIFY2(labels.contains(QStringLiteral("c1 (shared)")), qPrintable(labels.join(", ")));
+    QVERIFY(labels.contains(QStringLiteral("eta (HRSMC only)")));
+    QVERIFY(labels.contains(QStringLiteral("k1 (HRFSMC only)")));
+    f->setFree({QStringLiteral("c1"), QStringLiteral("k"), QStringLiteral("eta"), QStringLiteral("k1")});
+    QVERIFY(runToEnd(w));
+    const core::TuneResult& r = *w->result();
+    QCOMPARE(r.parameters, (std::vector<std::string>{"c1", "k", "eta", "k1"}));
+    const core::Scenario before = lab.bridge()->scenario();
+    const std::size_t a = *core::findLane(before, "hrsmc"), b = *core::findLane(before, "hrfsmc");
+    QUndoStack* undo = lab.tuning()->history()->stack();
+    const int steps = undo->count();
+    QVERIFY(w->apply());
+    QCOMPARE(undo->count(), steps + 1);  // both lanes in one edit
+    const core::ControllerParams& ga = lab.bridge()->scenario().lanes[a].params;
+    const core::ControllerParams& gb = lab.bridge()->scenario().lanes[b].params;
+    const std::vector<double>& v = r.evaluations[r.best].values;
+    // The best of 16 is not the base (else the checks below prove nothing).
+    QVERIFY(v[0] != before.lanes[a].params.c[0] && v[3] != before.lanes[b].params.fuzzy.k1);
+    QCOMPARE(ga.c[0], v[0]);
+    QCOMPARE(gb.c[0], v[0]);
+    QCOMPARE(ga.k, v[1]);
+    QCOMPARE(gb.k, v[1]);
+    QCOMPARE(ga.eta, v[2]);                                  // HRSMC's own
+    QCOMPARE(gb.eta, before.lanes[b].params.eta);            // HRFSMC does not read it: as it was
+    QCOMPARE(gb.fuzzy.k1, v[3]);                             // HRFSMC's own
+    QCOMPARE(ga.fuzzy.k1, before.lanes[a].params.fuzzy.k1);  // HRSMC does not read it: as it was
     undo->undo();
     for (std::size_t l = 0; l < before.lanes.size(); ++l)
         for (const std::string& name : core::parameterNames(before.lanes[l].params.n))
@@ -362,7 +407,8 @@ void TestTuneWindow::screenshot()
     w->resize(size.value(0).toInt(), size.value(1).toInt());
     QVERIFY(QTest::qWaitForWindowExposed(w));
     ui::TuneForm* f = w->form();
-    f->controllerBox()->setCurrentIndex(f->controllerBox()->findData(QStringLiteral("hrfsmc")));
+    f->controllerBox()->setCurrentIndex(
+        f->controllerBox()->findData(qEnvironmentVariable("HSMC_SCREENSHOT_CONTROLLER", QStringLiteral("hrfsmc"))));
     f->setAlgorithm(core::TuneAlgorithm::Nsga2);
     f->setCost({{core::TuneMetric::SettlingTime, 1.0}, {core::TuneMetric::Chattering, 1.0}});
     f->budgetBox()->setValue(qEnvironmentVariableIntValue("HSMC_SCREENSHOT_BUDGET") > 0
