@@ -102,6 +102,51 @@ private slots:
             QVERIFY(std::abs(back.fuzzy.peaks[j] - s.lanes[0].params.fuzzy.peaks[j]) < 1e-12);
     }
 
+    void bothControllersShareTheSurfaces()
+    {
+        // The paper's Pendubot: lane 0 HRSMC, lane 1 HRFSMC.
+        const core::Scenario s = core::Scenario::paper("pendubot");
+        QCOMPARE(s.lanes[0].controller, std::string("hrsmc"));
+        QCOMPARE(s.lanes[1].controller, std::string("hrfsmc"));
+        auto made = core::TuneSpace::make(s, std::vector<std::size_t>{0, 1},
+                                          {{"c1", 3.0, 5.0}, {"eta", 0.5, 1.0}, {"k1", 0.2, 0.4}});
+        QVERIFY(std::holds_alternative<core::TuneSpace>(made));
+        const core::TuneSpace& sp = std::get<core::TuneSpace>(made);
+        QCOMPARE(sp.dimension(), std::size_t{3});  // c1 is one variable for both lanes
+        // The middle of the box: c1 = 4, eta = 0.75, k1 = 0.3.
+        const std::vector<core::ControllerParams> lanes = sp.applyLanes({0.5, 0.5, 0.5});
+        QCOMPARE(lanes.size(), std::size_t{2});
+        QCOMPARE(lanes[0].c[0], 4.0);
+        QCOMPARE(lanes[1].c[0], 4.0);
+        QCOMPARE(lanes[0].eta, 0.75);                             // HRSMC's own
+        QCOMPARE(lanes[1].eta, s.lanes[1].params.eta);            // HRFSMC does not read it
+        QCOMPARE(lanes[1].fuzzy.k1, 0.3);                         // HRFSMC's own
+        QCOMPARE(lanes[0].fuzzy.k1, s.lanes[0].params.fuzzy.k1);  // HRSMC does not read it
+        QCOMPARE(lanes[0].c[1], s.lanes[0].params.c[1]);          // not free: as it was
+        // A name neither reads is refused; the fuzzy peaks are HRFSMC's.
+        auto bad = core::TuneSpace::make(s, std::vector<std::size_t>{0, 1}, {{"gamma", {}, {}}});
+        QVERIFY(std::holds_alternative<std::string>(bad));
+        auto peaks = core::TuneSpace::make(s, std::vector<std::size_t>{0, 1}, {{"peaks", {}, {}}});
+        QVERIFY(std::holds_alternative<core::TuneSpace>(peaks));
+
+        // The cost of both: the mean of the lanes' (1 and 3 → 2), their falls summed.
+        core::CandidateCost a, b;
+        a.cost = 1.0;
+        a.objectives = {1.0, 4.0};
+        a.metrics = {0.5, 2.0};
+        a.failures = 1;
+        b.cost = 3.0;
+        b.objectives = {3.0, 0.0};
+        b.metrics = {1.5, 1.0};
+        const core::CandidateCost m = core::combineLanes({a, b});
+        QCOMPARE(m.cost, 2.0);
+        QCOMPARE(m.objectives, (std::vector<double>{2.0, 2.0}));
+        QCOMPARE(m.metrics, (std::vector<double>{1.0, 1.5}));
+        QCOMPARE(m.failures, std::size_t{1});
+        QCOMPARE(m.lanes.size(), std::size_t{2});
+        QCOMPARE(core::combineLanes({b}).cost, 3.0);  // one lane: its own cost
+    }
+
     void aggregates()
     {
         const std::vector<double> v{4.0, 1.0, 3.0, 2.0};

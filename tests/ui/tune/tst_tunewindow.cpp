@@ -99,8 +99,9 @@ void TestTuneWindow::opensFromTheMenuWithTheLabsScenario()
     QVERIFY(w->isVisible());
     QVERIFY(w->isWindow());
     QVERIFY(!w->isModal());
-    // Both of the lab's controllers can be tuned; the Pendubot has two subsystems: c1 and c2 listed.
-    QCOMPARE(w->form()->controllerBox()->count(), 2);
+    // Each of the lab's two controllers can be tuned, or both together: three choices.
+    QCOMPARE(w->form()->controllerBox()->count(), 3);
+    QVERIFY(w->form()->controllerBox()->findData(QStringLiteral("both")) >= 0);
     QString error;
     const auto setup = w->form()->setup(&error);
     QVERIFY2(setup, qPrintable(error));
