@@ -7,6 +7,7 @@
 #include "Console.h"
 #include "OptionValues.h"
 #include "SlurmCommands.h"
+#include "TuneExport.h"
 #include "TuneMerge.h"
 #include "TuneOutput.h"
 
@@ -49,28 +50,42 @@ QString qs(const std::string& s)
 
 const char* kHelp =
     "Usage: hsmc-cli tune [options] --out DIR\n\n"
-    "Tunes the gains of HRSMC or HRFSMC with an optimiser (pagmo2) on the nominal case or robustly\n"
-    "over N random draws (each draw: every nominal plant parameter but g off by up to ±10 %, or\n"
-    "the --vary ranges, and its own disturbance sequence). Every candidate respects the theory: slopes c_i below their "
-    "bounds\n"
+    "Tunes the gains of HRSMC, HRFSMC or both with an optimiser (pagmo2) on the nominal case or\n"
+    "robustly over N random draws (each draw: every nominal plant parameter but g off by up to ±10 %,\n"
+    "or the --vary ranges, and its own disturbance sequence). Every candidate respects the theory:\n"
+    "slopes c_i below their bounds\n"
     "c_i0 (hsmc-cli bounds), lambda1 on the preset's side of the weight where the law turns\n"
     "singular (with a 2 % margin), gains ≥ 0, fuzzy peaks ordered and centres ≥ 0.\n\n"
     "Writes into DIR: tuned.json (a preset with the tuned gains), evaluations.csv (every evaluation:\n"
     "its parameters, cost and metrics), pareto.csv (nsga2: the non-dominated evaluations),\n"
-    "convergence.png/.svg (the best cost so far), pareto.png/.svg (nsga2: the front) and\n"
+    "pareto/point-NNN.json (nsga2: a preset per point of the front, named in pareto.csv's column\n"
+    "preset), convergence.png/.svg (the best cost so far), pareto.png/.svg (nsga2: the front) and\n"
     "report.md (the tuned gains against the paper's on the same cost, over the tuning draws and over\n"
-    "held-out draws of another seed). Progress goes to standard error; Ctrl+C stops the tuning and\n"
-    "writes the best found so far.\n\n"
+    "held-out draws of another seed, at least 16). The held-out rows are measured by the study runner\n"
+    "on the Monte-Carlo study files heldout-paper.json and heldout-tuned.json (and heldout-preset.json\n"
+    "when the preset's gains are not the paper's), written beside the report: 'hsmc-cli study\n"
+    "DIR/heldout-tuned.json --out OUT' reruns a row; a cost with iae_x1 or u2, which a study does not\n"
+    "report, is measured by the tuner over the same draws, and the report says so. Progress goes to\n"
+    "standard error; Ctrl+C stops the tuning and writes the best found so far.\n\n"
     "Free parameters: c1.., lambda1.., k, eta, dbar1.., k1, s_scale, p1..p7, y1..y7 (one peak at a\n"
     "time, between its neighbours), or peaks (all seven, encoded as p1 and six gaps ≥ 0.02).\n"
     "Cost metrics: settling_time (s; never settled counts as the run's duration), iae (Σ ∫|position|),\n"
     "iae_x1 (∫|x1| alone), peak_u, u2 (∫u²), chattering (Σ|Δu|/T); fail=W sets the penalty of a run\n"
     "that falls, diverges or turns singular (default 10000, times 2 − t_end/T).\n\n"
+    "Both controllers: --controller both tunes HRSMC and HRFSMC together with shared surfaces. A\n"
+    "candidate is one set of the parameters both read (c_i, lambda_i, k, dbar_i), which both lanes\n"
+    "take, plus each one's own switching parameters when free (eta for HRSMC; k1, s_scale, the fuzzy\n"
+    "peaks and centres for HRFSMC). Every draw runs the two lanes side by side on the same draw and\n"
+    "disturbance. The cost of a candidate is the mean of the two lanes' costs, each aggregated over\n"
+    "the draws first, so a fall in either lane brings its penalty; nsga2's objectives are combined\n"
+    "the same way. tuned.json holds both lanes with the shared surfaces.\n\n"
     "Restarts: independent tunings of one problem with different --seed (or --algorithm), each into\n"
     "its own folder (on a cluster: --seed $SLURM_ARRAY_TASK_ID --out DIR/restarts/$SLURM_ARRAY_TASK_ID);\n"
     "'hsmc-cli tune merge DIR/restarts/* --out DIR' keeps the best restart's tuned.json and the\n"
     "non-dominated points of their fronts (see 'hsmc-cli tune merge --help'); as a Slurm job array:\n"
     "'hsmc-cli tune --slurm --help'.\n\n"
+    "Pareto points: 'hsmc-cli tune export DIR --point I --out FILE' writes the preset of point I of\n"
+    "DIR/pareto.csv (see 'hsmc-cli tune export --help').\n\n"
     "Exit codes: 0 success (also after Ctrl+C, with the best so far), 1 a file could not be written,\n"
     "2 bad input (nothing written).\n";
 
@@ -78,10 +93,11 @@ struct Options {
     QCommandLineOption preset{"preset", "Start from this preset (default: the lab's default preset).", "FILE"};
     QCommandLineOption plant{"plant", "Start from the paper's case of this plant: pendubot or cart-double-pendulum.",
                              "P"};
-    QCommandLineOption controller{"controller", "hrsmc or hrfsmc (default hrfsmc).", "C", "hrfsmc"};
+    QCommandLineOption controller{
+        "controller", "hrsmc, hrfsmc (default) or both (HRSMC and HRFSMC with shared surfaces).", "C", "hrfsmc"};
     QCommandLineOption free{"free",
                             "Free parameters NAME[:LO:HI],… (default: the slopes, lambda1, k and k1 for "
-                            "HRFSMC or eta for HRSMC).",
+                            "HRFSMC, eta for HRSMC, eta and k1 for both).",
                             "LIST"};
     QCommandLineOption cost{"cost",
                             "Cost NAME=WEIGHT,… (default iae=1,chattering=0.001; nsga2: "
@@ -204,16 +220,20 @@ std::optional<TuneRun> parse(const QCommandLineParser& p, const Options& o, QStr
         t.base = *loaded.scenario;
     }
     run.controller = p.value(o.controller);
-    if (run.controller != "hrsmc" && run.controller != "hrfsmc") {
-        error = "--controller: '" + run.controller + "' is not hrsmc or hrfsmc";
+    if (run.controller != "hrsmc" && run.controller != "hrfsmc" && run.controller != "both") {
+        error = "--controller: '" + run.controller + "' is not hrsmc, hrfsmc or both";
         return std::nullopt;
     }
-    const auto lane = core::findLane(t.base, run.controller.toStdString());
-    if (!lane) {
-        error = "--controller: the scenario has no " + run.controller + " lane";
+    const bool both = run.controller == "both";
+    const auto lane = core::findLane(t.base, both ? "hrsmc" : run.controller.toStdString());
+    const auto second = both ? core::findLane(t.base, "hrfsmc") : std::nullopt;
+    if (!lane || (both && !second)) {
+        error = "--controller: the scenario has no " + (both ? QString(!lane ? "hrsmc" : "hrfsmc") : run.controller) +
+                " lane";
         return std::nullopt;
     }
     t.lane = *lane;
+    t.sharedLane = second;
     if (p.isSet(o.duration)) {
         const auto d = OptionValues::number(p.value(o.duration));
         if (!d || *d <= 0.0) {
@@ -234,7 +254,9 @@ std::optional<TuneRun> parse(const QCommandLineParser& p, const Options& o, QStr
         QStringList names;
         for (int i = 1; i <= n; ++i) names << QString("c%1").arg(i);
         names << "lambda1"
-              << "k" << (run.controller == "hrfsmc" ? "k1" : "eta");
+              << "k";
+        if (run.controller != "hrfsmc") names << "eta";
+        if (run.controller != "hrsmc") names << "k1";
         freeText = names.join(',');
     }
     const auto free = parseFree(freeText, error);
@@ -282,8 +304,13 @@ std::optional<TuneRun> parse(const QCommandLineParser& p, const Options& o, QStr
     }
     // The search box, checked now so that a bad range is refused before anything runs.
     core::Scenario lone = t.base;
-    lone.lanes = {t.base.lanes[t.lane]};
-    auto space = core::TuneSpace::make(lone, 0, t.free);
+    lone.lanes.clear();
+    std::vector<std::size_t> loneLanes;
+    for (const std::size_t l : core::tunedLanes(t)) {
+        loneLanes.push_back(lone.lanes.size());
+        lone.lanes.push_back(t.base.lanes[l]);
+    }
+    auto space = core::TuneSpace::make(lone, loneLanes, t.free);
     if (auto* why = std::get_if<std::string>(&space)) {
         error = "--free: " + qs(*why);
         return std::nullopt;
@@ -310,6 +337,7 @@ int cmdTune(const QStringList& args)
 {
     // "merge" combines restarts (TuneMerge.h); tune itself takes no positional argument.
     if (!args.isEmpty() && args.first() == QLatin1String("merge")) return TuneMerge::run(args.mid(1));
+    if (!args.isEmpty() && args.first() == QLatin1String("export")) return TuneExport::run(args.mid(1));
     if (wantsSlurm(args)) return cmdTuneSlurm(args);
     QCommandLineParser p;
     p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);

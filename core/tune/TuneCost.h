@@ -3,6 +3,7 @@
 // The tuner's cost: a weighted sum of run metrics, aggregated over the draws (mean, worst or a
 // quantile), with a large penalty for a run that falls, diverges, turns singular or is refused.
 #include "batch/RunAndMeasure.h"
+#include "study/StudyRunner.h"
 
 #include <optional>
 #include <span>
@@ -59,8 +60,20 @@ struct CandidateCost {
     std::vector<double> objectives;  ///< per term: the aggregate of weight · metric (penalty when failed)
     std::vector<double> metrics;     ///< per term: the aggregate of the raw metric over the finished draws
     std::size_t failures = 0;        ///< draws that fell, diverged, turned singular or were refused
+    /// Lanes tuned together (shared surfaces): each lane's own cost, in lane order; empty for one lane.
+    std::vector<CandidateCost> lanes;
 };
+/// Lanes tuned together: cost, objectives and metrics are the mean of the lanes' (each lane's
+/// aggregated over the draws first, so a fall in either lane brings its penalty), failures the sum
+/// over the lanes; lanes keeps each. One lane: that lane's cost as it is.
+[[nodiscard]] CandidateCost combineLanes(std::vector<CandidateCost> lanes);
 /// The cost of one candidate from its runs, one per draw.
 [[nodiscard]] CandidateCost candidateCost(std::span<const RunResult> runs, const CostSpec& spec, double duration);
+/// The study's metric of a cost term; nullopt for the terms a study does not report (iae_x1, u2).
+[[nodiscard]] std::optional<StudyMetric> studyMetric(TuneMetric m);
+/// The same cost from a study's outcomes of one lane, one per draw (core/study, as hsmc-cli study
+/// measures them); nullopt when a term is not a study metric.
+[[nodiscard]] std::optional<CandidateCost> candidateCost(std::span<const LaneOutcome> lanes, const CostSpec& spec,
+                                                         double duration);
 
 }  // namespace hsmc::core
