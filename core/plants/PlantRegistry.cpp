@@ -2,6 +2,8 @@
 #include "plants/PlantRegistry.h"
 
 #include "plants/CartDoublePendulum.h"
+#include "plants/CartPole.h"
+#include "plants/FurutaPendulum.h"
 #include "plants/Pendubot.h"
 #include "plants/PlantOverrides.h"
 
@@ -36,10 +38,29 @@ std::shared_ptr<const Plant> makeCartDoublePendulum(const std::map<std::string, 
     return std::make_shared<CartDoublePendulum>(p);
 }
 
+std::shared_ptr<const Plant> makeCartPole(const std::map<std::string, double>& overrides)
+{
+    CartPole::Parameters p;
+    using P = CartPole::Parameters;
+    applyOverrides(p, "cart-pole", overrides, {{"M", &P::cartMass}, {"m", &P::m}, {"l", &P::l}, {"g", &P::g}});
+    return std::make_shared<CartPole>(p);
+}
+
+std::shared_ptr<const Plant> makeFurutaPendulum(const std::map<std::string, double>& overrides)
+{
+    FurutaPendulum::Parameters p;
+    using P = FurutaPendulum::Parameters;
+    applyOverrides(p, "furuta-pendulum", overrides,
+                   {{"m1", &P::m1}, {"L1", &P::L1}, {"m2", &P::m2}, {"L2", &P::L2}, {"g", &P::g}});
+    return std::make_shared<FurutaPendulum>(p);
+}
+
 // One row per plant, in menu order.
-const std::array<PlantEntry, 2> kPlants{{
+const std::array<PlantEntry, 4> kPlants{{
     {"pendubot", &makePendubot},
     {"cart-double-pendulum", &makeCartDoublePendulum},
+    {"cart-pole", &makeCartPole},
+    {"furuta-pendulum", &makeFurutaPendulum},
 }};
 
 }  // namespace

@@ -9,7 +9,11 @@ namespace hsmc::core {
 namespace {
 // Pendubot: x0 = [q1 − π/2, q1', q2, q2'] from the paper's X0 = [π/2 + 0.1, 0.1, −0.1, −0.2].
 // Cart double pendulum: x0 in the controller's coordinates (x1 = θ2 − θ1, x3 = θ1, x5 = x).
-constexpr std::array<PaperCase, 2> kCases{{
+// Cart-pole (x1 = pole angle, x3 = cart) and rotary pendulum (x1 = pendulum angle, x3 = arm
+// angle): plants the paper does not treat; their rows are the lab's own default cases, with the
+// paper's mismatch bounds dbar = 0.2. Their λ1 lies above the singular weight b2(0)/|b1(0)| (2/3
+// and 1.012), so Σ α_i b_i(0) is negative, as on the Pendubot.
+constexpr std::array<PaperCase, 4> kCases{{
     {"pendubot",
      {5.807, 7.346, 0.0},
      {1.826, 0.0},
@@ -28,6 +32,24 @@ constexpr std::array<PaperCase, 2> kCases{{
      {-0.1, 0.0, 0.1, 0.0, 0.1, 0.0},
      6.0,
      "Vu, Huang & Tran (2019), section 5.2"},
+    {"cart-pole",
+     {5.0, 0.6, 0.0},
+     {1.0, 0.0},
+     3.0,
+     1.0,
+     {0.2, 0.2, 0.0},
+     {0.15, 0.0, 0.0, 0.0, 0.0, 0.0},
+     10.0,
+     "the lab's default case for the cart-pole, tuned by hand (not from the paper)"},
+    {"furuta-pendulum",
+     {10.0, 5.0, 0.0},
+     {1.2, 0.0},
+     20.0,
+     1.0,
+     {0.2, 0.2, 0.0},
+     {0.15, 0.0, 0.0, 0.0, 0.0, 0.0},
+     5.0,
+     "the lab's default case for the rotary pendulum, tuned by hand (not from the paper)"},
 }};
 }  // namespace
 
