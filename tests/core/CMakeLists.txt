@@ -7,6 +7,8 @@ set(hsmc_core_tests
   plant                  # plants/Plant: makePlant, plantIds
   pendubot               # plants/Pendubot
   cartdoublependulum     # plants/CartDoublePendulum
+  cartpole               # plants/CartPole
+  furuta                 # plants/FurutaPendulum
   fuzzygain              # control/FuzzyGain
   hierarchicalsurfaces   # control/HierarchicalSurfaces
   controllerparams       # control/ControllerParams (validation, names)

@@ -24,7 +24,10 @@ private slots:
 void TestPlant::ids()
 {
     const auto ids = plantIds();
-    QCOMPARE(ids.size(), std::size_t(2));
+    // The paper's two plants first, then the lab's own, in menu order.
+    const char* expected[] = {"pendubot", "cart-double-pendulum", "cart-pole", "furuta-pendulum"};
+    QVERIFY(ids.size() >= std::size(expected));
+    for (std::size_t i = 0; i < std::size(expected); ++i) QCOMPARE(ids[i], std::string(expected[i]));
     for (const auto& id : ids) {
         const auto plant = makePlant(id);
         QVERIFY(plant);
@@ -32,6 +35,8 @@ void TestPlant::ids()
     }
     QCOMPARE(makePlant("pendubot")->subsystems(), 2);
     QCOMPARE(makePlant("cart-double-pendulum")->subsystems(), 3);
+    QCOMPARE(makePlant("cart-pole")->subsystems(), 2);
+    QCOMPARE(makePlant("furuta-pendulum")->subsystems(), 2);
 }
 
 void TestPlant::overridesApply()
