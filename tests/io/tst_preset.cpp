@@ -237,7 +237,7 @@ void TestPreset::builtInPresetsMatchSpec()
 void TestPreset::builtInListIsCompleteAndDefaultFirst()
 {
     const QStringList list = builtInPresets();
-    QCOMPARE(list.size(), 10);
+    QCOMPARE(list.size(), 12);
     QCOMPARE(list.first(), defaultPresetPath());
     QCOMPARE(defaultPresetPath(), QStringLiteral(":/presets/pendubot-paper-k1-0.01.json"));
     // Every compiled-in JSON file is listed, and every listed one exists.
@@ -251,6 +251,14 @@ void TestPreset::builtInListIsCompleteAndDefaultFirst()
     const auto r = loadPreset(defaultPresetPath());
     QVERIFY2(r.ok(), qPrintable(r.error));
     QCOMPARE(test::firstDifference(*r.scenario, Scenario::paper("pendubot", 0.01)), QString());
+    // The plants the paper does not treat: their preset is the lab's default case, k1 = 0.01.
+    for (const char* plant : {"cart-pole", "furuta-pendulum"}) {
+        const QString path = QStringLiteral(":/presets/%1-default.json").arg(plant);
+        QCOMPARE(defaultPresetFor(plant), path);
+        const auto d = loadPreset(path);
+        QVERIFY2(d.ok(), qPrintable(d.error));
+        QCOMPARE(test::firstDifference(*d.scenario, Scenario::paper(plant, 0.01)), QString());
+    }
 }
 
 // ---- round trip -------------------------------------------------------------------------

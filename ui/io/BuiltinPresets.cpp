@@ -25,6 +25,8 @@ QStringList BuiltinPresets::paths()
         QStringLiteral(":/presets/cart-double-pendulum-paper-like-k1-5.json"),
         QStringLiteral(":/presets/pendubot-realistic-k1-0.01.json"),
         QStringLiteral(":/presets/cart-double-pendulum-realistic-k1-0.01.json"),
+        QStringLiteral(":/presets/cart-pole-default.json"),
+        QStringLiteral(":/presets/furuta-pendulum-default.json"),
     };
 }
 
