@@ -7,6 +7,7 @@
 #include "control/ControllerKind.h"
 #include "io/CsvWriter.h"
 #include "io/ParseList.h"
+#include "plants/Plant.h"
 
 #include <QCommandLineParser>
 
@@ -26,11 +27,19 @@ QString qs(std::string_view s)
     return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
 }
 
+// The --plant help lists the plants the registry knows, in menu order, so a new plant needs no edit here.
+QString plantChoices()
+{
+    QStringList ids;
+    for (const std::string& id : core::plantIds()) ids << QString::fromStdString(id);
+    return "One of " + ids.join(", ") + " (default pendubot).";
+}
+
 // Options shared by every command that builds a scenario.
 struct ScenarioOptions {
     QCommandLineOption preset{
         "preset", "Start from a preset file (or a built-in :/presets/NAME.json); other options override it.", "FILE"};
-    QCommandLineOption plant{"plant", "pendubot (default) or cart-double-pendulum.", "P", "pendubot"};
+    QCommandLineOption plant{"plant", plantChoices(), "P", "pendubot"};
     QCommandLineOption gains{
         "gains", "Gains, e.g. c1=5.8,lambda1=1.8,k=3.7,eta=1.4,dbar1=0.2 (also k1, s_scale, p1..p7, y1..y7).", "LIST"};
 };

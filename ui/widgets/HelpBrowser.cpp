@@ -119,9 +119,10 @@ QToolButton* toolButton(QWidget* parent, QStyle::StandardPixmap icon, const QStr
 QStringList HelpBrowser::pages()
 {
     return {QStringLiteral("index"),      QStringLiteral("method"),     QStringLiteral("conventions"),
-            QStringLiteral("plants"),     QStringLiteral("parameters"), QStringLiteral("real-plant"),
-            QStringLiteral("robustness"), QStringLiteral("tuning"),     QStringLiteral("class-demo"),
-            QStringLiteral("figures"),    QStringLiteral("design")};
+            QStringLiteral("plants"),     QStringLiteral("cart-pole"),  QStringLiteral("furuta-pendulum"),
+            QStringLiteral("parameters"), QStringLiteral("real-plant"), QStringLiteral("robustness"),
+            QStringLiteral("tuning"),     QStringLiteral("class-demo"), QStringLiteral("figures"),
+            QStringLiteral("design")};
 }
 
 QUrl HelpBrowser::pageUrl(const QString& page)
