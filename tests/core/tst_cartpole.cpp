@@ -90,6 +90,7 @@ private slots:
     void energyConserved_data();
     void energyConserved();
     void slopeBoundsByHand();
+    void lawTurnsSingularWhereTheHelpSays();
     void defaultCaseSettles_data();
     void defaultCaseSettles();
     void poseAndNames();
@@ -180,15 +181,15 @@ void TestCartPole::energyConserved_data()
 void TestCartPole::energyConserved()
 {
     // u = 0, d = 0: T + V of the kinematics stays constant. RK4 over 5 s with h = 1e-4 s; the
-    // drift is measured against m g l, the upright pole's potential energy (RK4's own error here
-    // is O(h⁴) ≈ 1e-11 of it; the bound 1e-8 leaves room and still catches any wrong term).
+    // drift is measured against m g l, the upright pole's potential energy. RK4's own error here
+    // is O(h⁴), below 1e-12 of it (measured 7e-14 … 4e-13); the bound 1e-10 leaves room.
     QFETCH(Params, p);
     QFETCH(State, x0);
     const CartPole plant(p);
     State x = x0;
     const double worst = hsmc::test::worstEnergyDrift(
         plant, [&](const State& s) { return energyFromKinematics(p, s); }, x, 1e-4, 50000, 100, p.m * p.g * p.l);
-    QVERIFY2(worst < 1e-8, qPrintable(QString("relative energy drift %1").arg(worst)));
+    QVERIFY2(worst < 1e-10, qPrintable(QString("relative energy drift %1").arg(worst)));
     QVERIFY(std::abs(x[0] - x0[0]) + std::abs(x[1] - x0[1]) > 0.1);  // the pole really moved
 }
 
@@ -214,6 +215,22 @@ void TestCartPole::slopeBoundsByHand()
     // The default case's slopes are inside.
     const PaperCase& pc = paperCase("cart-pole");
     for (int i = 0; i < 2; ++i) QVERIFY(pc.c[i] > 0 && pc.c[i] < c0[i]);
+}
+
+void TestCartPole::lawTurnsSingularWhereTheHelpSays()
+{
+    // Σ α_i b_i(θ) = λ1 b1 + b2 ∝ 4l/3 − λ1 cos θ: with l = 0.5 and the default λ1 = 1 it is
+    // zero at cos θ = 2/3, θ = 0.8411 rad (Help ▸ Cart-pole), negative inside, positive outside.
+    const CartPole plant;
+    const double lambda1 = paperCase("cart-pole").lambda[0];
+    QCOMPARE(lambda1, 1.0);
+    const auto den = [&](double th) {
+        const Dynamics fb = plant.dynamics(State{th, 0, 0, 0});
+        return lambda1 * fb.b[0] + fb.b[1];
+    };
+    HSMC_COMPARE_NEAR(den(0.0), -0.487805, 1e-6);  // 0.975610 − 1.463415
+    QVERIFY(den(0.8411 - 1e-3) < 0 && den(0.8411 + 1e-3) > 0);
+    QVERIFY(den(-0.8411 + 1e-3) < 0 && den(-0.8411 - 1e-3) > 0);
 }
 
 void TestCartPole::defaultCaseSettles_data()

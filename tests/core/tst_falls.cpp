@@ -4,7 +4,9 @@
 // message naming the time, what left and the bound. The absolute angles are written out here
 // from the plants' conventions (Help ▸ Method, "The plants"), not read from the plants' tables:
 //   Pendubot x = [q1 − π/2, q1', q2, q2']: link 1 at x1, link 2 at x1 + x3 (x3 = q2 is relative);
-//   cart double pendulum x = [th2 − th1, ·, th1, ·, xc, ·]: lower rod th1 = x3, upper th2 = x1 + x3.
+//   cart double pendulum x = [th2 − th1, ·, th1, ·, xc, ·]: lower rod th1 = x3, upper th2 = x1 + x3;
+//   cart-pole x = [th, ·, xc, ·]: the pole at x1, the cart at x3;
+//   rotary pendulum x = [al, ·, th, ·]: the pendulum at x1 (the arm turns freely, no bound).
 #include "CoreTestTypes.h"
 #include "sim/PaperCases.h"
 #include "sim/Scenario.h"
@@ -29,6 +31,8 @@ struct Physical {
 Physical physical(const std::string& plant, const State& x)
 {
     if (plant == "pendubot") return {{x[0], x[0] + x[2]}, 0.0};
+    if (plant == "cart-pole") return {{x[0], x[0]}, x[2]};
+    if (plant == "furuta-pendulum") return {{x[0], x[0]}, 0.0};
     return {{x[2], x[0] + x[2]}, x[4]};
 }
 

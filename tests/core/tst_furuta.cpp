@@ -83,6 +83,7 @@ private slots:
     void energyConserved_data();
     void energyConserved();
     void slopeBoundsByHand();
+    void lawTurnsSingularWhereTheHelpSays();
     void defaultCaseSettles_data();
     void defaultCaseSettles();
     void poseInSpace();
@@ -154,16 +155,17 @@ void TestFuruta::energyConserved_data()
 
 void TestFuruta::energyConserved()
 {
-    // u = 0, d = 0: T + V of the kinematics stays constant. RK4 over 5 s with h = 1e-4 s (the
-    // light pendulum swings at up to ≈ 25 rad/s; RK4's error over the run is ≈ 1e-10 of the
-    // scale). Scale: G = m2 g L2/2, the upright pendulum's potential energy; bound 1e-8.
+    // u = 0, d = 0: T + V of the kinematics stays constant. RK4 over 5 s with h = 1e-4 s, against
+    // G = m2 g L2/2, the upright pendulum's potential energy. RK4's own error stays below 1e-11
+    // of it (measured 3e-13 … 1.1e-12); the bound 1e-10 leaves room, and a wrong term (a Coriolis
+    // factor 1 for 2) drifts by 7e-2 or more.
     QFETCH(Params, p);
     QFETCH(State, x0);
     const FurutaPendulum plant(p);
     State x = x0;
     const double worst = hsmc::test::worstEnergyDrift(
         plant, [&](const State& s) { return energyFromKinematics(p, s); }, x, 1e-4, 50000, 100, p.m2 * p.g * p.L2 / 2);
-    QVERIFY2(worst < 1e-8, qPrintable(QString("relative energy drift %1").arg(worst)));
+    QVERIFY2(worst < 1e-10, qPrintable(QString("relative energy drift %1").arg(worst)));
     QVERIFY(std::abs(x[0] - x0[0]) + std::abs(x[1] - x0[1]) > 0.1);
 }
 
@@ -186,6 +188,23 @@ void TestFuruta::slopeBoundsByHand()
     }
     const PaperCase& pc = paperCase("furuta-pendulum");
     for (int i = 0; i < 2; ++i) QVERIFY(pc.c[i] > 0 && pc.c[i] < c0[i]);
+}
+
+void TestFuruta::lawTurnsSingularWhereTheHelpSays()
+{
+    // Σ α_i b_i(α) = λ1 b1 + b2 ∝ Jp − λ1 K cos α: with the default λ1 = 1.2 it is zero at
+    // cos α = Jp/(1.2 K) = 1.33128/(1.2 · 1.3158) = 0.843138, α = 0.5677 rad (Help ▸ Rotary
+    // pendulum), negative inside, positive outside; at the upright 1.2 · (−3631.83) + 3674.56.
+    const FurutaPendulum plant;
+    const double lambda1 = paperCase("furuta-pendulum").lambda[0];
+    QCOMPARE(lambda1, 1.2);
+    const auto den = [&](double al) {
+        const Dynamics fb = plant.dynamics(State{al, 0, 0, 0});
+        return lambda1 * fb.b[0] + fb.b[1];
+    };
+    HSMC_COMPARE_NEAR(den(0.0), -683.64, 0.01);
+    QVERIFY(den(0.5677 - 1e-3) < 0 && den(0.5677 + 1e-3) > 0);
+    QVERIFY(den(-0.5677 + 1e-3) < 0 && den(-0.5677 - 1e-3) > 0);
 }
 
 void TestFuruta::defaultCaseSettles_data()
