@@ -35,6 +35,18 @@ QString plantChoices()
     return "One of " + ids.join(", ") + " (default pendubot).";
 }
 
+// "pendubot: theta1, …, g; cart-double-pendulum: M, …": each plant's parameter names, from the plant.
+QString parameterNames()
+{
+    QStringList plants;
+    for (const std::string& id : core::plantIds()) {
+        QStringList names;
+        for (const core::PlantParameter& p : core::makePlant(id)->parameters()) names << QString::fromStdString(p.name);
+        plants << QString::fromStdString(id) + ": " + names.join(", ");
+    }
+    return plants.join("; ");
+}
+
 // Options shared by every command that builds a scenario.
 struct ScenarioOptions {
     QCommandLineOption preset{
@@ -265,10 +277,9 @@ Parsed<RunRequest> parseRun(const QStringList& args, const PresetLoader& load)
         "csv", "Where to write the trace: a file, a device or FIFO, or - for standard output (required).", "FILE"};
     QCommandLineOption maxSamples{"max-samples", "Most rows the trace may have (default 10000000).", "N"};
     QCommandLineOption maxBytes{"max-bytes", "Most bytes the CSV may take, e.g. 500M or 8G (default 2G).", "N"};
-    QCommandLineOption plantError{"plant-error",
-                                  "True plant's parameter errors in percent, e.g. m1=+20%,l1=-5% (Pendubot: theta1.."
-                                  "theta5, g; cart: M, m1, m2, l1, l2, g).",
-                                  "NAME=P%,…"};
+    QCommandLineOption plantError{
+        "plant-error", "True plant's parameter errors in percent, e.g. m1=+20%,l1=-5% (" + parameterNames() + ").",
+        "NAME=P%,…"};
     QCommandLineOption friction{"friction",
                                 "Friction, e.g. joint1_viscous=0.001,cart_coulomb=0.5,v_s=0.01 (joints: joint1, "
                                 "joint2, cart; N·m·s/rad or N·s/m, N·m or N; v_s default 0.01).",
