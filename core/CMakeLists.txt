@@ -13,10 +13,14 @@ add_library(hsmc_core STATIC
   control/FuzzyGain.h control/FuzzyGain.cpp
   control/HierarchicalSurfaces.h control/HierarchicalSurfaces.cpp
   control/SlidingModeController.h control/SlidingModeController.cpp control/Hrsmc.h control/Hrfsmc.h
+  control/Linearisation.h control/Linearisation.cpp control/Riccati.h control/Riccati.cpp
+  control/Lqr.h control/Lqr.cpp control/ConventionalSmc.h control/ConventionalSmc.cpp
+  control/SuperTwisting.h control/SuperTwisting.cpp
   sim/SimulationConfig.h sim/Disturbance.h sim/Sample.h
   sim/TruePlant.h sim/TruePlant.cpp
   sim/Simulator.h sim/Simulator.cpp sim/SimulatorTruePlant.cpp sim/ControlledStep.h
   sim/Scenario.h sim/Scenario.cpp
+  sim/BaselineGains.h sim/BaselineGains.cpp
   sim/PaperCases.h sim/PaperCases.cpp
   sim/Signals.h sim/Signals.cpp
   sim/EventLog.h sim/EventLog.cpp

@@ -170,9 +170,16 @@ int cmdRun(const QStringList& args)
     r << qs(plant.displayName()) << " under " << qs(core::controllerKind(ctl.toStdString()).displayName) << ": "
       << QString::number(result.tEnd, 'g', 6) << " s, Ts = " << s.sim.ts << " s, " << s.sim.substeps
       << (s.sim.integrator == core::Integrator::Rk4 ? " RK4 substeps" : " (controlled stepper)") << ", disturbance "
-      << (s.sim.disturbance ? QString("±%1, seed %2").arg(s.sim.amplitude).arg(s.sim.seed) : QString("off"))
-      << ", mismatch term " << qs(core::toString(cp.mismatch));
+      << (s.sim.disturbance ? QString("±%1, seed %2").arg(s.sim.amplitude).arg(s.sim.seed) : QString("off"));
+    if (ctl == "hrsmc" || ctl == "hrfsmc") r << ", mismatch term " << qs(core::toString(cp.mismatch));
     if (ctl == "hrfsmc") r << ", k1 = " << cp.fuzzy.k1 << ", S_scale = " << cp.sScale;
+    if (ctl == "lqr") {
+        QStringList q;
+        for (int j = 0; j < 2 * cp.n; ++j) q << QString::number(cp.lqr.q[j]);
+        r << ", Q = diag(" << q.join(", ") << "), R = " << cp.lqr.r;
+    }
+    if (ctl == "smc") r << ", K = " << cp.smc.k << ", phi = " << cp.smc.phi;
+    if (ctl == "super-twisting") r << ", k1 = " << cp.twisting.k1 << ", k2 = " << cp.twisting.k2;
     r << '\n';
     if (truePlantColumns) r << "true plant: " << describeTruePlant(s.truePlant) << '\n';
     printMetrics(r, plant, result.lanes.at(0));

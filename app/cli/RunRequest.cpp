@@ -32,7 +32,9 @@ struct ScenarioOptions {
         "preset", "Start from a preset file (or a built-in :/presets/NAME.json); other options override it.", "FILE"};
     QCommandLineOption plant{"plant", "pendubot (default) or cart-double-pendulum.", "P", "pendubot"};
     QCommandLineOption gains{
-        "gains", "Gains, e.g. c1=5.8,lambda1=1.8,k=3.7,eta=1.4,dbar1=0.2 (also k1, s_scale, p1..p7, y1..y7).", "LIST"};
+        "gains", "Gains, e.g. c1=5.8,lambda1=1.8,k=3.7,eta=1.4,dbar1=0.2 (also k1, s_scale, p1..p7, y1..y7; the "
+                 "baselines' lqr_q1..lqr_q2n, lqr_r, smc_a2.., smc_k, smc_phi, st_k1, st_k2).",
+        "LIST"};
 };
 
 QString optionName(const QCommandLineOption& o)
@@ -239,7 +241,11 @@ Parsed<RunRequest> parseRun(const QStringList& args, const PresetLoader& load)
         "a run over either is refused (exit 2 before it starts, exit 1 if the bytes run out midway).");
     p.addHelpOption();
     ScenarioOptions so;
-    QCommandLineOption controller{"controller", "The lane to run: hrsmc or hrfsmc (required).", "C"};
+    QCommandLineOption controller{"controller",
+                                  "The lane to run: " + qs(core::controllerIdList()) +
+                                      " (required; a controller the scenario has no lane of takes over its first "
+                                      "lane, with that lane's parameters).",
+                                  "C"};
     QCommandLineOption k1{"k1", "HRFSMC post-processing gain k1 > 0 (default 0.01).", "X"};
     QCommandLineOption sScale{
         "s-scale", "S_scale > 0: fuzzy input z = S_n / S_scale, and the sat boundary layer (default 1).", "X"};
@@ -293,7 +299,7 @@ Parsed<RunRequest> parseRun(const QStringList& args, const PresetLoader& load)
     }
     if (!p.positionalArguments().isEmpty())
         return refused("unexpected argument '" + p.positionalArguments().first() + "'");
-    if (!p.isSet(controller)) return refused("--controller is required (hrsmc or hrfsmc)");
+    if (!p.isSet(controller)) return refused("--controller is required (" + qs(core::controllerIdList()) + ")");
     const QString ctl = p.value(controller);
     if (!core::findControllerKind(ctl.toStdString()))
         return refused("--controller: '" + ctl + "' is not a controller (known: " + qs(core::controllerIdList()) + ")");
@@ -424,6 +430,9 @@ Parsed<RunRequest> parseRun(const QStringList& args, const PresetLoader& load)
         s.truePlant.countsPerRev = (*values)[0];
         if (values->size() == 2) s.truePlant.countsPerMetre = (*values)[1];
     }
+    // A baseline (or any controller) the scenario has no lane of runs on the first lane: its
+    // parameters hold every controller's gains (the plant's defaults, or the preset's).
+    if (!core::findLane(s, ctl.toStdString())) s.lanes.front().controller = ctl.toStdString();
     if (auto why = core::validate(s)) return refused(qs(*why));
     const auto lane = core::findLane(s, ctl.toStdString());
     if (!lane) return refused("--controller: the scenario has no " + ctl + " lane");

@@ -100,7 +100,7 @@ bool PackRunner::start(std::size_t item, const Scenario& s)
             if (!std::isfinite(s.x0[j]) || (j >= kStates && s.x0[j] != 0.0)) return false;
         for (std::size_t i = 0; i < s.lanes.size(); ++i) {
             if (!selected(lanes_, i)) continue;
-            auto c = makeController(s.lanes[i].controller, s.lanes[i].params);
+            auto c = makeController(s.lanes[i].controller, s.lanes[i].params, *r->plant);
             if (c->memorySize() != 0 || c->params().n != kSubsystems) return false;
             r->controllers.push_back(std::move(c));
         }

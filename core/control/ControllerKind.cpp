@@ -8,10 +8,14 @@
 namespace hsmc::core {
 
 namespace {
-// Colours: matplotlib's tab10 blue and orange, which read well on a projector and in print.
-constexpr std::array<ControllerKind, 2> kKinds{{
+// Colours: matplotlib's tab10 blue, orange, green, red and purple, which read well on a
+// projector and in print and stay apart from each other.
+constexpr std::array<ControllerKind, 5> kKinds{{
     {"hrsmc", "HRSMC", 0x1f77b4, "hierarchical robust sliding mode control, constant switching gain eta"},
     {"hrfsmc", "HRFSMC", 0xff7f0e, "HRSMC with the fuzzy switching gain eta(S_n)"},
+    {"lqr", "LQR", 0x2ca02c, "linear-quadratic regulator on the plant linearised at upright, u = -Kx"},
+    {"smc", "SMC", 0xd62728, "conventional single-surface sliding mode control with a boundary layer"},
+    {"super-twisting", "Super-twisting", 0x9467bd, "second-order (super-twisting) sliding mode control on S_n"},
 }};
 }  // namespace
 

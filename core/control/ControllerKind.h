@@ -10,8 +10,8 @@
 namespace hsmc::core {
 
 struct ControllerKind {
-    std::string_view id;           ///< "hrsmc", "hrfsmc"
-    std::string_view displayName;  ///< "HRSMC", "HRFSMC"
+    std::string_view id;           ///< "hrsmc", "hrfsmc", "lqr", "smc", "super-twisting"
+    std::string_view displayName;  ///< "HRSMC", "HRFSMC", "LQR", "SMC", "Super-twisting"
     std::uint32_t rgb;             ///< 0xRRGGBB
     std::string_view summary;      ///< one line for a tooltip or --help
 };
@@ -22,7 +22,7 @@ struct ControllerKind {
 [[nodiscard]] const ControllerKind* findControllerKind(std::string_view id);
 /// The kind with this id; throws std::invalid_argument listing the known ids.
 [[nodiscard]] const ControllerKind& controllerKind(std::string_view id);
-/// "hrsmc, hrfsmc": the known ids, for messages.
+/// "hrsmc, hrfsmc, lqr, smc, super-twisting": the known ids, for messages.
 [[nodiscard]] std::string controllerIdList();
 
 }  // namespace hsmc::core

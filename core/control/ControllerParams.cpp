@@ -53,6 +53,23 @@ std::optional<std::string> validate(const ControllerParams& p)
     }
     if (!finite(p.singularThreshold) || p.singularThreshold <= 0.0)
         return std::string("the singularity threshold must be > 0");
+    // The baselines: LQR needs Q ≥ 0 and R > 0 for its cost to be a cost; SMC's a_1 is the
+    // normalisation (not a parameter), a zero a_i would drop subsystem i from the surface.
+    for (int j = 0; j < 2 * p.n; ++j)
+        if (!finite(p.lqr.q[j]) || p.lqr.q[j] < 0.0)
+            return "lqr_q" + num(j + 1) + " (LQR state weight) must be a finite number ≥ 0";
+    if (!finite(p.lqr.r) || p.lqr.r <= 0.0) return std::string("lqr_r (LQR input weight) must be a finite number > 0");
+    if (p.smc.a[0] != 1.0) return std::string("the SMC surface weight a1 is fixed at 1");
+    for (int i = 1; i < p.n; ++i)
+        if (!finite(p.smc.a[i]) || p.smc.a[i] == 0.0)
+            return "smc_a" + num(i + 1) + " (SMC surface weight) must be a finite, non-zero number";
+    if (!finite(p.smc.k) || p.smc.k < 0.0) return std::string("smc_k (SMC switching gain) must be a finite number ≥ 0");
+    if (!finite(p.smc.phi) || p.smc.phi <= 0.0)
+        return std::string("smc_phi (SMC boundary-layer width) must be a finite number > 0");
+    if (!finite(p.twisting.k1) || p.twisting.k1 < 0.0)
+        return std::string("st_k1 (super-twisting proportional gain) must be a finite number ≥ 0");
+    if (!finite(p.twisting.k2) || p.twisting.k2 < 0.0)
+        return std::string("st_k2 (super-twisting integral gain) must be a finite number ≥ 0");
     return std::nullopt;
 }
 
@@ -77,6 +94,11 @@ double* slot(ControllerParams& p, std::string_view name)
     if (name == "eta") return &p.eta;
     if (name == "k1") return &p.fuzzy.k1;
     if (name == "s_scale") return &p.sScale;
+    if (name == "lqr_r") return &p.lqr.r;
+    if (name == "smc_k") return &p.smc.k;
+    if (name == "smc_phi") return &p.smc.phi;
+    if (name == "st_k1") return &p.twisting.k1;
+    if (name == "st_k2") return &p.twisting.k2;
     auto [stem, idx] = splitIndex(name);
     if (idx < 1) return nullptr;
     const int i = idx - 1;
@@ -85,6 +107,8 @@ double* slot(ControllerParams& p, std::string_view name)
     if (stem == "lambda" && i < p.n - 1) return &p.lambda[i];
     if (stem == "p" && i < kFuzzySets) return &p.fuzzy.peaks[i];
     if (stem == "y" && i < kFuzzySets) return &p.fuzzy.centres[i];
+    if (stem == "lqr_q" && i < 2 * p.n) return &p.lqr.q[i];
+    if (stem == "smc_a" && i >= 1 && i < p.n) return &p.smc.a[i];  // a1 = 1 is not a parameter
     return nullptr;
 }
 }  // namespace
@@ -101,6 +125,13 @@ std::vector<std::string> parameterNames(int n)
     names.emplace_back("s_scale");
     for (int j = 1; j <= kFuzzySets; ++j) names.push_back("p" + num(j));
     for (int j = 1; j <= kFuzzySets; ++j) names.push_back("y" + num(j));
+    for (int j = 1; j <= 2 * n; ++j) names.push_back("lqr_q" + num(j));
+    names.emplace_back("lqr_r");
+    for (int i = 2; i <= n; ++i) names.push_back("smc_a" + num(i));
+    names.emplace_back("smc_k");
+    names.emplace_back("smc_phi");
+    names.emplace_back("st_k1");
+    names.emplace_back("st_k2");
     return names;
 }
 
@@ -108,8 +139,18 @@ bool controllerReads(std::string_view controllerId, std::string_view name)
 {
     const bool fuzzy = name == "k1" || name == "s_scale" ||
                        (name.size() == 2 && (name[0] == 'p' || name[0] == 'y') && name[1] >= '1' && name[1] <= '9');
-    if (controllerId == "hrsmc") return !fuzzy;
-    if (controllerId == "hrfsmc") return name != "eta";
+    const bool lqr = name.starts_with("lqr_");
+    const bool smc = name.starts_with("smc_");
+    const bool twisting = name.starts_with("st_");
+    const bool baseline = lqr || smc || twisting;
+    const auto [stem, index] = splitIndex(name);
+    const bool slope = stem == "c" && index >= 1;
+    const bool layer = stem == "lambda" && index >= 1;
+    if (controllerId == "hrsmc") return !fuzzy && !baseline;
+    if (controllerId == "hrfsmc") return name != "eta" && !baseline;
+    if (controllerId == "lqr") return lqr;
+    if (controllerId == "smc") return smc || slope;
+    if (controllerId == "super-twisting") return twisting || slope || layer;
     return true;
 }
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// Every tunable of HRSMC and HRFSMC (SPEC §2–3) in one copyable struct, plus the one place that
-// validates them and addresses them by name (for sliders, the command line and presets).
+// Every tunable of every controller in one copyable struct (HRSMC and HRFSMC, SPEC §2–3, and the
+// baselines LQR, conventional SMC and super-twisting), plus the one place that validates them and
+// addresses them by name (for sliders, the command line and presets).
 #include "model/Types.h"
 
 #include <optional>
@@ -35,6 +36,25 @@ struct FuzzyParams {
     double k1 = 0.01;
 };
 
+/// LQR (control/Lqr.h): J = ∫ xᵀQx + R u² dt with Q = diag(q_1 .. q_2n).
+struct LqrParams {
+    std::array<double, kMaxStates> q{1.0, 1.0, 1.0, 1.0, 1.0, 1.0};  ///< state weights q_j ≥ 0
+    double r = 1.0;                                                  ///< input weight R > 0
+};
+
+/// Conventional SMC (control/ConventionalSmc.h): s = Σ a_i s_i, u's switching part K·sat(s/φ).
+struct SmcParams {
+    SubVec a{1.0, 1.0, 1.0};  ///< surface weights; a_1 = 1 always (the normalisation), a_2.. non-zero
+    double k = 1.0;           ///< switching gain K ≥ 0
+    double phi = 0.1;         ///< boundary-layer width φ > 0
+};
+
+/// Super-twisting SMC (control/SuperTwisting.h) on the hierarchy's top surface S_n.
+struct SuperTwistingParams {
+    double k1 = 1.0;  ///< proportional gain on |S_n|^½ sgn(S_n), k1 ≥ 0
+    double k2 = 1.0;  ///< integral gain: v' = k2 sgn(S_n), k2 ≥ 0
+};
+
 struct ControllerParams {
     int n = 2;                                        ///< subsystems
     SubVec c{};                                       ///< slopes c_i > 0 of s_i = c_i x_{2i−1} + x_{2i}, 1/s
@@ -45,6 +65,9 @@ struct ControllerParams {
     MismatchTerm mismatch = MismatchTerm::Sgn;
     double sScale = 1.0;  ///< S_scale > 0: fuzzy input z = S_n / S_scale
     FuzzyParams fuzzy{};  ///< HRFSMC's switching gain
+    LqrParams lqr{};                ///< LQR's weights
+    SmcParams smc{};                ///< conventional SMC's surface and gains
+    SuperTwistingParams twisting{};  ///< super-twisting's gains
     /// |Σ alpha_i b_i| below this is reported as a singular law instead of being divided by.
     double singularThreshold = 1e-6;
 };
@@ -53,11 +76,14 @@ struct ControllerParams {
 [[nodiscard]] std::optional<std::string> validate(const ControllerParams& p);
 
 /// Names of every scalar parameter for n subsystems: c1.., lambda1.., k, eta, dbar1.., k1,
-/// s_scale, p1..p7 (fuzzy peaks), y1..y7 (fuzzy centres).
+/// s_scale, p1..p7 (fuzzy peaks), y1..y7 (fuzzy centres), then the baselines' lqr_q1..lqr_q2n,
+/// lqr_r, smc_a2..smc_an, smc_k, smc_phi, st_k1, st_k2.
 [[nodiscard]] std::vector<std::string> parameterNames(int n);
 /// Whether the controller with this id reads the named parameter: HRSMC does not read the fuzzy
 /// block (k1, s_scale, p1..p7, y1..y7), HRFSMC does not read the constant eta (its switching gain
-/// is the fuzzy eta(S_n)). Every other name (and any other controller) reads it.
+/// is the fuzzy eta(S_n)); neither reads a baseline's lqr_/smc_/st_ names. LQR reads only lqr_*;
+/// SMC reads c1.. and smc_*; super-twisting reads c1.., lambda1.. and st_*. An unknown controller
+/// reads every name.
 [[nodiscard]] bool controllerReads(std::string_view controllerId, std::string_view name);
 /// Value of the named parameter; nullopt for an unknown name.
 [[nodiscard]] std::optional<double> getParameter(const ControllerParams& p, std::string_view name);

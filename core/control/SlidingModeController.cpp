@@ -2,9 +2,12 @@
 #include "control/SlidingModeController.h"
 
 #include "control/ControllerKind.h"
+#include "control/ConventionalSmc.h"
 #include "control/FuzzyGain.h"
 #include "control/Hrfsmc.h"
 #include "control/Hrsmc.h"
+#include "control/Lqr.h"
+#include "control/SuperTwisting.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -69,10 +72,14 @@ double Hrfsmc::switchingGain(double Sn) const
     return FuzzyGain::eta(p_.fuzzy, p_.sScale, Sn);
 }
 
-std::unique_ptr<SlidingModeController> makeController(std::string_view id, const ControllerParams& p)
+std::unique_ptr<SlidingModeController> makeController(std::string_view id, const ControllerParams& p,
+                                                     const Plant& plant)
 {
     if (id == "hrsmc") return std::make_unique<Hrsmc>(p);
     if (id == "hrfsmc") return std::make_unique<Hrfsmc>(p);
+    if (id == "lqr") return std::make_unique<Lqr>(p, plant);
+    if (id == "smc") return std::make_unique<ConventionalSmc>(p);
+    if (id == "super-twisting") return std::make_unique<SuperTwisting>(p);
     (void)controllerKind(id);  // throws, listing the known controllers
     throw std::invalid_argument("controller '" + std::string(id) + "' cannot run on a sliding-mode lane");
 }

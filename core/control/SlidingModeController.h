@@ -17,6 +17,8 @@
 
 namespace hsmc::core {
 
+class Plant;
+
 /// u and what it is made of, at one sample instant.
 struct ControlOutput {
     double u = 0.0;            ///< control input, N·m or N (0 when singular)
@@ -27,7 +29,7 @@ struct ControlOutput {
     SurfaceValues surfaces{};  ///< s_i, S_i, alpha_i, S_n
     double eta = 0.0;          ///< switching gain applied (HRFSMC: eta(S_n))
     double lumpedBound = 0.0;  ///< D = Σ |alpha_i| dbar_i
-    double denominator = 0.0;  ///< Σ alpha_i b_i
+    double denominator = 0.0;  ///< Σ alpha_i b_i (conventional SMC: Σ a_i b_i)
     bool singular = false;     ///< |Σ alpha_i b_i| < singularThreshold: u was not computed
 };
 
@@ -42,8 +44,9 @@ public:
     /// The switching gain at S_n: eta (HRSMC) or eta(S_n) (HRFSMC).
     [[nodiscard]] virtual double switchingGain(double Sn) const = 0;
 
-    /// The law at state x, given f(x), b(x) of the plant (no memory).
-    [[nodiscard]] ControlOutput compute(const State& x, const Dynamics& fb) const;
+    /// The law at state x, given f(x), b(x) of the plant (no memory: a law with memory reads it
+    /// as zero, its value at reset).
+    [[nodiscard]] virtual ControlOutput compute(const State& x, const Dynamics& fb) const;
     /// One control sample as the simulator runs it: u(t_k) from x(t_k), f, b and this lane's
     /// memory at t_k, which the law leaves as it must be at t_{k+1} = t_k + ts (s). HRSMC and
     /// HRFSMC keep no memory: compute(x, fb), memory untouched.
@@ -58,15 +61,19 @@ public:
     [[nodiscard]] virtual int memorySize() const { return 0; }
 
     [[nodiscard]] const ControllerParams& params() const { return p_; }
-    /// Replaces the parameters; throws std::invalid_argument (leaving them unchanged) if invalid.
-    void setParams(const ControllerParams& p);
+    /// Replaces the parameters; throws std::invalid_argument (leaving them unchanged) if invalid
+    /// (LQR: also when its gain cannot be computed for the new weights).
+    virtual void setParams(const ControllerParams& p);
 
 protected:
     ControllerParams p_;
 };
 
-/// "hrsmc" or "hrfsmc"; throws std::invalid_argument for another id or invalid parameters.
-[[nodiscard]] std::unique_ptr<SlidingModeController> makeController(std::string_view id, const ControllerParams& p);
+/// The controller with this ControllerKind id for the given plant ("hrsmc", "hrfsmc", "lqr",
+/// "smc", "super-twisting"; LQR linearises the plant, the others do not read it); throws
+/// std::invalid_argument for another id, invalid parameters or an LQR gain that cannot be computed.
+[[nodiscard]] std::unique_ptr<SlidingModeController> makeController(std::string_view id, const ControllerParams& p,
+                                                                    const Plant& plant);
 
 /// sgn with sgn(0) = 0.
 [[nodiscard]] constexpr double sgn(double v)

@@ -3,6 +3,7 @@
 
 #include "control/ControllerKind.h"
 #include "model/Format.h"
+#include "sim/BaselineGains.h"
 #include "sim/PaperCases.h"
 
 #include <cmath>
@@ -21,6 +22,13 @@ ControllerParams paperParams(const Plant& plant, double k1)
     p.eta = pc.eta;
     p.dbar = pc.dbar;
     p.fuzzy.k1 = k1;
+    // The baselines' gains: the lab's own defaults for the plant (sim/BaselineGains.h), or the
+    // structs' generic ones for a plant that has none yet.
+    if (const BaselineGains* g = baselineGains(plant.id())) {
+        p.lqr = g->lqr;
+        p.smc = g->smc;
+        p.twisting = g->twisting;
+    }
     return p;
 }
 
@@ -108,9 +116,11 @@ namespace {
 // reported with the field's name rather than by a controller's constructor).
 Simulator build(const Scenario& s, std::span<const Lane> lanes)
 {
+    // The model the controllers are designed on (LQR linearises it), not the true plant.
+    auto plant = makePlant(s.plant, s.plantParams);
     std::vector<std::unique_ptr<SlidingModeController>> controllers;
-    for (const Lane& lane : lanes) controllers.push_back(makeController(lane.controller, lane.params));
-    return Simulator(makePlant(s.plant, s.plantParams), std::move(controllers), s.sim, s.x0, s.truePlant);
+    for (const Lane& lane : lanes) controllers.push_back(makeController(lane.controller, lane.params, *plant));
+    return Simulator(std::move(plant), std::move(controllers), s.sim, s.x0, s.truePlant);
 }
 }  // namespace
 

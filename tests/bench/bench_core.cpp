@@ -30,7 +30,7 @@ core::State probeState(const core::Plant& plant)
 void BM_ControlLaw(benchmark::State& st, const char* plantId, const char* controllerId)
 {
     const auto plant = core::makePlant(plantId);
-    const auto controller = core::makeController(controllerId, core::paperParams(*plant, 0.01));
+    const auto controller = core::makeController(controllerId, core::paperParams(*plant, 0.01), *plant);
     core::State x = probeState(*plant);
     const core::Dynamics fb = plant->dynamics(x);
     for (auto _ : st) {
