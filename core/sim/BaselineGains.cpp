@@ -13,7 +13,7 @@ namespace {
 const std::array<BaselineGains, 2> kGains{{
     {"pendubot", LqrParams{{10.0, 1.0, 10.0, 1.0, 0.0, 0.0}, 1.0}, SmcParams{{1.0, 1.0 / 1.826, 0.0}, 2.0, 0.05},
      SuperTwistingParams{4.7, 11.0}},
-    {"cart-double-pendulum", LqrParams{{10.0, 1.0, 10.0, 1.0, 10.0, 1.0}, 1.0},
+    {"cart-double-pendulum", LqrParams{{10.0, 1.0, 10.0, 1.0, 100.0, 10.0}, 1.0},
      SmcParams{{1.0, 1.0 / 0.819, 1.0 / (0.819 * 0.317)}, 2.0, 0.05}, SuperTwistingParams{4.7, 11.0}},
 }};
 }  // namespace

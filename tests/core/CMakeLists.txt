@@ -26,6 +26,8 @@ set(hsmc_core_tests
   trueplantedits         # Simulator::setTruth and the true plant's edit names: live, replayed, all or nothing
   kick                   # sim/KickPulse: force pulses through M⁻¹, both lanes, refusals, state
   sincos                 # model/SinCos: the Pendubot's sin/cos on both simulation paths
+  lqr                    # control/Riccati, control/Linearisation, control/Lqr (closed form, Kleinman)
+  baselines              # control/ConventionalSmc, control/SuperTwisting, LQR: closed loop, memory, layer
 )
 foreach(name IN LISTS hsmc_core_tests)
   hsmc_add_test(${name} SOURCES tst_${name}.cpp CoreTestTypes.h LIBS hsmc_core LABELS core TIMEOUT 120)

@@ -41,6 +41,7 @@ private slots:
     void unknownNames();
     void refusedEdits_data();
     void refusedEdits();
+    void whoReadsWhat();
     void validateStruct_data();
     void validateStruct();
     void mismatchNames();
@@ -63,10 +64,15 @@ void TestControllerParams::names()
 {
     const std::vector<std::string> n2{"c1",      "c2", "lambda1", "k",  "eta", "dbar1", "dbar2", "k1",
                                       "s_scale", "p1", "p2",      "p3", "p4",  "p5",    "p6",    "p7",
-                                      "y1",      "y2", "y3",      "y4", "y5",  "y6",    "y7"};
+                                      "y1",      "y2", "y3",      "y4", "y5",  "y6",    "y7",
+                                      // the baselines: LQR's 2n state weights and R, SMC's a_2..a_n
+                                      // (a_1 = 1 is fixed), K and phi, super-twisting's k1, k2
+                                      "lqr_q1", "lqr_q2", "lqr_q3", "lqr_q4", "lqr_r", "smc_a2", "smc_k",
+                                      "smc_phi", "st_k1", "st_k2"};
     QCOMPARE(parameterNames(2), n2);
     const auto n3 = parameterNames(3);
-    QCOMPARE(n3.size(), n2.size() + 3);
+    // n = 3: one more c, lambda, dbar (3), two more LQR weights, one more SMC weight.
+    QCOMPARE(n3.size(), n2.size() + 6);
     QCOMPARE(n3[3], std::string("lambda1"));
     QCOMPARE(n3[4], std::string("lambda2"));
 }
@@ -93,6 +99,9 @@ void TestControllerParams::unknownNames_data()
     QTest::addColumn<std::string>("name");
     QTest::newRow("c3 on n = 2") << std::string("c3");
     QTest::newRow("lambda2 on n = 2") << std::string("lambda2");
+    QTest::newRow("lqr_q5 on n = 2") << std::string("lqr_q5");
+    QTest::newRow("smc_a1 (fixed at 1)") << std::string("smc_a1");
+    QTest::newRow("smc_a3 on n = 2") << std::string("smc_a3");
     QTest::newRow("c0") << std::string("c0");
     QTest::newRow("p8") << std::string("p8");
     QTest::newRow("bare c") << std::string("c");
@@ -137,6 +146,34 @@ void TestControllerParams::refusedEdits_data()
     QTest::newRow("p2 = p1") << std::string("p2") << -1.0 << "p2";
     QTest::newRow("p4 above p5") << std::string("p4") << 0.5 << "p5";
     QTest::newRow("y3 = nan") << std::string("y3") << nan << "y3";
+    // The baselines: an LQR cost needs Q ≥ 0 and R > 0; a boundary layer needs φ > 0; gains ≥ 0.
+    QTest::newRow("lqr_q2 < 0") << std::string("lqr_q2") << -1.0 << "lqr_q2";
+    QTest::newRow("lqr_r = 0") << std::string("lqr_r") << 0.0 << "lqr_r";
+    QTest::newRow("smc_a2 = 0") << std::string("smc_a2") << 0.0 << "smc_a2";
+    QTest::newRow("smc_k < 0") << std::string("smc_k") << -0.5 << "smc_k";
+    QTest::newRow("smc_phi = 0") << std::string("smc_phi") << 0.0 << "smc_phi";
+    QTest::newRow("st_k1 < 0") << std::string("st_k1") << -1.0 << "st_k1";
+    QTest::newRow("st_k2 = nan") << std::string("st_k2") << nan << "st_k2";
+}
+
+void TestControllerParams::whoReadsWhat()
+{
+    // Each lane shows its own sliders: a baseline's gains are its own, the hierarchy's are not
+    // read by LQR; SMC uses the slopes c_i; super-twisting the slopes and the layer weights.
+    for (const char* name : {"lqr_q1", "lqr_r", "smc_a2", "smc_k", "smc_phi", "st_k1", "st_k2"}) {
+        QVERIFY2(!controllerReads("hrsmc", name), name);
+        QVERIFY2(!controllerReads("hrfsmc", name), name);
+    }
+    QVERIFY(controllerReads("lqr", "lqr_q3") && controllerReads("lqr", "lqr_r"));
+    for (const char* name : {"c1", "lambda1", "k", "eta", "dbar1", "k1", "smc_k", "st_k1"})
+        QVERIFY2(!controllerReads("lqr", name), name);
+    QVERIFY(controllerReads("smc", "c2") && controllerReads("smc", "smc_phi") && controllerReads("smc", "smc_a2"));
+    for (const char* name : {"lambda1", "k", "eta", "dbar1", "s_scale", "lqr_r", "st_k2"})
+        QVERIFY2(!controllerReads("smc", name), name);
+    QVERIFY(controllerReads("super-twisting", "c1") && controllerReads("super-twisting", "lambda2") &&
+            controllerReads("super-twisting", "st_k2"));
+    for (const char* name : {"k", "eta", "dbar1", "k1", "smc_k", "lqr_q1"})
+        QVERIFY2(!controllerReads("super-twisting", name), name);
 }
 
 void TestControllerParams::refusedEdits()

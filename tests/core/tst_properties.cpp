@@ -248,7 +248,7 @@ void TestProperties::singularLambdaIsReportedNotDivided()
     State x{};
     x[0] = 0.1;
     x[1] = -0.2;
-    const auto law = makeController(controller.toStdString(), cp);
+    const auto law = makeController(controller.toStdString(), cp, *p);
     const ControlOutput at0 = law->compute(State{}, fb0);
     QVERIFY(at0.singular);
     QCOMPARE(at0.u, 0.0);
@@ -288,7 +288,7 @@ void TestProperties::lawNeverDividesBySingular()
         ControllerParams p = randomParams(r, *plant, x);
         if (r.chance(0.5)) placeNearSingular(p, plant->dynamics(x), r.chance(0.5) ? 0.0 : r.uniform(-1e-7, 1e-7));
         if (validate(p)) continue;  // a jitter can make lambda 0: not a usable parameter set
-        const auto law = makeController(i % 4 < 2 ? "hrsmc" : "hrfsmc", p);
+        const auto law = makeController(i % 4 < 2 ? "hrsmc" : "hrfsmc", p, *plant);
         const Dynamics fb = plant->dynamics(x);
         const ControlOutput out = law->compute(x, fb);
         const std::string where = caseHeader(kSeed ^ 0x1, i) + plant->id().data() + " " + describe(p);

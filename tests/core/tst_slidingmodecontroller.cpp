@@ -105,7 +105,7 @@ void TestSlidingModeController::lawMatchesSpec()
     const auto pl = makePlant(plant.toStdString());
     ControllerParams p = paperParams(*pl, k1);
     p.mismatch = mismatch;
-    const auto ctl = makeController(controller.toStdString(), p);
+    const auto ctl = makeController(controller.toStdString(), p, *pl);
     const Dynamics fb = pl->dynamics(x);
     const ControlOutput out = ctl->compute(x, fb);
     const Expected e = expectedLaw(p, controller == "hrfsmc", x, fb);
@@ -140,7 +140,7 @@ void TestSlidingModeController::sgnOfZeroIsZero()
     QFETCH(QString, controller);
     const auto pl = makePlant("pendubot");
     const ControllerParams p = paperParams(*pl);
-    const auto ctl = makeController(controller.toStdString(), p);
+    const auto ctl = makeController(controller.toStdString(), p, *pl);
     const State onSurface{1.0, -p.c[0], 1.0, -p.c[1], 0, 0};
     const ControlOutput out = ctl->compute(onSurface, pl->dynamics(onSurface));
     QCOMPARE(out.surfaces.Sn, 0.0);
@@ -178,7 +178,7 @@ void TestSlidingModeController::reachingIdentity()
     QFETCH(SubVec, d);
     const auto pl = makePlant(plant.toStdString());
     const ControllerParams p = paperParams(*pl, 5.0);
-    const auto ctl = makeController(controller.toStdString(), p);
+    const auto ctl = makeController(controller.toStdString(), p, *pl);
     const ControlOutput out = ctl->compute(x, pl->dynamics(x));
     State dx{};
     pl->derivative(x, out.u, d, dx);
@@ -260,7 +260,7 @@ void TestSlidingModeController::singularLawReported()
     p.lambda[0] = -fb0.b[1] / fb0.b[0];
     HSMC_COMPARE_NEAR(p.lambda[0], 85.087 / 44.872, 1e-4);
     for (const char* id : {"hrsmc", "hrfsmc"}) {
-        const auto ctl = makeController(id, p);
+        const auto ctl = makeController(id, p, *pl);
         const State x{0.01, 0.02, -0.01, 0.0, 0, 0};  // S_n ≠ 0: a finite u would be huge
         const ControlOutput out = ctl->compute(x, pl->dynamics(State{}));
         QVERIFY(out.singular);
@@ -315,9 +315,9 @@ void TestSlidingModeController::invalidParams()
     ControllerParams bad = paperParams(*pl);
     bad.c[1] = -1.0;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Hrsmc{bad});
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (void)makeController("hrfsmc", bad));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (void)makeController("hrfsmc", bad, *pl));
     try {
-        (void)makeController("hrsmc", bad);
+        (void)makeController("hrsmc", bad, *pl);
         QFAIL("accepted c2 < 0");
     } catch (const std::invalid_argument& e) {
         QVERIFY2(QString(e.what()).contains("c2"), e.what());
@@ -336,13 +336,13 @@ void TestSlidingModeController::factoryAndMemory()
 {
     const auto pl = makePlant("cart-double-pendulum");
     const ControllerParams p = paperParams(*pl, 5.0);
-    const auto a = makeController("hrsmc", p);
-    const auto b = makeController("hrfsmc", p);
+    const auto a = makeController("hrsmc", p, *pl);
+    const auto b = makeController("hrfsmc", p, *pl);
     QCOMPARE(a->id(), std::string_view("hrsmc"));
     QCOMPARE(b->id(), std::string_view("hrfsmc"));
     QCOMPARE(a->displayName(), std::string_view("HRSMC"));
     QCOMPARE(b->displayName(), std::string_view("HRFSMC"));
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (void)makeController("pid", p));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (void)makeController("pid", p, *pl));
     // HRSMC's gain is constant; HRFSMC's is the fuzzy eta(S_n).
     QCOMPARE(a->switchingGain(0.3), p.eta);
     QCOMPARE(b->switchingGain(0.3), FuzzyGain::eta(p.fuzzy, p.sScale, 0.3));
