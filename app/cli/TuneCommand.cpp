@@ -10,6 +10,7 @@
 #include "TuneMerge.h"
 #include "TuneOutput.h"
 
+#include "control/ControllerKind.h"
 #include "io/ParseList.h"
 #include "model/Format.h"
 #include "plants/Plant.h"
@@ -78,10 +79,14 @@ struct Options {
     QCommandLineOption preset{"preset", "Start from this preset (default: the lab's default preset).", "FILE"};
     QCommandLineOption plant{"plant", "Start from the paper's case of this plant: pendubot or cart-double-pendulum.",
                              "P"};
-    QCommandLineOption controller{"controller", "hrsmc or hrfsmc (default hrfsmc).", "C", "hrfsmc"};
+    QCommandLineOption controller{"controller",
+                                  "hrsmc, hrfsmc, lqr, smc or super-twisting (default hrfsmc; a controller the "
+                                  "scenario has no lane of takes over its first lane).",
+                                  "C", "hrfsmc"};
     QCommandLineOption free{"free",
                             "Free parameters NAME[:LO:HI],… (default: the slopes, lambda1, k and k1 for "
-                            "HRFSMC or eta for HRSMC).",
+                            "HRFSMC or eta for HRSMC; LQR lqr_q1..lqr_q2n; SMC smc_k, smc_phi; super-twisting "
+                            "st_k1, st_k2).",
                             "LIST"};
     QCommandLineOption cost{"cost",
                             "Cost NAME=WEIGHT,… (default iae=1,chattering=0.001; nsga2: "
@@ -204,10 +209,14 @@ std::optional<TuneRun> parse(const QCommandLineParser& p, const Options& o, QStr
         t.base = *loaded.scenario;
     }
     run.controller = p.value(o.controller);
-    if (run.controller != "hrsmc" && run.controller != "hrfsmc") {
-        error = "--controller: '" + run.controller + "' is not hrsmc or hrfsmc";
+    if (!core::findControllerKind(run.controller.toStdString())) {
+        error = "--controller: '" + run.controller + "' is not a controller (known: " +
+                QString::fromStdString(core::controllerIdList()) + ")";
         return std::nullopt;
     }
+    // As hsmc-cli run: a controller the scenario has no lane of takes over the first lane.
+    if (!core::findLane(t.base, run.controller.toStdString()))
+        t.base.lanes.front().controller = run.controller.toStdString();
     const auto lane = core::findLane(t.base, run.controller.toStdString());
     if (!lane) {
         error = "--controller: the scenario has no " + run.controller + " lane";
@@ -232,9 +241,17 @@ std::optional<TuneRun> parse(const QCommandLineParser& p, const Options& o, QStr
     QString freeText = p.value(o.free);
     if (!p.isSet(o.free)) {
         QStringList names;
-        for (int i = 1; i <= n; ++i) names << QString("c%1").arg(i);
-        names << "lambda1"
-              << "k" << (run.controller == "hrfsmc" ? "k1" : "eta");
+        if (run.controller == "lqr") {
+            for (int j = 1; j <= 2 * n; ++j) names << QString("lqr_q%1").arg(j);
+        } else if (run.controller == "smc") {
+            names << "smc_k" << "smc_phi";
+        } else if (run.controller == "super-twisting") {
+            names << "st_k1" << "st_k2";
+        } else {
+            for (int i = 1; i <= n; ++i) names << QString("c%1").arg(i);
+            names << "lambda1"
+                  << "k" << (run.controller == "hrfsmc" ? "k1" : "eta");
+        }
         freeText = names.join(',');
     }
     const auto free = parseFree(freeText, error);

@@ -49,7 +49,29 @@ void controllerVariables(const Plant& plant, const ControllerParams& p, std::vec
         StudyVariableInfo v{name, name, "", paper, 0.0, 1.0};
         const char stem = name[0];
         const int index = std::isdigit(static_cast<unsigned char>(name.back())) ? name.back() - '0' : 0;
-        if (name.rfind("lambda", 0) == 0) {
+        if (name.rfind("lqr_q", 0) == 0) {
+            // The baselines' ranges keep to what their theory allows: Q ≥ 0, R > 0, a_i ≠ 0 (one
+            // sign), K ≥ 0, φ > 0, the super-twisting gains ≥ 0.
+            v.label = "q" + subscript(index) + " (LQR state weight)";
+            v.lo = 0.0;
+            v.hi = std::max(1.0, 10.0 * paper);
+        } else if (name == "lqr_r") {
+            v.label = "R (LQR input weight)";
+            std::tie(v.lo, v.hi) = around(paper, 0.1, 10.0);
+        } else if (name.rfind("smc_a", 0) == 0) {
+            v.label = "a" + subscript(index) + " (SMC surface weight)";
+            std::tie(v.lo, v.hi) = around(paper, 0.5, 1.5);
+        } else if (name == "smc_k") {
+            v.label = "K (SMC switching gain)";
+            v.lo = 0.0;
+            v.hi = std::max(1.0, 4.0 * paper);
+        } else if (name == "smc_phi") {
+            v.label = "φ (SMC boundary-layer width)";
+            std::tie(v.lo, v.hi) = around(paper, 0.1, 10.0);
+        } else if (name == "st_k1" || name == "st_k2") {
+            v.label = name == "st_k1" ? "k₁ (super-twisting proportional gain)" : "k₂ (super-twisting integral gain)";
+            std::tie(v.lo, v.hi) = around(paper, 0.25, 2.0);
+        } else if (name.rfind("lambda", 0) == 0) {
             v.label = "λ" + subscript(index) + " (layer weight)";
             std::tie(v.lo, v.hi) = around(paper, 0.5, 1.5);
         } else if (name.rfind("dbar", 0) == 0) {

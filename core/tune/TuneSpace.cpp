@@ -117,7 +117,7 @@ std::variant<TuneSpace, std::string> TuneSpace::make(const Scenario& base, std::
                 return what + ": the theory needs " + r.name + " < " + r.name + "0 = " + g6(bound) +
                        " (hsmc-cli bounds); lower HI";
             if (!(lo < hi)) return what + ": the range lies past the bound " + r.name + "0 = " + g6(bound);
-        } else if (r.name == "k1" || r.name == "s_scale") {
+        } else if (r.name == "k1" || r.name == "s_scale" || r.name == "lqr_r" || r.name == "smc_phi") {
             if (!(lo > 0.0)) return what + ": " + r.name + " must stay > 0";
         } else if (startsWith(r.name, "p")) {
             const auto& pk = s.base_.fuzzy.peaks;
@@ -132,6 +132,9 @@ std::variant<TuneSpace, std::string> TuneSpace::make(const Scenario& base, std::
             if (!r.hi) hi = std::min(hi, above);
             if (lo < below || hi > above)
                 return what + ": p" + num(j + 1) + " must stay between its neighbours " + range(below, above);
+        } else if (startsWith(r.name, "smc_a")) {
+            // A surface weight may have either sign but not cross 0 (the subsystem would drop out).
+            if (!(lo > 0.0 || hi < 0.0)) return what + ": " + r.name + " must not cross 0 (keep LO > 0 or HI < 0)";
         } else if (startsWith(r.name, "lambda")) {
             if (i == 1) {
                 lambdaVariable = static_cast<int>(s.variables_.size());

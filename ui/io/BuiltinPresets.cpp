@@ -13,7 +13,8 @@ namespace hsmc::io {
 
 QStringList BuiltinPresets::paths()
 {
-    // Menu order: the default first, then the paper's cases, then the paper-like variants.
+    // Menu order: the default first, then the paper's cases, then the paper-like variants, then the
+    // baselines.
     return {
         QStringLiteral(":/presets/pendubot-paper-k1-0.01.json"),
         QStringLiteral(":/presets/pendubot-paper-k1-5.json"),
@@ -25,6 +26,13 @@ QStringList BuiltinPresets::paths()
         QStringLiteral(":/presets/cart-double-pendulum-paper-like-k1-5.json"),
         QStringLiteral(":/presets/pendubot-realistic-k1-0.01.json"),
         QStringLiteral(":/presets/cart-double-pendulum-realistic-k1-0.01.json"),
+        // The baseline controllers, each next to HRSMC.
+        QStringLiteral(":/presets/pendubot-lqr.json"),
+        QStringLiteral(":/presets/pendubot-smc.json"),
+        QStringLiteral(":/presets/pendubot-super-twisting.json"),
+        QStringLiteral(":/presets/cart-double-pendulum-lqr.json"),
+        QStringLiteral(":/presets/cart-double-pendulum-smc.json"),
+        QStringLiteral(":/presets/cart-double-pendulum-super-twisting.json"),
     };
 }
 

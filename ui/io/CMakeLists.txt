@@ -43,6 +43,12 @@ qt_add_resources(hsmc_io "presets"
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-paper-like-k1-5.json
     ${CMAKE_SOURCE_DIR}/resources/presets/pendubot-realistic-k1-0.01.json
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-realistic-k1-0.01.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/pendubot-lqr.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/pendubot-smc.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/pendubot-super-twisting.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-lqr.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-smc.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-super-twisting.json
 )
 
 # The example studies (resources/studies/README.md: the schema), ":/studies/<name>.json".

@@ -33,8 +33,8 @@ QString mismatchWords()
 
 core::Lane LaneReader::lane(const JsonFieldReader& o, const core::Plant& plant)
 {
-    o.onlyKnownKeys(
-        {"controller", "c", "lambda", "k", "eta", "dbar", "mismatch", "s_scale", "fuzzy", "singular_threshold"});
+    o.onlyKnownKeys({"controller", "c", "lambda", "k", "eta", "dbar", "mismatch", "s_scale", "fuzzy",
+                     "singular_threshold", "lqr", "smc", "super_twisting"});
     core::Lane lane;
     const QString id = o.string(QStringLiteral("controller"));
     if (!core::findControllerKind(id.toStdString()))
@@ -47,7 +47,8 @@ core::Lane LaneReader::lane(const JsonFieldReader& o, const core::Plant& plant)
 
 core::ControllerParams LaneReader::parameters(const JsonFieldReader& o, const core::Plant& plant)
 {
-    o.onlyKnownKeys({"c", "lambda", "k", "eta", "dbar", "mismatch", "s_scale", "fuzzy", "singular_threshold"});
+    o.onlyKnownKeys({"c", "lambda", "k", "eta", "dbar", "mismatch", "s_scale", "fuzzy", "singular_threshold", "lqr",
+                     "smc", "super_twisting"});
     return readParameters(o, plant);
 }
 
@@ -61,10 +62,10 @@ core::ControllerParams LaneReader::readParameters(const JsonFieldReader& o, cons
     core::ControllerParams p = valid;
     const QString perSubsystem = QStringLiteral("the %1 has %2 subsystems, so %3 are needed").arg(who).arg(n);
 
-    auto each = [&](const QString& key, int count, const QString& why, auto&& slot) {
-        const auto v = o.numbers(key, count, why);
+    auto each = [&](const JsonFieldReader& from, const QString& key, int count, const QString& why, auto&& slot) {
+        const auto v = from.numbers(key, count, why);
         for (int i = 0; i < count; ++i) {
-            const QString at = QStringLiteral("%1[%2]").arg(o.where(key)).arg(i);
+            const QString at = QStringLiteral("%1[%2]").arg(from.where(key)).arg(i);
             CoreVerdict::check(valid, at, v[i], [&](core::ControllerParams& q) { slot(q, i) = v[i]; });
             slot(p, i) = v[i];
         }
@@ -75,14 +76,14 @@ core::ControllerParams LaneReader::readParameters(const JsonFieldReader& o, cons
         slot(p) = v;
     };
 
-    each(QStringLiteral("c"), n, perSubsystem.arg(values(n)),
+    each(o, QStringLiteral("c"), n, perSubsystem.arg(values(n)),
          [](core::ControllerParams& q, int i) -> double& { return q.c[i]; });
-    each(QStringLiteral("lambda"), n - 1,
+    each(o, QStringLiteral("lambda"), n - 1,
          QStringLiteral("the %1 has %2 subsystems, so %3 (n − 1) are needed").arg(who).arg(n).arg(values(n - 1)),
          [](core::ControllerParams& q, int i) -> double& { return q.lambda[i]; });
     scalar(o, QStringLiteral("k"), [](core::ControllerParams& q) -> double& { return q.k; });
     scalar(o, QStringLiteral("eta"), [](core::ControllerParams& q) -> double& { return q.eta; });
-    each(QStringLiteral("dbar"), n, perSubsystem.arg(values(n)),
+    each(o, QStringLiteral("dbar"), n, perSubsystem.arg(values(n)),
          [](core::ControllerParams& q, int i) -> double& { return q.dbar[i]; });
 
     const QString mismatch = o.string(QStringLiteral("mismatch"));
@@ -114,6 +115,32 @@ core::ControllerParams LaneReader::readParameters(const JsonFieldReader& o, cons
     if (o.has(QStringLiteral("singular_threshold")))
         scalar(o, QStringLiteral("singular_threshold"),
                [](core::ControllerParams& q) -> double& { return q.singularThreshold; });
+
+    // Optional: the baselines' gains (absent: the plant's defaults, as in paperParams).
+    if (o.has(QStringLiteral("lqr"))) {
+        const JsonFieldReader l = o.child(QStringLiteral("lqr"));
+        l.onlyKnownKeys({"q", "r"});
+        const int states = 2 * n;
+        each(l, QStringLiteral("q"), states,
+             QStringLiteral("the %1 has %2 states, so %3 (one weight per state) are needed").arg(who).arg(states).arg(
+                 values(states)),
+             [](core::ControllerParams& q, int i) -> double& { return q.lqr.q[i]; });
+        scalar(l, QStringLiteral("r"), [](core::ControllerParams& q) -> double& { return q.lqr.r; });
+    }
+    if (o.has(QStringLiteral("smc"))) {
+        const JsonFieldReader sm = o.child(QStringLiteral("smc"));
+        sm.onlyKnownKeys({"a", "k", "phi"});
+        each(sm, QStringLiteral("a"), n, perSubsystem.arg(values(n)) + QStringLiteral(" (a[0] is 1)"),
+             [](core::ControllerParams& q, int i) -> double& { return q.smc.a[i]; });
+        scalar(sm, QStringLiteral("k"), [](core::ControllerParams& q) -> double& { return q.smc.k; });
+        scalar(sm, QStringLiteral("phi"), [](core::ControllerParams& q) -> double& { return q.smc.phi; });
+    }
+    if (o.has(QStringLiteral("super_twisting"))) {
+        const JsonFieldReader t = o.child(QStringLiteral("super_twisting"));
+        t.onlyKnownKeys({"k1", "k2"});
+        scalar(t, QStringLiteral("k1"), [](core::ControllerParams& q) -> double& { return q.twisting.k1; });
+        scalar(t, QStringLiteral("k2"), [](core::ControllerParams& q) -> double& { return q.twisting.k2; });
+    }
 
     // The fields one by one were fine; the core stays the last word on the whole.
     CoreVerdict::checkWhole(p, o.path());

@@ -33,6 +33,27 @@ void writeLane(JsonWriter& w, const core::Lane& lane)
     w.field("k1", p.fuzzy.k1);
     w.endObject();
     w.field("singular_threshold", p.singularThreshold);
+    // A baseline's gains only on its own lane, so every file of the hierarchical laws keeps the
+    // bytes it had before the baselines existed (its trace CSVs too, which carry the preset).
+    if (lane.controller == "lqr") {
+        w.beginObject("lqr");
+        w.field("q", std::span<const double>(p.lqr.q.data(), 2 * n));
+        w.field("r", p.lqr.r);
+        w.endObject();
+    }
+    if (lane.controller == "smc") {
+        w.beginObject("smc");
+        w.field("a", std::span<const double>(p.smc.a.data(), n));
+        w.field("k", p.smc.k);
+        w.field("phi", p.smc.phi);
+        w.endObject();
+    }
+    if (lane.controller == "super-twisting") {
+        w.beginObject("super_twisting");
+        w.field("k1", p.twisting.k1);
+        w.field("k2", p.twisting.k2);
+        w.endObject();
+    }
     w.endObject();
 }
 
