@@ -32,8 +32,9 @@ struct ScenarioOptions {
         "preset", "Start from a preset file (or a built-in :/presets/NAME.json); other options override it.", "FILE"};
     QCommandLineOption plant{"plant", "pendubot (default) or cart-double-pendulum.", "P", "pendubot"};
     QCommandLineOption gains{
-        "gains", "Gains, e.g. c1=5.8,lambda1=1.8,k=3.7,eta=1.4,dbar1=0.2 (also k1, s_scale, p1..p7, y1..y7; the "
-                 "baselines' lqr_q1..lqr_q2n, lqr_r, smc_a2.., smc_k, smc_phi, st_k1, st_k2).",
+        "gains",
+        "Gains, e.g. c1=5.8,lambda1=1.8,k=3.7,eta=1.4,dbar1=0.2 (also k1, s_scale, p1..p7, y1..y7; the "
+        "baselines' lqr_q1..lqr_q2n, lqr_r, smc_a2.., smc_k, smc_phi, st_k1, st_k2).",
         "LIST"};
 };
 

@@ -210,8 +210,8 @@ std::optional<TuneRun> parse(const QCommandLineParser& p, const Options& o, QStr
     }
     run.controller = p.value(o.controller);
     if (!core::findControllerKind(run.controller.toStdString())) {
-        error = "--controller: '" + run.controller + "' is not a controller (known: " +
-                QString::fromStdString(core::controllerIdList()) + ")";
+        error = "--controller: '" + run.controller +
+                "' is not a controller (known: " + QString::fromStdString(core::controllerIdList()) + ")";
         return std::nullopt;
     }
     // As hsmc-cli run: a controller the scenario has no lane of takes over the first lane.
@@ -244,9 +244,11 @@ std::optional<TuneRun> parse(const QCommandLineParser& p, const Options& o, QStr
         if (run.controller == "lqr") {
             for (int j = 1; j <= 2 * n; ++j) names << QString("lqr_q%1").arg(j);
         } else if (run.controller == "smc") {
-            names << "smc_k" << "smc_phi";
+            names << "smc_k"
+                  << "smc_phi";
         } else if (run.controller == "super-twisting") {
-            names << "st_k1" << "st_k2";
+            names << "st_k1"
+                  << "st_k2";
         } else {
             for (int i = 1; i <= n; ++i) names << QString("c%1").arg(i);
             names << "lambda1"

@@ -63,10 +63,10 @@ struct ControllerParams {
     double eta = 0.0;                                 ///< switching gain eta ≥ 0 (HRSMC)
     SubVec dbar{};                                    ///< assumed mismatch bounds dbar_i ≥ 0
     MismatchTerm mismatch = MismatchTerm::Sgn;
-    double sScale = 1.0;  ///< S_scale > 0: fuzzy input z = S_n / S_scale
-    FuzzyParams fuzzy{};  ///< HRFSMC's switching gain
-    LqrParams lqr{};                ///< LQR's weights
-    SmcParams smc{};                ///< conventional SMC's surface and gains
+    double sScale = 1.0;             ///< S_scale > 0: fuzzy input z = S_n / S_scale
+    FuzzyParams fuzzy{};             ///< HRFSMC's switching gain
+    LqrParams lqr{};                 ///< LQR's weights
+    SmcParams smc{};                 ///< conventional SMC's surface and gains
     SuperTwistingParams twisting{};  ///< super-twisting's gains
     /// |Σ alpha_i b_i| below this is reported as a singular law instead of being divided by.
     double singularThreshold = 1e-6;

@@ -12,8 +12,7 @@ Lqr::Lqr(const ControllerParams& p, const Plant& plant)
 {
     if (p.n != plant.subsystems())
         throw std::invalid_argument("LQR: the parameters are for " + std::to_string(p.n) + " subsystems, the " +
-                                    std::string(plant.displayName()) + " has " +
-                                    std::to_string(plant.subsystems()));
+                                    std::string(plant.displayName()) + " has " + std::to_string(plant.subsystems()));
     setParams(p);
 }
 

@@ -46,8 +46,9 @@ CareSolution Riccati::solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& B, 
     // X V1 = V2, i.e. V1ᵀ Xᵀ = V2ᵀ.
     Eigen::FullPivLU<Eigen::MatrixXcd> lu(V1.transpose());
     if (!lu.isInvertible() || lu.rcond() < 1e-13)
-        throw std::invalid_argument("LQR: the stable subspace is not the graph of a matrix (V1 is singular): "
-                                    "the linearisation is not stabilisable");
+        throw std::invalid_argument(
+            "LQR: the stable subspace is not the graph of a matrix (V1 is singular): "
+            "the linearisation is not stabilisable");
     // X = V2 V1⁻¹ is real and symmetric in exact arithmetic; drop the rounding's imaginary part
     // and asymmetry.
     const Eigen::MatrixXcd Xc = lu.solve(V2.transpose()).transpose();

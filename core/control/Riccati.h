@@ -15,10 +15,10 @@
 namespace hsmc::core {
 
 struct CareSolution {
-    Eigen::MatrixXd X;       ///< the stabilising solution, symmetric
-    Eigen::RowVectorXd K;    ///< the gain R⁻¹ Bᵀ X (u = −K x)
-    double residual = 0.0;   ///< ‖AᵀX + XA − XBR⁻¹BᵀX + Q‖_F / (‖Q‖_F + 2‖A‖_F‖X‖_F + ‖XBR⁻¹BᵀX‖_F)
-    double slowest = 0.0;    ///< max Re λ(A − BK), 1/s (< 0)
+    Eigen::MatrixXd X;     ///< the stabilising solution, symmetric
+    Eigen::RowVectorXd K;  ///< the gain R⁻¹ Bᵀ X (u = −K x)
+    double residual = 0.0;  ///< ‖AᵀX + XA − XBR⁻¹BᵀX + Q‖_F / (‖Q‖_F + 2‖A‖_F‖X‖_F + ‖XBR⁻¹BᵀX‖_F)
+    double slowest = 0.0;  ///< max Re λ(A − BK), 1/s (< 0)
 };
 
 class Riccati {
@@ -29,8 +29,8 @@ public:
     /// The stabilising solution for A (N×N), B (N×1), Q (N×N, symmetric ≥ 0) and R > 0. Throws
     /// std::invalid_argument saying what failed (no stable subspace of dimension N, a singular
     /// V1, a residual above kTolerance, a closed loop that is not stable).
-    [[nodiscard]] static CareSolution solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& B, const Eigen::MatrixXd& Q,
-                                            double R);
+    [[nodiscard]] static CareSolution solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& B,
+                                            const Eigen::MatrixXd& Q, double R);
 };
 
 }  // namespace hsmc::core

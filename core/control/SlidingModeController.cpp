@@ -73,7 +73,7 @@ double Hrfsmc::switchingGain(double Sn) const
 }
 
 std::unique_ptr<SlidingModeController> makeController(std::string_view id, const ControllerParams& p,
-                                                     const Plant& plant)
+                                                      const Plant& plant)
 {
     if (id == "hrsmc") return std::make_unique<Hrsmc>(p);
     if (id == "hrfsmc") return std::make_unique<Hrfsmc>(p);

@@ -7,7 +7,7 @@
 // so the nominal S_n' = −k1|S_n|^½ sgn(S_n) − v + Σ alpha_i d_i: the switching is integrated
 // into v, u is continuous and S_n, S_n' reach zero together in finite time when the mismatch's
 // rate is bounded, |d/dt Σ alpha_i d_i| ≤ L, and the gains satisfy Levant's sufficient choice
-// k2 = 1.1 L, k1 = 1.5 √L (the help's baselines page gives the defaults).
+// k2 = 1.1 L, k1 = 1.5 √L (the help's method page, section 9, gives the defaults).
 //
 // Memory (ControllerMemory): v[0] = v, in the units of S_n' (rad/s² or m/s²), zero at reset,
 // advanced once per control sample by forward Euler: v(t_k + ts) = v(t_k) + ts·k2·sgn(S_n(t_k)).

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The baseline controllers' default gains for the plants that have them (help: baselines.md,
+// The baseline controllers' default gains for the plants that have them (help: method.md, section 9,
 // where each number's reason is given): LQR's weights, conventional SMC's surface weights and
 // gains, super-twisting's gains. paperParams() puts them next to the paper's hierarchical gains, so
 // every lane of a paper scenario can switch to a baseline and run. A plant without a row gets the

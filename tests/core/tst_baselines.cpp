@@ -103,7 +103,8 @@ void TestBaselines::superTwistingMemory()
     sim.reset();
     QCOMPARE(sim.state().lanes[0].memory.v[0], 0.0);
     const auto again = record(sim, 1000);
-    for (std::size_t k = 0; k < again.size(); ++k) QVERIFY2(sameBits(first[k], again[k]), qPrintable(QString::number(k)));
+    for (std::size_t k = 0; k < again.size(); ++k)
+        QVERIFY2(sameBits(first[k], again[k]), qPrintable(QString::number(k)));
 
     // A copy at sample 1000 carries v; restoring it replays the second half exactly.
     const SimulatorState mid = sim.state();

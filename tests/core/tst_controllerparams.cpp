@@ -62,13 +62,12 @@ void TestControllerParams::paperParamsAreValid()
 
 void TestControllerParams::names()
 {
-    const std::vector<std::string> n2{"c1",      "c2", "lambda1", "k",  "eta", "dbar1", "dbar2", "k1",
-                                      "s_scale", "p1", "p2",      "p3", "p4",  "p5",    "p6",    "p7",
-                                      "y1",      "y2", "y3",      "y4", "y5",  "y6",    "y7",
+    const std::vector<std::string> n2{"c1", "c2", "lambda1", "k", "eta", "dbar1", "dbar2", "k1", "s_scale", "p1", "p2",
+                                      "p3", "p4", "p5", "p6", "p7", "y1", "y2", "y3", "y4", "y5", "y6", "y7",
                                       // the baselines: LQR's 2n state weights and R, SMC's a_2..a_n
                                       // (a_1 = 1 is fixed), K and phi, super-twisting's k1, k2
-                                      "lqr_q1", "lqr_q2", "lqr_q3", "lqr_q4", "lqr_r", "smc_a2", "smc_k",
-                                      "smc_phi", "st_k1", "st_k2"};
+                                      "lqr_q1", "lqr_q2", "lqr_q3", "lqr_q4", "lqr_r", "smc_a2", "smc_k", "smc_phi",
+                                      "st_k1", "st_k2"};
     QCOMPARE(parameterNames(2), n2);
     const auto n3 = parameterNames(3);
     // n = 3: one more c, lambda, dbar (3), two more LQR weights, one more SMC weight.

@@ -122,8 +122,10 @@ core::ControllerParams LaneReader::readParameters(const JsonFieldReader& o, cons
         l.onlyKnownKeys({"q", "r"});
         const int states = 2 * n;
         each(l, QStringLiteral("q"), states,
-             QStringLiteral("the %1 has %2 states, so %3 (one weight per state) are needed").arg(who).arg(states).arg(
-                 values(states)),
+             QStringLiteral("the %1 has %2 states, so %3 (one weight per state) are needed")
+                 .arg(who)
+                 .arg(states)
+                 .arg(values(states)),
              [](core::ControllerParams& q, int i) -> double& { return q.lqr.q[i]; });
         scalar(l, QStringLiteral("r"), [](core::ControllerParams& q) -> double& { return q.lqr.r; });
     }

@@ -16,7 +16,7 @@ add_library(hsmc_ui STATIC
   ClampingSpinBox.h ClampingSpinBox.cpp
   KeyboardHandBack.h KeyboardHandBack.cpp
   ParameterSlider.h ParameterSlider.cpp
-  ParameterPanel.h ParameterPanel.cpp
+  ParameterPanel.h ParameterPanel.cpp ParameterPanelBaselines.cpp
   TruePlantPanel.h TruePlantPanel.cpp
   RealPlant.h RealPlant.cpp
   MetricsTable.h MetricsTable.cpp

@@ -115,11 +115,6 @@ Target ParameterPanel::target() const
     }
 }
 
-const core::ControllerParams& ParameterPanel::shown() const
-{
-    return target() == Target::Hrfsmc ? applied_[1] : applied_[0];
-}
-
 ParameterSlider* ParameterPanel::addSlider(QWidget* box, const QString& name, const QString& label, const QString& unit,
                                            double min, double max, int decimals, bool log, const QString& tooltip)
 {
@@ -167,6 +162,8 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
     plant_ = std::move(plant);
     applied_[0] = s.lanes[0].params;
     applied_[1] = s.lanes[1].params;
+    controllers_[0] = s.lanes[0].controller;
+    controllers_[1] = s.lanes[1].controller;
     sim_ = s.sim;
     const QString lane[2] = {laneName(laneKind(s, 0)), laneName(laneKind(s, 1))};
     {
@@ -292,6 +289,7 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
                  "early (k₁ = 5 chatters more only around S_scale = 0.001); it is also the boundary layer of the "
                  "sat mismatch term."));
     v->addWidget(fuzzy);
+    addBaselineGroups(v);
 
     auto* run = group(tr("Disturbance and sampling"), body_);
     {
@@ -356,6 +354,8 @@ void ParameterPanel::showScenario(const core::Scenario& s)
 {
     applied_[0] = s.lanes[0].params;
     applied_[1] = s.lanes[1].params;
+    controllers_[0] = s.lanes[0].controller;
+    controllers_[1] = s.lanes[1].controller;
     sim_ = s.sim;
     showControls();
 }
@@ -390,10 +390,7 @@ void ParameterPanel::showControls()
         else if (key == QStringLiteral("ts"))
             it.value()->setValue(sim_.ts * 1e3);
         else {
-            // Both: the fuzzy lane's own gains come from that lane, the rest from the first.
-            const bool fuzzyKey = key == QStringLiteral("k1") || key == QStringLiteral("s_scale");
-            const core::ControllerParams& from = (fuzzyKey && target() == Target::Both) ? applied_[1] : p;
-            if (auto v = core::getParameter(from, key.toStdString())) it.value()->setValue(*v);
+            if (auto v = core::getParameter(shownFor(key), key.toStdString())) it.value()->setValue(*v);
         }
     }
     if (mismatchBox_) {

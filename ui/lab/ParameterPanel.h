@@ -81,11 +81,16 @@ private:
     void placeBadges();
     ParameterSlider* addSlider(QWidget* box, const QString& name, const QString& label, const QString& unit, double min,
                                double max, int decimals, bool log, const QString& tooltip);
+    /// The baselines' groups (ParameterPanelBaselines.cpp), one per baseline a lane holds.
+    void addBaselineGroups(QVBoxLayout* v);
+    /// The lane whose value a control shows under Both: the one whose controller reads it alone.
+    [[nodiscard]] const core::ControllerParams& shownFor(const QString& key) const;
     void updateBadges();
     void showControls();
     [[nodiscard]] const core::ControllerParams& shown() const;
 
     core::ControllerParams applied_[2];  // what each lane's controller holds
+    std::string controllers_[2];         // each lane's controller id
     core::SimulationConfig sim_;         // the run's settings as the bridge holds them
     std::shared_ptr<const core::Plant> plant_;
     QVBoxLayout* layout_ = nullptr;
