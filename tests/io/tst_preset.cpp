@@ -104,6 +104,8 @@ private slots:
     void builtInPresetsMatchSpec_data();
     void builtInPresetsMatchSpec();
     void builtInListIsCompleteAndDefaultFirst();
+    void baselinePresets_data();
+    void baselinePresets();
     void roundTripIsExact_data();
     void roundTripIsExact();
     void negativeZeroLoadsAsZero();
@@ -234,10 +236,57 @@ void TestPreset::builtInPresetsMatchSpec()
     QVERIFY2(!presetInfoFromFile(path).description.contains(QLatin1String("SPEC")), qPrintable(path));
 }
 
+void TestPreset::baselinePresets_data()
+{
+    QTest::addColumn<QString>("plant");
+    QTest::addColumn<QString>("controller");
+    for (const char* plant : {"pendubot", "cart-double-pendulum"})
+        for (const char* c : {"lqr", "smc", "super-twisting"}) QTest::addRow("%s %s", plant, c) << plant << c;
+}
+
+void TestPreset::baselinePresets()
+{
+    // Each baseline's preset: the paper's case with the baseline on lane 0 and HRSMC on lane 1,
+    // the gains of the help's table (method, section 9) typed from it.
+    QFETCH(QString, plant);
+    QFETCH(QString, controller);
+    const auto r = loadPreset(QStringLiteral(":/presets/%1-%2.json").arg(plant, controller));
+    QVERIFY2(r.ok(), qPrintable(r.error));
+    const Scenario& s = *r.scenario;
+    QVERIFY2(!core::validate(s), core::validate(s).value_or("").c_str());
+    QCOMPARE(s.lanes.size(), std::size_t{2});
+    QCOMPARE(QString::fromStdString(s.lanes[0].controller), controller);
+    QCOMPARE(s.lanes[1].controller, std::string("hrsmc"));
+    const bool pendubot = plant == QLatin1String("pendubot");
+    const core::ControllerParams& p = s.lanes[0].params;
+    if (controller == "lqr") {
+        const Values q = pendubot ? Values{10, 1, 10, 1} : Values{10, 1, 10, 1, 100, 10};
+        for (std::size_t j = 0; j < q.size(); ++j) QCOMPARE(p.lqr.q[j], q[j]);
+        QCOMPARE(p.lqr.r, 1.0);
+    } else if (controller == "smc") {
+        // a_i = alpha_i / alpha_1 of the paper's lambdas: (1, 1/1.826) and (1, 1/0.819, 1/(0.819·0.317)).
+        QCOMPARE(p.smc.a[0], 1.0);
+        QCOMPARE(p.smc.a[1], pendubot ? 1.0 / 1.826 : 1.0 / 0.819);
+        if (!pendubot) QCOMPARE(p.smc.a[2], 1.0 / (0.819 * 0.317));
+        QCOMPARE(p.smc.k, 2.0);
+        QCOMPARE(p.smc.phi, 0.05);
+    } else {
+        QCOMPARE(p.twisting.k1, 4.7);
+        QCOMPARE(p.twisting.k2, 11.0);
+    }
+    // Written and read again it is the same scenario (the baseline's block on its lane).
+    const QByteArray json = presetToJson(s);
+    QVERIFY(
+        json.contains(controller == "super-twisting" ? "\"super_twisting\"" : "\"" + controller.toUtf8() + "\": {"));
+    const auto again = presetFromJson(json);
+    QVERIFY2(again.ok(), qPrintable(again.error));
+    QCOMPARE(test::firstDifference(*again.scenario, s), QString());
+}
+
 void TestPreset::builtInListIsCompleteAndDefaultFirst()
 {
     const QStringList list = builtInPresets();
-    QCOMPARE(list.size(), 10);
+    QCOMPARE(list.size(), 16);  // 10 of the paper's cases, 6 of the baselines
     QCOMPARE(list.first(), defaultPresetPath());
     QCOMPARE(defaultPresetPath(), QStringLiteral(":/presets/pendubot-paper-k1-0.01.json"));
     // Every compiled-in JSON file is listed, and every listed one exists.
@@ -372,6 +421,20 @@ void TestPreset::roundTripIsExact_data()
     encoders.truePlant.countsPerMetre = 25000;
     encoders.truePlant.friction.viscous = {0.0, 0.0, 0.5};
     QTest::newRow("true plant, encoders") << encoders;
+
+    // The baselines' gains, each on its own lane (only there are they written).
+    Scenario baselines = Scenario::paper("cart-double-pendulum");
+    baselines.lanes.resize(3, baselines.lanes[0]);
+    baselines.lanes[0].controller = "lqr";
+    baselines.lanes[0].params.lqr.q = {0.0, 1.0 / 3.0, 1e-300, 7.5, 100.0, 1e6};
+    baselines.lanes[0].params.lqr.r = 0.30000000000000004;
+    baselines.lanes[1].controller = "smc";
+    baselines.lanes[1].params.smc.a = {1.0, -2.5, 1.0 / 7.0};
+    baselines.lanes[1].params.smc.k = 0.0;
+    baselines.lanes[1].params.smc.phi = 4.9406564584124654e-324;
+    baselines.lanes[2].controller = "super-twisting";
+    baselines.lanes[2].params.twisting = {std::sqrt(2.0), 11.000000000000002};
+    QTest::newRow("baselines") << baselines;
 }
 
 void TestPreset::roundTripIsExact()
@@ -606,7 +669,17 @@ void TestPreset::refusesWithTheFieldNamed_data()
     row("a lane not an object", edited(base, "lanes[1]", 3), "lanes[1]: must be an object");
     row("controller missing", edited(base, "lanes[0].controller", kRemove), "lanes[0].controller: missing");
     row("controller unknown", edited(base, "lanes[1].controller", "pid"),
-        "lanes[1].controller: unknown controller \"pid\" (known: hrsmc, hrfsmc)");
+        "lanes[1].controller: unknown controller \"pid\" (known: hrsmc, hrfsmc, lqr, smc, super-twisting)");
+    row("smc phi zero", edited(base, "lanes[0].smc", QJsonObject{{"a", array({1, 0.5})}, {"k", 2}, {"phi", 0}}),
+        "lanes[0].smc.phi: smc_phi (SMC boundary-layer width) must be a finite number > 0, got 0");
+    row("lqr weights, wrong count", edited(base, "lanes[0].lqr", QJsonObject{{"q", array({1, 2})}, {"r", 1}}),
+        "lanes[0].lqr.q");
+    row("lqr r zero", edited(base, "lanes[0].lqr", QJsonObject{{"q", array({1, 1, 1, 1})}, {"r", 0}}),
+        "lanes[0].lqr.r: lqr_r (LQR input weight) must be a finite number > 0, got 0");
+    row("smc a1 not 1", edited(base, "lanes[0].smc", QJsonObject{{"a", array({2, 0.5})}, {"k", 2}, {"phi", 0.1}}),
+        "lanes[0].smc.a[0]");
+    row("super-twisting unknown key", edited(base, "lanes[0].super_twisting", QJsonObject{{"k3", 1}}),
+        "lanes[0].super_twisting");
     row("slope zero", edited(base, "lanes[0].c[1]", 0), "lanes[0].c[1]: c2 must be a finite number > 0, got 0");
     row("slopes, wrong count", edited(base, "lanes[0].c", array({1, 2, 3})),
         "lanes[0].c: the Pendubot has 2 subsystems");
