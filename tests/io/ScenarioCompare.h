@@ -39,8 +39,10 @@ inline QString firstDifference(const core::Scenario& a, const core::Scenario& b)
     if (a.lanes.size() != b.lanes.size()) return QStringLiteral("lanes size");
     for (std::size_t i = 0; i < a.lanes.size(); ++i)
         if (a.lanes[i].controller != b.lanes[i].controller) return QStringLiteral("lanes[%1].controller").arg(i);
-    for (const auto& [name, pa, pb] : {std::tuple{QStringLiteral("hrsmc"), &a.lanes[0].params, &b.lanes[0].params},
-                                       std::tuple{QStringLiteral("hrfsmc"), &a.lanes[1].params, &b.lanes[1].params}}) {
+    for (std::size_t lane = 0; lane < a.lanes.size(); ++lane) {
+        const QString name = QStringLiteral("lanes[%1]").arg(lane);
+        const core::ControllerParams* pa = &a.lanes[lane].params;
+        const core::ControllerParams* pb = &b.lanes[lane].params;
         if (!why.isEmpty()) break;
         if (pa->n != pb->n) return name + QStringLiteral(".n");
         if (pa->mismatch != pb->mismatch) return name + QStringLiteral(".mismatch");
@@ -59,6 +61,16 @@ inline QString firstDifference(const core::Scenario& a, const core::Scenario& b)
             check(name + QStringLiteral(".peaks[%1]").arg(j), pa->fuzzy.peaks[j], pb->fuzzy.peaks[j]);
             check(name + QStringLiteral(".centres[%1]").arg(j), pa->fuzzy.centres[j], pb->fuzzy.centres[j]);
         }
+        // The baselines' gains.
+        for (int j = 0; j < core::kMaxStates; ++j)
+            check(name + QStringLiteral(".lqr.q[%1]").arg(j), pa->lqr.q[j], pb->lqr.q[j]);
+        check(name + QStringLiteral(".lqr.r"), pa->lqr.r, pb->lqr.r);
+        for (int i = 0; i < core::kMaxSubsystems; ++i)
+            check(name + QStringLiteral(".smc.a[%1]").arg(i), pa->smc.a[i], pb->smc.a[i]);
+        check(name + QStringLiteral(".smc.k"), pa->smc.k, pb->smc.k);
+        check(name + QStringLiteral(".smc.phi"), pa->smc.phi, pb->smc.phi);
+        check(name + QStringLiteral(".twisting.k1"), pa->twisting.k1, pb->twisting.k1);
+        check(name + QStringLiteral(".twisting.k2"), pa->twisting.k2, pb->twisting.k2);
     }
     if (!why.isEmpty()) return why;
     const auto &sa = a.sim, &sb = b.sim;
