@@ -142,6 +142,39 @@ private slots:
         QCOMPARE(k->value(), s.lanes[1].params.k);
     }
 
+    void aBaselineLaneBringsItsOwnSliders()
+    {
+        // The paper's lanes show no baseline controls; a lane holding LQR brings Q's 2n weights and
+        // R, and under "Both" they show that lane's values (lane 0 does not read them).
+        ParameterPanel p;
+        core::Scenario s = core::Scenario::paper("cart-double-pendulum");
+        p.setScenario(s, core::makePlant(s.plant));
+        QVERIFY(!p.control(QStringLiteral("lqr_q1")));
+        QVERIFY(!p.control(QStringLiteral("smc_k")));
+        s.lanes[1].controller = "lqr";
+        s.lanes[1].params.lqr.q[5] = 42.0;
+        p.setScenario(s, core::makePlant(s.plant));
+        for (int j = 1; j <= 6; ++j) QVERIFY(p.control(QStringLiteral("lqr_q%1").arg(j)));
+        QVERIFY(!p.control(QStringLiteral("lqr_q7")));
+        QVERIFY(p.control(QStringLiteral("lqr_r")));
+        QVERIFY(!p.control(QStringLiteral("st_k1")));
+        p.showApplied(1, s.lanes[1].params);
+        QCOMPARE(p.control(QStringLiteral("lqr_q6"))->value(), 42.0);
+        // SMC and super-twisting lanes: their gains, SMC's weights a2..an (a1 = 1 is no slider).
+        s.lanes[0].controller = "smc";
+        s.lanes[1].controller = "super-twisting";
+        p.setScenario(s, core::makePlant(s.plant));
+        for (const char* name : {"smc_a2", "smc_a3", "smc_k", "smc_phi", "st_k1", "st_k2"})
+            QVERIFY2(p.control(QString::fromLatin1(name)), name);
+        QVERIFY(!p.control(QStringLiteral("smc_a1")));
+        QVERIFY(!p.control(QStringLiteral("lqr_r")));
+        QSignalSpy edited(&p, &ParameterPanel::parameterEdited);
+        p.control(QStringLiteral("smc_phi"))->setValue(0.2);
+        emit p.control(QStringLiteral("smc_phi"))->edited(QStringLiteral("smc_phi"), 0.2);
+        QCOMPARE(edited.count(), 1);
+        QCOMPARE(edited.at(0).at(1).toString(), QStringLiteral("smc_phi"));
+    }
+
     void aHeldSliderIsLeftAloneUntilReleased()
     {
         ParameterPanel p;
