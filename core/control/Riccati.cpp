@@ -48,7 +48,8 @@ CareSolution Riccati::solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& B, 
     if (!lu.isInvertible() || lu.rcond() < 1e-13)
         throw std::invalid_argument(
             "LQR: the stable subspace is not the graph of a matrix (V1 is singular): "
-            "the linearisation is not stabilisable");
+            "the linearisation is not stabilisable, or Q is too small to see every unstable mode (give the "
+            "positions a weight > 0)");
     // X = V2 V1⁻¹ is real and symmetric in exact arithmetic; drop the rounding's imaginary part
     // and asymmetry.
     const Eigen::MatrixXcd Xc = lu.solve(V2.transpose()).transpose();

@@ -95,6 +95,14 @@ std::optional<std::string> validate(const Scenario& s)
             return who + "parameters are for " + std::to_string(lane.params.n) + " subsystems, the " +
                    std::string(plant->displayName()) + " has " + std::to_string(plant->subsystems());
         if (auto why = validate(lane.params)) return who + *why;
+        // What only the controller can judge (LQR: whether a stabilising gain exists for these
+        // weights on this plant) is refused here too, before anything runs.
+        try {
+            (void)makeController(lane.controller, lane.params, *plant);
+        } catch (const std::invalid_argument& e) {
+            const std::string what = e.what();
+            return what.starts_with(who) ? what : who + what;
+        }
     }
     if (auto why = validate(s.sim)) return why;
     // A run shorter than one sample period has one row at t = 0 and says nothing.

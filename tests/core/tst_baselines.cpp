@@ -54,6 +54,7 @@ private slots:
     void superTwistingIntegral();
     void boundaryLayer();
     void kinds();
+    void scenarioRefusesAnImpossibleGain();
 };
 
 void TestBaselines::stabilises_data()
@@ -194,6 +195,20 @@ void TestBaselines::kinds()
         QCOMPARE(c->id(), std::string_view(id));
     }
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (void)makeController("pid", p, *pl));
+}
+
+void TestBaselines::scenarioRefusesAnImpossibleGain()
+{
+    // R = 1e-300 is a valid number but leaves no computable gain: the scenario is refused with
+    // LQR's reason before anything runs (so nothing is written), never run with a bad gain.
+    Scenario s = single("pendubot", "lqr");
+    QVERIFY(!validate(s));
+    s.lanes[0].params.lqr.r = 1e-300;
+    QVERIFY(!validate(s.lanes[0].params));
+    const auto why = validate(s);
+    QVERIFY(why);
+    QVERIFY2(why->starts_with("LQR: ") && why->find("LQR: LQR") == std::string::npos, why->c_str());
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (void)makeSimulator(s));
 }
 
 QTEST_APPLESS_MAIN(TestBaselines)
