@@ -3,6 +3,7 @@
 
 #include "control/ControllerKind.h"
 #include "model/Format.h"
+#include "sim/BaselineGains.h"
 #include "sim/PaperCases.h"
 
 #include <cmath>
@@ -21,6 +22,13 @@ ControllerParams paperParams(const Plant& plant, double k1)
     p.eta = pc.eta;
     p.dbar = pc.dbar;
     p.fuzzy.k1 = k1;
+    // The baselines' gains: the lab's own defaults for the plant (sim/BaselineGains.h), or the
+    // structs' generic ones for a plant that has none yet.
+    if (const BaselineGains* g = baselineGains(plant.id())) {
+        p.lqr = g->lqr;
+        p.smc = g->smc;
+        p.twisting = g->twisting;
+    }
     return p;
 }
 
@@ -87,6 +95,14 @@ std::optional<std::string> validate(const Scenario& s)
             return who + "parameters are for " + std::to_string(lane.params.n) + " subsystems, the " +
                    std::string(plant->displayName()) + " has " + std::to_string(plant->subsystems());
         if (auto why = validate(lane.params)) return who + *why;
+        // What only the controller can judge (LQR: whether a stabilising gain exists for these
+        // weights on this plant) is refused here too, before anything runs.
+        try {
+            (void)makeController(lane.controller, lane.params, *plant);
+        } catch (const std::invalid_argument& e) {
+            const std::string what = e.what();
+            return what.starts_with(who) ? what : who + what;
+        }
     }
     if (auto why = validate(s.sim)) return why;
     // A run shorter than one sample period has one row at t = 0 and says nothing.
@@ -108,9 +124,11 @@ namespace {
 // reported with the field's name rather than by a controller's constructor).
 Simulator build(const Scenario& s, std::span<const Lane> lanes)
 {
+    // The model the controllers are designed on (LQR linearises it), not the true plant.
+    auto plant = makePlant(s.plant, s.plantParams);
     std::vector<std::unique_ptr<SlidingModeController>> controllers;
-    for (const Lane& lane : lanes) controllers.push_back(makeController(lane.controller, lane.params));
-    return Simulator(makePlant(s.plant, s.plantParams), std::move(controllers), s.sim, s.x0, s.truePlant);
+    for (const Lane& lane : lanes) controllers.push_back(makeController(lane.controller, lane.params, *plant));
+    return Simulator(std::move(plant), std::move(controllers), s.sim, s.x0, s.truePlant);
 }
 }  // namespace
 

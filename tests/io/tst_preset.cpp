@@ -237,7 +237,7 @@ void TestPreset::builtInPresetsMatchSpec()
 void TestPreset::builtInListIsCompleteAndDefaultFirst()
 {
     const QStringList list = builtInPresets();
-    QCOMPARE(list.size(), 12);
+    QCOMPARE(list.size(), 18);  // 10 of the paper's cases, 2 of the lab's new plants, 6 of the baselines
     QCOMPARE(list.first(), defaultPresetPath());
     QCOMPARE(defaultPresetPath(), QStringLiteral(":/presets/pendubot-paper-k1-0.01.json"));
     // Every compiled-in JSON file is listed, and every listed one exists.
@@ -380,6 +380,20 @@ void TestPreset::roundTripIsExact_data()
     encoders.truePlant.countsPerMetre = 25000;
     encoders.truePlant.friction.viscous = {0.0, 0.0, 0.5};
     QTest::newRow("true plant, encoders") << encoders;
+
+    // The baselines' gains, each on its own lane (only there are they written).
+    Scenario baselines = Scenario::paper("cart-double-pendulum");
+    baselines.lanes.resize(3, baselines.lanes[0]);
+    baselines.lanes[0].controller = "lqr";
+    baselines.lanes[0].params.lqr.q = {0.0, 1.0 / 3.0, 1e-300, 7.5, 100.0, 1e6};
+    baselines.lanes[0].params.lqr.r = 0.30000000000000004;
+    baselines.lanes[1].controller = "smc";
+    baselines.lanes[1].params.smc.a = {1.0, -2.5, 1.0 / 7.0};
+    baselines.lanes[1].params.smc.k = 0.0;
+    baselines.lanes[1].params.smc.phi = 4.9406564584124654e-324;
+    baselines.lanes[2].controller = "super-twisting";
+    baselines.lanes[2].params.twisting = {std::sqrt(2.0), 11.000000000000002};
+    QTest::newRow("baselines") << baselines;
 }
 
 void TestPreset::roundTripIsExact()
@@ -614,7 +628,17 @@ void TestPreset::refusesWithTheFieldNamed_data()
     row("a lane not an object", edited(base, "lanes[1]", 3), "lanes[1]: must be an object");
     row("controller missing", edited(base, "lanes[0].controller", kRemove), "lanes[0].controller: missing");
     row("controller unknown", edited(base, "lanes[1].controller", "pid"),
-        "lanes[1].controller: unknown controller \"pid\" (known: hrsmc, hrfsmc)");
+        "lanes[1].controller: unknown controller \"pid\" (known: hrsmc, hrfsmc, lqr, smc, super-twisting)");
+    row("smc phi zero", edited(base, "lanes[0].smc", QJsonObject{{"a", array({1, 0.5})}, {"k", 2}, {"phi", 0}}),
+        "lanes[0].smc.phi: smc_phi (SMC boundary-layer width) must be a finite number > 0, got 0");
+    row("lqr weights, wrong count", edited(base, "lanes[0].lqr", QJsonObject{{"q", array({1, 2})}, {"r", 1}}),
+        "lanes[0].lqr.q");
+    row("lqr r zero", edited(base, "lanes[0].lqr", QJsonObject{{"q", array({1, 1, 1, 1})}, {"r", 0}}),
+        "lanes[0].lqr.r: lqr_r (LQR input weight) must be a finite number > 0, got 0");
+    row("smc a1 not 1", edited(base, "lanes[0].smc", QJsonObject{{"a", array({2, 0.5})}, {"k", 2}, {"phi", 0.1}}),
+        "lanes[0].smc.a[0]");
+    row("super-twisting unknown key", edited(base, "lanes[0].super_twisting", QJsonObject{{"k3", 1}}),
+        "lanes[0].super_twisting");
     row("slope zero", edited(base, "lanes[0].c[1]", 0), "lanes[0].c[1]: c2 must be a finite number > 0, got 0");
     row("slopes, wrong count", edited(base, "lanes[0].c", array({1, 2, 3})),
         "lanes[0].c: the Pendubot has 2 subsystems");
