@@ -6,8 +6,9 @@
 
 namespace hsmc::core {
 
-/// Largest number of subsystems n of any plant the lab knows (the cart double pendulum).
-inline constexpr int kMaxSubsystems = 3;
+/// Largest number of subsystems n of any plant the lab knows (the cart triple pendulum). Loops
+/// run to the plant's n, never to this bound: the entries past n stay 0 and cost nothing.
+inline constexpr int kMaxSubsystems = 4;
 /// Largest state dimension 2n.
 inline constexpr int kMaxStates = 2 * kMaxSubsystems;
 

@@ -36,6 +36,8 @@ SubVec Plant::forcedAcceleration(const State& x, const SubVec& Q) const
             return solveMass<2>(m, Q);
         case 3:
             return solveMass<3>(m, Q);
+        case 4:
+            return solveMass<4>(m, Q);
         default:
             return solveMass<kMaxSubsystems>(m, Q);
     }

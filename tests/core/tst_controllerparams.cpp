@@ -69,6 +69,28 @@ void TestControllerParams::names()
     QCOMPARE(n3.size(), n2.size() + 3);
     QCOMPARE(n3[3], std::string("lambda1"));
     QCOMPARE(n3[4], std::string("lambda2"));
+    // Four subsystems (the cart triple pendulum): c1..c4, lambda1..lambda3, k, eta, dbar1..dbar4, then
+    // the fuzzy names as for n = 2.
+    const auto n4 = parameterNames(4);
+    std::vector<std::string> expected{"c1",  "c2",    "c3",    "c4",    "lambda1", "lambda2", "lambda3", "k",
+                                      "eta", "dbar1", "dbar2", "dbar3", "dbar4",   "k1",      "s_scale"};
+    for (const char* fuzzy : {"p1", "p2", "p3", "p4", "p5", "p6", "p7", "y1", "y2", "y3", "y4", "y5", "y6", "y7"})
+        expected.emplace_back(fuzzy);
+    QCOMPARE(n4, expected);
+    // Every name of n = 4 reads and writes its own field.
+    ControllerParams p = Scenario::paper("cart-double-pendulum").lanes[0].params;
+    p.n = 4;  // a valid set to edit: the fourth subsystem's entries filled in by hand
+    p.c[3] = 1.0;
+    p.lambda[2] = 1.0;
+    p.dbar[3] = 0.2;
+    for (std::size_t i = 0; i < n4.size(); ++i) {
+        if (n4[i][0] == 'p' || n4[i][0] == 'y') continue;  // the fuzzy breakpoints must stay ordered
+        QVERIFY2(!setParameter(p, n4[i], 0.5 + static_cast<double>(i)), n4[i].c_str());
+        QCOMPARE(*getParameter(p, n4[i]), 0.5 + static_cast<double>(i));
+    }
+    QCOMPARE(p.c[3], 3.5);
+    QCOMPARE(p.lambda[2], 6.5);
+    QCOMPARE(p.dbar[3], 12.5);
 }
 
 void TestControllerParams::getAndSetEveryName()
@@ -157,7 +179,7 @@ void TestControllerParams::validateStruct_data()
     QTest::addColumn<int>("field");
     QTest::addColumn<QString>("mentions");
     QTest::newRow("n = 0") << 0 << "subsystems";
-    QTest::newRow("n = 4") << 1 << "subsystems";
+    QTest::newRow("n = 5 (one more than any plant)") << 1 << "subsystems";
     QTest::newRow("singular threshold 0") << 2 << "singular";
 }
 
@@ -167,7 +189,7 @@ void TestControllerParams::validateStruct()
     QFETCH(QString, mentions);
     ControllerParams p = Scenario::paper("pendubot").lanes[0].params;
     if (field == 0) p.n = 0;
-    if (field == 1) p.n = 4;
+    if (field == 1) p.n = kMaxSubsystems + 1;
     if (field == 2) p.singularThreshold = 0.0;
     const auto why = validate(p);
     QVERIFY(why);

@@ -12,7 +12,7 @@
 using namespace hsmc::core;
 
 namespace {
-ControllerParams params(int n, SubVec c, std::array<double, 2> lambda)
+ControllerParams params(int n, SubVec c, std::array<double, kMaxSubsystems - 1> lambda)
 {
     ControllerParams p;
     p.n = n;
@@ -43,6 +43,8 @@ void TestHierarchicalSurfaces::alphaProducts_data()
     QTest::newRow("n = 3 (cart paper)") << 3 << SubVec{0.819, 0.317, 0} << SubVec{0.259623, 0.317, 1};
     // Negative weights: (−2)(0.5) = −1.
     QTest::newRow("n = 3, negative lambda") << 3 << SubVec{-2.0, 0.5, 0} << SubVec{-1.0, 0.5, 1};
+    // Three layers: alpha = (lambda1·lambda2·lambda3, lambda2·lambda3, lambda3, 1) = (2·0.5·3, 0.5·3, 3, 1).
+    QTest::newRow("n = 4, three layers") << 4 << SubVec{2.0, 0.5, 3.0, 0} << SubVec{3.0, 1.5, 3.0, 1};
 }
 
 void TestHierarchicalSurfaces::alphaProducts()
@@ -50,7 +52,7 @@ void TestHierarchicalSurfaces::alphaProducts()
     QFETCH(int, n);
     QFETCH(SubVec, lambda);
     QFETCH(SubVec, alpha);
-    const SubVec a = HierarchicalSurfaces::alpha(params(n, {1, 1, 1}, {lambda[0], lambda[1]}));
+    const SubVec a = HierarchicalSurfaces::alpha(params(n, {1, 1, 1, 1}, {lambda[0], lambda[1], lambda[2]}));
     for (int i = 0; i < kMaxSubsystems; ++i)
         HSMC_COMPARE_NEAR(a[i], alpha[i], 1e-15, QString("alpha%1 = %2").arg(i + 1).arg(a[i], 0, 'g', 17));
 }
@@ -67,6 +69,8 @@ void TestHierarchicalSurfaces::surfaces_data()
         << 3 << SubVec{7.317, 3.876, 1.956} << SubVec{0.819, 0.317, 0} << State{-0.1, 0, 0.1, 0, 0.1, 0};
     QTest::newRow("n = 3, negative lambda, large x")
         << 3 << SubVec{2, 0.5, 9} << SubVec{-1.5, 4.0, 0} << State{1.2, -3.0, 0.7, 2.5, -4.0, 0.3};
+    QTest::newRow("n = 4, three layers, large x") << 4 << SubVec{2, 0.5, 9, 1.5} << SubVec{-1.5, 4.0, 0.25, 0}
+                                                  << State{1.2, -3.0, 0.7, 2.5, -4.0, 0.3, 0.6, -0.8};
     QTest::newRow("n = 1") << 1 << SubVec{3, 0, 0} << SubVec{} << State{0.5, -0.25, 0, 0, 0, 0};
     QTest::newRow("x = 0") << 3 << SubVec{7.317, 3.876, 1.956} << SubVec{0.819, 0.317, 0} << State{};
 }
@@ -77,7 +81,7 @@ void TestHierarchicalSurfaces::surfaces()
     QFETCH(SubVec, c);
     QFETCH(SubVec, lambda);
     QFETCH(State, x);
-    const ControllerParams p = params(n, c, {lambda[0], lambda[1]});
+    const ControllerParams p = params(n, c, {lambda[0], lambda[1], lambda[2]});
     const SurfaceValues v = HierarchicalSurfaces::evaluate(p, x);
     // eq. 3: s_i = c_i x_{2i−1} + x_{2i}.
     SubVec s{};

@@ -295,7 +295,7 @@ void TestMetrics::resetAndErrors()
     QCOMPARE(m.integralU2, 0.0);
     QCOMPARE(m.rmsULastSecond, 0.0);
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, MetricsAccumulator(0, 1e-3));
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, MetricsAccumulator(7, 1e-3));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, MetricsAccumulator(kMaxStates + 1, 1e-3));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, MetricsAccumulator(4, 0.0));
 }
 
