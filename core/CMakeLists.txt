@@ -7,6 +7,7 @@ add_library(hsmc_core STATIC
   plants/Plant.h plants/Plant.cpp
   plants/Pendubot.h plants/Pendubot.cpp
   plants/CartDoublePendulum.h plants/CartDoublePendulum.cpp
+  plants/CartTriplePendulum.h plants/CartTriplePendulum.cpp
   plants/PlantOverrides.h plants/PlantRegistry.h plants/PlantRegistry.cpp
   control/ControllerKind.h control/ControllerKind.cpp
   control/ControllerMemory.h

@@ -151,8 +151,13 @@ LabCommandLine LabCommandLine::parse(const QStringList& arguments)
         const std::vector<std::string> ids = core::plantIds();
         QStringList known;
         for (const std::string& id : ids) known << QString::fromStdString(id);
-        if (!known.contains(o.plant))
-            return refuse(QStringLiteral("--plant: '%1' is not %2").arg(o.plant, known.join(QStringLiteral(" or "))));
+        if (!known.contains(o.plant)) {
+            // "a or b", "a, b or c": one "or", before the last.
+            const QString last = known.takeLast();
+            const QString list =
+                known.isEmpty() ? last : known.join(QStringLiteral(", ")) + QStringLiteral(" or ") + last;
+            return refuse(QStringLiteral("--plant: '%1' is not %2").arg(o.plant, list));
+        }
     }
     if (p.isSet(cli.rate)) {
         bool ok = false;

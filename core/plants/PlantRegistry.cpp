@@ -2,6 +2,7 @@
 #include "plants/PlantRegistry.h"
 
 #include "plants/CartDoublePendulum.h"
+#include "plants/CartTriplePendulum.h"
 #include "plants/Pendubot.h"
 #include "plants/PlantOverrides.h"
 
@@ -36,10 +37,27 @@ std::shared_ptr<const Plant> makeCartDoublePendulum(const std::map<std::string, 
     return std::make_shared<CartDoublePendulum>(p);
 }
 
+std::shared_ptr<const Plant> makeCartTriplePendulum(const std::map<std::string, double>& overrides)
+{
+    CartTriplePendulum::Parameters p;
+    using P = CartTriplePendulum::Parameters;
+    applyOverrides(p, "cart-triple-pendulum", overrides,
+                   {{"M", &P::cartMass},
+                    {"m1", &P::m1},
+                    {"m2", &P::m2},
+                    {"m3", &P::m3},
+                    {"l1", &P::l1},
+                    {"l2", &P::l2},
+                    {"l3", &P::l3},
+                    {"g", &P::g}});
+    return std::make_shared<CartTriplePendulum>(p);
+}
+
 // One row per plant, in menu order.
-const std::array<PlantEntry, 2> kPlants{{
+const std::array<PlantEntry, 3> kPlants{{
     {"pendubot", &makePendubot},
     {"cart-double-pendulum", &makeCartDoublePendulum},
+    {"cart-triple-pendulum", &makeCartTriplePendulum},
 }};
 
 }  // namespace

@@ -9,7 +9,11 @@ namespace hsmc::core {
 namespace {
 // Pendubot: x0 = [q1 − π/2, q1', q2, q2'] from the paper's X0 = [π/2 + 0.1, 0.1, −0.1, −0.2].
 // Cart double pendulum: x0 in the controller's coordinates (x1 = θ2 − θ1, x3 = θ1, x5 = x).
-constexpr std::array<PaperCase, 2> kCases{{
+// Cart triple pendulum (not in the paper): x1 = θ3 − θ2, x3 = θ2 − θ1, x5 = θ1, x7 = x; x0 puts
+// the rods at θ = (0.02, −0.01, 0.01) rad. Its gains were chosen on the linearisation at the
+// upright (every closed-loop eigenvalue's real part ≤ −3.2 1/s without the switching terms) and
+// checked in simulation under both controllers with the disturbance on.
+constexpr std::array<PaperCase, 3> kCases{{
     {"pendubot",
      {5.807, 7.346, 0.0},
      {1.826, 0.0},
@@ -28,6 +32,15 @@ constexpr std::array<PaperCase, 2> kCases{{
      {-0.1, 0.0, 0.1, 0.0, 0.1, 0.0},
      6.0,
      "Vu, Huang & Tran (2019), section 5.2"},
+    {"cart-triple-pendulum",
+     {14.3, 0.29, 3.58, 0.93},
+     {2.15, 0.95, 1.29},
+     9.2,
+     1.0,
+     {0.2, 0.2, 0.2, 0.2},
+     {0.02, 0.0, -0.03, 0.0, 0.02, 0.0, 0.0, 0.0},
+     6.0,
+     "the lab's default, chosen on the linearisation at the upright and checked in simulation"},
 }};
 }  // namespace
 

@@ -124,8 +124,9 @@ private slots:
         QTest::newRow("rate negative") << QStringList{"--rate=-1"} << "--rate must be 0 or between 0.1 and 10";
         QTest::newRow("rate nan") << QStringList{"--rate", "nan"} << "--rate must be 0 or between 0.1 and 10";
         QTest::newRow("rate words") << QStringList{"--rate", "fast"} << "--rate must be 0 or between 0.1 and 10";
-        QTest::newRow("unknown plant") << QStringList{"--plant", "moon"}
-                                       << "--plant: 'moon' is not pendubot or cart-double-pendulum";
+        QTest::newRow("unknown plant")
+            << QStringList{"--plant", "moon"}
+            << "--plant: 'moon' is not pendubot, cart-double-pendulum or cart-triple-pendulum";
         QTest::newRow("preset and plant") << QStringList{"--preset", "a.json", "--plant", "pendubot"}
                                           << "--preset and --plant do not go together (a preset names its plant)";
         QTest::newRow("empty preset") << QStringList{"--preset="} << "--preset: the file name is empty";

@@ -7,6 +7,7 @@ set(hsmc_core_tests
   plant                  # plants/Plant: makePlant, plantIds
   pendubot               # plants/Pendubot
   cartdoublependulum     # plants/CartDoublePendulum
+  carttriplependulum     # plants/CartTriplePendulum
   fuzzygain              # control/FuzzyGain
   hierarchicalsurfaces   # control/HierarchicalSurfaces
   controllerparams       # control/ControllerParams (validation, names)

@@ -24,7 +24,7 @@ private slots:
 void TestPlant::ids()
 {
     const auto ids = plantIds();
-    QCOMPARE(ids.size(), std::size_t(2));
+    QCOMPARE(ids.size(), std::size_t(3));
     for (const auto& id : ids) {
         const auto plant = makePlant(id);
         QVERIFY(plant);
@@ -32,6 +32,7 @@ void TestPlant::ids()
     }
     QCOMPARE(makePlant("pendubot")->subsystems(), 2);
     QCOMPARE(makePlant("cart-double-pendulum")->subsystems(), 3);
+    QCOMPARE(makePlant("cart-triple-pendulum")->subsystems(), 4);
 }
 
 void TestPlant::overridesApply()

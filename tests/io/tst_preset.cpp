@@ -104,6 +104,7 @@ private slots:
     void builtInPresetsMatchSpec_data();
     void builtInPresetsMatchSpec();
     void builtInListIsCompleteAndDefaultFirst();
+    void tripleDefaultPresetIsTheDefaultCase();
     void roundTripIsExact_data();
     void roundTripIsExact();
     void negativeZeroLoadsAsZero();
@@ -234,10 +235,39 @@ void TestPreset::builtInPresetsMatchSpec()
     QVERIFY2(!presetInfoFromFile(path).description.contains(QLatin1String("SPEC")), qPrintable(path));
 }
 
+void TestPreset::tripleDefaultPresetIsTheDefaultCase()
+{
+    // The cart triple pendulum's preset and the core's default case are two copies of one case
+    // (help: cart-triple-pendulum.md): they must agree field by field.
+    const QString path = QStringLiteral(":/presets/cart-triple-pendulum-default-k1-0.01.json");
+    const auto r = loadPreset(path);
+    QVERIFY2(r.ok(), qPrintable(r.error));
+    const Scenario& s = *r.scenario;
+    QVERIFY2(!core::validate(s), core::validate(s).value_or("").c_str());
+    const Scenario paper = Scenario::paper("cart-triple-pendulum", 0.01);
+    QCOMPARE(s.plant, std::string("cart-triple-pendulum"));
+    QCOMPARE(s.duration, paper.duration);
+    for (int j = 0; j < core::kMaxStates; ++j) QCOMPARE(s.x0[j], paper.x0[j]);
+    for (std::size_t lane = 0; lane < 2; ++lane) {
+        const auto& p = s.lanes[lane].params;
+        const auto& q = paper.lanes[lane].params;
+        QCOMPARE(p.n, 4);
+        for (int i = 0; i < 4; ++i) {
+            QCOMPARE(p.c[i], q.c[i]);
+            QCOMPARE(p.dbar[i], q.dbar[i]);
+        }
+        for (int i = 0; i < 3; ++i) QCOMPARE(p.lambda[i], q.lambda[i]);
+        QCOMPARE(p.k, q.k);
+        QCOMPARE(p.eta, q.eta);
+        QCOMPARE(p.fuzzy.k1, q.fuzzy.k1);
+    }
+    QCOMPARE(defaultPresetFor("cart-triple-pendulum"), path);
+}
+
 void TestPreset::builtInListIsCompleteAndDefaultFirst()
 {
     const QStringList list = builtInPresets();
-    QCOMPARE(list.size(), 10);
+    QCOMPARE(list.size(), 11);
     QCOMPARE(list.first(), defaultPresetPath());
     QCOMPARE(defaultPresetPath(), QStringLiteral(":/presets/pendubot-paper-k1-0.01.json"));
     // Every compiled-in JSON file is listed, and every listed one exists.

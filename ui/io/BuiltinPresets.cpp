@@ -25,6 +25,7 @@ QStringList BuiltinPresets::paths()
         QStringLiteral(":/presets/cart-double-pendulum-paper-like-k1-5.json"),
         QStringLiteral(":/presets/pendubot-realistic-k1-0.01.json"),
         QStringLiteral(":/presets/cart-double-pendulum-realistic-k1-0.01.json"),
+        QStringLiteral(":/presets/cart-triple-pendulum-default-k1-0.01.json"),
     };
 }
 

@@ -43,6 +43,7 @@ qt_add_resources(hsmc_io "presets"
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-paper-like-k1-5.json
     ${CMAKE_SOURCE_DIR}/resources/presets/pendubot-realistic-k1-0.01.json
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-realistic-k1-0.01.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/cart-triple-pendulum-default-k1-0.01.json
 )
 
 # The example studies (resources/studies/README.md: the schema), ":/studies/<name>.json".
