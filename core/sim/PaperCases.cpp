@@ -22,7 +22,8 @@ constexpr std::array<PaperCase, 3> kCases{{
      {0.2, 0.2, 0.0},
      {0.1, 0.1, -0.1, -0.2, 0.0, 0.0},
      5.0,
-     "Vu, Huang & Tran (2019), section 5.1"},
+     "Vu, Huang & Tran (2019), section 5.1",
+     true},
     {"cart-double-pendulum",
      {7.317, 3.876, 1.956},
      {0.819, 0.317},
@@ -31,7 +32,8 @@ constexpr std::array<PaperCase, 3> kCases{{
      {0.2, 0.2, 0.2},
      {-0.1, 0.0, 0.1, 0.0, 0.1, 0.0},
      6.0,
-     "Vu, Huang & Tran (2019), section 5.2"},
+     "Vu, Huang & Tran (2019), section 5.2",
+     true},
     {"cart-triple-pendulum",
      {14.3, 0.29, 3.58, 0.93},
      {2.15, 0.95, 1.29},
@@ -40,7 +42,8 @@ constexpr std::array<PaperCase, 3> kCases{{
      {0.2, 0.2, 0.2, 0.2},
      {0.02, 0.0, -0.03, 0.0, 0.02, 0.0, 0.0, 0.0},
      6.0,
-     "the lab's default, chosen on the linearisation at the upright and checked in simulation"},
+     "the lab's default, chosen on the linearisation at the upright and checked in simulation",
+     false},
 }};
 }  // namespace
 

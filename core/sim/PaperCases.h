@@ -21,6 +21,9 @@ struct PaperCase {
     State x0{};                                       ///< initial state in controller coordinates
     double duration = 0.0;                            ///< s
     std::string_view source;                          ///< where the numbers come from, for people
+    /// The paper treats the plant and these are its numbers; false for the lab's own default case
+    /// of a plant it does not treat (words for people say "default case", not "paper case").
+    bool fromPaper = true;
 };
 
 /// Every row of the table, in menu order.

@@ -5,6 +5,7 @@
 #include "io/SessionSettings.h"
 #include "io/TraceExport.h"
 #include "plants/Plant.h"
+#include "sim/PaperCases.h"
 #include "sim/TruePlant.h"
 
 #include <QDateTime>
@@ -16,10 +17,22 @@
 #include <QTimer>
 
 #include <exception>
+#include <stdexcept>
+#include <string>
 
 namespace hsmc::ui {
 
 namespace {
+// Whether the plant's built-in case is the paper's (its gains) or the lab's own default.
+bool caseFromPaper(const std::string& plant)
+{
+    try {
+        return core::paperCase(plant).fromPaper;
+    } catch (const std::invalid_argument&) {
+        return true;
+    }
+}
+
 constexpr int kAutosaveMs = 5000;
 
 QString withSuffix(QString path, const QString& suffix)
@@ -112,7 +125,8 @@ QString LabDocument::displayName() const
 {
     if (!name_.isEmpty()) return name_;
     if (!file_.isEmpty()) return QFileInfo(file_).completeBaseName();
-    return tr("%1, paper case").arg(plantName_);
+    return caseFromPaper(scenario_.plant) ? tr("%1, paper case").arg(plantName_)
+                                          : tr("%1, default case").arg(plantName_);
 }
 
 QString LabDocument::changesFromPaper() const
@@ -123,6 +137,7 @@ QString LabDocument::changesFromPaper() const
     } catch (const std::exception&) {
         return {};
     }
+    const bool paper = caseFromPaper(scenario_.plant);  // or the lab's default case of the plant
     // The plant the controllers met, when it is not their model.
     QString real;
     if (!scenario_.truePlant.ideal()) {
@@ -133,7 +148,7 @@ QString LabDocument::changesFromPaper() const
         } catch (const std::exception&) {
         }
     }
-    if (changes.empty()) return tr("The paper's gains.") + real;
+    if (changes.empty()) return (paper ? tr("The paper's gains.") : tr("The lab's default gains.")) + real;
     auto number = [](double v) { return QString::number(v, 'g', 6); };
     QStringList parts;
     std::vector<bool> done(changes.size(), false);
@@ -157,10 +172,12 @@ QString LabDocument::changesFromPaper() const
                        : QString::fromStdString(c.controller);
         }
         const QString name = QString::fromStdString(c.name);
-        parts << tr("%1%2 = %3 (paper %4)")
+        parts << (paper ? tr("%1%2 = %3 (paper %4)") : tr("%1%2 = %3 (default %4)"))
                      .arg(who.isEmpty() ? QString() : who + QLatin1Char(' '), name, number(c.value), number(c.paper));
     }
-    return tr("Differs from the paper's case: %1.").arg(parts.join(QStringLiteral("; "))) + real;
+    return (paper ? tr("Differs from the paper's case: %1.") : tr("Differs from the default case: %1."))
+               .arg(parts.join(QStringLiteral("; "))) +
+           real;
 }
 
 QString LabDocument::title() const

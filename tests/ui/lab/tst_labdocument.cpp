@@ -392,6 +392,22 @@ private slots:
         QVERIFY2(!text.contains(QStringLiteral("eta")), qPrintable(text));
     }
 
+    void aPlantThePaperDoesNotTreatSaysDefaultCase()
+    {
+        // The cart triple pendulum's built-in case is the lab's, not the paper's: no word may
+        // credit the paper with its gains.
+        auto d = makeDocument();
+        core::Scenario s = core::Scenario::paper("cart-triple-pendulum");
+        d->loaded(s);
+        QCOMPARE(d->displayName(), QStringLiteral("Cart triple inverted pendulum, default case"));
+        QCOMPARE(d->changesFromPaper(), QStringLiteral("The lab's default gains."));
+        s.lanes[0].params.k = 9.5;  // the default is k = 9.2
+        d->setScenario(s);
+        const QString text = d->changesFromPaper();
+        QVERIFY2(text.contains(QStringLiteral("HRSMC k = 9.5 (default 9.2)")), qPrintable(text));
+        QVERIFY2(!text.contains(QStringLiteral("paper")), qPrintable(text));
+    }
+
     void aPlantsDefaultIsFoundByTheIdItsPresetDeclares_data()
     {
         QTest::addColumn<QString>("plant");
