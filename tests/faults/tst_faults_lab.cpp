@@ -154,7 +154,7 @@ void TestFaultsLab::imageExportOntoDevicesAndFifos()
 
 void TestFaultsLab::theRecordingRollsWithinItsBudget()
 {
-    // The real budget: 1 GiB of raw pairs; a run of 30 min at Ts = 1 ms fits.
+    // The real budget: 1.25 GiB of raw pairs; a run of 30 min at Ts = 1 ms fits.
     QCOMPARE(static_cast<qint64>(RunRecorder::kCapacity * RunRecorder::kPairBytes) <= io::RunBudget::kRecordingBytes,
              true);
     QVERIFY(RunRecorder::kCapacity >= 1'800'000);

@@ -9,7 +9,7 @@
 //   CLI trace (hsmc-cli run --csv): 10 000 000 samples, 2 GiB — raise with --max-samples and
 //     --max-bytes. (The paper's cases are 5 001 and 6 001 samples; 10^7 is 2.8 h at Ts = 1 ms.)
 //   Dashboard export (hsmc-lab --export): 10 000 000 samples per controller.
-//   Lab recording (File ▸ Export run to CSV): 1 GiB of raw samples for both controllers;
+//   Lab recording (File ▸ Export run to CSV): 1.25 GiB of raw samples for both controllers;
 //     a live run may go on for ever, so the recording rolls: it keeps the most recent samples
 //     that fit (about 30 min of simulated time at Ts = 1 ms) and the CSV says from when.
 #include "sim/Scenario.h"
@@ -26,7 +26,8 @@ public:
     static constexpr std::uint64_t kCliSamples = 10'000'000;
     static constexpr qint64 kCliBytes = qint64{2} << 30;
     static constexpr std::uint64_t kExportSamples = 10'000'000;
-    static constexpr qint64 kRecordingBytes = qint64{1} << 30;
+    // 1.25 GiB: 30 min at Ts = 1 ms of the 720-byte sample pairs of kMaxSubsystems = 4.
+    static constexpr qint64 kRecordingBytes = qint64{5} << 28;
 
     std::uint64_t maxSamples = kCliSamples;  ///< rows per controller
     qint64 maxBytes = kCliBytes;             ///< bytes of the output; 0: no byte budget

@@ -5,7 +5,7 @@
 // The lab window hands it every SamplePair it drains from the bridge (add) and calls flush()
 // once per frame: the pairs are appended in one write to a QTemporaryFile as raw core::Sample
 // records (HRSMC then HRFSMC), so memory stays at one frame's batch however long the run. The
-// file holds at most io::RunBudget::kRecordingBytes (1 GiB): a live run may go on for ever, so
+// file holds at most io::RunBudget::kRecordingBytes (1.25 GiB): a live run may go on for ever, so
 // the recording rolls — the file is a ring, and once it is full each new pair replaces the
 // oldest. It keeps the most recent capacity() pairs (about 30 min of simulated time at
 // Ts = 1 ms); rolled() says older ones were dropped, and the CSV then says from which time it
