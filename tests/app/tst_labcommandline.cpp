@@ -126,7 +126,8 @@ private slots:
         QTest::newRow("rate words") << QStringList{"--rate", "fast"} << "--rate must be 0 or between 0.1 and 10";
         QTest::newRow("unknown plant")
             << QStringList{"--plant", "moon"}
-            << "--plant: 'moon' is not pendubot or cart-double-pendulum or cart-pole or furuta-pendulum";
+            << "--plant: 'moon' is not pendubot, cart-double-pendulum, cart-pole, furuta-pendulum or "
+               "cart-triple-pendulum";
         QTest::newRow("preset and plant") << QStringList{"--preset", "a.json", "--plant", "pendubot"}
                                           << "--preset and --plant do not go together (a preset names its plant)";
         QTest::newRow("empty preset") << QStringList{"--preset="} << "--preset: the file name is empty";

@@ -9,6 +9,7 @@ set(hsmc_core_tests
   cartdoublependulum     # plants/CartDoublePendulum
   cartpole               # plants/CartPole
   furuta                 # plants/FurutaPendulum
+  carttriplependulum     # plants/CartTriplePendulum
   fuzzygain              # control/FuzzyGain
   hierarchicalsurfaces   # control/HierarchicalSurfaces
   controllerparams       # control/ControllerParams (validation, names)

@@ -37,6 +37,7 @@ void TestPlant::ids()
     QCOMPARE(makePlant("cart-double-pendulum")->subsystems(), 3);
     QCOMPARE(makePlant("cart-pole")->subsystems(), 2);
     QCOMPARE(makePlant("furuta-pendulum")->subsystems(), 2);
+    QCOMPARE(makePlant("cart-triple-pendulum")->subsystems(), 4);
 }
 
 void TestPlant::overridesApply()

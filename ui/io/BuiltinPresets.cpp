@@ -28,6 +28,7 @@ QStringList BuiltinPresets::paths()
         QStringLiteral(":/presets/cart-double-pendulum-realistic-k1-0.01.json"),
         QStringLiteral(":/presets/cart-pole-default.json"),
         QStringLiteral(":/presets/furuta-pendulum-default.json"),
+        QStringLiteral(":/presets/cart-triple-pendulum-default-k1-0.01.json"),
         // The baseline controllers, each next to HRSMC.
         QStringLiteral(":/presets/pendubot-lqr.json"),
         QStringLiteral(":/presets/pendubot-smc.json"),

@@ -45,6 +45,7 @@ qt_add_resources(hsmc_io "presets"
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-realistic-k1-0.01.json
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-pole-default.json
     ${CMAKE_SOURCE_DIR}/resources/presets/furuta-pendulum-default.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/cart-triple-pendulum-default-k1-0.01.json
     ${CMAKE_SOURCE_DIR}/resources/presets/pendubot-lqr.json
     ${CMAKE_SOURCE_DIR}/resources/presets/pendubot-smc.json
     ${CMAKE_SOURCE_DIR}/resources/presets/pendubot-super-twisting.json
