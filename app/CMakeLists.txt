@@ -10,7 +10,8 @@ hsmc_warnings(hsmc_clirequest)
 
 qt_add_executable(hsmc-cli cli/main.cpp cli/CliCommands.h cli/CliCommands.cpp cli/DeviceStreamBuf.h
                           cli/Console.h cli/Console.cpp
-                          cli/Reproduce.h cli/Reproduce.cpp cli/FuzzyCommand.h cli/FuzzyCommand.cpp
+                          cli/Reproduce.h cli/Reproduce.cpp cli/CompareCommand.h cli/CompareCommand.cpp
+                          cli/FuzzyCommand.h cli/FuzzyCommand.cpp
                           cli/TraceRun.h cli/TraceRun.cpp cli/StopSignals.h cli/StopSignals.cpp
                           cli/StudyCommand.h cli/StudyCommand.cpp cli/StudyPartialFile.h cli/StudyPartialFile.cpp
                           cli/StudyProgress.h cli/StudyProgress.cpp

@@ -27,6 +27,7 @@ add_library(hsmc_core STATIC
   sim/SimulationWorker.h sim/SimulationWorker.cpp sim/WorkerImpl.h sim/WorkerApply.cpp sim/WorkerCommand.h
   metrics/Metrics.h metrics/Metrics.cpp metrics/MetricsAccumulator.h metrics/MetricsAccumulator.cpp
   batch/RunAndMeasure.h batch/RunAndMeasure.cpp
+  batch/ControllerComparison.h batch/ControllerComparison.cpp
   batch/Batch.h batch/Batch.cpp
   batch/BatchPath.h batch/BatchPath.cpp
   batch/PackRunner.h batch/PackRunner.cpp

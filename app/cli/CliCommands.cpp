@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "CliCommands.h"
 
+#include "CompareCommand.h"
 #include "Console.h"
 #include "FuzzyCommand.h"
 #include "OptionValues.h"
@@ -59,6 +60,8 @@ const char* kOverview =
     "  presets  list the built-in presets (use them with --preset :/presets/NAME.json)\n"
     "  reproduce  run the paper's cases; write its figures (PNG, SVG), the traces and a report\n"
     "           judging each claim of the paper (--out DIR [--short | --duration-scale X])\n"
+    "  compare  run one scenario under every controller; write the metrics table (Markdown, CSV) and\n"
+    "           figures of the angles and u, all controllers overlaid (--out DIR [--plant P] [--controllers …])\n"
     "  fuzzy    export HRFSMC's fuzzy gain as a MATLAB .fis or fuzzylite .fll file, or import one\n"
     "  study    run a robustness study (a grid of one or two parameters, or Monte-Carlo draws) and\n"
     "           write every cell's metrics, a summary with statistics and the maps (--out DIR)\n"
@@ -258,11 +261,13 @@ int runCli(const QStringList& args)
     if (command == "run") return cmdRun(rest);
     if (command == "bounds") return cmdBounds(rest);
     if (command == "reproduce") return cmdReproduce(rest);
+    if (command == "compare") return cmdCompare(rest);
     if (command == "presets") return cmdPresets(rest);
     if (command == "fuzzy") return cmdFuzzy(rest);
     if (command == "study") return cmdStudy(rest);
     if (command == "tune") return cmdTune(rest);
-    return usageError("unknown command '" + command + "' (known: run, bounds, presets, reproduce, fuzzy, study, tune)");
+    return usageError("unknown command '" + command +
+                      "' (known: run, bounds, presets, reproduce, compare, fuzzy, study, tune)");
 }
 
 }  // namespace hsmc::app

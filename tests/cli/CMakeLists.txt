@@ -19,3 +19,8 @@ add_dependencies(tst_cli_study_shards hsmc-cli)
 hsmc_add_test(cli_tune_merge SOURCES tst_cli_tune_merge.cpp LIBS Qt6::Core)
 target_compile_definitions(tst_cli_tune_merge PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>")
 add_dependencies(tst_cli_tune_merge hsmc-cli)
+hsmc_add_test(cli_compare SOURCES tst_cli_compare.cpp LIBS hsmc_core Qt6::Core)
+target_compile_definitions(tst_cli_compare PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>"
+                                                    HSMC_PRESETS_DIR="${CMAKE_SOURCE_DIR}/resources/presets"
+                                                    HSMC_HELP_DIR="${CMAKE_SOURCE_DIR}/resources/help")
+add_dependencies(tst_cli_compare hsmc-cli)

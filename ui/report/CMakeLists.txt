@@ -7,6 +7,7 @@
 add_library(hsmc_report STATIC
   CaseRun.h CaseRun.cpp
   ClaimJudgement.h ClaimJudgement.cpp
+  ComparisonReport.h ComparisonReport.cpp
   Claims.h Claims.cpp ClaimTable.cpp
   FigureRenderer.h FigureRenderer.cpp
   PaperFigures.h PaperFigures.cpp
