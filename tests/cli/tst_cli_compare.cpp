@@ -212,11 +212,11 @@ void TestCliCompare::helpPageIsTrue_data()
 
 void TestCliCompare::helpPageIsTrue()
 {
-    // The page's table for a plant follows the marker naming the command that made it.
+    // The page's table for a plant follows the line naming the command that made it.
     QFETCH(QString, plant);
     QFETCH(int, states);
     const QString page = QString::fromUtf8(readFile(QStringLiteral(HSMC_HELP_DIR "/comparison.md")));
-    const QString marker = "<!-- hsmc-cli compare --plant " + plant + " ";
+    const QString marker = "Made by `hsmc-cli compare --plant " + plant + " ";
     QVERIFY2(page.contains(marker), qPrintable(marker));
     const auto rows = tableRows(page, marker);
     // Every controller the lab knows has its row (regenerate the page when one is added).

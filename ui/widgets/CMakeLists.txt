@@ -21,7 +21,7 @@ hsmc_warnings(hsmc_widgets)
 # Resources are attached to the target: Qt 6 turns them into object files that travel with the
 # static library to whatever links it, so no Q_INIT_RESOURCE is needed in the executables.
 set(_res "${PROJECT_SOURCE_DIR}/resources")
-set(HSMC_HELP_PAGES index method conventions plants parameters real-plant robustness tuning class-demo figures design)
+set(HSMC_HELP_PAGES index method conventions plants parameters real-plant robustness tuning class-demo figures comparison design)
 set(_help_files "")
 foreach(page IN LISTS HSMC_HELP_PAGES)
   list(APPEND _help_files "${_res}/help/${page}.md")
