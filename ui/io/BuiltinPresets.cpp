@@ -33,6 +33,8 @@ QStringList BuiltinPresets::paths()
         QStringLiteral(":/presets/cart-double-pendulum-lqr.json"),
         QStringLiteral(":/presets/cart-double-pendulum-smc.json"),
         QStringLiteral(":/presets/cart-double-pendulum-super-twisting.json"),
+        QStringLiteral(":/presets/cart-pole-default.json"),
+        QStringLiteral(":/presets/furuta-pendulum-default.json"),
     };
 }
 
