@@ -61,7 +61,7 @@ const char* kOverview =
     "  reproduce  run the paper's cases; write its figures (PNG, SVG), the traces and a report\n"
     "           judging each claim of the paper (--out DIR [--short | --duration-scale X])\n"
     "  compare  run one scenario under every controller; write the metrics table (Markdown, CSV) and\n"
-    "           figures of the angles and u, all controllers overlaid (--out DIR [--plant P] [--controllers …])\n"
+    "           figures of each position and u, all overlaid (--out DIR [--plant P | --preset FILE])\n"
     "  fuzzy    export HRFSMC's fuzzy gain as a MATLAB .fis or fuzzylite .fll file, or import one\n"
     "  study    run a robustness study (a grid of one or two parameters, or Monte-Carlo draws) and\n"
     "           write every cell's metrics, a summary with statistics and the maps (--out DIR)\n"

@@ -160,7 +160,7 @@ QString ComparisonReport::scenarioText() const
                             : QStringLiteral("no disturbance.");
     return text +
            " Each controller runs on its own copy of the plant, from the same x0 and with the same disturbance"
-           " sequence, with the gains of the scenario (the paper's for HRSMC and HRFSMC).";
+           " sequence, with its gains from the scenario.";
 }
 
 QString ComparisonReport::markdown(const std::vector<ComparisonFigure>& figures) const
