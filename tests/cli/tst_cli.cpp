@@ -335,6 +335,7 @@ void TestCli::userTextCitesOnlyTheLab_data()
     QTest::newRow("overview") << QStringList{"--help"};
     QTest::newRow("run --help") << QStringList{"run", "--help"};
     QTest::newRow("bounds --help") << QStringList{"bounds", "--help"};
+    QTest::newRow("compare --help") << QStringList{"compare", "--help"};
     QTest::newRow("bounds") << QStringList{"bounds", "--plant", "cart-double-pendulum"};
     QTest::newRow("presets") << QStringList{"presets"};
 }
