@@ -122,7 +122,7 @@ QStringList HelpBrowser::pages()
             QStringLiteral("plants"),     QStringLiteral("cart-pole"),  QStringLiteral("furuta-pendulum"),
             QStringLiteral("parameters"), QStringLiteral("real-plant"), QStringLiteral("robustness"),
             QStringLiteral("tuning"),     QStringLiteral("class-demo"), QStringLiteral("figures"),
-            QStringLiteral("design")};
+            QStringLiteral("comparison"), QStringLiteral("design")};
 }
 
 QUrl HelpBrowser::pageUrl(const QString& page)
