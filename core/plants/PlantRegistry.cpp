@@ -3,6 +3,7 @@
 
 #include "plants/CartDoublePendulum.h"
 #include "plants/CartPole.h"
+#include "plants/CartTriplePendulum.h"
 #include "plants/FurutaPendulum.h"
 #include "plants/Pendubot.h"
 #include "plants/PlantOverrides.h"
@@ -55,12 +56,29 @@ std::shared_ptr<const Plant> makeFurutaPendulum(const std::map<std::string, doub
     return std::make_shared<FurutaPendulum>(p);
 }
 
+std::shared_ptr<const Plant> makeCartTriplePendulum(const std::map<std::string, double>& overrides)
+{
+    CartTriplePendulum::Parameters p;
+    using P = CartTriplePendulum::Parameters;
+    applyOverrides(p, "cart-triple-pendulum", overrides,
+                   {{"M", &P::cartMass},
+                    {"m1", &P::m1},
+                    {"m2", &P::m2},
+                    {"m3", &P::m3},
+                    {"l1", &P::l1},
+                    {"l2", &P::l2},
+                    {"l3", &P::l3},
+                    {"g", &P::g}});
+    return std::make_shared<CartTriplePendulum>(p);
+}
+
 // One row per plant, in menu order.
-const std::array<PlantEntry, 4> kPlants{{
+const std::array<PlantEntry, 5> kPlants{{
     {"pendubot", &makePendubot},
     {"cart-double-pendulum", &makeCartDoublePendulum},
     {"cart-pole", &makeCartPole},
     {"furuta-pendulum", &makeFurutaPendulum},
+    {"cart-triple-pendulum", &makeCartTriplePendulum},
 }};
 
 }  // namespace

@@ -26,7 +26,7 @@ void TestPlant::ids()
     const auto ids = plantIds();
     // The paper's two plants first, then the lab's own, in menu order.
     const char* expected[] = {"pendubot", "cart-double-pendulum", "cart-pole", "furuta-pendulum"};
-    QVERIFY(ids.size() >= std::size(expected));
+    QCOMPARE(ids.size(), std::size(expected) + 1);  // and the cart triple pendulum
     for (std::size_t i = 0; i < std::size(expected); ++i) QCOMPARE(ids[i], std::string(expected[i]));
     for (const auto& id : ids) {
         const auto plant = makePlant(id);
@@ -37,6 +37,7 @@ void TestPlant::ids()
     QCOMPARE(makePlant("cart-double-pendulum")->subsystems(), 3);
     QCOMPARE(makePlant("cart-pole")->subsystems(), 2);
     QCOMPARE(makePlant("furuta-pendulum")->subsystems(), 2);
+    QCOMPARE(makePlant("cart-triple-pendulum")->subsystems(), 4);
 }
 
 void TestPlant::overridesApply()

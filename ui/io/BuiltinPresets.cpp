@@ -35,6 +35,7 @@ QStringList BuiltinPresets::paths()
         QStringLiteral(":/presets/cart-double-pendulum-super-twisting.json"),
         QStringLiteral(":/presets/cart-pole-default.json"),
         QStringLiteral(":/presets/furuta-pendulum-default.json"),
+        QStringLiteral(":/presets/cart-triple-pendulum-default-k1-0.01.json"),
     };
 }
 

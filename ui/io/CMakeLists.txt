@@ -51,6 +51,7 @@ qt_add_resources(hsmc_io "presets"
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-super-twisting.json
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-pole-default.json
     ${CMAKE_SOURCE_DIR}/resources/presets/furuta-pendulum-default.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/cart-triple-pendulum-default-k1-0.01.json
 )
 
 # The example studies (resources/studies/README.md: the schema), ":/studies/<name>.json".

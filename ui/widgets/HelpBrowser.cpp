@@ -118,11 +118,21 @@ QToolButton* toolButton(QWidget* parent, QStyle::StandardPixmap icon, const QStr
 
 QStringList HelpBrowser::pages()
 {
-    return {QStringLiteral("index"),      QStringLiteral("method"),     QStringLiteral("conventions"),
-            QStringLiteral("plants"),     QStringLiteral("cart-pole"),  QStringLiteral("furuta-pendulum"),
-            QStringLiteral("parameters"), QStringLiteral("real-plant"), QStringLiteral("robustness"),
-            QStringLiteral("tuning"),     QStringLiteral("class-demo"), QStringLiteral("figures"),
-            QStringLiteral("comparison"), QStringLiteral("design")};
+    return {QStringLiteral("index"),
+            QStringLiteral("method"),
+            QStringLiteral("conventions"),
+            QStringLiteral("plants"),
+            QStringLiteral("cart-pole"),
+            QStringLiteral("furuta-pendulum"),
+            QStringLiteral("cart-triple-pendulum"),
+            QStringLiteral("parameters"),
+            QStringLiteral("real-plant"),
+            QStringLiteral("robustness"),
+            QStringLiteral("tuning"),
+            QStringLiteral("class-demo"),
+            QStringLiteral("figures"),
+            QStringLiteral("comparison"),
+            QStringLiteral("design")};
 }
 
 QUrl HelpBrowser::pageUrl(const QString& page)
