@@ -44,9 +44,15 @@ struct LqrParams {
 
 /// Conventional SMC (control/ConventionalSmc.h): s = Σ a_i s_i, u's switching part K·sat(s/φ).
 struct SmcParams {
-    SubVec a{1.0, 1.0, 1.0};  ///< surface weights; a_1 = 1 always (the normalisation), a_2.. non-zero
-    double k = 1.0;           ///< switching gain K ≥ 0
-    double phi = 0.1;         ///< boundary-layer width φ > 0
+    /// Surface weights; a_1 = 1 always (the normalisation), a_2.. non-zero. Every entry 1 by
+    /// default, however many subsystems SubVec holds (a plant without its own SMC gains).
+    SubVec a = [] {
+        SubVec ones;
+        ones.fill(1.0);
+        return ones;
+    }();
+    double k = 1.0;    ///< switching gain K ≥ 0
+    double phi = 0.1;  ///< boundary-layer width φ > 0
 };
 
 /// Super-twisting SMC (control/SuperTwisting.h) on the hierarchy's top surface S_n.
