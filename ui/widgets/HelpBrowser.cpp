@@ -118,10 +118,20 @@ QToolButton* toolButton(QWidget* parent, QStyle::StandardPixmap icon, const QStr
 
 QStringList HelpBrowser::pages()
 {
-    return {QStringLiteral("index"),      QStringLiteral("method"),     QStringLiteral("conventions"),
-            QStringLiteral("plants"),     QStringLiteral("cart-pole"),  QStringLiteral("furuta-pendulum"),
-            QStringLiteral("parameters"), QStringLiteral("real-plant"), QStringLiteral("robustness"),
-            QStringLiteral("tuning"),     QStringLiteral("class-demo"), QStringLiteral("figures"),
+    return {QStringLiteral("index"),
+            QStringLiteral("method"),
+            QStringLiteral("conventions"),
+            QStringLiteral("plants"),
+            QStringLiteral("cart-pole"),
+            QStringLiteral("furuta-pendulum"),
+            QStringLiteral("cart-triple-pendulum"),
+            QStringLiteral("parameters"),
+            QStringLiteral("real-plant"),
+            QStringLiteral("robustness"),
+            QStringLiteral("tuning"),
+            QStringLiteral("class-demo"),
+            QStringLiteral("figures"),
+            QStringLiteral("comparison"),
             QStringLiteral("design")};
 }
 
