@@ -38,8 +38,14 @@ struct FuzzyParams {
 
 /// LQR (control/Lqr.h): J = ∫ xᵀQx + R u² dt with Q = diag(q_1 .. q_2n).
 struct LqrParams {
-    std::array<double, kMaxStates> q{1.0, 1.0, 1.0, 1.0, 1.0, 1.0};  ///< state weights q_j ≥ 0
-    double r = 1.0;                                                  ///< input weight R > 0
+    /// State weights q_j ≥ 0: every entry 1 by default, however many states State holds (a
+    /// zero weight on a marginal mode, such as a cart's position, leaves no stabilising gain).
+    std::array<double, kMaxStates> q = [] {
+        std::array<double, kMaxStates> ones;
+        ones.fill(1.0);
+        return ones;
+    }();
+    double r = 1.0;  ///< input weight R > 0
 };
 
 /// Conventional SMC (control/ConventionalSmc.h): s = Σ a_i s_i, u's switching part K·sat(s/φ).

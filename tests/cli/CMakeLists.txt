@@ -24,3 +24,6 @@ target_compile_definitions(tst_cli_compare PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:
                                                     HSMC_PRESETS_DIR="${CMAKE_SOURCE_DIR}/resources/presets"
                                                     HSMC_HELP_DIR="${CMAKE_SOURCE_DIR}/resources/help")
 add_dependencies(tst_cli_compare hsmc-cli)
+hsmc_add_test(cli_plants SOURCES tst_cli_plants.cpp LIBS hsmc_core Qt6::Core)
+target_compile_definitions(tst_cli_plants PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>")
+add_dependencies(tst_cli_plants hsmc-cli)
