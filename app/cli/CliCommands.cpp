@@ -220,8 +220,7 @@ int cmdBounds(const QStringList& args)
                        .arg(c > 0.0 && c < trueBounds[i] ? "within" : "OUTSIDE");
         out << '\n';
     }
-    if (plant->id() == "cart-double-pendulum")
-        out << "  note: c3_0 uses the paper's printed formula; the derivation suggests /4 for its last /2 (13.08)\n";
+    if (const std::string_view note = plant->slopeBoundsNote(); !note.empty()) out << "  note: " << qs(note) << '\n';
     out << (allInside ? "all slopes are within their bounds\n" : "some slopes are outside their bounds\n");
     out.flush();
     return Console::out(text) ? kExitOk : kExitIo;

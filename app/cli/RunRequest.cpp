@@ -30,7 +30,8 @@ QString qs(std::string_view s)
 struct ScenarioOptions {
     QCommandLineOption preset{
         "preset", "Start from a preset file (or a built-in :/presets/NAME.json); other options override it.", "FILE"};
-    QCommandLineOption plant{"plant", "pendubot (default) or cart-double-pendulum.", "P", "pendubot"};
+    QCommandLineOption plant{"plant", QString::fromStdString("One of " + core::plantIdList() + " (default pendubot)."),
+                             "P", "pendubot"};
     QCommandLineOption gains{
         "gains", "Gains, e.g. c1=5.8,lambda1=1.8,k=3.7,eta=1.4,dbar1=0.2 (also k1, s_scale, p1..p7, y1..y7).", "LIST"};
 };

@@ -76,8 +76,9 @@ const char* kHelp =
 
 struct Options {
     QCommandLineOption preset{"preset", "Start from this preset (default: the lab's default preset).", "FILE"};
-    QCommandLineOption plant{"plant", "Start from the paper's case of this plant: pendubot or cart-double-pendulum.",
-                             "P"};
+    QCommandLineOption plant{
+        "plant",
+        QString::fromStdString("Start from the paper's case of this plant: one of " + core::plantIdList() + "."), "P"};
     QCommandLineOption controller{"controller", "hrsmc or hrfsmc (default hrfsmc).", "C", "hrfsmc"};
     QCommandLineOption free{"free",
                             "Free parameters NAME[:LO:HI],… (default: the slopes, lambda1, k and k1 for "

@@ -56,9 +56,10 @@ struct Parser {
     QCommandLineOption preset{QStringList{QStringLiteral("p"), QStringLiteral("preset")},
                               QStringLiteral("Start on the preset FILE (JSON, or a :/presets/… resource)."),
                               QStringLiteral("FILE")};
-    QCommandLineOption plant{QStringLiteral("plant"),
-                             QStringLiteral("Start on the paper case of a plant: pendubot or cart-double-pendulum."),
-                             QStringLiteral("ID")};
+    QCommandLineOption plant{
+        QStringLiteral("plant"),
+        QString::fromStdString("Start on the paper case of a plant: one of " + hsmc::core::plantIdList() + "."),
+        QStringLiteral("ID")};
     QCommandLineOption run{QStringList{QStringLiteral("r"), QStringLiteral("run")},
                            QStringLiteral("Start running at once (class demo / kiosk).")};
     QCommandLineOption rate{QStringLiteral("rate"),

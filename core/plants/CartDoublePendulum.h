@@ -41,8 +41,15 @@ public:
     {
         return i == 0 ? "joint2" : i == 1 ? "joint1" : "cart";
     }
+    /// Checked with a 50 ms pulse at t = 1 s of the paper's case: the cart or a rod moves visibly
+    /// and both controllers bring it back.
+    [[nodiscard]] double referenceKick(int i) const override { return i == 0 ? 0.02 : i == 1 ? 0.05 : 10.0; }
     [[nodiscard]] double energy(const State& x) const override;
     [[nodiscard]] SubVec slopeBounds() const override;
+    [[nodiscard]] std::string_view slopeBoundsNote() const override
+    {
+        return "c3_0 uses the paper's printed formula; the derivation suggests /4 for its last /2 (13.08)";
+    }
     [[nodiscard]] std::vector<PlantParameter> parameters() const override;
     [[nodiscard]] PlantPose pose(const State& x) const override;
     [[nodiscard]] double reach() const override { return p_.l1 + p_.l2; }

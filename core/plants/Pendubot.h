@@ -30,6 +30,9 @@ public:
     /// u is a torque on joint 1, along x1.
     [[nodiscard]] SubVec inputDirection() const override { return {1.0, 0.0, 0.0}; }
     [[nodiscard]] std::string_view jointKey(int i) const override { return i == 0 ? "joint1" : "joint2"; }
+    /// Checked with a 50 ms pulse at t = 1 s of the paper's case: a link moves by 0.05 … 0.2 rad
+    /// and both controllers bring it back.
+    [[nodiscard]] double referenceKick(int i) const override { return i == 0 ? 2.0 : 0.1; }
     [[nodiscard]] double energy(const State& x) const override;
     [[nodiscard]] SubVec slopeBounds() const override;
     [[nodiscard]] std::vector<PlantParameter> parameters() const override;

@@ -41,6 +41,24 @@ SubVec Plant::forcedAcceleration(const State& x, const SubVec& Q) const
     }
 }
 
+double Plant::referenceKick(int i) const
+{
+    const int n = subsystems();
+    if (i < 0 || i >= n) return 0.0;
+    const auto m = massMatrix(State{});
+    const double perSecond2 = stateUnit(2 * i) == "m" ? 10.0 * reach() : 10.0;
+    return m[static_cast<std::size_t>(i * n + i)] * perSecond2;
+}
+
+int Plant::drivenCoordinate() const
+{
+    const SubVec dir = inputDirection();
+    int best = 0;
+    for (int i = 1; i < subsystems(); ++i)
+        if (std::abs(dir[i]) > std::abs(dir[best])) best = i;
+    return best;
+}
+
 std::vector<std::string> plantIds()
 {
     std::vector<std::string> ids;
@@ -48,13 +66,18 @@ std::vector<std::string> plantIds()
     return ids;
 }
 
+std::string plantIdList()
+{
+    std::string list;
+    for (const PlantEntry& e : plantRegistry()) list += (list.empty() ? "" : ", ") + std::string(e.id);
+    return list;
+}
+
 std::shared_ptr<const Plant> makePlant(std::string_view id, const std::map<std::string, double>& overrides)
 {
     for (const PlantEntry& e : plantRegistry())
         if (e.id == id) return e.make(overrides);
-    std::string known;
-    for (const PlantEntry& e : plantRegistry()) known += (known.empty() ? "" : ", ") + std::string(e.id);
-    throw std::invalid_argument("unknown plant '" + std::string(id) + "' (known: " + known + ")");
+    throw std::invalid_argument("unknown plant '" + std::string(id) + "' (known: " + plantIdList() + ")");
 }
 
 }  // namespace hsmc::core

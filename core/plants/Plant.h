@@ -90,11 +90,22 @@ public:
     /// "joint1", "joint2", "cart".
     [[nodiscard]] virtual std::string_view jointKey(int i) const = 0;
 
+    /// A generalised force along x_{2i−1} (N·m or N) that, held for 50 ms, moves the plant
+    /// visibly and recoverably: the lab's default kick there, and (at the driven coordinate) the
+    /// scale of its effort drawing and its actuator-limit slider (ten times it). The default is
+    /// M_ii(upright)·10/s² for an angle and M_ii·10·reach()/s² for a position (a 50 ms pulse adds
+    /// 0.5 rad/s or 0.5·reach/s); a plant may declare its own checked values.
+    [[nodiscard]] virtual double referenceKick(int i) const;
+    /// The coordinate the input drives (the largest |inputDirection()| entry), 0-based.
+    [[nodiscard]] int drivenCoordinate() const;
+
     /// Total mechanical energy, J (conserved when u = 0 and d = 0).
     [[nodiscard]] virtual double energy(const State& x) const = 0;
 
     /// The upper bounds c_i0 of the slopes (SPEC §4, eq. 4): 0 < c_i < c_i0.
     [[nodiscard]] virtual SubVec slopeBounds() const = 0;
+    /// A caveat on how slopeBounds() is computed, one line for `hsmc-cli bounds` (empty: none).
+    [[nodiscard]] virtual std::string_view slopeBoundsNote() const { return {}; }
 
     /// Physical parameters, in a fixed order, with their current values.
     [[nodiscard]] virtual std::vector<PlantParameter> parameters() const = 0;
@@ -119,6 +130,8 @@ public:
 
 /// The identifiers of the plants the lab knows, in menu order.
 [[nodiscard]] std::vector<std::string> plantIds();
+/// "pendubot, cart-double-pendulum": the known ids, for help texts and messages.
+[[nodiscard]] std::string plantIdList();
 
 /// Makes a plant by id with its paper parameters, overridden by `overrides` (name -> value).
 /// Throws std::invalid_argument naming the plant or parameter when an id, a name or a value

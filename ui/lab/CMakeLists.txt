@@ -16,7 +16,9 @@ add_library(hsmc_ui STATIC
   ClampingSpinBox.h ClampingSpinBox.cpp
   KeyboardHandBack.h KeyboardHandBack.cpp
   ParameterSlider.h ParameterSlider.cpp
-  ParameterPanel.h ParameterPanel.cpp
+  ParameterPanel.h ParameterPanel.cpp ParameterPanelBadges.cpp
+  LanePicker.h LanePicker.cpp
+  ParameterSpec.h ParameterSpec.cpp
   TruePlantPanel.h TruePlantPanel.cpp
   RealPlant.h RealPlant.cpp
   MetricsTable.h MetricsTable.cpp

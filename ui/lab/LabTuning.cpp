@@ -14,6 +14,7 @@
 #include "widgets/FuzzyEditor.h"
 
 #include "bridge/SimulationBridge.h"
+#include "control/ControllerKind.h"
 #include "plants/Plant.h"
 
 #include <QMenuBar>
@@ -63,8 +64,21 @@ void LabTuning::loaded(const core::Scenario& before)
     } catch (const std::exception&) {
         what = QString::fromStdString(now.plant);  // the bridge runs it: cannot fail, but a name is enough
     }
-    history_->loaded(before,
-                     before.plant == now.plant ? tr("load a preset of %1").arg(what) : tr("switch to %1").arg(what));
+    // Only a lane's controller changed (the lane picker): say which.
+    QString text = before.plant == now.plant ? tr("load a preset of %1").arg(what) : tr("switch to %1").arg(what);
+    if (before.plant == now.plant && before.lanes.size() == now.lanes.size()) {
+        for (std::size_t i = 0; i < now.lanes.size(); ++i)
+            if (before.lanes[i].controller != now.lanes[i].controller) {
+                const core::ControllerKind* was = core::findControllerKind(before.lanes[i].controller);
+                const core::ControllerKind* is = core::findControllerKind(now.lanes[i].controller);
+                if (was && is)
+                    text = tr("lane %1: %2 → %3")
+                               .arg(i + 1)
+                               .arg(QString::fromUtf8(was->displayName.data(), qsizetype(was->displayName.size())),
+                                    QString::fromUtf8(is->displayName.data(), qsizetype(is->displayName.size())));
+            }
+    }
+    history_->loaded(before, text);
 }
 
 void LabTuning::stopped(const QString& message)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "LabWindow.h"
+#include "LanePicker.h"
 
 #include "AppliedParamsFilter.h"
 #include "DataCursor.h"
@@ -212,6 +213,13 @@ void LabWindow::wireActions()
     connect(params_, &ParameterPanel::parameterEdited, edits_, &EditRouter::editParameter);
     connect(params_, &ParameterPanel::mismatchEdited, edits_, &EditRouter::editMismatch);
     connect(params_, &ParameterPanel::simulationEdited, edits_, &EditRouter::editSimulation);
+    connect(params_->lanePicker(), &LanePicker::picked, this, [this](int lane, const QString& controller) {
+        QString error;
+        if (!setLaneController(lane, controller, &error)) {
+            refuse(error);
+            params_->lanePicker()->setScenario(bridge_->scenario());
+        }
+    });
     connect(fuzzy_, &FuzzyEditor::paramsEdited, edits_, &EditRouter::editFuzzy);
     // A report that came during a drag was not shown: once the last one is in, show what is held.
     connect(fuzzy_, &FuzzyEditor::dragFinished, this, [this] {

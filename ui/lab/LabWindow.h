@@ -75,6 +75,10 @@ public:
     /// Loads a plant's default preset (the first built-in preset that declares this plant id, else
     /// its paper case), keeping the run state.
     void switchPlant(const QString& plantId);
+    /// Lane `lane` (0 or 1) holds controller `controller` (a ControllerKind id) from now on: one
+    /// undoable edit (LanePicker::switched; the run starts again from x0). False with *error when
+    /// refused (an unknown id, no such lane).
+    bool setLaneController(int lane, const QString& controller, QString* error = nullptr);
     void run();
     void pause();
     void setRate(double rate);  ///< 0 = as fast as possible

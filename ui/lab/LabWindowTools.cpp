@@ -1,11 +1,18 @@
 // SPDX-License-Identifier: MIT
-// LabWindow's Tools menu: the Robustness and Tune windows, which know the lab only through their Hosts.
+// LabWindow's Tools menu: the Robustness and Tune windows, which know the lab only through their
+// Hosts; and the lanes' controllers (the parameter panel's LanePicker).
 #include "EditHistory.h"
+#include "LabActions.h"
 #include "LabDocument.h"
 #include "LabTuning.h"
 #include "LabWindow.h"
+#include "LanePicker.h"
 #include "RobustnessWindow.h"
 #include "TuneWindow.h"
+
+#include "control/ControllerKind.h"
+
+#include <QAction>
 
 #include <utility>
 
@@ -60,6 +67,33 @@ TuneWindow* LabWindow::showTune()
     tune_->raise();
     tune_->activateWindow();
     return tune_;
+}
+
+bool LabWindow::setLaneController(int lane, const QString& controller, QString* error)
+{
+    const core::Scenario& now = bridge_->scenario();
+    const std::string id = controller.toStdString();
+    if (lane < 0 || static_cast<std::size_t>(lane) >= now.lanes.size()) {
+        if (error) *error = tr("there is no lane %1").arg(lane + 1);
+        return false;
+    }
+    if (!core::findControllerKind(id)) {
+        if (error)
+            *error = tr("unknown controller '%1' (known: %2)")
+                         .arg(controller, QString::fromStdString(core::controllerIdList()));
+        return false;
+    }
+    const std::size_t at = static_cast<std::size_t>(lane);
+    if (now.lanes[at].controller == id) return true;
+    core::Scenario s = now;
+    s.lanes[at] = LanePicker::switched(now.lanes[at], id, core::paperParams(*plant_));
+    const bool wasRunning = actions_->run->isChecked();
+    // A load (LabTuning names it "lane 1: … → …"): the run starts again with the new controller,
+    // and undo loads the scenario before, controller and values.
+    if (!loadScenario(s, error)) return false;
+    document_->markUnsaved();
+    if (wasRunning) run();
+    return true;
 }
 
 }  // namespace hsmc::ui

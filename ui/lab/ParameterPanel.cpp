@@ -3,12 +3,13 @@
 
 #include "sim/TruePlant.h"
 
+#include "LanePicker.h"
 #include "ParameterSlider.h"
+#include "ParameterSpec.h"
 
 #include "widgets/LaneLabels.h"
 
 #include "io/TextFormat.h"
-#include "sim/PaperCases.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -32,10 +33,6 @@ namespace {
 // After the user lets go of a slider: by then the simulation has reported the last value applied.
 constexpr int kResyncAfterReleaseMs = 100;
 
-QString sub(int i)
-{
-    return io::subscript(i);
-}
 QGroupBox* group(const QString& title, QWidget* parent)
 {
     auto* box = new QGroupBox(title, parent);
@@ -54,6 +51,8 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     layout_ = new QVBoxLayout(this);
     layout_->setContentsMargins(4, 4, 4, 4);
 
+    lanePicker_ = new LanePicker(this);
+    layout_->addWidget(lanePicker_);
     auto* top = new QFormLayout;
     targetBox_ = new QComboBox(this);
     targetBox_->setObjectName(QStringLiteral("targetBox"));
@@ -62,8 +61,8 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     targetBox_->addItem(tr("%1 only").arg(laneName(laneKind(lanes, 0))));
     targetBox_->addItem(tr("%1 only").arg(laneName(laneKind(lanes, 1))));
     targetBox_->setToolTip(
-        tr("Which controller an edit applies to. Both (default) keeps the comparison fair: "
-           "the two controllers differ only in their switching gain."));
+        tr("Which lane an edit applies to. Both (default) keeps the comparison fair: a parameter both "
+           "lanes' controllers read gets the same value in both."));
     top->addRow(tr("Apply to"), targetBox_);
     layout_->addLayout(top);
     connect(targetBox_, &QComboBox::currentIndexChanged, this, [this] { showControls(); });
@@ -131,6 +130,7 @@ ParameterSlider* ParameterPanel::addSlider(QWidget* box, const QString& name, co
     grid->addWidget(l, row, 0);
     grid->addWidget(s, row, 1);
     controls_.insert(name, s);
+    labels_.insert(name, l);
     connect(s, &ParameterSlider::clamped, this,
             [this, label, unit](const QString&, double typed, double clamped, double lo, double hi) {
                 const QString u = unit.isEmpty() ? QString() : QStringLiteral(" ") + unit;
@@ -169,12 +169,17 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
     applied_[1] = s.lanes[1].params;
     sim_ = s.sim;
     const QString lane[2] = {laneName(laneKind(s, 0)), laneName(laneKind(s, 1))};
+    lanes_[0] = s.lanes[0].controller;
+    lanes_[1] = s.lanes[1].controller;
+    lanePicker_->setScenario(s);
     {
         const QSignalBlocker b(targetBox_);
         targetBox_->setItemText(1, tr("%1 only").arg(lane[0]));
         targetBox_->setItemText(2, tr("%1 only").arg(lane[1]));
     }
     controls_.clear();
+    labels_.clear();
+    groups_.clear();
     badges_.clear();
     badgeRows_.clear();
     badgesBeside_ = true;
@@ -183,7 +188,7 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
     auto* v = new QVBoxLayout(body_);
     v->setContentsMargins(0, 0, 0, 0);
     v->setSpacing(4);
-    layout_->insertWidget(3, body_);  // below the target selector, the error and the notice lines
+    layout_->insertWidget(4, body_);  // below the lanes, the target selector, the error and the notice lines
 
     // A plant that is not its model says so where the gains are tuned (showTruePlant).
     truthNotice_ = new QLabel(body_);
@@ -199,62 +204,47 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
     v->addWidget(truthNotice_);
 
     const int n = s.lanes[0].params.n;
-    const core::SubVec bounds = plant_ ? plant_->slopeBounds() : core::SubVec{};
-    const core::PaperCase* paperRow = plant_ ? &core::paperCase(plant_->id()) : nullptr;
-    const core::SubVec paperC = paperRow ? paperRow->c : core::SubVec{};
-
+    // Every parameter of the controllers for this n, each from its spec (ParameterSpec); which of
+    // them a lane's controller reads decides what is shown (showControls).
+    const core::ControllerParams defaults = plant_ ? core::paperParams(*plant_) : s.lanes[0].params;
     auto* surfaces = group(tr("Sliding surfaces"), body_);
-    for (int i = 0; i < n; ++i) {
-        const QString key = QStringLiteral("c%1").arg(i + 1);
-        const double hi = std::max({1.5 * bounds[i], 3.0 * paperC[i], 10.0});
-        // The symbols are built apart: QString::arg would read "c%10" as placeholder 10.
-        const QString ci = QStringLiteral("c") + sub(i + 1), ci0 = ci + sub(0);
-        const QString xa = QStringLiteral("x") + sub(2 * i + 1), xb = QStringLiteral("x") + sub(2 * i + 2);
-        addSlider(surfaces, key, ci, tr("1/s"), 0.1, hi, 3, true,
-                  tr("Slope of the subsystem surface %1 = %2·%3 + %4. On the surface %3 decays like exp(−%2·t): "
-                     "a larger %2 is faster but asks for more control. The stability condition (Help ▸ The "
-                     "method) needs 0 < %2 < %5 = %6.")
-                      .arg(QStringLiteral("s") + sub(i + 1), ci, xa, xb, ci0, io::decimals(bounds[i], 2)));
-        // The badge beside its slider, or under it when the dock is too narrow for the whole text
-        // ("c₁ < c₁₀ = 66.97 ✓") in the same row (placeBadges): the row below is kept for it.
-        auto* badge = new QLabel(surfaces);
-        badge->setObjectName(QStringLiteral("badge_") + key);
-        badge->setAlignment(Qt::AlignCenter);
-        badge->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Fixed);
-        auto* grid = static_cast<QGridLayout*>(surfaces->layout());
-        const int row = grid->rowCount() - 1;
-        badgeRows_.insert(key, row);
-        grid->addWidget(badge, row, 2);
-        grid->addItem(new QSpacerItem(0, 0), row + 1, 0);  // keeps the row below free (empty: no height)
-        badges_.insert(key, badge);
+    auto* law = group(tr("Reaching law"), body_);
+    auto* fuzzy = group(tr("Fuzzy switching gain"), body_);
+    QMap<QString, QGroupBox*> others;
+    std::vector<QGroupBox*> otherOrder;
+    for (const std::string& name : core::parameterNames(n)) {
+        const double paper = core::getParameter(defaults, name).value_or(0.0);
+        const ParameterSpec spec = parameterSpec(name, plant_.get(), paper, lane);
+        QGroupBox* box = nullptr;
+        switch (spec.group) {
+            case ParameterSpec::Group::None:
+                continue;
+            case ParameterSpec::Group::Surfaces:
+                box = surfaces;
+                break;
+            case ParameterSpec::Group::Law:
+                box = law;
+                break;
+            case ParameterSpec::Group::Fuzzy:
+                box = fuzzy;
+                break;
+            case ParameterSpec::Group::Other:
+                box = others.value(spec.groupTitle, nullptr);
+                if (!box) {
+                    box = group(spec.groupTitle, body_);
+                    others.insert(spec.groupTitle, box);
+                    otherOrder.push_back(box);
+                }
+                break;
+        }
+        const QString key = QString::fromStdString(name);
+        addSlider(box, key, spec.label, spec.unit, spec.range.min, spec.range.max, spec.range.decimals, spec.range.log,
+                  spec.tooltip);
+        if (box == surfaces && name[0] == 'c') addBadge(surfaces, key);
     }
     surfaces_ = surfaces;
     surfaces->installEventFilter(this);
-    for (int i = 0; i + 1 < n; ++i) {
-        const QString key = QStringLiteral("lambda%1").arg(i + 1);
-        addSlider(surfaces, key, QStringLiteral("λ") + sub(i + 1), QString(), 0.01, 10.0, 3, true,
-                  tr("Layer weight of the hierarchy: S%1 = λ%2·S%2 + s%1. It sets how much the lower layer's "
-                     "surface counts in the top surface Sₙ that the law drives to zero (non-zero).")
-                      .arg(i + 2)
-                      .arg(i + 1));
-    }
     v->addWidget(surfaces);
-
-    auto* law = group(tr("Reaching law"), body_);
-    addSlider(law, QStringLiteral("k"), QStringLiteral("k"), tr("1/s"), 0.0, 20.0, 3, false,
-              tr("Reaching gain: the −k·Sₙ term pulls Sₙ to zero exponentially at rate k. Larger k reaches the "
-                 "surface sooner, with a larger control effort."));
-    addSlider(law, QStringLiteral("eta"), QStringLiteral("η"), QString(), 0.0, 30.0, 3, false,
-              tr("%1 switching gain: −η·sgn(Sₙ) gives finite-time reaching and robustness. Larger η: more "
-                 "robust, more chattering. %2 replaces it with the fuzzy η(Sₙ).")
-                  .arg(lane[0], lane[1]));
-    for (int i = 0; i < n; ++i) {
-        addSlider(law, QStringLiteral("dbar%1").arg(i + 1), QStringLiteral("d̄") + sub(i + 1), QString(), 0.0, 1.0, 3,
-                  false,
-                  tr("Assumed bound of the mismatch d%1 on subsystem %1. The law adds −D·m(Sₙ) with "
-                     "D = Σ|αᵢ|·d̄ᵢ (the true disturbance amplitude is set below).")
-                      .arg(i + 1));
-    }
     {
         auto* grid = static_cast<QGridLayout*>(law->layout());
         const int row = grid->rowCount();
@@ -267,10 +257,9 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
         const QString tip =
             tr("How the lumped bound D enters the law (Help ▸ The method). With sgn both controllers keep a "
                "residual square wave in u of about D/|Σαᵢbᵢ|; sat or none remove it, which is what "
-               "the paper's %1 figures show.\n"
+               "the paper's fuzzy-gain figures show.\n"
                "sgn: −D·sgn(Sₙ), Lyapunov-consistent (default). sat: −D·sat(Sₙ/S_scale). "
-               "none: dropped, as in the paper's figures.")
-                .arg(lane[1]);
+               "none: dropped, as in the paper's figures.");
         l->setToolTip(tip);
         mismatchBox_->setToolTip(tip);
         grid->addWidget(l, row, 0);
@@ -282,16 +271,10 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
         });
     }
     v->addWidget(law);
-
-    auto* fuzzy = group(tr("Fuzzy switching gain (%1)").arg(lane[1]), body_);
-    addSlider(fuzzy, QStringLiteral("k1"), QStringLiteral("k₁"), QString(), 0.001, 20.0, 3, true,
-              tr("Post-processing gain of the fuzzy block: η(Sₙ) = k₁·Σβⱼyⱼ/Σβⱼ. The paper compares k₁ = 0.01 "
-                 "(little chattering, slower) with k₁ = 5 (faster, more chattering)."));
-    addSlider(fuzzy, QStringLiteral("s_scale"), QStringLiteral("S_scale"), QString(), 1e-4, 10.0, 4, true,
-              tr("Input scaling of the fuzzy block: z = Sₙ / S_scale. A small S_scale saturates the fuzzy input "
-                 "early (k₁ = 5 chatters more only around S_scale = 0.001); it is also the boundary layer of the "
-                 "sat mismatch term."));
     v->addWidget(fuzzy);
+    for (QGroupBox* box : otherOrder) v->addWidget(box);
+    groups_ = {surfaces, law, fuzzy};
+    groups_.insert(groups_.end(), otherOrder.begin(), otherOrder.end());
 
     auto* run = group(tr("Disturbance and sampling"), body_);
     {
@@ -390,11 +373,20 @@ void ParameterPanel::showControls()
         else if (key == QStringLiteral("ts"))
             it.value()->setValue(sim_.ts * 1e3);
         else {
-            // Both: the fuzzy lane's own gains come from that lane, the rest from the first.
-            const bool fuzzyKey = key == QStringLiteral("k1") || key == QStringLiteral("s_scale");
-            const core::ControllerParams& from = (fuzzyKey && target() == Target::Both) ? applied_[1] : p;
-            if (auto v = core::getParameter(from, key.toStdString())) it.value()->setValue(*v);
+            // Shown when a lane the edits go to reads it; its value from the first such lane.
+            const std::string name = key.toStdString();
+            int from = -1;
+            for (int lane = 0; lane < 2 && from < 0; ++lane)
+                if (targets(lane) && core::controllerReads(lanes_[lane], name)) from = lane;
+            setRowVisible(key, from >= 0);
+            if (auto v = core::getParameter(from >= 0 ? applied_[from] : p, name)) it.value()->setValue(*v);
         }
+    }
+    for (QGroupBox* box : groups_) {
+        bool any = false;
+        for (auto it = controls_.begin(); it != controls_.end() && !any; ++it)
+            any = it.value()->parentWidget() == box && !it.value()->isHidden();
+        box->setVisible(any);
     }
     if (mismatchBox_) {
         const QSignalBlocker b(mismatchBox_);
@@ -413,81 +405,24 @@ void ParameterPanel::showControls()
     updateBadges();
 }
 
+bool ParameterPanel::targets(int lane) const
+{
+    const Target t = target();
+    return t == Target::Both || (lane == 0 && t == Target::Hrsmc) || (lane == 1 && t == Target::Hrfsmc);
+}
+
+void ParameterPanel::setRowVisible(const QString& key, bool visible)
+{
+    if (ParameterSlider* c = controls_.value(key, nullptr)) c->setVisible(visible);
+    if (QLabel* l = labels_.value(key, nullptr)) l->setVisible(visible);
+    if (QLabel* b = badges_.value(key, nullptr)) b->setVisible(visible);
+}
+
 bool ParameterPanel::eventFilter(QObject* watched, QEvent* event)
 {
     // The group's own resize: its width is final then (the panel's comes before its layout's).
     if (watched == surfaces_ && event->type() == QEvent::Resize) placeBadges();
     return QWidget::eventFilter(watched, event);
-}
-
-void ParameterPanel::placeBadges()
-{
-    if (!surfaces_ || badges_.isEmpty()) return;
-    auto* grid = static_cast<QGridLayout*>(surfaces_->layout());
-    // Beside the slider when label, slider, spin box and the badge's whole text fit the group.
-    int need = 0;
-    for (auto it = badges_.begin(); it != badges_.end(); ++it) {
-        const int row = badgeRows_.value(it.key());
-        const QLayoutItem* label = grid->itemAtPosition(row, 0);
-        const ParameterSlider* control = controls_.value(it.key(), nullptr);
-        if (!label || !control) continue;
-        need = std::max(need, label->sizeHint().width() + control->minimumSizeHint().width() +
-                                  it.value()->sizeHint().width() + 2 * grid->horizontalSpacing());
-    }
-    const QMargins m = grid->contentsMargins();
-    const bool beside = surfaces_->contentsRect().width() - m.left() - m.right() >= need;
-    if (beside == badgesBeside_) return;
-    badgesBeside_ = beside;
-    for (auto it = badges_.begin(); it != badges_.end(); ++it) {
-        const int row = badgeRows_.value(it.key());
-        grid->removeWidget(it.value());
-        if (beside)
-            grid->addWidget(it.value(), row, 2);
-        else
-            grid->addWidget(it.value(), row + 1, 1, 1, 2, Qt::AlignLeft | Qt::AlignTop);
-    }
-}
-
-QString ParameterPanel::badgeText(int i, double c, double bound)
-{
-    // Built from parts: QString::arg would read "c%10" as placeholder 10. Two decimals, as the
-    // bounds are quoted (66.97, 294.30); a symbol besides the colour, for colour-blind viewers.
-    const QString ci = QStringLiteral("c") + io::subscript(i), ci0 = ci + io::subscript(0);
-    if (!(c > 0.0)) return QStringLiteral("%1 ≤ 0 ✗").arg(ci);
-    const bool ok = c < bound;
-    return QStringLiteral("%1 %2 %3 = %4 %5")
-        .arg(ci, ok ? QStringLiteral("<") : QStringLiteral("≥"), ci0, io::decimals(bound, 2),
-             ok ? QStringLiteral("✓") : QStringLiteral("✗"));
-}
-
-void ParameterPanel::updateBadges()
-{
-    if (!plant_) return;
-    const core::SubVec bounds = plant_->slopeBounds();
-    for (auto it = badges_.begin(); it != badges_.end(); ++it) {
-        const int i = it.key().mid(1).toInt() - 1;
-        // What the slope's control shows: the user's value at once, the applied one after the report.
-        const ParameterSlider* control = controls_.value(it.key(), nullptr);
-        const double c = control ? control->value() : shown().c[i];
-        const bool ok = c > 0.0 && c < bounds[i];
-        const QString ci = QStringLiteral("c") + sub(i + 1);
-        QLabel* b = it.value();
-        const QString real = trueBounds_ ? tr(" · true %1").arg(io::decimals((*trueBounds_)[i], 2)) : QString();
-        b->setText(badgeText(i + 1, c, bounds[i]) + real);
-        b->setToolTip(tr("%1 = %2, bound %3 = %4 (the stability condition, Help ▸ The method): %5")
-                          .arg(ci, QString::number(c, 'g', 4), ci + sub(0), io::decimals(bounds[i], 2),
-                               ok ? tr("within the bound") : tr("outside the bound — stability is not guaranteed")) +
-                      (trueBounds_ ? tr("\nThe true plant's bound, from its parameters: %1 (the controllers design "
-                                        "against the model's).")
-                                         .arg(io::decimals((*trueBounds_)[i], 2))
-                                   : QString()));
-        b->setProperty("within", ok);
-        b->setStyleSheet(ok ? QStringLiteral("QLabel { color: #1b5e20; background: #e3f2e5; border-radius: 3px;"
-                                             " padding: 1px 4px; }")
-                            : QStringLiteral("QLabel { color: #b00020; background: #fde7ea; border-radius: 3px;"
-                                             " padding: 1px 4px; font-weight: bold; }"));
-    }
-    placeBadges();  // a longer text may no longer fit beside its slider
 }
 
 void ParameterPanel::showError(const QString& message)

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// ParameterPanel: every tunable of both controllers and of the run (Help ▸ The method, The
-// parameters) as labelled slider + spin box pairs with units and tooltips, a badge per c_i
+// ParameterPanel: every tunable of both lanes' controllers and of the run (Help ▸ The method, The
+// parameters) as labelled slider + spin box pairs with units and tooltips (ParameterSpec: from
+// the parameter's name, for any n and any controller; only what the targeted lanes' controllers
+// read is shown, core::controllerReads), a badge per c_i
 // telling whether c_i < c_i0 (the stability condition) with the bound's value and a symbol, and a
 // selector for which controller an edit applies to (Both by default).
 //
@@ -21,8 +23,11 @@
 
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 class QCheckBox;
+class QGroupBox;
 class QComboBox;
 class QLabel;
 class QSpinBox;
@@ -31,6 +36,7 @@ class QVBoxLayout;
 
 namespace hsmc::ui {
 
+class LanePicker;
 class ParameterSlider;
 
 class ParameterPanel : public QWidget {
@@ -62,6 +68,8 @@ public:
     [[nodiscard]] QString notice() const;
 
     [[nodiscard]] Target target() const;
+    /// Each lane's controller (its picked() signal is the lab window's to act on).
+    [[nodiscard]] LanePicker* lanePicker() const { return lanePicker_; }
     /// The control for a controller parameter name ("c1", "k1", …) or a run setting
     /// ("amplitude", "ts"); nullptr if there is none.
     [[nodiscard]] ParameterSlider* control(const QString& name) const { return controls_.value(name, nullptr); }
@@ -79,6 +87,10 @@ protected:
 
 private:
     void placeBadges();
+    void addBadge(QWidget* surfaces, const QString& key);
+    /// Whether an edit of the selected target goes to lane `lane`.
+    [[nodiscard]] bool targets(int lane) const;
+    void setRowVisible(const QString& key, bool visible);
     ParameterSlider* addSlider(QWidget* box, const QString& name, const QString& label, const QString& unit, double min,
                                double max, int decimals, bool log, const QString& tooltip);
     void updateBadges();
@@ -91,6 +103,7 @@ private:
     QVBoxLayout* layout_ = nullptr;
     QWidget* body_ = nullptr;
     QComboBox* targetBox_ = nullptr;
+    LanePicker* lanePicker_ = nullptr;
     QComboBox* mismatchBox_ = nullptr;
     QCheckBox* disturbanceBox_ = nullptr;
     QSpinBox* seedBox_ = nullptr;
@@ -98,6 +111,9 @@ private:
     QLabel* notice_ = nullptr;
     QTimer* noticeTimer_ = nullptr;
     QMap<QString, ParameterSlider*> controls_;
+    QMap<QString, QLabel*> labels_;   // each control's label (hidden with it)
+    std::vector<QGroupBox*> groups_;  // the controllers' groups (hidden when none of their rows is shown)
+    std::string lanes_[2];            // each lane's controller id
     QMap<QString, QLabel*> badges_;
     QMap<QString, int> badgeRows_;  // the grid row of each badge's slider (the next row is kept free)
     bool badgesBeside_ = true;

@@ -168,7 +168,7 @@ void TruePlantPanel::setPlant(std::shared_ptr<const core::Plant> plant, const co
     const QString inputUnit = qs(plant_->inputUnit());
     auto* actuator = group(tr("Actuator"), body_);
     addSlider(actuator, QStringLiteral("u_max"), QStringLiteral("u_max"), inputUnit, 0.0,
-              plant_->id() == "pendubot" ? 20.0 : 200.0, 2, false,
+              10.0 * plant_->referenceKick(plant_->drivenCoordinate()), 2, false,
               tr("The plant receives u limited to ±u_max (0: no limit). The law does not know: past the limit "
                  "the reaching argument no longer holds."));
     addSlider(actuator, QStringLiteral("lag"), QStringLiteral("τ"), tr("ms"), 0.0, 50.0, 2, false,

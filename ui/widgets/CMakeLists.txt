@@ -5,7 +5,7 @@ add_library(hsmc_widgets STATIC
   Palette.h
   LaneLabels.h
   PlotStyle.h PlotStyle.cpp
-  PlantView.h PlantView.cpp
+  PlantView.h PlantView.cpp PlantViewLabels.cpp
   KickDrag.h KickDrag.cpp
   FuzzyEditor.h FuzzyEditor.cpp
   FuzzyFileActions.h FuzzyFileActions.cpp

@@ -61,12 +61,8 @@ int slider(const core::Plant& plant)
 
 double referenceKick(const core::Plant& plant, int joint)
 {
-    // Checked with a 50 ms pulse at t = 1 s of the paper's cases: each of these moves the plant
-    // visibly (a link by 0.05 … 0.2 rad) and HRSMC and HRFSMC both bring it back.
-    const std::string key(plant.jointKey(joint));
-    if (plant.id() == "pendubot") return key == "joint1" ? 2.0 : 0.1;
-    if (key == "cart") return 10.0;
-    return key == "joint1" ? 0.05 : 0.02;
+    // What the plant declares (checked values for the paper's plants, a mass-matrix rule otherwise).
+    return plant.referenceKick(joint);
 }
 
 std::optional<KickPick> pickKick(const core::Plant& plant, const core::State& x, core::Point2 press,

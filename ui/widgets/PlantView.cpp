@@ -26,12 +26,24 @@ constexpr double kPendubotXSpan = 1.8, kPendubotYMin = -1.12, kPendubotYMax = 1.
 constexpr double kCartYMin = -0.66, kCartYMax = 1.12, kCartMinXSpan = 1.9;
 // Cart body and wheels (R units): sized to look like a cart, not to any physical parameter.
 constexpr double kCartW = 0.6, kCartH = 0.2, kWheelR = 0.065;
+// A spatial plant (the rotary pendulum): the side view gets the Pendubot's heights and room for
+// the arm and the pendulum laid along x; the top view a square with room for both laid flat.
+constexpr double kSideXSpan = 2.1, kTopSpan = 2.15;
 
 bool finite(const core::PlantPose& pose)
 {
-    for (int i = 0; i < pose.chainSize; ++i)
+    for (int i = 0; i < pose.chainSize; ++i) {
         if (!std::isfinite(pose.chain[i].x) || !std::isfinite(pose.chain[i].y)) return false;
+        if (pose.spatial &&
+            !(std::isfinite(pose.chain3[i].x) && std::isfinite(pose.chain3[i].y) && std::isfinite(pose.chain3[i].z)))
+            return false;
+    }
     return pose.chainSize > 0;
+}
+
+double length(core::Point2 a, core::Point2 b)
+{
+    return std::hypot(b.x - a.x, b.y - a.y);
 }
 
 // A filled triangular head at `tip`, pointing along unit vector `dir` (screen coordinates).
@@ -61,8 +73,21 @@ void PlantView::setPlant(std::shared_ptr<const core::Plant> plant)
     camX_ = 0.0;
     if (plant_) {
         reach_ = plant_->reach() > 0.0 ? plant_->reach() : 1.0;
-        onCart_ = plant_->pose(core::State{}).onCart;
-        uRef_ = onCart_ ? 20.0 : 2.0;
+        const core::PlantPose upright = plant_->pose(core::State{});
+        onCart_ = upright.onCart;
+        spatial_ = upright.spatial;
+        // The upright reference rises from the first joint whose link points up at x = 0: the
+        // pivot of the planar plants, the arm's end of the rotary pendulum (its arm lies flat).
+        uprightFrom_ = 0;
+        for (int i = 0; i + 1 < upright.chainSize; ++i) {
+            const double dy = upright.chain[i + 1].y - upright.chain[i].y;
+            if (dy > 0.5 * length(upright.chain[i], upright.chain[i + 1])) {
+                uprightFrom_ = i;
+                break;
+            }
+        }
+        const double kick = plant_->referenceKick(plant_->drivenCoordinate());
+        uRef_ = std::isfinite(kick) && kick > 0.0 ? kick : 1.0;
     }
     updateLayout();
     update();
@@ -113,6 +138,11 @@ QPointF PlantView::toWidget(const core::Point2& p) const
     return {originPx_.x() + (p.x - camX_) * ppm_, originPx_.y() - p.y * ppm_};
 }
 
+QPointF PlantView::toTopView(const core::Point2& p) const
+{
+    return {topOriginPx_.x() + p.x * ppm_, topOriginPx_.y() - p.y * ppm_};
+}
+
 double PlantView::tipRadius() const
 {
     return linkWidth_ * 0.95;
@@ -161,9 +191,30 @@ void PlantView::updateLayout()
     const double yMin = onCart_ ? kCartYMin : kPendubotYMin, yMax = onCart_ ? kCartYMax : kPendubotYMax;
     const double xSpan = onCart_ ? kCartMinXSpan : kPendubotXSpan;
     const double hWorld = std::max(1.0, h - band);
-    ppm_ = std::min(hWorld / ((yMax - yMin) * R), w / (xSpan * R));
-    // Centre the world window in the space below the band; x = camX_ sits at the horizontal centre.
-    originPx_ = QPointF(w / 2.0, band + hWorld / 2.0 + 0.5 * (yMin + yMax) * R * ppm_);
+    if (spatial_) {
+        // Two panes under the band, each with its caption line: beside each other when the
+        // widget is wider than the panes' room is tall, else stacked (the lab's tall dock).
+        const QFontMetricsF cfm(tickFont_);
+        const double cap = cfm.ascent() + cfm.descent() + 4.0;
+        if (w >= hWorld) {
+            sidePane_ = QRectF(0, band, w / 2, hWorld);
+            topPane_ = QRectF(w / 2, band, w / 2, hWorld);
+        } else {
+            sidePane_ = QRectF(0, band, w, hWorld / 2);
+            topPane_ = QRectF(0, band + hWorld / 2, w, hWorld / 2);
+        }
+        auto fit = [&](const QRectF& pane, double xs, double ys) {
+            return std::min(std::max(1.0, pane.height() - cap) / (ys * R), pane.width() / (xs * R));
+        };
+        ppm_ = std::min(fit(sidePane_, kSideXSpan, yMax - yMin), fit(topPane_, kTopSpan, kTopSpan));
+        const double sideMid = sidePane_.top() + cap + 0.5 * (sidePane_.height() - cap);
+        originPx_ = QPointF(sidePane_.center().x(), sideMid + 0.5 * (yMin + yMax) * R * ppm_);
+        topOriginPx_ = QPointF(topPane_.center().x(), topPane_.top() + cap + 0.5 * (topPane_.height() - cap));
+    } else {
+        ppm_ = std::min(hWorld / ((yMax - yMin) * R), w / (xSpan * R));
+        // Centre the world window in the space below the band; x = camX_ sits at the horizontal centre.
+        originPx_ = QPointF(w / 2.0, band + hWorld / 2.0 + 0.5 * (yMin + yMax) * R * ppm_);
+    }
     // Thick enough to read from the back of a lecture hall, thin enough for a small dock.
     // (The Pendubot's links are short against its swing room, so they get a larger share.)
     linkWidth_ = std::clamp((onCart_ ? 0.055 : 0.07) * R * ppm_, 3.0, 28.0);
@@ -195,7 +246,7 @@ void PlantView::followCart()
         camX_ = 0.0;
         return;
     }
-    const double xc = x_[4];  // cart position (controller coordinate x5)
+    const double xc = plant_->pose(x_).chain[0].x;  // the cart, where the pose puts it
     if (!std::isfinite(xc)) return;
     // Dead zone: the camera stays put while the cart (and a swing of its rods) is in view,
     // so small motions are seen against a still track; near an edge the track scrolls.
@@ -228,17 +279,26 @@ void PlantView::paintEvent(QPaintEvent*)
 
     if (ok) {
         // Dashed upright reference through the pivot: where the controller wants every link.
-        const core::Point2 pivot = pose.chain[0];
+        const int from = std::min(uprightFrom_, pose.chainSize - 1);
+        double below = 0.0;  // the chain's length before the reference (the rotary pendulum's arm)
+        for (int i = 0; i < from; ++i) {
+            const core::Point3 a = pose.chain3[i], b = pose.chain3[i + 1];
+            below +=
+                pose.spatial ? std::hypot(b.x - a.x, b.y - a.y, b.z - a.z) : length(pose.chain[i], pose.chain[i + 1]);
+        }
+        const core::Point2 pivot = pose.chain[from];
         QPen ref(palette::reference(), std::max(1.5, linkWidth_ * 0.22), Qt::DashLine, Qt::FlatCap);
         p.setPen(ref);
-        p.drawLine(toWidget(pivot), toWidget({pivot.x, pivot.y + 1.15 * reach_}));
+        p.drawLine(toWidget(pivot), toWidget({pivot.x, pivot.y + 1.15 * std::max(0.2 * reach_, reach_ - below)}));
 
         if (onCart_) drawCart(p, pose);
         // The torque arc lies under the links (it is about joint 1, which they hide anyway);
-        // the force arrow beside the cart never meets them.
-        if (!onCart_) drawTorqueArc(p);
+        // the force arrow beside the cart never meets them. A spatial plant's torque turns it
+        // about the vertical: its arc is in the top view.
+        if (!onCart_ && !spatial_) drawTorqueArc(p);
         drawLinks(p, pose);
         if (onCart_) drawForceArrow(p, pose);
+        if (spatial_) drawTopView(p, pose);
     }
     drawLabels(p, pose);
     if (!ok) {
@@ -328,12 +388,13 @@ void PlantView::drawCart(QPainter& p, const core::PlantPose& pose) const
 void PlantView::drawLinks(QPainter& p, const core::PlantPose& pose) const
 {
     // Outline under each link keeps it legible over the track, the column and the other view.
+    // Alternating shades tell the links apart where they fold over each other.
     const QColor colours[2] = {accent_.darker(135), accent_};
     for (int i = 0; i + 1 < pose.chainSize; ++i) {
         const QPointF a = toWidget(pose.chain[i]), b = toWidget(pose.chain[i + 1]);
         p.setPen(QPen(palette::ink(), linkWidth_ + 3.0, Qt::SolidLine, Qt::RoundCap));
         p.drawLine(a, b);
-        p.setPen(QPen(colours[std::min(i, 1)], linkWidth_, Qt::SolidLine, Qt::RoundCap));
+        p.setPen(QPen(colours[i % 2], linkWidth_, Qt::SolidLine, Qt::RoundCap));
         p.drawLine(a, b);
     }
     // Joints: white with an ink ring (the pivot and the elbows), the tip a solid accent disc.
@@ -343,6 +404,37 @@ void PlantView::drawLinks(QPainter& p, const core::PlantPose& pose) const
     for (int i = 0; i + 1 < pose.chainSize; ++i) p.drawEllipse(toWidget(pose.chain[i]), jr, jr);
     p.setBrush(accent_);
     p.drawEllipse(toWidget(pose.chain[pose.chainSize - 1]), tipRadius(), tipRadius());
+}
+
+void PlantView::drawTopView(QPainter& p, const core::PlantPose& pose) const
+{
+    // The pane's divider, then the same drawing (links, joints, torque arc) moved to the top
+    // view: toWidget is a translation of toTopView, so the painter's translation does it.
+    p.setPen(QPen(palette::track(), 1.0));
+    if (topPane_.top() > sidePane_.top())
+        p.drawLine(QPointF(topPane_.left() + 6, topPane_.top()), QPointF(topPane_.right() - 6, topPane_.top()));
+    else
+        p.drawLine(QPointF(topPane_.left(), topPane_.top() + 6), QPointF(topPane_.left(), topPane_.bottom() - 6));
+    core::PlantPose top = pose;
+    top.onCart = false;
+    for (int i = 0; i < pose.chainSize; ++i) top.chain[i] = {pose.chain3[i].x, pose.chain3[i].y};
+    p.save();
+    p.translate(topOriginPx_ - originPx_);  // off a cart camX_ is 0
+    // The first link's circle (the arm's path about the vertical axis), dashed like the upright.
+    if (pose.chainSize >= 2) {
+        const double r = length(top.chain[0], top.chain[1]) * ppm_;
+        p.setPen(QPen(palette::reference(), std::max(1.5, linkWidth_ * 0.22), Qt::DashLine, Qt::FlatCap));
+        p.setBrush(Qt::NoBrush);
+        p.drawEllipse(toWidget(top.chain[0]), r, r);
+    }
+    // The motor seen from above, under the links.
+    const double hs = 0.13 * reach_ * ppm_;
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(0xce, 0xd4, 0xda));
+    p.drawEllipse(toWidget(top.chain[0]), hs, hs);
+    drawTorqueArc(p);
+    drawLinks(p, top);
+    p.restore();
 }
 
 void PlantView::drawForceArrow(QPainter& p, const core::PlantPose& pose) const
@@ -386,76 +478,6 @@ void PlantView::drawTorqueArc(QPainter& p) const
     p.setPen(Qt::NoPen);
     p.setBrush(palette::effort());
     arrowHead(p, tip, tangent, head, head * 0.55);
-}
-
-namespace {
-// Text over a translucent patch of the ground colour, so a link or the reference line passing
-// behind a label does not make it unreadable.
-void haloText(QPainter& p, QPointF baseline, const QString& text, const QColor& colour)
-{
-    const QFontMetricsF fm(p.font());
-    const QRectF box(baseline.x() - 3, baseline.y() - fm.ascent() - 1, fm.horizontalAdvance(text) + 6,
-                     fm.ascent() + fm.descent() + 2);
-    QColor g = palette::ground();
-    g.setAlpha(215);
-    p.fillRect(box, g);
-    p.setPen(colour);
-    p.drawText(baseline, text);
-}
-}  // namespace
-
-std::vector<PlantView::Label> PlantView::labels(const core::PlantPose& pose) const
-{
-    const QFontMetricsF tfm(titleFont_), vfm(valueFont_);
-    const double m = std::max(4.0, valueFont_.pixelSize() * 0.5);
-    std::vector<Label> out;
-    auto add = [&](const QString& text, QPointF baseline, const QFont& font, const QColor& colour) {
-        const QFontMetricsF fm(font);
-        const QRectF box(baseline.x() - 3, baseline.y() - fm.ascent() - 1, fm.horizontalAdvance(text) + 6,
-                         fm.ascent() + fm.descent() + 2);
-        out.push_back({text, baseline, box, font, colour});
-    };
-    double y = m + tfm.ascent();
-    if (!title_.isEmpty()) {
-        add(title_, QPointF(m, y), titleFont_, accent_);
-        y += tfm.descent();
-    }
-    const QString unit =
-        plant_ ? QString::fromUtf8(plant_->inputUnit().data(), qsizetype(plant_->inputUnit().size())) : QString();
-    const QString sym = onCart_ ? QStringLiteral("F") : QStringLiteral("τ");
-    QString effort =
-        QStringLiteral("%1 = %2 %3").arg(sym, QString::asprintf("%+.2f", std::abs(u_) < 0.005 ? 0.0 : u_), unit);
-    effort.replace(QLatin1Char('-'), QChar(0x2212));
-    add(effort, QPointF(m, y + vfm.ascent() + 2), valueFont_, palette::effort());
-
-    const QString time = timeText();
-    add(time, QPointF(width() - m - vfm.horizontalAdvance(time), m + tfm.ascent()), valueFont_, palette::ink());
-    if (onCart_ && pose.chainSize > 0) {
-        QString pos = QStringLiteral("x = %1 m")
-                          .arg(QString::asprintf("%+.3f", std::abs(pose.chain[0].x) < 0.0005 ? 0.0 : pose.chain[0].x));
-        pos.replace(QLatin1Char('-'), QChar(0x2212));
-        // Right-aligned beside the effort, or under it where the view is too narrow for both.
-        const bool stacked = stackValues();
-        const double baseline = y + vfm.ascent() + 2 + (stacked ? vfm.ascent() + vfm.descent() + 4.0 : 0.0);
-        const double x = stacked ? m : width() - m - vfm.horizontalAdvance(pos);
-        add(pos, QPointF(x, baseline), valueFont_, palette::mutedInk());
-    }
-    return out;
-}
-
-std::vector<QRectF> PlantView::labelRects() const
-{
-    std::vector<QRectF> out;
-    for (const Label& l : labels(plant_ ? plant_->pose(x_) : core::PlantPose{})) out.push_back(l.box);
-    return out;
-}
-
-void PlantView::drawLabels(QPainter& p, const core::PlantPose& pose) const
-{
-    for (const Label& l : labels(pose)) {
-        p.setFont(l.font);
-        haloText(p, l.baseline, l.text, l.colour);
-    }
 }
 
 }  // namespace hsmc::ui

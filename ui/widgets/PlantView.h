@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // PlantView: the live drawing of one plant — links, joints, the cart on its track, the control
-// effort (a force arrow on the cart, a torque arc at the Pendubot's driven joint) with its value,
-// the controller's name in its accent colour and the simulation time.
+// effort (a force arrow on the cart, a torque arc at a driven joint) with its value, the
+// controller's name in its accent colour and the simulation time. Any chain the plant's pose
+// gives is drawn (a cart and up to four points); a plant that moves in 3-D (PlantPose::spatial,
+// the rotary pendulum) is drawn twice in the same widget, a side view and a top view, labelled,
+// side by side in a wide widget and one above the other in a tall one.
 //
 // The scale is fixed per plant (set in setPlant from Plant::reach() and the widget size), so a
 // swing looks as large as it is and two views side by side are comparable. The cart view
@@ -46,13 +49,21 @@ public:
     [[nodiscard]] const core::State& state() const { return x_; }
     [[nodiscard]] double time() const { return t_; }
 
-    /// |u| that draws at tanh(1) ≈ 76 % of the longest arrow / arc (N or N·m). Defaults: 2 N·m
-    /// for the Pendubot, 20 N for the cart. Use the same value in views you compare.
+    /// |u| that draws at tanh(1) ≈ 76 % of the longest arrow / arc (N or N·m). Default: the
+    /// plant's reference kick at its driven coordinate. Use the same value in views you compare.
     void setEffortScale(double uReference);
     [[nodiscard]] double effortScale() const { return uRef_; }
 
-    /// Where world point p (m) is drawn, in widget pixels (for tests and overlays).
+    /// Where world point p (m) is drawn, in widget pixels (for tests and overlays); a spatial
+    /// plant: p in its side view (x, z).
     [[nodiscard]] QPointF toWidget(const core::Point2& p) const;
+    /// A spatial plant: where point p (m; x right, y away) of its top view is drawn.
+    [[nodiscard]] QPointF toTopView(const core::Point2& p) const;
+    /// Whether the plant is drawn as a side view and a top view (PlantPose::spatial).
+    [[nodiscard]] bool spatial() const { return spatial_; }
+    /// A spatial plant: the two panes (side view, top view) in widget pixels; empty otherwise.
+    [[nodiscard]] QRectF sidePane() const { return spatial_ ? sidePane_ : QRectF(); }
+    [[nodiscard]] QRectF topPane() const { return spatial_ ? topPane_ : QRectF(); }
     /// The fixed drawing scale, px per metre.
     [[nodiscard]] double pixelsPerMetre() const { return ppm_; }
     /// Drawn radius of the tip marker, px.
@@ -80,6 +91,7 @@ private:
     void drawCart(QPainter& p, const core::PlantPose& pose) const;
     void drawBase(QPainter& p) const;
     void drawLinks(QPainter& p, const core::PlantPose& pose) const;
+    void drawTopView(QPainter& p, const core::PlantPose& pose) const;
     void drawForceArrow(QPainter& p, const core::PlantPose& pose) const;
     void drawTorqueArc(QPainter& p) const;
     void drawLabels(QPainter& p, const core::PlantPose& pose) const;
@@ -104,6 +116,10 @@ private:
     // World window (m) the layout fits into the widget, and the resulting mapping.
     double reach_ = 1.0;
     bool onCart_ = false;
+    bool spatial_ = false;
+    int uprightFrom_ = 0;  // the chain point the upright reference rises from (the first link up at x = 0)
+    QRectF sidePane_, topPane_;
+    QPointF topOriginPx_;     // where the top view's (0, 0) is drawn
     double ppm_ = 100.0;      // px per metre
     QPointF originPx_;        // where world (camX_, 0) is drawn
     double camX_ = 0.0;       // world x at the horizontal centre (cart view only)

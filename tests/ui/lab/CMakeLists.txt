@@ -25,3 +25,4 @@ hsmc_add_test(realplant SOURCES tst_realplant.cpp LIBS hsmc_ui GUI LABELS ui lab
 target_compile_definitions(tst_realplant PRIVATE HSMC_CLI_PATH="$<TARGET_FILE:hsmc-cli>")
 add_dependencies(tst_realplant hsmc-cli)
 hsmc_add_test(labkick SOURCES tst_labkick.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
+hsmc_add_test(anycontroller SOURCES tst_anycontroller.cpp LIBS hsmc_ui GUI LABELS ui lab gui)
