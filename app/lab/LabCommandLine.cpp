@@ -153,7 +153,8 @@ LabCommandLine LabCommandLine::parse(const QStringList& arguments)
         QStringList known;
         for (const std::string& id : ids) known << QString::fromStdString(id);
         if (!known.contains(o.plant))
-            return refuse(QStringLiteral("--plant: '%1' is not %2").arg(o.plant, known.join(QStringLiteral(" or "))));
+            return refuse(QStringLiteral("--plant: '%1' is not a plant the lab knows (known: %2)")
+                              .arg(o.plant, known.join(QStringLiteral(", "))));
     }
     if (p.isSet(cli.rate)) {
         bool ok = false;

@@ -3,6 +3,7 @@
 // options), then the real executables with no display at all (env -u DISPLAY -u WAYLAND_DISPLAY
 // -u QT_QPA_PLATFORM): --version, --help and bad input answer before a GUI application exists.
 #include "LabCommandLine.h"
+#include "plants/Plant.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -125,7 +126,8 @@ private slots:
         QTest::newRow("rate nan") << QStringList{"--rate", "nan"} << "--rate must be 0 or between 0.1 and 10";
         QTest::newRow("rate words") << QStringList{"--rate", "fast"} << "--rate must be 0 or between 0.1 and 10";
         QTest::newRow("unknown plant") << QStringList{"--plant", "moon"}
-                                       << "--plant: 'moon' is not pendubot or cart-double-pendulum";
+                                       << "--plant: 'moon' is not a plant the lab knows (known: " +
+                                              QString::fromStdString(hsmc::core::plantIdList()) + ")";
         QTest::newRow("preset and plant") << QStringList{"--preset", "a.json", "--plant", "pendubot"}
                                           << "--preset and --plant do not go together (a preset names its plant)";
         QTest::newRow("empty preset") << QStringList{"--preset="} << "--preset: the file name is empty";
@@ -153,6 +155,14 @@ private slots:
         QTest::newRow("duration inf") << QStringList{"--export", "x.png", "--duration", "inf"}
                                       << "--duration must be a number of seconds in (0, 3600]";
     }
+    void theUnknownPlantMessageListsEveryPlant()
+    {
+        // The paper's two plants and the two the lab added after them, whatever else is registered.
+        const LabCommandLine r = parse({"--plant", "moon"});
+        for (const char* id : {"pendubot", "cart-double-pendulum", "cart-pole", "furuta-pendulum"})
+            QVERIFY2(r.err.contains(QString::fromLatin1(id)), id);
+    }
+
     void refusals()
     {
         QFETCH(QStringList, args);

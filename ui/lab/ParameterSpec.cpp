@@ -11,7 +11,9 @@
 #include <QStringList>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <string>
 
 namespace hsmc::ui {
 
@@ -84,13 +86,13 @@ ParameterSpec parameterSpec(const std::string& name, const core::Plant* plant, d
                "the surface sooner, with a larger control effort.");
     } else if (name == "eta") {
         s.group = ParameterSpec::Group::Law;
-        s.range = {0.0, 30.0, 3, false};
+        s.range = {0.0, std::max(30.0, 3.0 * paperValue), 3, false};
         s.tooltip = tr("Constant switching gain: −η·sgn(Sₙ) gives finite-time reaching and robustness. Larger η: "
                        "more robust, more chattering. The fuzzy controller replaces it with η(Sₙ). Lanes: %1 | %2.")
                         .arg(lane[0], lane[1]);
     } else if (stem == "dbar" && i >= 1 && i <= core::kMaxSubsystems) {
         s.group = ParameterSpec::Group::Law;
-        s.range = {0.0, 1.0, 3, false};
+        s.range = {0.0, std::max(1.0, 3.0 * paperValue), 3, false};
         s.tooltip = tr("Assumed bound of the mismatch d%1 on subsystem %1. The law adds −D·m(Sₙ) with "
                        "D = Σ|αᵢ|·d̄ᵢ (the true disturbance amplitude is set below).")
                         .arg(i);
@@ -110,6 +112,46 @@ ParameterSpec parameterSpec(const std::string& name, const core::Plant* plant, d
                "layer of the sat mismatch term.");
     } else if ((stem == "p" || stem == "y") && i >= 1 && i <= core::kFuzzySets) {
         s.group = ParameterSpec::Group::None;
+    } else if (stem == "lqr_q" && i >= 1 && i <= core::kMaxStates) {
+        s.group = ParameterSpec::Group::Other;
+        s.label = QStringLiteral("q") + sub(i);
+        s.range = {0.0, std::max(100.0, 3.0 * paperValue), 3, false};  // 0 allowed: a state the cost leaves out
+        // Built from parts: QString::arg would read "%1²" as placeholder 12 (² is a digit to Qt).
+        const QString xi = QStringLiteral("x") + sub(i);
+        s.tooltip = tr("LQR's weight of %1 in the cost J = ∫ xᵀQx + R·u² dt (Q = diag(q₁ … q₂ₙ)). A larger "
+                       "weight holds %2 tighter, with more effort.")
+                        .arg(xi + QStringLiteral("²"), xi);
+    } else if (name == "lqr_r") {
+        s.group = ParameterSpec::Group::Other;
+        s.label = QStringLiteral("R");
+        s.range = {1e-3, 100.0, 4, true};
+        s.tooltip = tr("LQR's weight of u² in the cost: a larger R asks for less effort, a slower response.");
+    } else if (stem == "smc_a" && i >= 2 && i <= core::kMaxSubsystems) {
+        s.group = ParameterSpec::Group::Other;
+        s.label = QStringLiteral("a") + sub(i);
+        s.range = {0.01, 100.0, 4, true};
+        s.tooltip =
+            tr("SMC's weight of the subsystem surface s%1 in its one surface s = Σ aᵢ·sᵢ (a₁ = 1).").arg(sub(i));
+    } else if (name == "smc_k") {
+        s.group = ParameterSpec::Group::Other;
+        s.label = QStringLiteral("K");
+        s.unit = plant ? QString::fromUtf8(plant->inputUnit().data(), qsizetype(plant->inputUnit().size())) : QString();
+        s.range = {0.0, std::max(20.0, 3.0 * paperValue), 3, false};
+        s.tooltip = tr("SMC's switching gain: the law's −K·sat(s/φ) term. Larger K: more robust, more effort.");
+    } else if (name == "smc_phi") {
+        s.group = ParameterSpec::Group::Other;
+        s.label = QStringLiteral("φ");
+        s.range = {1e-3, 1.0, 4, true};
+        s.tooltip =
+            tr("SMC's boundary layer: inside |s| < φ the switching is linear, so u does not chatter; a "
+               "wider layer leaves a larger residual error.");
+    } else if (name == "st_k1" || name == "st_k2") {
+        s.group = ParameterSpec::Group::Other;
+        s.label = QStringLiteral("k") + sub(i);
+        s.range = {0.0, std::max(i == 1 ? 30.0 : 60.0, 3.0 * paperValue), 3, false};
+        s.tooltip = i == 1 ? tr("Super-twisting's proportional gain: −k₁·|Sₙ|^½·sgn(Sₙ).")
+                           : tr("Super-twisting's integral gain: v̇ = −k₂·sgn(Sₙ), the term that removes the "
+                                "chattering of a first-order law.");
     } else {
         // A parameter of a controller the panel has no words for: two decades either side of
         // its default, so the default sits mid-slider and a typo of ten is still in reach.
@@ -123,6 +165,7 @@ ParameterSpec parameterSpec(const std::string& name, const core::Plant* plant, d
         s.tooltip = tr("%1, read by %2 (Help ▸ The parameters). Default %3.")
                         .arg(s.label, s.groupTitle, QString::number(paperValue, 'g', 6));
     }
+    if (s.group == ParameterSpec::Group::Other && s.groupTitle.isEmpty()) s.groupTitle = readers(name);
     return s;
 }
 

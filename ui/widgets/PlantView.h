@@ -86,6 +86,7 @@ private:
     void updateLayout();                           // scale, origin and fonts from the widget size
     [[nodiscard]] double labelBandHeight() const;  // px above the drawing for the labels
     [[nodiscard]] bool stackValues() const;        // the cart's position under the effort (narrow view)
+    [[nodiscard]] int effortDecimals() const;      // of the effort's value, from the effort scale
     void followCart();                             // moves the camera so the cart stays in view
     void drawTrack(QPainter& p) const;
     void drawCart(QPainter& p, const core::PlantPose& pose) const;

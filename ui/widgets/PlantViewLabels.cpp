@@ -7,6 +7,7 @@
 
 #include <QPainter>
 
+#include <algorithm>
 #include <cmath>
 
 namespace hsmc::ui {
@@ -26,6 +27,14 @@ void haloText(QPainter& p, QPointF baseline, const QString& text, const QColor& 
     p.drawText(baseline, text);
 }
 }  // namespace
+
+int PlantView::effortDecimals() const
+{
+    // Three significant digits of the plant's usual effort (2 for the Pendubot's 2 N·m and the
+    // carts' newtons, 4 for a small rotary pendulum's hundredths of a newton-metre).
+    const int d = 2 - static_cast<int>(std::floor(std::log10(uRef_)));
+    return std::clamp(d, 2, 5);
+}
 
 std::vector<PlantView::Label> PlantView::labels(const core::PlantPose& pose) const
 {
@@ -47,7 +56,8 @@ std::vector<PlantView::Label> PlantView::labels(const core::PlantPose& pose) con
         plant_ ? QString::fromUtf8(plant_->inputUnit().data(), qsizetype(plant_->inputUnit().size())) : QString();
     const QString sym = plant_ && plant_->inputUnit() == "N" ? QStringLiteral("F") : QStringLiteral("τ");
     QString effort =
-        QStringLiteral("%1 = %2 %3").arg(sym, QString::asprintf("%+.2f", std::abs(u_) < 0.005 ? 0.0 : u_), unit);
+        QStringLiteral("%1 = %2 %3").arg(sym, QString::number(std::abs(u_) < 0.5 * std::pow(10.0, -effortDecimals()) ? 0.0 : u_, 'f', effortDecimals()), unit);
+    if (!effort.contains(QLatin1Char('-'))) effort.insert(effort.indexOf(QLatin1Char('=')) + 2, QLatin1Char('+'));
     effort.replace(QLatin1Char('-'), QChar(0x2212));
     add(effort, QPointF(m, y + vfm.ascent() + 2), valueFont_, palette::effort());
 

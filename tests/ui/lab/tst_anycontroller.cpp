@@ -7,6 +7,8 @@
 #include "EditHistory.h"
 #include "LabTuning.h"
 #include "LabWindow.h"
+#include "bridge/SimulationBridge.h"
+#include "widgets/LaneLabels.h"
 #include "LanePicker.h"
 #include "ParameterPanel.h"
 #include "ParameterSlider.h"
@@ -20,6 +22,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QFile>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -102,9 +105,19 @@ private slots:
         QVERIFY(!panel->control(QStringLiteral("c%1").arg(n + 1)));
 
         // A brief run: both lanes' curves fill, the animation paints the plant in the lane's colour.
+        // A lane whose controller lets the plant fall stops the run (the lab's business is to show
+        // it, the gains are core's): then the stop names that lane's controller.
+        QSignalSpy stopped(w->bridge(), &ui::SimulationBridge::stopped);
         w->run();
-        QTRY_VERIFY_WITH_TIMEOUT(w->plots()->curvePoints(0, 0) >= 100 && w->plots()->curvePoints(0, 1) >= 100, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            (w->plots()->curvePoints(0, 0) >= 100 && w->plots()->curvePoints(0, 1) >= 100) || stopped.count() > 0, 20000);
         w->pause();
+        QVERIFY(w->plots()->curvePoints(0, 0) > 0);
+        if (stopped.count() > 0) {
+            const QString why = stopped.first().first().toString();
+            QWARN(qPrintable(QStringLiteral("%1 on %2 stopped: %3").arg(controller, plant, why)));
+            QVERIFY2(why.contains(ui::laneName(core::controllerKind(ctl))), qPrintable(why));
+        }
         auto* view = w->findChild<ui::PlantView*>(QStringLiteral("viewHrsmc"));
         QVERIFY(view);
         const QImage img = view->grab().toImage();
@@ -156,7 +169,8 @@ private slots:
         // The panel and the plots follow: lane 1 only shows k1 and no η now.
         auto* target = w->findChild<QComboBox*>(QStringLiteral("targetBox"));
         target->setCurrentIndex(1);
-        QVERIFY(w->parameters()->control(QStringLiteral("k1"))->isVisibleTo(w->parameters()));
+        // (The panel's new controls are shown by their layout on the next pass of the event loop.)
+        QTRY_VERIFY(w->parameters()->control(QStringLiteral("k1"))->isVisibleTo(w->parameters()));
         QVERIFY(!w->parameters()->control(QStringLiteral("eta"))->isVisibleTo(w->parameters()));
         QVERIFY(target->itemText(1).startsWith(QStringLiteral("HRFSMC")));
 
@@ -195,7 +209,15 @@ private slots:
         QFETCH(QString, controller);
         const std::string ctl = controller.toStdString();
         core::Scenario s = withLane0("cart-double-pendulum", ctl);
-        s.lanes[0].params.k = 4.5;  // not the paper's value, so the file must carry it
+        // Every parameter the controller reads moved off its default (×1.1 + 0.01), so the file
+        // must carry each one; the fuzzy peaks stay (moving each alone may break their order).
+        int moved = 0;
+        for (const std::string& name : core::parameterNames(s.lanes[0].params.n)) {
+            if (!core::controllerReads(ctl, name) || name[0] == 'p') continue;
+            const double v = *core::getParameter(s.lanes[0].params, name);
+            if (!core::setParameter(s.lanes[0].params, name, 1.1 * v + 0.01)) ++moved;
+        }
+        QVERIFY(moved >= 3);
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("lane.json"));
         QString error;
@@ -210,7 +232,29 @@ private slots:
             if (core::controllerReads(ctl, name))
                 QVERIFY2(core::getParameter(r.lanes[0].params, name) == core::getParameter(s.lanes[0].params, name),
                          name.c_str());
-        QCOMPARE(r.lanes[0].params.k, 4.5);
+        // A lane of the paper's controllers has no "parameters" object: their presets keep their bytes.
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const bool more = f.readAll().contains("\"parameters\"");
+        QCOMPARE(more, ctl != "hrsmc" && ctl != "hrfsmc");
+    }
+
+    void aPresetRefusesAnUnknownParameter()
+    {
+        core::Scenario s = withLane0("pendubot", "lqr");
+        QByteArray json = io::presetToJson(s);
+        QVERIFY(json.contains("\"lqr_r\""));
+        json.replace("\"lqr_r\"", "\"lqr_z\"");
+        const auto r = io::presetFromJson(json);
+        QVERIFY(!r.ok());
+        QVERIFY2(r.error.contains(QStringLiteral("lqr_z")) && r.error.contains(QStringLiteral("lqr_r")),
+                 qPrintable(r.error));
+        json.replace("\"lqr_z\"", "\"lqr_r\"");
+        const int at = json.indexOf("\"lqr_r\"");
+        const int end = json.indexOf('\n', at);
+        json.replace(at, end - at, "\"lqr_r\": -1");  // R > 0: the core refuses it
+        const auto neg = io::presetFromJson(json);
+        QVERIFY2(!neg.ok() && neg.error.contains(QStringLiteral("lqr_r")), qPrintable(neg.error));
     }
 };
 
