@@ -33,9 +33,8 @@ QString mismatchWords()
 
 core::Lane LaneReader::lane(const JsonFieldReader& o, const core::Plant& plant)
 {
-    o.onlyKnownKeys(
-        {"controller", "c", "lambda", "k", "eta", "dbar", "mismatch", "s_scale", "fuzzy", "singular_threshold",
-         "parameters"});
+    o.onlyKnownKeys({"controller", "c", "lambda", "k", "eta", "dbar", "mismatch", "s_scale", "fuzzy",
+                     "singular_threshold", "parameters"});
     core::Lane lane;
     const QString id = o.string(QStringLiteral("controller"));
     if (!core::findControllerKind(id.toStdString()))
@@ -54,12 +53,13 @@ core::Lane LaneReader::lane(const JsonFieldReader& o, const core::Plant& plant)
         for (auto it = more.object().begin(); it != more.object().end(); ++it) {
             const std::string name = it.key().toStdString();
             if (!known.contains(it.key()))
-                JsonFieldReader::refuse(QStringLiteral("%1: not a parameter of the %2's controllers here (known: %3)")
-                                            .arg(more.where(it.key()), qs(plant.displayName()),
-                                                 known.join(QStringLiteral(", "))));
+                JsonFieldReader::refuse(
+                    QStringLiteral("%1: not a parameter of the %2's controllers here (known: %3)")
+                        .arg(more.where(it.key()), qs(plant.displayName()), known.join(QStringLiteral(", "))));
             const double v = more.number(it.key());
             if (const auto why = core::setParameter(lane.params, name, v))
-                JsonFieldReader::refuse(QStringLiteral("%1: %2").arg(more.where(it.key()), QString::fromStdString(*why)));
+                JsonFieldReader::refuse(
+                    QStringLiteral("%1: %2").arg(more.where(it.key()), QString::fromStdString(*why)));
         }
     }
     return lane;

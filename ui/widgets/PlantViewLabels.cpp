@@ -55,8 +55,11 @@ std::vector<PlantView::Label> PlantView::labels(const core::PlantPose& pose) con
     const QString unit =
         plant_ ? QString::fromUtf8(plant_->inputUnit().data(), qsizetype(plant_->inputUnit().size())) : QString();
     const QString sym = plant_ && plant_->inputUnit() == "N" ? QStringLiteral("F") : QStringLiteral("τ");
-    QString effort =
-        QStringLiteral("%1 = %2 %3").arg(sym, QString::number(std::abs(u_) < 0.5 * std::pow(10.0, -effortDecimals()) ? 0.0 : u_, 'f', effortDecimals()), unit);
+    QString effort = QStringLiteral("%1 = %2 %3")
+                         .arg(sym,
+                              QString::number(std::abs(u_) < 0.5 * std::pow(10.0, -effortDecimals()) ? 0.0 : u_, 'f',
+                                              effortDecimals()),
+                              unit);
     if (!effort.contains(QLatin1Char('-'))) effort.insert(effort.indexOf(QLatin1Char('=')) + 2, QLatin1Char('+'));
     effort.replace(QLatin1Char('-'), QChar(0x2212));
     add(effort, QPointF(m, y + vfm.ascent() + 2), valueFont_, palette::effort());

@@ -7,12 +7,12 @@
 #include "EditHistory.h"
 #include "LabTuning.h"
 #include "LabWindow.h"
-#include "bridge/SimulationBridge.h"
-#include "widgets/LaneLabels.h"
 #include "LanePicker.h"
 #include "ParameterPanel.h"
 #include "ParameterSlider.h"
 #include "PlotPanel.h"
+#include "bridge/SimulationBridge.h"
+#include "widgets/LaneLabels.h"
 
 #include "control/ControllerKind.h"
 #include "io/Preset.h"
@@ -110,7 +110,8 @@ private slots:
         QSignalSpy stopped(w->bridge(), &ui::SimulationBridge::stopped);
         w->run();
         QTRY_VERIFY_WITH_TIMEOUT(
-            (w->plots()->curvePoints(0, 0) >= 100 && w->plots()->curvePoints(0, 1) >= 100) || stopped.count() > 0, 20000);
+            (w->plots()->curvePoints(0, 0) >= 100 && w->plots()->curvePoints(0, 1) >= 100) || stopped.count() > 0,
+            20000);
         w->pause();
         QVERIFY(w->plots()->curvePoints(0, 0) > 0);
         if (stopped.count() > 0) {
