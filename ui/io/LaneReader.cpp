@@ -33,8 +33,8 @@ QString mismatchWords()
 
 core::Lane LaneReader::lane(const JsonFieldReader& o, const core::Plant& plant)
 {
-    o.onlyKnownKeys({"controller", "c", "lambda", "k", "eta", "dbar", "mismatch", "s_scale", "fuzzy",
-                     "singular_threshold", "parameters"});
+    o.onlyKnownKeys(
+        {"controller", "c", "lambda", "k", "eta", "dbar", "mismatch", "s_scale", "fuzzy", "singular_threshold"});
     core::Lane lane;
     const QString id = o.string(QStringLiteral("controller"));
     if (!core::findControllerKind(id.toStdString()))
@@ -42,38 +42,7 @@ core::Lane LaneReader::lane(const JsonFieldReader& o, const core::Plant& plant)
                                     .arg(o.where(QStringLiteral("controller")), id, qs(core::controllerIdList())));
     lane.controller = id.toStdString();
     lane.params = readParameters(o, plant);
-    if (o.has(QStringLiteral("parameters"))) {
-        // By name: any parameter of the controllers the fixed fields do not hold, each judged by
-        // the core like a slider's edit.
-        const JsonFieldReader more = o.child(QStringLiteral("parameters"));
-        const std::vector<std::string> names = core::parameterNames(plant.subsystems());
-        QStringList known;
-        for (const std::string& name : names)
-            if (!heldByFields(name)) known << QString::fromStdString(name);
-        for (auto it = more.object().begin(); it != more.object().end(); ++it) {
-            const std::string name = it.key().toStdString();
-            if (!known.contains(it.key()))
-                JsonFieldReader::refuse(
-                    QStringLiteral("%1: not a parameter of the %2's controllers here (known: %3)")
-                        .arg(more.where(it.key()), qs(plant.displayName()), known.join(QStringLiteral(", "))));
-            const double v = more.number(it.key());
-            if (const auto why = core::setParameter(lane.params, name, v))
-                JsonFieldReader::refuse(
-                    QStringLiteral("%1: %2").arg(more.where(it.key()), QString::fromStdString(*why)));
-        }
-    }
     return lane;
-}
-
-bool LaneReader::heldByFields(const std::string& name)
-{
-    // c1.., lambda1.., k, eta, dbar1.., s_scale, and the fuzzy block's k1, p1..p7, y1..y7.
-    std::size_t d = name.size();
-    while (d > 0 && name[d - 1] >= '0' && name[d - 1] <= '9') --d;
-    const std::string stem = name.substr(0, d);
-    const bool indexed = d < name.size() && d > 0;
-    if (indexed) return stem == "c" || stem == "lambda" || stem == "dbar" || stem == "p" || stem == "y" || name == "k1";
-    return name == "k" || name == "eta" || name == "s_scale";
 }
 
 core::ControllerParams LaneReader::parameters(const JsonFieldReader& o, const core::Plant& plant)

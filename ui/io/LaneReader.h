@@ -7,8 +7,6 @@
 #include "plants/Plant.h"
 #include "sim/Scenario.h"
 
-#include <string>
-
 namespace hsmc::io {
 
 class LaneReader {
@@ -17,10 +15,6 @@ public:
     [[nodiscard]] static core::Lane lane(const JsonFieldReader& o, const core::Plant& plant);
     /// The parameters of a schema-1 controller object (the caller knows its controller).
     [[nodiscard]] static core::ControllerParams parameters(const JsonFieldReader& o, const core::Plant& plant);
-    /// Whether a parameter name (core::parameterNames) has a fixed field of the lane ("c", "k",
-    /// "fuzzy", …); every other one (a baseline's lqr_q1, smc_phi, st_k1, …) goes, by name, in
-    /// the lane's optional "parameters" object.
-    [[nodiscard]] static bool heldByFields(const std::string& name);
 
 private:
     static core::ControllerParams readParameters(const JsonFieldReader& o, const core::Plant& plant);

@@ -2,7 +2,6 @@
 #include "PresetWriter.h"
 
 #include "JsonWriter.h"
-#include "LaneReader.h"
 #include "PresetSchema.h"
 
 #include <algorithm>
@@ -34,18 +33,6 @@ void writeLane(JsonWriter& w, const core::Lane& lane)
     w.field("k1", p.fuzzy.k1);
     w.endObject();
     w.field("singular_threshold", p.singularThreshold);
-    // The parameters of the lane's controller that the fields above do not hold (a baseline's
-    // lqr_q1, smc_phi, st_k1, …), by name; only when it reads any, so an HRSMC or HRFSMC lane
-    // keeps the bytes it had before the object existed.
-    std::vector<std::pair<std::string, double>> more;
-    for (const std::string& name : core::parameterNames(p.n))
-        if (!LaneReader::heldByFields(name) && core::controllerReads(lane.controller, name))
-            if (const auto v = core::getParameter(p, name)) more.emplace_back(name, *v);
-    if (!more.empty()) {
-        w.beginObject("parameters");
-        for (const auto& [name, v] : more) w.field(name, v);
-        w.endObject();
-    }
     w.endObject();
 }
 
