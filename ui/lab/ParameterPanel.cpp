@@ -213,6 +213,8 @@ void ParameterPanel::setScenario(const core::Scenario& s, std::shared_ptr<const 
     QMap<QString, QGroupBox*> others;
     std::vector<QGroupBox*> otherOrder;
     for (const std::string& name : core::parameterNames(n)) {
+        // A control for what a lane's controller reads; which lane's it shows is showControls'.
+        if (!core::controllerReads(lanes_[0], name) && !core::controllerReads(lanes_[1], name)) continue;
         const double paper = core::getParameter(defaults, name).value_or(0.0);
         const ParameterSpec spec = parameterSpec(name, plant_.get(), paper, lane);
         QGroupBox* box = nullptr;

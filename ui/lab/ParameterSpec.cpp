@@ -114,44 +114,50 @@ ParameterSpec parameterSpec(const std::string& name, const core::Plant* plant, d
         s.group = ParameterSpec::Group::None;
     } else if (stem == "lqr_q" && i >= 1 && i <= core::kMaxStates) {
         s.group = ParameterSpec::Group::Other;
+        s.groupTitle = tr("LQR weights");
         s.label = QStringLiteral("q") + sub(i);
-        s.range = {0.0, std::max(100.0, 3.0 * paperValue), 3, false};  // 0 allowed: a state the cost leaves out
-        // Built from parts: QString::arg would read "%1²" as placeholder 12 (² is a digit to Qt).
-        const QString xi = QStringLiteral("x") + sub(i);
-        s.tooltip = tr("LQR's weight of %1 in the cost J = ∫ xᵀQx + R·u² dt (Q = diag(q₁ … q₂ₙ)). A larger "
-                       "weight holds %2 tighter, with more effort.")
-                        .arg(xi + QStringLiteral("²"), xi);
+        s.range = {0.0, std::max(1000.0, 3.0 * paperValue), 3, false};  // 0 allowed: a state the cost leaves out
+        s.tooltip = tr("LQR's weight on state x%1 in the cost ∫ xᵀQx + R u² dt (Q = diag(q₁ … q₂ₙ), ≥ 0). "
+                       "Larger: that state settles faster, with more input. The gain is recomputed at once; "
+                       "weights without a stabilising gain are refused.")
+                        .arg(sub(i));
     } else if (name == "lqr_r") {
         s.group = ParameterSpec::Group::Other;
+        s.groupTitle = tr("LQR weights");
         s.label = QStringLiteral("R");
-        s.range = {1e-3, 100.0, 4, true};
-        s.tooltip = tr("LQR's weight of u² in the cost: a larger R asks for less effort, a slower response.");
+        s.range = {1e-3, std::max(1000.0, 3.0 * paperValue), 3, true};
+        s.tooltip = tr("LQR's weight on the input u (> 0). Larger: gentler input, slower settling.");
     } else if (stem == "smc_a" && i >= 2 && i <= core::kMaxSubsystems) {
         s.group = ParameterSpec::Group::Other;
+        s.groupTitle = tr("SMC surface and boundary layer");
         s.label = QStringLiteral("a") + sub(i);
-        s.range = {0.01, 100.0, 4, true};
-        s.tooltip =
-            tr("SMC's weight of the subsystem surface s%1 in its one surface s = Σ aᵢ·sᵢ (a₁ = 1).").arg(sub(i));
+        s.range = {0.01, std::max(20.0, 3.0 * paperValue), 3, true};
+        s.tooltip = tr("Weight of s%1 in SMC's one surface s = Σ aᵢ sᵢ (a₁ = 1; non-zero). The default is "
+                       "the hierarchy's αᵢ/α₁, the same surface as Sₙ, scaled.")
+                        .arg(sub(i));
     } else if (name == "smc_k") {
         s.group = ParameterSpec::Group::Other;
+        s.groupTitle = tr("SMC surface and boundary layer");
         s.label = QStringLiteral("K");
-        s.unit = plant ? QString::fromUtf8(plant->inputUnit().data(), qsizetype(plant->inputUnit().size())) : QString();
-        s.range = {0.0, std::max(20.0, 3.0 * paperValue), 3, false};
-        s.tooltip = tr("SMC's switching gain: the law's −K·sat(s/φ) term. Larger K: more robust, more effort.");
+        s.range = {0.0, std::max(30.0, 3.0 * paperValue), 3, false};
+        s.tooltip = tr("SMC's switching gain (≥ 0): s′ = −K·sat(s/φ). Outside the layer a relay of size K.");
     } else if (name == "smc_phi") {
         s.group = ParameterSpec::Group::Other;
+        s.groupTitle = tr("SMC surface and boundary layer");
         s.label = QStringLiteral("φ");
-        s.range = {1e-3, 1.0, 4, true};
+        s.range = {1e-4, std::max(10.0, 3.0 * paperValue), 4, true};
         s.tooltip =
-            tr("SMC's boundary layer: inside |s| < φ the switching is linear, so u does not chatter; a "
-               "wider layer leaves a larger residual error.");
+            tr("SMC's boundary-layer width (> 0): inside |s| < φ the switching is linear, K·s/φ, which "
+               "removes the chattering at the price of a band of width about φ around s = 0.");
     } else if (name == "st_k1" || name == "st_k2") {
         s.group = ParameterSpec::Group::Other;
+        s.groupTitle = tr("Super-twisting gains");
         s.label = QStringLiteral("k") + sub(i);
-        s.range = {0.0, std::max(i == 1 ? 30.0 : 60.0, 3.0 * paperValue), 3, false};
-        s.tooltip = i == 1 ? tr("Super-twisting's proportional gain: −k₁·|Sₙ|^½·sgn(Sₙ).")
-                           : tr("Super-twisting's integral gain: v̇ = −k₂·sgn(Sₙ), the term that removes the "
-                                "chattering of a first-order law.");
+        s.range = {0.0, std::max(i == 1 ? 30.0 : 100.0, 3.0 * paperValue), 3, false};
+        s.tooltip = i == 1 ? tr("Super-twisting's proportional gain (≥ 0) on |Sₙ|^½·sgn(Sₙ). Levant's choice for a "
+                                "mismatch rate bound L: k₁ = 1.5·√L.")
+                           : tr("Super-twisting's integral gain (≥ 0): v′ = k₂·sgn(Sₙ), and v enters u. Levant's "
+                                "choice: k₂ = 1.1·L. The integral restarts at 0 at every reset.");
     } else {
         // A parameter of a controller the panel has no words for: two decades either side of
         // its default, so the default sits mid-slider and a typo of ten is still in reach.

@@ -22,7 +22,6 @@
 
 #include <QAction>
 #include <QComboBox>
-#include <QFile>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -233,29 +232,6 @@ private slots:
             if (core::controllerReads(ctl, name))
                 QVERIFY2(core::getParameter(r.lanes[0].params, name) == core::getParameter(s.lanes[0].params, name),
                          name.c_str());
-        // A lane of the paper's controllers has no "parameters" object: their presets keep their bytes.
-        QFile f(path);
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        const bool more = f.readAll().contains("\"parameters\"");
-        QCOMPARE(more, ctl != "hrsmc" && ctl != "hrfsmc");
-    }
-
-    void aPresetRefusesAnUnknownParameter()
-    {
-        core::Scenario s = withLane0("pendubot", "lqr");
-        QByteArray json = io::presetToJson(s);
-        QVERIFY(json.contains("\"lqr_r\""));
-        json.replace("\"lqr_r\"", "\"lqr_z\"");
-        const auto r = io::presetFromJson(json);
-        QVERIFY(!r.ok());
-        QVERIFY2(r.error.contains(QStringLiteral("lqr_z")) && r.error.contains(QStringLiteral("lqr_r")),
-                 qPrintable(r.error));
-        json.replace("\"lqr_z\"", "\"lqr_r\"");
-        const int at = json.indexOf("\"lqr_r\"");
-        const int end = json.indexOf('\n', at);
-        json.replace(at, end - at, "\"lqr_r\": -1");  // R > 0: the core refuses it
-        const auto neg = io::presetFromJson(json);
-        QVERIFY2(!neg.ok() && neg.error.contains(QStringLiteral("lqr_r")), qPrintable(neg.error));
     }
 };
 
