@@ -49,6 +49,8 @@ qt_add_resources(hsmc_io "presets"
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-lqr.json
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-smc.json
     ${CMAKE_SOURCE_DIR}/resources/presets/cart-double-pendulum-super-twisting.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/cart-pole-default.json
+    ${CMAKE_SOURCE_DIR}/resources/presets/furuta-pendulum-default.json
 )
 
 # The example studies (resources/studies/README.md: the schema), ":/studies/<name>.json".
