@@ -13,7 +13,11 @@ namespace {
 // angle): plants the paper does not treat; their rows are the lab's own default cases, with the
 // paper's mismatch bounds dbar = 0.2. Their λ1 lies above the singular weight b2(0)/|b1(0)| (2/3
 // and 1.012), so Σ α_i b_i(0) is negative, as on the Pendubot.
-constexpr std::array<PaperCase, 4> kCases{{
+// Cart triple pendulum (not in the paper): x1 = θ3 − θ2, x3 = θ2 − θ1, x5 = θ1, x7 = x; x0 puts
+// the rods at θ = (0.02, −0.01, 0.01) rad. Its gains were chosen on the linearisation at the
+// upright (every closed-loop eigenvalue's real part ≤ −3.2 1/s without the switching terms) and
+// checked in simulation under both controllers with the disturbance on.
+constexpr std::array<PaperCase, 5> kCases{{
     {"pendubot",
      {5.807, 7.346, 0.0},
      {1.826, 0.0},
@@ -50,6 +54,15 @@ constexpr std::array<PaperCase, 4> kCases{{
      {0.15, 0.0, 0.0, 0.0, 0.0, 0.0},
      5.0,
      "the lab's default case for the rotary pendulum, tuned by hand (not from the paper)"},
+    {"cart-triple-pendulum",
+     {14.3, 0.29, 3.58, 0.93},
+     {2.15, 0.95, 1.29},
+     9.2,
+     1.0,
+     {0.2, 0.2, 0.2, 0.2},
+     {0.02, 0.0, -0.03, 0.0, 0.02, 0.0, 0.0, 0.0},
+     6.0,
+     "the lab's default, chosen on the linearisation at the upright and checked in simulation"},
 }};
 }  // namespace
 
