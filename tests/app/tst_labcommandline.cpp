@@ -3,7 +3,6 @@
 // options), then the real executables with no display at all (env -u DISPLAY -u WAYLAND_DISPLAY
 // -u QT_QPA_PLATFORM): --version, --help and bad input answer before a GUI application exists.
 #include "LabCommandLine.h"
-#include "plants/Plant.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -126,8 +125,8 @@ private slots:
         QTest::newRow("rate nan") << QStringList{"--rate", "nan"} << "--rate must be 0 or between 0.1 and 10";
         QTest::newRow("rate words") << QStringList{"--rate", "fast"} << "--rate must be 0 or between 0.1 and 10";
         QTest::newRow("unknown plant") << QStringList{"--plant", "moon"}
-                                       << "--plant: 'moon' is not a plant the lab knows (known: " +
-                                              QString::fromStdString(hsmc::core::plantIdList()) + ")";
+                                       << "--plant: 'moon' is not a plant the lab knows (known: pendubot, "
+                                          "cart-double-pendulum, cart-pole, furuta-pendulum, cart-triple-pendulum)";
         QTest::newRow("preset and plant") << QStringList{"--preset", "a.json", "--plant", "pendubot"}
                                           << "--preset and --plant do not go together (a preset names its plant)";
         QTest::newRow("empty preset") << QStringList{"--preset="} << "--preset: the file name is empty";
@@ -157,9 +156,10 @@ private slots:
     }
     void theUnknownPlantMessageListsEveryPlant()
     {
-        // The paper's two plants and the two the lab added after them, whatever else is registered.
+        // The paper's two plants and the three the lab added after them, whatever else is registered.
         const LabCommandLine r = parse({"--plant", "moon"});
-        for (const char* id : {"pendubot", "cart-double-pendulum", "cart-pole", "furuta-pendulum"})
+        for (const char* id :
+             {"pendubot", "cart-double-pendulum", "cart-pole", "furuta-pendulum", "cart-triple-pendulum"})
             QVERIFY2(r.err.contains(QString::fromLatin1(id)), id);
     }
 

@@ -282,6 +282,8 @@ void TestPreset::baselinePresets()
     const auto again = presetFromJson(json);
     QVERIFY2(again.ok(), qPrintable(again.error));
     QCOMPARE(test::firstDifference(*again.scenario, s), QString());
+}
+
 void TestPreset::tripleDefaultPresetIsTheDefaultCase()
 {
     // The cart triple pendulum's preset and the core's default case are two copies of one case

@@ -90,17 +90,25 @@ private slots:
         }
         // What the method says, independent of the rule's code: HRSMC's constant switching gain
         // η and no fuzzy k1; HRFSMC the other way round; every lane with a surface has its slopes.
+        auto shownNow = [panel](const char* name) {
+            ui::ParameterSlider* c = panel->control(QString::fromLatin1(name));
+            return c && c->isVisibleTo(panel);
+        };
         if (ctl == "hrsmc") {
-            QVERIFY(panel->control(QStringLiteral("eta"))->isVisibleTo(panel));
-            QVERIFY(!panel->control(QStringLiteral("k1"))->isVisibleTo(panel));
+            QVERIFY(shownNow("eta"));
+            QVERIFY(!shownNow("k1"));
         }
         if (ctl == "hrfsmc") {
-            QVERIFY(!panel->control(QStringLiteral("eta"))->isVisibleTo(panel));
-            QVERIFY(panel->control(QStringLiteral("k1"))->isVisibleTo(panel));
+            QVERIFY(!shownNow("eta"));
+            QVERIFY(shownNow("k1"));
+        }
+        if (ctl == "lqr") {  // LQR has no surfaces: its weights only
+            QVERIFY(!shownNow("c1"));
+            QVERIFY(shownNow("lqr_r"));
         }
         for (int i = 1; i <= n; ++i)
             if (core::controllerReads(ctl, "c" + std::to_string(i)))
-                QVERIFY(panel->control(QStringLiteral("c%1").arg(i)));
+                QVERIFY(shownNow(("c" + std::to_string(i)).c_str()));
         QVERIFY(!panel->control(QStringLiteral("c%1").arg(n + 1)));
 
         // A brief run: both lanes' curves fill, the animation paints the plant in the lane's colour.
@@ -171,7 +179,8 @@ private slots:
         target->setCurrentIndex(1);
         // (The panel's new controls are shown by their layout on the next pass of the event loop.)
         QTRY_VERIFY(w->parameters()->control(QStringLiteral("k1"))->isVisibleTo(w->parameters()));
-        QVERIFY(!w->parameters()->control(QStringLiteral("eta"))->isVisibleTo(w->parameters()));
+        ui::ParameterSlider* eta = w->parameters()->control(QStringLiteral("eta"));
+        QVERIFY(!eta || !eta->isVisibleTo(w->parameters()));  // HRFSMC | HRFSMC: no lane reads η
         QVERIFY(target->itemText(1).startsWith(QStringLiteral("HRFSMC")));
 
         w->tuning()->history()->undo->trigger();
