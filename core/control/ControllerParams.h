@@ -38,15 +38,15 @@ struct FuzzyParams {
 
 /// LQR (control/Lqr.h): J = ∫ xᵀQx + R u² dt with Q = diag(q_1 .. q_2n).
 struct LqrParams {
-    std::array<double, kMaxStates> q{1.0, 1.0, 1.0, 1.0, 1.0, 1.0};  ///< state weights q_j ≥ 0
-    double r = 1.0;                                                  ///< input weight R > 0
+    std::array<double, kMaxStates> q{1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0};  ///< state weights q_j ≥ 0
+    double r = 1.0;                                                            ///< input weight R > 0
 };
 
 /// Conventional SMC (control/ConventionalSmc.h): s = Σ a_i s_i, u's switching part K·sat(s/φ).
 struct SmcParams {
-    SubVec a{1.0, 1.0, 1.0};  ///< surface weights; a_1 = 1 always (the normalisation), a_2.. non-zero
-    double k = 1.0;           ///< switching gain K ≥ 0
-    double phi = 0.1;         ///< boundary-layer width φ > 0
+    SubVec a{1.0, 1.0, 1.0, 1.0};  ///< surface weights; a_1 = 1 always (the normalisation), a_2.. non-zero
+    double k = 1.0;                ///< switching gain K ≥ 0
+    double phi = 0.1;              ///< boundary-layer width φ > 0
 };
 
 /// Super-twisting SMC (control/SuperTwisting.h) on the hierarchy's top surface S_n.
