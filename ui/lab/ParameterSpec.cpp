@@ -80,7 +80,7 @@ ParameterSpec parameterSpec(const std::string& name, const core::Plant* plant, d
     } else if (name == "k") {
         s.group = ParameterSpec::Group::Law;
         s.unit = tr("1/s");
-        s.range = {0.0, 20.0, 3, false};
+        s.range = {0.0, std::max(20.0, 3.0 * paperValue), 3, false};  // room above a plant's default
         s.tooltip =
             tr("Reaching gain: the −k·Sₙ term pulls Sₙ to zero exponentially at rate k. Larger k reaches "
                "the surface sooner, with a larger control effort.");
