@@ -3,8 +3,8 @@
 
 #include "plants/CartDoublePendulum.h"
 #include "plants/CartPole.h"
-#include "plants/FurutaPendulum.h"
 #include "plants/CartTriplePendulum.h"
+#include "plants/FurutaPendulum.h"
 #include "plants/Pendubot.h"
 #include "plants/PlantOverrides.h"
 
