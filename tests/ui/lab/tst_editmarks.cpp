@@ -131,6 +131,13 @@ private slots:
         QCOMPARE(ui::parameterSymbol(QStringLiteral("dbar1")), QStringLiteral("d\u0304₁"));
         QCOMPARE(ui::parameterSymbol(QStringLiteral("c3")), QStringLiteral("c₃"));
         QCOMPARE(ui::parameterSymbol(QStringLiteral("mismatch")), QStringLiteral("mismatch"));
+        // The baselines' names, as their sliders write them.
+        QCOMPARE(ui::parameterSymbol(QStringLiteral("lqr_q2")), QStringLiteral("q₂"));
+        QCOMPARE(ui::parameterSymbol(QStringLiteral("lqr_r")), QStringLiteral("R"));
+        QCOMPARE(ui::parameterSymbol(QStringLiteral("smc_a3")), QStringLiteral("a₃"));
+        QCOMPARE(ui::parameterSymbol(QStringLiteral("smc_phi")), QStringLiteral("φ"));
+        QCOMPARE(ui::parameterSymbol(QStringLiteral("st_k2")), QStringLiteral("k₂"));
+        QCOMPARE(ui::parameterSymbol(QStringLiteral("c4")), QStringLiteral("c₄"));
         // The real plant's settings (mask 0): both lanes, named as the tab names them.
         QCOMPARE(ui::changedLanes(edit(0, {{"err.theta2", "0.1"}}), s), 3u);
         QCOMPARE(ui::parameterSymbol(QStringLiteral("err.theta2")), QStringLiteral("Δθ₂"));
