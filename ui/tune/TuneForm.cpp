@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "TuneForm.h"
 
+#include "control/ControllerKind.h"
 #include "control/ControllerParams.h"
 
 #include <QComboBox>
@@ -180,9 +181,11 @@ void TuneForm::setBase(const core::Scenario& base)
     {
         const QSignalBlocker block(controller_);
         controller_->clear();
-        for (const char* id : {"hrsmc", "hrfsmc"})
-            if (core::findLane(base_, id))
-                controller_->addItem(QString::fromLatin1(id).toUpper(), QString::fromLatin1(id));
+        // Every controller a lane of the base holds, baselines included (the tuner frees any of them).
+        for (const core::ControllerKind& k : core::controllerKinds())
+            if (core::findLane(base_, k.id))
+                controller_->addItem(QString::fromUtf8(k.displayName.data(), qsizetype(k.displayName.size())),
+                                     QString::fromUtf8(k.id.data(), qsizetype(k.id.size())));
         const int keep = controller_->findData(was.isEmpty() ? QStringLiteral("hrfsmc") : was);
         controller_->setCurrentIndex(keep >= 0 ? keep : 0);
     }
