@@ -92,8 +92,9 @@ const char* kHelp =
 
 struct Options {
     QCommandLineOption preset{"preset", "Start from this preset (default: the lab's default preset).", "FILE"};
-    QCommandLineOption plant{"plant", "Start from the paper's case of this plant: pendubot or cart-double-pendulum.",
-                             "P"};
+    QCommandLineOption plant{
+        "plant",
+        QString::fromStdString("Start from the paper's case of this plant: one of " + core::plantIdList() + "."), "P"};
     QCommandLineOption controller{"controller",
                                   "hrsmc, hrfsmc, lqr, smc, super-twisting (default hrfsmc; a controller the "
                                   "scenario has no lane of takes over its first lane) or both (HRSMC and HRFSMC "

@@ -56,9 +56,10 @@ struct Parser {
     QCommandLineOption preset{QStringList{QStringLiteral("p"), QStringLiteral("preset")},
                               QStringLiteral("Start on the preset FILE (JSON, or a :/presets/… resource)."),
                               QStringLiteral("FILE")};
-    QCommandLineOption plant{QStringLiteral("plant"),
-                             QStringLiteral("Start on the paper case of a plant: pendubot or cart-double-pendulum."),
-                             QStringLiteral("ID")};
+    QCommandLineOption plant{
+        QStringLiteral("plant"),
+        QString::fromStdString("Start on the paper case of a plant: one of " + hsmc::core::plantIdList() + "."),
+        QStringLiteral("ID")};
     QCommandLineOption run{QStringList{QStringLiteral("r"), QStringLiteral("run")},
                            QStringLiteral("Start running at once (class demo / kiosk).")};
     QCommandLineOption rate{QStringLiteral("rate"),
@@ -151,13 +152,9 @@ LabCommandLine LabCommandLine::parse(const QStringList& arguments)
         const std::vector<std::string> ids = core::plantIds();
         QStringList known;
         for (const std::string& id : ids) known << QString::fromStdString(id);
-        if (!known.contains(o.plant)) {
-            // "a or b", "a, b or c": one "or", before the last.
-            const QString last = known.takeLast();
-            const QString list =
-                known.isEmpty() ? last : known.join(QStringLiteral(", ")) + QStringLiteral(" or ") + last;
-            return refuse(QStringLiteral("--plant: '%1' is not %2").arg(o.plant, list));
-        }
+        if (!known.contains(o.plant))
+            return refuse(QStringLiteral("--plant: '%1' is not a plant the lab knows (known: %2)")
+                              .arg(o.plant, known.join(QStringLiteral(", "))));
     }
     if (p.isSet(cli.rate)) {
         bool ok = false;

@@ -124,10 +124,9 @@ private slots:
         QTest::newRow("rate negative") << QStringList{"--rate=-1"} << "--rate must be 0 or between 0.1 and 10";
         QTest::newRow("rate nan") << QStringList{"--rate", "nan"} << "--rate must be 0 or between 0.1 and 10";
         QTest::newRow("rate words") << QStringList{"--rate", "fast"} << "--rate must be 0 or between 0.1 and 10";
-        QTest::newRow("unknown plant")
-            << QStringList{"--plant", "moon"}
-            << "--plant: 'moon' is not pendubot, cart-double-pendulum, cart-pole, furuta-pendulum or "
-               "cart-triple-pendulum";
+        QTest::newRow("unknown plant") << QStringList{"--plant", "moon"}
+                                       << "--plant: 'moon' is not a plant the lab knows (known: pendubot, "
+                                          "cart-double-pendulum, cart-pole, furuta-pendulum, cart-triple-pendulum)";
         QTest::newRow("preset and plant") << QStringList{"--preset", "a.json", "--plant", "pendubot"}
                                           << "--preset and --plant do not go together (a preset names its plant)";
         QTest::newRow("empty preset") << QStringList{"--preset="} << "--preset: the file name is empty";
@@ -155,6 +154,15 @@ private slots:
         QTest::newRow("duration inf") << QStringList{"--export", "x.png", "--duration", "inf"}
                                       << "--duration must be a number of seconds in (0, 3600]";
     }
+    void theUnknownPlantMessageListsEveryPlant()
+    {
+        // The paper's two plants and the three the lab added after them, whatever else is registered.
+        const LabCommandLine r = parse({"--plant", "moon"});
+        for (const char* id :
+             {"pendubot", "cart-double-pendulum", "cart-pole", "furuta-pendulum", "cart-triple-pendulum"})
+            QVERIFY2(r.err.contains(QString::fromLatin1(id)), id);
+    }
+
     void refusals()
     {
         QFETCH(QStringList, args);
