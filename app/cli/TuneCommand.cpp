@@ -228,8 +228,8 @@ std::optional<TuneRun> parse(const QCommandLineParser& p, const Options& o, QStr
     run.controller = p.value(o.controller);
     const bool both = run.controller == "both";
     if (!both && !core::findControllerKind(run.controller.toStdString())) {
-        error = "--controller: '" + run.controller + "' is not a controller (known: " +
-                QString::fromStdString(core::controllerIdList()) + ", or both)";
+        error = "--controller: '" + run.controller +
+                "' is not a controller (known: " + QString::fromStdString(core::controllerIdList()) + " or both)";
         return std::nullopt;
     }
     // As hsmc-cli run: a controller the scenario has no lane of takes over the first lane.

@@ -81,6 +81,9 @@ void TestControllerParams::names()
                                       "eta", "dbar1", "dbar2", "dbar3", "dbar4",   "k1",      "s_scale"};
     for (const char* fuzzy : {"p1", "p2", "p3", "p4", "p5", "p6", "p7", "y1", "y2", "y3", "y4", "y5", "y6", "y7"})
         expected.emplace_back(fuzzy);
+    for (const char* baseline : {"lqr_q1", "lqr_q2", "lqr_q3", "lqr_q4", "lqr_q5", "lqr_q6", "lqr_q7", "lqr_q8",
+                                 "lqr_r", "smc_a2", "smc_a3", "smc_a4", "smc_k", "smc_phi", "st_k1", "st_k2"})
+        expected.emplace_back(baseline);
     QCOMPARE(n4, expected);
     // Every name of n = 4 reads and writes its own field.
     ControllerParams p = Scenario::paper("cart-double-pendulum").lanes[0].params;

@@ -174,7 +174,8 @@ private slots:
         QTemporaryDir dir;
         const Result r = runCli({"tune", "--controller", "all", "--out", dir.filePath("t")});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.err.contains("hrsmc, hrfsmc or both"), r.err.constData());
+        // The message lists every controller, then "or both".
+        QVERIFY2(r.err.contains("hrsmc, hrfsmc, lqr, smc, super-twisting or both"), r.err.constData());
         QVERIFY(!QFile::exists(dir.filePath("t")));
     }
 };
