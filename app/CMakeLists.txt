@@ -2,7 +2,7 @@
 # Thin mains: hsmc-cli (headless runs) and hsmc-lab (the GUI).
 # hsmc-cli's option reading (run and bounds into a checked scenario), QtCore only and with no
 # output: the command links it, and so does a fuzz target.
-add_library(hsmc_clirequest STATIC cli/RunRequest.h cli/RunRequest.cpp cli/OptionValues.h cli/OptionValues.cpp
+add_library(hsmc_clirequest STATIC cli/RunRequest.h cli/RunRequest.cpp cli/TruePlantOptions.h cli/TruePlantOptions.cpp cli/OptionValues.h cli/OptionValues.cpp
                                    cli/KickOption.h cli/KickOption.cpp)
 target_include_directories(hsmc_clirequest PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(hsmc_clirequest PUBLIC hsmc_core hsmc_io Qt6::Core)

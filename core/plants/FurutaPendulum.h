@@ -44,6 +44,11 @@ public:
     [[nodiscard]] SubVec inputDirection() const override { return {0.0, 1.0}; }
     /// x1 is the pendulum's hinge at the arm tip (joint 2), x3 the motor's axis (joint 1).
     [[nodiscard]] std::string_view jointKey(int i) const override { return i == 0 ? "joint2" : "joint1"; }
+    /// The arm's kick is declared, not the rule's M_ii·10/s² (0.004 N·m): the lab's actuator-limit
+    /// slider reaches 10 kicks, and the default case already peaks at 0.095 N·m. 0.02 N·m for 50 ms
+    /// turns the arm at about 2.5 rad/s: a visible push the controllers catch. The pendulum's
+    /// kick keeps the rule.
+    [[nodiscard]] double referenceKick(int i) const override { return i == 1 ? 0.02 : Plant::referenceKick(i); }
     [[nodiscard]] double energy(const State& x) const override;
     [[nodiscard]] SubVec slopeBounds() const override;
     [[nodiscard]] std::vector<PlantParameter> parameters() const override;

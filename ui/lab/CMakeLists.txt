@@ -30,7 +30,7 @@ add_library(hsmc_ui STATIC
   PlotExport.h PlotExport.cpp
   LabPrompts.h LabPrompts.cpp
   PaperReproduction.h PaperReproduction.cpp
-  LabDocument.h LabDocument.cpp
+  LabDocument.h LabDocument.cpp LabDocumentText.cpp
   EditRouter.h EditRouter.cpp
   TuningCommand.h TuningCommand.cpp
   LoadCommand.h LoadCommand.cpp
