@@ -100,7 +100,10 @@ PlantPose FurutaPendulum::pose(const State& x) const
     pose.chain3[0] = {0.0, 0.0, 0.0};
     pose.chain3[1] = {p_.L1 * ct, p_.L1 * st, 0.0};
     pose.chain3[2] = {pose.chain3[1].x - p_.L2 * sa * st, pose.chain3[1].y + p_.L2 * sa * ct, p_.L2 * ca};
-    for (int k = 0; k < pose.chainSize; ++k) pose.chain[k] = {pose.chain3[k].x, pose.chain3[k].z};
+    // The side view looks at the motor from beyond the arm's tip at rest (from +x towards the
+    // axis; y to the right, z up): the plane the pendulum swings in when th = 0, so a lean of the
+    // pendulum shows as a lean, and the arm's turn foreshortens (the top view shows it whole).
+    for (int k = 0; k < pose.chainSize; ++k) pose.chain[k] = {pose.chain3[k].y, pose.chain3[k].z};
     return pose;
 }
 

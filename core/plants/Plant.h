@@ -44,7 +44,8 @@ struct PlantPose {
     std::array<Point2, 4> chain{};  ///< pivot, joints, tip (m); a spatial plant: its side view (x, z)
     int chainSize = 0;
     /// The plant moves in 3-D (the rotary pendulum): chain3 holds the same chainSize points in
-    /// space and a view draws a side view (x–z, which `chain` also holds) and a top view (x–y).
+    /// space and a view draws a side view (`chain`: the plant picks the plane that shows it best —
+    /// the rotary pendulum's is its pendulum's swing plane, y–z) and a top view (x–y of chain3).
     /// Planar plants leave it false: `chain` is their whole drawing.
     bool spatial = false;
     std::array<Point3, 4> chain3{};

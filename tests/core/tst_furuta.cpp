@@ -256,7 +256,7 @@ void TestFuruta::poseInSpace()
     HSMC_COMPARE_NEAR(pose.chain3[2].x, -p.L2, 1e-15);
     HSMC_COMPARE_NEAR(pose.chain3[2].y, p.L1, 1e-15);
     HSMC_COMPARE_NEAR(pose.chain3[2].z, 0.0, 1e-15);
-    // Every link keeps its length, and the side view is (x, z).
+    // Every link keeps its length, and the side view is (y, z): seen along the arm at rest.
     std::mt19937 gen(3);
     std::uniform_real_distribution<double> angle(-pi, pi);
     for (int n = 0; n < 20; ++n) {
@@ -270,7 +270,7 @@ void TestFuruta::poseInSpace()
         HSMC_COMPARE_NEAR(len(1, 2), p.L2, 1e-15);
         HSMC_COMPARE_NEAR(pose.chain3[1].z, 0.0, 1e-15);  // the arm turns in the horizontal plane
         for (int k = 0; k < 3; ++k) {
-            QCOMPARE(pose.chain[k].x, pose.chain3[k].x);
+            QCOMPARE(pose.chain[k].x, pose.chain3[k].y);
             QCOMPARE(pose.chain[k].y, pose.chain3[k].z);
         }
     }
