@@ -7,6 +7,8 @@
 #include "plants/Plant.h"
 #include "sim/TruePlant.h"
 
+#include <QStringList>
+
 #include <set>
 #include <string>
 #include <string_view>

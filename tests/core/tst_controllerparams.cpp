@@ -91,9 +91,11 @@ void TestControllerParams::names()
     p.c[3] = 1.0;
     p.lambda[2] = 1.0;
     p.dbar[3] = 0.2;
+    p.smc.a[3] = 1.0;  // SMC's fourth surface weight must not be 0
     for (std::size_t i = 0; i < n4.size(); ++i) {
         if (n4[i][0] == 'p' || n4[i][0] == 'y') continue;  // the fuzzy breakpoints must stay ordered
-        QVERIFY2(!setParameter(p, n4[i], 0.5 + static_cast<double>(i)), n4[i].c_str());
+        const auto refused = setParameter(p, n4[i], 0.5 + static_cast<double>(i));
+        QVERIFY2(!refused, (n4[i] + ": " + refused.value_or("")).c_str());
         QCOMPARE(*getParameter(p, n4[i]), 0.5 + static_cast<double>(i));
     }
     QCOMPARE(p.c[3], 3.5);

@@ -88,15 +88,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     HSMC_FUZZ_CHECK(!q.budget.check(q.scenario));
     HSMC_FUZZ_CHECK(io::RunBudget::samplesOf(q.scenario) <= static_cast<double>(q.budget.maxSamples));
 
-    const QByteArray json = io::presetToJson({q.scenario, {}, q.events});
+    const QByteArray json = io::presetToJson({q.scenario, {}, q.events, {}});
     const auto again = app::parseRun(args, loadFromArgument);
     HSMC_FUZZ_CHECK(again.request);
-    fuzz::sameText(json, io::presetToJson({again.request->scenario, {}, again.request->events}),
+    fuzz::sameText(json, io::presetToJson({again.request->scenario, {}, again.request->events, {}}),
                    "the same arguments read twice give two scenarios");
     const auto reread = io::presetFromJson(json);
     if (!reread.ok()) fuzz::fail(qPrintable("what run accepts is not a valid preset: " + reread.error));
     fuzz::sameText(fuzz::negativeZeroAsZero(json),
-                   fuzz::negativeZeroAsZero(io::presetToJson({*reread.scenario, {}, reread.events})),
+                   fuzz::negativeZeroAsZero(io::presetToJson({*reread.scenario, {}, reread.events, {}})),
                    "what run accepts, written as a preset and read back, is another preset");
     return 0;
 }

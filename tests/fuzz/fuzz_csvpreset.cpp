@@ -28,7 +28,7 @@ QString scratchFile()
 
 QByteArray jsonOf(const hsmc::io::PresetResult& r, bool withEvents)
 {
-    return hsmc::io::presetToJson({*r.scenario, r.info, withEvents ? r.events : hsmc::core::EventLog{}});
+    return hsmc::io::presetToJson({*r.scenario, r.info, withEvents ? r.events : hsmc::core::EventLog{}, {}});
 }
 
 }  // namespace

@@ -1023,7 +1023,7 @@ void TestPreset::lanesRoundTrip()
 
 void TestPreset::eventsRoundTrip()
 {
-    PresetDocument doc{Scenario::paper("pendubot"), {QStringLiteral("with events"), {}}, {}};
+    PresetDocument doc{Scenario::paper("pendubot"), {QStringLiteral("with events"), {}}, {}, {}};
     core::Event edit;
     edit.sample = 1500;
     edit.lanes = 3;
