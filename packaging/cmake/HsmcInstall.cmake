@@ -125,9 +125,10 @@ install(DIRECTORY "${_src}/resources/presets/" DESTINATION ${CMAKE_INSTALL_DATAD
         FILES_MATCHING PATTERN "*.json")
 install(FILES "${_src}/resources/presets/README.md" DESTINATION ${HSMC_DOCDIR} RENAME presets.md)
 if(EXISTS "${_src}/resources/help")
-  # The pages and their typeset equations; the LaTeX sources and the script stay in the repository.
+  # The pages, their typeset equations and plant figures; the LaTeX sources and the scripts stay in
+  # the repository.
   install(DIRECTORY "${_src}/resources/help/" DESTINATION ${HSMC_DOCDIR}/help
-          FILES_MATCHING PATTERN "*.md" PATTERN "*.svg")
+          FILES_MATCHING PATTERN "*.md" PATTERN "*.svg" PATTERN "*.png")
 endif()
 
 set(CPACK_PACKAGE_NAME hsmc-lab)

@@ -31,6 +31,10 @@ endforeach()
 # already links through Qt6::Svg).
 file(GLOB _help_equations CONFIGURE_DEPENDS "${_res}/help/equations/*.svg")
 list(APPEND _help_files ${_help_equations})
+# The plant drawings and default-case dashboards of the plant pages: PNGs made once by
+# resources/help/make-plant-figures.sh and committed.
+file(GLOB _help_drawings CONFIGURE_DEPENDS "${_res}/help/drawings/*.png")
+list(APPEND _help_files ${_help_drawings})
 qt_add_resources(hsmc_widgets "help" PREFIX "/help" BASE "${_res}/help" FILES ${_help_files})
 qt_add_resources(hsmc_widgets "icons" PREFIX "/icons" BASE "${_res}/icons" FILES
   "${_res}/icons/hsmc-lab.svg"

@@ -212,9 +212,12 @@ void TestHelpBrowser::everyImageResolves()
         QVERIFY2(!img.isNull(), qPrintable(page + ": " + name + " does not load"));
         // Sensible on a laptop and a projector: taller than a letter of the text around it,
         // narrower than a 1080p screen, and drawn at its own resolution (sharp, not stretched).
+        // An equation stays within 20 lines of text; a plant figure (drawings/) within 45, so it
+        // fits a 768-pixel-high screen with the page's heading above it.
         const QSizeF logical = img.deviceIndependentSize();
+        const double tallest = (name.contains(QLatin1String("drawings/")) ? 45 : 20) * em;
         QVERIFY2(
-            logical.height() >= em && logical.height() <= 20 * em,
+            logical.height() >= em && logical.height() <= tallest,
             qPrintable(QString("%1: %2 is %3 px tall, text em %4 px").arg(page, name).arg(logical.height()).arg(em)));
         QVERIFY2(logical.width() >= 2 * em && logical.width() <= 1000,
                  qPrintable(QString("%1: %2 is %3 px wide").arg(page, name).arg(logical.width())));
@@ -224,13 +227,16 @@ void TestHelpBrowser::everyImageResolves()
             QVERIFY2(!f.stringProperty(QTextFormat::ImageAltText).isEmpty(),
                      qPrintable(page + ": " + name + " has no text alternative"));
         }
-        // Dark ink on a clear ground: some opaque dark pixels, and most of the picture clear.
+        // Dark ink on a clear ground: some opaque dark pixels, and most of the picture clear. A
+        // plant figure is drawn in the lanes' colours rather than black: its ink is any opaque
+        // pixel darker than the ground.
         const QImage argb = img.convertToFormat(QImage::Format_ARGB32);
+        const int inkGray = name.contains(QLatin1String("drawings/")) ? 200 : 80;
         qint64 ink = 0, clear = 0;
         for (int y = 0; y < argb.height(); ++y) {
             const auto* line = reinterpret_cast<const QRgb*>(argb.constScanLine(y));
             for (int x = 0; x < argb.width(); ++x) {
-                if (qAlpha(line[x]) > 160 && qGray(line[x]) < 80) ++ink;
+                if (qAlpha(line[x]) > 160 && qGray(line[x]) < inkGray) ++ink;
                 if (qAlpha(line[x]) < 40 || qGray(line[x]) > 200) ++clear;
             }
         }
