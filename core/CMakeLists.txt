@@ -22,7 +22,7 @@ add_library(hsmc_core STATIC
   sim/SimulationConfig.h sim/Disturbance.h sim/Sample.h
   sim/TruePlant.h sim/TruePlant.cpp
   sim/Simulator.h sim/Simulator.cpp sim/SimulatorTruePlant.cpp sim/ControlledStep.h
-  sim/Scenario.h sim/Scenario.cpp
+  sim/Scenario.h sim/Scenario.cpp sim/RunStatusWord.h sim/RunStatusWord.cpp
   sim/BaselineGains.h sim/BaselineGains.cpp
   sim/PaperCases.h sim/PaperCases.cpp
   sim/Signals.h sim/Signals.cpp

@@ -15,6 +15,7 @@ set(hsmc_core_tests
   controllerparams       # control/ControllerParams (validation, names)
   slidingmodecontroller  # control/SlidingModeController (Hrsmc, Hrfsmc)
   simulator              # sim/Simulator, sim/Disturbance
+  runstatusword          # sim/RunStatusWord
   metrics                # metrics/Metrics
   csv                    # io/Csv
   parselist              # io/ParseList

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "StudyRunsCsv.h"
 
+#include "sim/RunStatusWord.h"
+
 #include <QList>
 
 #include <array>
@@ -12,18 +14,6 @@
 namespace hsmc::io {
 
 namespace {
-
-struct StatusName {
-    core::RunStatus status;
-    const char* name;
-};
-// "finished": a run that reached its duration (the simulator calls that state Running).
-constexpr std::array<StatusName, 6> kStatus{{{core::RunStatus::Running, "finished"},
-                                             {core::RunStatus::Diverged, "diverged"},
-                                             {core::RunStatus::Fell, "fell"},
-                                             {core::RunStatus::Singular, "singular"},
-                                             {core::RunStatus::Refused, "refused"},
-                                             {core::RunStatus::Cancelled, "cancelled"}}};
 
 constexpr int kLaneColumns = 8;
 
@@ -80,11 +70,8 @@ QByteArray StudyRunsCsv::row(const core::StudySpec& s, const core::CellResult& c
     std::string r = std::to_string(cell.index);
     for (double v : core::cellValues(s, cell.index)) r += ',' + number(v);
     for (const auto& o : cell.lanes) {
-        const char* status = "unknown";
-        for (const auto& k : kStatus)
-            if (k.status == o.status) status = k.name;
         r += ',';
-        r += status;
+        r += core::statusWord(o.status);
         r += o.success ? ",1" : ",0";
         for (double v : {o.tEnd, o.settlingTime, o.iae, o.peakAbsU, o.rmsULastSecond, o.chatteringIndex})
             r += ',' + number(v);
@@ -113,13 +100,9 @@ std::optional<core::CellResult> StudyRunsCsv::parse(const core::StudySpec& s, co
     for (std::size_t l = 0; l < lanes; ++l) {
         const auto at = [&](std::size_t c) { return f[static_cast<qsizetype>(1 + nv + l * kLaneColumns + c)]; };
         core::LaneOutcome o;
-        bool known = false;
-        for (const auto& k : kStatus)
-            if (at(0) == k.name) {
-                o.status = k.status;
-                known = true;
-            }
-        if (!known) return fail(QStringLiteral("unknown status '%1'").arg(QString(at(0))));
+        const auto status = core::statusFromWord(at(0).toStdString());
+        if (!status) return fail(QStringLiteral("unknown status '%1'").arg(QString(at(0))));
+        o.status = *status;
         if (at(1) != "0" && at(1) != "1") return fail(QStringLiteral("success is not 0 or 1"));
         o.success = at(1) == "1";
         double* fields[] = {&o.tEnd, &o.settlingTime, &o.iae, &o.peakAbsU, &o.rmsULastSecond, &o.chatteringIndex};

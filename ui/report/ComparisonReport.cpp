@@ -4,6 +4,7 @@
 #include "Palette.h"
 #include "ReportDocument.h"
 #include "control/ControllerKind.h"
+#include "sim/RunStatusWord.h"
 
 #include <QTextStream>
 
@@ -51,23 +52,10 @@ QString displayName(const std::string& id)
 
 // The "fell?" cell: "no" for a run that reached the duration, else how and when it stopped.
 // The CSV's status column: one word.
-QString statusWord(core::RunStatus s)
+QString statusText(core::RunStatus s)
 {
-    switch (s) {
-        case core::RunStatus::Running:
-            return QStringLiteral("finished");
-        case core::RunStatus::Fell:
-            return QStringLiteral("fell");
-        case core::RunStatus::Diverged:
-            return QStringLiteral("diverged");
-        case core::RunStatus::Singular:
-            return QStringLiteral("singular");
-        case core::RunStatus::Refused:
-            return QStringLiteral("refused");
-        case core::RunStatus::Cancelled:
-            return QStringLiteral("cancelled");
-    }
-    return {};
+    const std::string_view w = core::statusWord(s);
+    return QString::fromUtf8(w.data(), static_cast<qsizetype>(w.size()));
 }
 
 QString outcome(const core::RunResult& r)
@@ -204,7 +192,7 @@ QByteArray ComparisonReport::csv() const
         const bool measured = !run.result.lanes.empty();
         const core::Metrics m = measured ? run.result.lanes.front() : core::Metrics{};
         const double nan = std::numeric_limits<double>::quiet_NaN();
-        line = QStringList{QString::fromStdString(run.controller), statusWord(run.result.status), full(run.result.tEnd),
+        line = QStringList{QString::fromStdString(run.controller), statusText(run.result.status), full(run.result.tEnd),
                            full(measured ? m.settlingTimeAll() : nan)};
         for (int j : js) line << full(measured ? m.iae[j] : nan);
         line << full(measured ? m.peakAbsU : nan) << full(measured ? m.integralU2 : nan)

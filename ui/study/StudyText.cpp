@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "StudyText.h"
 
+#include "sim/RunStatusWord.h"
 #include "widgets/LaneLabels.h"
 
 #include <QCoreApplication>
@@ -37,21 +38,8 @@ QString variableTitle(const std::string& plantId, const std::string& name)
 
 QString statusId(core::RunStatus status)
 {
-    switch (status) {
-        case core::RunStatus::Running:
-            return QStringLiteral("finished");
-        case core::RunStatus::Diverged:
-            return QStringLiteral("diverged");
-        case core::RunStatus::Fell:
-            return QStringLiteral("fell");
-        case core::RunStatus::Singular:
-            return QStringLiteral("singular");
-        case core::RunStatus::Refused:
-            return QStringLiteral("refused");
-        case core::RunStatus::Cancelled:
-            return QStringLiteral("cancelled");
-    }
-    return QStringLiteral("unknown");
+    const std::string_view w = core::statusWord(status);
+    return QString::fromUtf8(w.data(), static_cast<qsizetype>(w.size()));
 }
 
 QString metricText(core::StudyMetric metric, double value)
