@@ -342,6 +342,14 @@ bool LabWindow::loadScenario(const core::Scenario& s, QString* error)
     realPlant_->loaded(plant_);
     params_->showError({});
     fuzzy_->setParams(sc.lanes[EditRouter::kFuzzyLane].params.fuzzy, sc.lanes[EditRouter::kFuzzyLane].params.sScale);
+    // The fuzzy editor edits lane 2's fuzzy block: offered only while lane 2's controller reads it.
+    const bool fuzzyRead = core::controllerReads(sc.lanes[EditRouter::kFuzzyLane].controller, "k1");
+    if (QAction* a = action(QStringLiteral("actionFuzzyEditor")); a && a->isEnabled() != fuzzyRead) {
+        if (!fuzzyRead && a->isChecked()) a->trigger();  // closes the editor
+        a->setEnabled(fuzzyRead);
+        a->setToolTip(fuzzyRead ? tr("Show the fuzzy block: memberships, output centres and the switching curve (F)")
+                                : tr("Lane 2 holds %1, which has no fuzzy block").arg(laneName(*kinds[1])));
+    }
     metrics_->setLanes(*kinds[0], *kinds[1]);
     metrics_->setPlant(plant_, sc.sim.ts);
     for (int lane = 0; lane < 2; ++lane) {

@@ -196,6 +196,26 @@ private slots:
         QCOMPARE(w->bridge()->scenario().lanes[0].params.fuzzy.k1, 0.01);
     }
 
+    void theFuzzyEditorFollowsLaneTwo()
+    {
+        // The editor edits lane 2's fuzzy block: with a controller there that has none (LQR),
+        // it is closed and cannot be opened; with HRFSMC back, it can again.
+        auto w = makeWindow(core::Scenario::paper("pendubot"));
+        QVERIFY(w);
+        QAction* editor = w->findChild<QAction*>(QStringLiteral("actionFuzzyEditor"));
+        QVERIFY(editor);
+        QVERIFY(editor->isEnabled());
+        editor->trigger();
+        QVERIFY(editor->isChecked());
+        QString error;
+        QVERIFY2(w->setLaneController(1, QStringLiteral("lqr"), &error), qPrintable(error));
+        QVERIFY(!editor->isEnabled());
+        QVERIFY(!editor->isChecked());
+        QVERIFY2(editor->toolTip().contains(QStringLiteral("LQR")), qPrintable(editor->toolTip()));
+        QVERIFY2(w->setLaneController(1, QStringLiteral("hrfsmc"), &error), qPrintable(error));
+        QVERIFY(editor->isEnabled());
+    }
+
     void anUnknownControllerIsRefused()
     {
         auto w = makeWindow(core::Scenario::paper("pendubot"));
