@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The baseline controllers' default gains for the plants that have them (help: method.md, section 9,
-// where each number's reason is given): LQR's weights, conventional SMC's surface weights and
-// gains, super-twisting's gains. paperParams() puts them next to the paper's hierarchical gains, so
-// every lane of a paper scenario can switch to a baseline and run. A plant without a row gets the
+// where each number's reason is given): LQR's weights, conventional SMC's K and φ, super-twisting's
+// gains. paperParams() puts them next to the paper's hierarchical gains, so every lane of a paper
+// scenario can switch to a baseline and run. A plant without a row gets the
 // parameter structs' generic defaults (control/ControllerParams.h).
 #include "control/ControllerParams.h"
 
@@ -14,7 +14,8 @@ namespace hsmc::core {
 struct BaselineGains {
     std::string_view plant;  ///< plant id
     LqrParams lqr;
-    SmcParams smc;
+    double smcK = 2.0;     ///< SMC's switching gain K (its surface weights come from the case's λ)
+    double smcPhi = 0.05;  ///< SMC's boundary-layer width φ
     SuperTwistingParams twisting;
 };
 

@@ -26,8 +26,21 @@ ControllerParams paperParams(const Plant& plant, double k1)
     // structs' generic ones for a plant that has none yet.
     if (const BaselineGains* g = baselineGains(plant.id())) {
         p.lqr = g->lqr;
-        p.smc = g->smc;
+        p.smc.k = g->smcK;
+        p.smc.phi = g->smcPhi;
         p.twisting = g->twisting;
+    }
+    // SMC's surface weights a_i = alpha_i / alpha_1 = 1 / (λ1⋯λ_{i−1}) of the case's lambdas: the
+    // aggregated surface is the hierarchy's top surface scaled by 1/alpha_1, so the two laws
+    // differ in the law alone (one boundary-layer term instead of the reaching, switching and
+    // mismatch terms). Derived here, so they follow the case. Entries past n are 0, as in every
+    // SubVec.
+    p.smc.a = SubVec{};
+    p.smc.a[0] = 1.0;
+    double product = 1.0;
+    for (int i = 1; i < p.n; ++i) {
+        product *= p.lambda[static_cast<std::size_t>(i - 1)];
+        p.smc.a[static_cast<std::size_t>(i)] = 1.0 / product;
     }
     return p;
 }
