@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "CliCommands.h"
 
+#include "QtText.h"
+
 #include "CompareCommand.h"
 #include "Console.h"
 #include "FuzzyCommand.h"
@@ -45,10 +47,7 @@ int usageError(const QString& message)
     return kExitUsage;
 }
 
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
+using io::qs;
 
 const char* kOverview =
     "HSMC Lab's headless tool: runs the Pendubot or the cart double inverted pendulum under HRSMC or\n"

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "CompareCommand.h"
 
+#include "QtText.h"
+
 #include "CliCommands.h"
 #include "Console.h"
 #include "StopSignals.h"
@@ -33,10 +35,7 @@ namespace {
 
 constexpr int kExitStopped = 130;
 
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
+using io::qs;
 
 // --controllers a,b,…: known ids, each once; empty means every controller, in menu order.
 bool readControllers(const QString& text, std::vector<std::string>& ids, QString& error)

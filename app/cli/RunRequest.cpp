@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "RunRequest.h"
 
+#include "QtText.h"
+
 #include "KickOption.h"
 #include "OptionValues.h"
 #include "TruePlantOptions.h"
@@ -23,10 +25,7 @@ namespace hsmc::app {
 
 namespace {
 
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
+using io::qs;
 
 // The --plant help lists the plants the registry knows, in menu order, so a new plant needs no edit here.
 QString plantChoices()

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "StudyCommand.h"
 
+#include "QtText.h"
+
 #include "CliCommands.h"
 #include "Console.h"
 #include "OptionValues.h"
@@ -31,10 +33,7 @@ namespace hsmc::app {
 
 namespace {
 
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
+using io::qs;
 
 int usage(const QString& m)
 {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "StudyFinalFiles.h"
 
+#include "QtText.h"
+
 #include "StudyRunsCsv.h"
 #include "StudySummaryFiles.h"
 
@@ -21,10 +23,7 @@ namespace hsmc::app {
 
 namespace {
 
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
+using io::qs;
 
 }  // namespace
 

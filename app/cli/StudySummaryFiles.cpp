@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "StudySummaryFiles.h"
 
+#include "QtText.h"
+
 #include "StudyRunsCsv.h"
 
 #include "JsonWriter.h"
@@ -16,10 +18,7 @@ namespace hsmc::app {
 
 namespace {
 
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
+using io::qs;
 
 QString laneName(const core::StudySpec& s, std::size_t l)
 {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "TruePlantOptions.h"
 
+#include "QtText.h"
+
 #include "OptionValues.h"
 
 #include "io/ParseList.h"
@@ -16,10 +18,7 @@
 namespace hsmc::app {
 
 namespace {
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
+using io::qs;
 }  // namespace
 
 // --plant-error m1=+20%,l1=-5%: relative errors of the true plant's parameters, in percent.

@@ -2,6 +2,8 @@
 // The tuning's files; report.md and the held-out study files come from TuneReport.
 #include "TuneOutput.h"
 
+#include "QtText.h"
+
 #include "TuneReport.h"
 
 #include "control/ControllerKind.h"
@@ -27,10 +29,7 @@ namespace hsmc::app {
 
 namespace {
 
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
+using io::qs;
 
 QString exact(double v)
 {

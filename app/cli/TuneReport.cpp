@@ -4,6 +4,8 @@
 // controllers, shared surfaces) are evaluated together, their cost combined as in the tuning.
 #include "TuneReport.h"
 
+#include "QtText.h"
+
 #include "control/ControllerKind.h"
 #include "model/Format.h"
 #include "plants/Plant.h"
@@ -18,10 +20,7 @@ namespace hsmc::app {
 
 namespace {
 
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
+using io::qs;
 
 QString shortNum(double v)
 {

@@ -13,7 +13,7 @@ add_library(hsmc_io STATIC
   StrictJson.h StrictJson.cpp
   JsonWriter.h JsonWriter.cpp
   BuiltinPresets.h BuiltinPresets.cpp
-  SafeFile.h SafeFile.cpp
+  QtText.h SafeFile.h SafeFile.cpp
   BoundedReader.h BoundedReader.cpp
   RunBudget.h RunBudget.cpp
   SessionSettings.h SessionSettings.cpp

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "LaneReader.h"
 
+#include "QtText.h"
+
 #include "CoreVerdict.h"
 #include "control/ControllerKind.h"
 #include "sim/Scenario.h"
@@ -10,11 +12,6 @@
 namespace hsmc::io {
 
 namespace {
-
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
 
 QString values(int n)
 {

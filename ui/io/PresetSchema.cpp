@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "PresetSchema.h"
 
+#include "QtText.h"
+
 #include "CoreVerdict.h"
 #include "JsonFieldReader.h"
 #include "LaneReader.h"
@@ -21,11 +23,6 @@ namespace hsmc::io {
 namespace {
 
 using R = JsonFieldReader;
-
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
 
 // Fields of later schema-2 additions (see the version plan): named, so a file that has one is
 // refused with "needs a newer HSMC Lab" rather than "unknown field".

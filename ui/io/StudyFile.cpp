@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "StudyFile.h"
 
+#include "QtText.h"
+
 #include "BoundedReader.h"
 #include "JsonFieldReader.h"
 #include "JsonWriter.h"
@@ -30,11 +32,6 @@ const QString kSchema = QStringLiteral("hsmc-lab-study");
 constexpr int kSchemaVersion = 1;
 // Seeds are whole JSON numbers; beyond 2^53 a double (what every JSON reader holds) skips integers.
 constexpr double kMaxSeed = 9007199254740992.0;
-
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
 
 QString parseErrorText(const QByteArray& json, const QJsonParseError& e)
 {

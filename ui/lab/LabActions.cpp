@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "LabActions.h"
 
+#include "QtText.h"
+
 #include "PlotPanel.h"
 
 #include "widgets/LaneLabels.h"
@@ -23,10 +25,7 @@
 namespace hsmc::ui {
 
 namespace {
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
+using io::qs;
 }  // namespace
 
 QAction* LabActions::make(const QString& name, const QString& text, const QKeySequence& key, const QString& tip)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "TruePlantPanel.h"
 
+#include "QtText.h"
+
 #include "ParameterSlider.h"
 
 #include "io/TextFormat.h"
@@ -35,10 +37,7 @@ QGroupBox* group(const QString& title, QWidget* parent)
     return box;
 }
 
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
+using io::qs;
 
 bool isCart(const core::Plant& plant, int i)
 {

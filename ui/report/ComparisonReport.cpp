@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ComparisonReport.h"
 
+#include "QtText.h"
+
 #include "Palette.h"
 #include "ReportDocument.h"
 #include "control/ControllerKind.h"
@@ -16,10 +18,7 @@ namespace hsmc::report {
 
 namespace {
 
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
+using io::qs;
 
 // The decimals `hsmc-cli run` prints each metric with (app/cli/CliCommands.cpp, printMetrics).
 constexpr int kSettlingDecimals = 3;
@@ -51,13 +50,6 @@ QString displayName(const std::string& id)
 }
 
 // The "fell?" cell: "no" for a run that reached the duration, else how and when it stopped.
-// The CSV's status column: one word.
-QString statusText(core::RunStatus s)
-{
-    const std::string_view w = core::statusWord(s);
-    return QString::fromUtf8(w.data(), static_cast<qsizetype>(w.size()));
-}
-
 QString outcome(const core::RunResult& r)
 {
     const QString at = QString(" at t = %1 s").arg(r.tEnd, 0, 'f', 3);
@@ -192,8 +184,8 @@ QByteArray ComparisonReport::csv() const
         const bool measured = !run.result.lanes.empty();
         const core::Metrics m = measured ? run.result.lanes.front() : core::Metrics{};
         const double nan = std::numeric_limits<double>::quiet_NaN();
-        line = QStringList{QString::fromStdString(run.controller), statusText(run.result.status), full(run.result.tEnd),
-                           full(measured ? m.settlingTimeAll() : nan)};
+        line = QStringList{QString::fromStdString(run.controller), qs(core::statusWord(run.result.status)),
+                           full(run.result.tEnd), full(measured ? m.settlingTimeAll() : nan)};
         for (int j : js) line << full(measured ? m.iae[j] : nan);
         line << full(measured ? m.peakAbsU : nan) << full(measured ? m.integralU2 : nan)
              << full(measured ? m.chatteringIndex : nan) << QString::fromStdString(run.result.message);

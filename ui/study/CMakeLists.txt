@@ -12,7 +12,7 @@ add_library(hsmc_studyplot STATIC
 )
 add_library(hsmc::studyplot ALIAS hsmc_studyplot)
 target_include_directories(hsmc_studyplot PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/..")
-target_link_libraries(hsmc_studyplot PUBLIC hsmc_core hsmc_tune Qt6::Widgets Qwt::Qwt PRIVATE hsmc_widgets Qt6::Svg)
+target_link_libraries(hsmc_studyplot PUBLIC hsmc_core hsmc_tune Qt6::Widgets Qwt::Qwt PRIVATE hsmc_io hsmc_widgets Qt6::Svg)
 set_target_properties(hsmc_studyplot PROPERTIES AUTOMOC ON)
 hsmc_warnings(hsmc_studyplot)
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "DistributionsView.h"
 
+#include "QtText.h"
+
 #include "StudyText.h"
 
 #include "widgets/LaneLabels.h"
@@ -56,8 +58,8 @@ void DistributionsView::setStudy(const core::StudySpec& spec)
 {
     spec_ = spec;
     for (std::size_t w = 0; w < 2; ++w) {
-        const QString unit = toQString(core::metricUnit(kMetrics[w]));
-        const QString label = toQString(core::metricLabel(kMetrics[w]));
+        const QString unit = io::qs(core::metricUnit(kMetrics[w]));
+        const QString label = io::qs(core::metricLabel(kMetrics[w]));
         plots_[w]->setAxisTitle(QwtPlot::xBottom, unit.isEmpty() ? label : QStringLiteral("%1 [%2]").arg(label, unit));
         for (std::size_t lane = 0; lane < 2 && lane < spec.base.lanes.size(); ++lane) {
             const core::ControllerKind& kind = laneKind(spec.base, lane);
@@ -115,7 +117,7 @@ void DistributionsView::setResults(const std::vector<core::CellResult>& results)
                          .arg(laneName(laneKind(spec_.base, 1)))
                          .arg(missing[1]);
         plots_[w]->setFooter(footer);
-        plots_[w]->setTitle(toQString(core::metricLabel(kMetrics[w])));
+        plots_[w]->setTitle(io::qs(core::metricLabel(kMetrics[w])));
         plots_[w]->replot();
     }
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "RobustnessWindow.h"
 
+#include "QtText.h"
+
 #include "DistributionsView.h"
 #include "RobustnessMaps.h"
 #include "StudyForm.h"
@@ -209,7 +211,7 @@ void RobustnessWindow::showBase()
 {
     QString plant = QString::fromStdString(base_.plant);
     try {
-        plant = toQString(core::makePlant(base_.plant)->displayName());
+        plant = io::qs(core::makePlant(base_.plant)->displayName());
     } catch (const std::exception&) {
         // an unknown plant: validate() names it when the study runs
     }
@@ -344,7 +346,7 @@ bool RobustnessWindow::saveStudy(const QString& path)
     doc.spec = form_->spec(base_);
     doc.spec.name = name_.empty() ? QFileInfo(path).completeBaseName().toStdString() : name_;
     doc.spec.description = description_;
-    doc.colourBy = toQString(core::metricId(form_->metric()));
+    doc.colourBy = io::qs(core::metricId(form_->metric()));
     if (const auto why = form_->problem()) {
         showMessage(tr("Not saved: %1").arg(*why), true);
         return false;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "StudyFigures.h"
 
+#include "QtText.h"
+
 #include "FigureFiles.h"
 #include "StudyMapPlot.h"
 
@@ -32,10 +34,7 @@ namespace {
 using figure::font;
 using figure::text;
 
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
+using io::qs;
 
 QString studyTitle(const core::StudySpec& s, const QString& what)
 {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "StudyForm.h"
 
+#include "QtText.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -22,10 +24,7 @@
 namespace hsmc::ui {
 
 namespace {
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
+using io::qs;
 
 QDoubleSpinBox* valueBox()
 {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "StudyMapPlot.h"
 
+#include "QtText.h"
+
 #include "StudyRaster.h"
 
 #include "Palette.h"
@@ -34,10 +36,7 @@ namespace {
 // ≤ 30 Hz: a study delivers cells far faster than a screen can show them.
 constexpr int kFrameMs = 33;
 
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
+using io::qs;
 
 // Perceptually even, readable in grey: matplotlib's viridis, which students know from papers.
 QwtLinearColorMap* sequentialMap()

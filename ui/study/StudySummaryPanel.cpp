@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "StudySummaryPanel.h"
 
+#include "QtText.h"
+
 #include "StudyText.h"
 
 #include "widgets/LaneLabels.h"
@@ -85,7 +87,7 @@ void StudySummaryPanel::show()
     const core::MetricSummary* m = nullptr;
     for (const core::MetricSummary& x : s.metrics)
         if (x.metric == metric_) m = &x;
-    const QString label = toQString(core::metricLabel(metric_));
+    const QString label = io::qs(core::metricLabel(metric_));
     if (m && m->lanes.size() >= 2) {
         html += QStringLiteral("<tr><td>%1</td>").arg(tr("median %1").arg(label));
         for (std::size_t l = 0; l < 2; ++l)

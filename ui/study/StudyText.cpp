@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "StudyText.h"
 
+#include "QtText.h"
+
 #include "sim/RunStatusWord.h"
 #include "widgets/LaneLabels.h"
 
@@ -18,11 +20,6 @@ QString tr(const char* s)
 }
 }  // namespace
 
-QString toQString(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
-
 QString variableTitle(const std::string& plantId, const std::string& name)
 {
     std::optional<core::StudyVariableInfo> v;
@@ -32,21 +29,19 @@ QString variableTitle(const std::string& plantId, const std::string& name)
         // an unknown plant: the bare name is all there is to say
     }
     if (!v) return QString::fromStdString(name);
-    return v->unit.empty() ? toQString(v->label)
-                           : QStringLiteral("%1 [%2]").arg(toQString(v->label), toQString(v->unit));
+    return v->unit.empty() ? io::qs(v->label) : QStringLiteral("%1 [%2]").arg(io::qs(v->label), io::qs(v->unit));
 }
 
 QString statusId(core::RunStatus status)
 {
-    const std::string_view w = core::statusWord(status);
-    return QString::fromUtf8(w.data(), static_cast<qsizetype>(w.size()));
+    return io::qs(core::statusWord(status));
 }
 
 QString metricText(core::StudyMetric metric, double value)
 {
     if (metric == core::StudyMetric::Success) return value > 0.5 ? tr("yes") : tr("no");
     if (!std::isfinite(value)) return QStringLiteral("—");
-    const QString unit = toQString(core::metricUnit(metric));
+    const QString unit = io::qs(core::metricUnit(metric));
     const QString number = QString::number(value, 'g', 4);
     return unit.isEmpty() ? number : QStringLiteral("%1 %2").arg(number, unit);
 }
@@ -66,7 +61,7 @@ QString cellToolTip(const core::StudySpec& spec, const core::CellResult& cell)
     for (const core::LaneOutcome& o : cell.lanes) html += QStringLiteral("<td>%1</td>").arg(statusId(o.status));
     html += QStringLiteral("</tr>");
     for (core::StudyMetric m : core::kStudyMetrics) {
-        html += QStringLiteral("<tr><td>%1</td>").arg(toQString(core::metricLabel(m)).toHtmlEscaped());
+        html += QStringLiteral("<tr><td>%1</td>").arg(io::qs(core::metricLabel(m)).toHtmlEscaped());
         for (const core::LaneOutcome& o : cell.lanes)
             html += QStringLiteral("<td align=right>%1</td>").arg(metricText(m, core::metricValue(o, m)));
         html += QStringLiteral("</tr>");

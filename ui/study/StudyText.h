@@ -10,7 +10,6 @@
 
 namespace hsmc::ui {
 
-[[nodiscard]] QString toQString(std::string_view s);
 /// "c₁ (slope of s₁) [1/s]", or the bare name when the plant does not list it.
 [[nodiscard]] QString variableTitle(const std::string& plantId, const std::string& name);
 /// "finished", "diverged", "fell", "singular", "refused", "cancelled" (the runs table's words).
